@@ -1,0 +1,52 @@
+"""MODELS.md's warning about the literal WFM topology, checked.
+
+With a massless pulley, torque balance ties titin force to CE force, so after a stretch
+on the descending limb the literal model shows force depression; the parallel variant
+(titin's force reaching the pin beside the CE path) shows force enhancement."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.harness import STIM_END, cached_protocol
+from wfm_core.driver import run_protocol
+from wfm_core.models import make_model
+
+OFFSET_MM = 10.0  # starts the stretch on the descending limb of the cat soleus
+
+
+def _after_stretch(model):
+    """Force enhancement [N] just before deactivation, and the CE lengths [l_opt] then
+    (after the stretch, in the isometric reference)."""
+    protocol = cached_protocol(OFFSET_MM, 3.0)
+    runs = {r.trial.id: r for r in run_protocol(model, protocol, trial_ids=["stretch", "iso_long"])}
+    k = int(round((STIM_END - 0.05) / 1e-3))
+    force = {tid: r.outputs["total_force"][k] for tid, r in runs.items()}
+    ce = {tid: r.state_of(model, "ce_length")[k] / model.p["optimal_fiber_length"] for tid, r in runs.items()}
+    return force["stretch"] - force["iso_long"], ce["stretch"], ce["iso_long"]
+
+
+def test_literal_topology_depresses_force_on_descending_limb(cat_params):
+    model = make_model("wfm-exp", cat_params, topology="literal")
+    enhancement, ce_stretched, ce_reference = _after_stretch(model)
+    # Torque balance lets the stretched titin pull the CE long, onto the descending limb...
+    assert ce_stretched > max(ce_reference, cat_params.si("active_fl_plateau_end"))
+    # ... where it makes less force than in the isometric reference: depression.
+    assert enhancement < -0.05 * cat_params.si("max_isometric_force")
+
+
+@pytest.mark.parametrize("kind", ["wfm-exp", "wfm-linear"])
+def test_parallel_topology_enhances_force_on_descending_limb(cat_params, kind):
+    model = make_model(kind, cat_params, topology="parallel")
+    enhancement, ce_stretched, ce_reference = _after_stretch(model)
+    assert min(ce_stretched, ce_reference) > cat_params.si("active_fl_plateau_end")  # descending limb
+    assert enhancement > 0.03 * cat_params.si("max_isometric_force")
+
+
+def test_hill_model_has_no_residual_enhancement(cat_params):
+    model = make_model("hill", cat_params)
+    protocol = cached_protocol(OFFSET_MM, 3.0)
+    runs = {r.trial.id: r for r in run_protocol(model, protocol, trial_ids=["stretch", "iso_long"])}
+    k = int(round((STIM_END - 0.05) / 1e-3))
+    enhancement = runs["stretch"].outputs["total_force"][k] - runs["iso_long"].outputs["total_force"][k]
+    assert abs(enhancement) < 1e-3 * cat_params.si("max_isometric_force")

@@ -1,0 +1,124 @@
+"""The one protocol driver: runs any protocol (or any input series) on any model.
+
+`simulate` steps a model through given input series at a fixed dt, N muscles at once.
+`run_protocol` turns a protocol's trials into input series, runs all trials together
+as N muscles of one vectorised simulation, and cuts the result back into trials.
+The real-time path is dt = 1 ms; the accurate offline path is the same implicit
+stepper at a finer dt (first-order convergence, see tests/test_convergence.py).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from wfm_core.models.base import MuscleModel
+from wfm_core.protocols import Protocol, Trial
+
+REALTIME_DT = 1e-3  # s
+ACCURATE_DT = 1e-4  # s
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """Time series of one simulation. Arrays are (T,) for time and (T, N) otherwise."""
+
+    time: np.ndarray  # s
+    activation: np.ndarray  # commanded activation, 1
+    length: np.ndarray  # musculotendon length, m
+    state: np.ndarray  # (T, n_states, N), model.state_names
+    outputs: dict[str, np.ndarray]  # N
+
+
+@dataclass(frozen=True)
+class TrialRun:
+    """One trial of a protocol run: inputs and every model output, 1-D over time."""
+
+    trial: Trial
+    time: np.ndarray  # s
+    activation: np.ndarray  # 1
+    length: np.ndarray  # m
+    velocity: np.ndarray  # m/s, lengthening positive
+    outputs: dict[str, np.ndarray]  # N
+    state: np.ndarray  # (T, n_states), the model's state_names
+
+    def state_of(self, model: MuscleModel, name: str) -> np.ndarray:
+        return self.state[:, model.state_index(name)]
+
+
+def _check_inputs(time: np.ndarray, activation: np.ndarray, length: np.ndarray) -> float:
+    if time.ndim != 1 or time.size < 2:
+        raise ValueError("time must be a 1-D array of at least two samples [s]")
+    dts = np.diff(time)
+    dt = float(dts.mean())
+    if not (dt > 0 and np.allclose(dts, dt, rtol=1e-6, atol=1e-12)):
+        raise ValueError("time must be uniformly spaced and increasing [s]")
+    if activation.shape != length.shape or activation.shape[0] != time.size:
+        raise ValueError("activation and length must both be (T,) or (T, N) with T = len(time)")
+    for name, arr in (("activation", activation), ("length", length)):
+        if not np.isfinite(arr).all():
+            raise ValueError(f"{name} contains NaN or inf")
+    if (activation < 0).any() or (activation > 1).any():
+        raise ValueError("activation must lie in [0, 1]")
+    if (length <= 0).any():
+        raise ValueError("length must be positive [m]")
+    return dt
+
+
+def simulate(model: MuscleModel, time: np.ndarray, activation: np.ndarray, length: np.ndarray) -> Simulation:
+    """Run `model` from equilibrium at the first inputs through the whole series.
+
+    time [s] (T,), activation [1] and length [m] (T,) or (T, N).
+    """
+    time = np.asarray(time, dtype=float)
+    activation = np.asarray(activation, dtype=float)
+    length = np.asarray(length, dtype=float)
+    if activation.ndim == 1:
+        activation, length = activation[:, None], length[:, None]
+    dt = _check_inputs(time, activation, length)
+    n_steps, n = activation.shape
+    states = np.empty((n_steps, model.n_states, n))
+    state = model.initial_state(activation[0], length[0])
+    states[0] = state
+    for i in range(1, n_steps):
+        state = model.step(state, activation[i], length[i], dt)
+        states[i] = state
+    # Outputs are pure functions of state and length: one vectorised call for all steps.
+    flat = states.transpose(1, 0, 2).reshape(model.n_states, n_steps * n)
+    out = model.outputs(flat, length.reshape(-1))
+    outputs = {k: v.reshape(n_steps, n) for k, v in out.items()}
+    return Simulation(time, activation, length, states, outputs)
+
+
+def trial_inputs(trial: Trial, reference_length: float, dt: float) -> tuple[np.ndarray, ...]:
+    """Sampled time [s], activation [1], length [m], velocity [m/s] of one trial."""
+    n = int(round(trial.duration / dt)) + 1
+    t = np.arange(n) * dt
+    return t, trial.activation(t), reference_length + trial.length_change(t), trial.velocity(t)
+
+
+def run_protocol(model: MuscleModel, protocol: Protocol, dt: float = REALTIME_DT,
+                 trial_ids: list[str] | None = None) -> list[TrialRun]:
+    """Run the protocol's trials (all, or those named) on `model` at step dt [s].
+
+    Trials run side by side as N muscles; shorter trials hold their last input until the
+    longest ends and are cut back afterwards.
+    """
+    trials = [protocol.trial(i) for i in trial_ids] if trial_ids else list(protocol.trials)
+    ref = float(np.mean(model.p["reference_length"]))
+    inputs = [trial_inputs(tr, ref, dt) for tr in trials]
+    n_steps = max(len(t) for t, *_ in inputs)
+    time = np.arange(n_steps) * dt
+    act = np.empty((n_steps, len(trials)))
+    length = np.empty((n_steps, len(trials)))
+    for j, (t, a, ln, _v) in enumerate(inputs):
+        act[:, j] = np.concatenate([a, np.full(n_steps - len(t), a[-1])])
+        length[:, j] = np.concatenate([ln, np.full(n_steps - len(t), ln[-1])])
+    sim = simulate(model, time, act, length)
+    runs = []
+    for j, (tr, (t, a, ln, v)) in enumerate(zip(trials, inputs)):
+        k = len(t)
+        outputs = {name: s[:k, j].copy() for name, s in sim.outputs.items()}
+        runs.append(TrialRun(tr, t, a, ln, v, outputs, sim.state[:k, :, j].copy()))
+    return runs

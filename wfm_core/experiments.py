@@ -1,0 +1,168 @@
+"""Measured experiments in the Herzog & Leonard (2002) CSV format, and the rules that
+recover each trial's protocol (kind, ramp, speed, stimulation window) from the data.
+
+Format: one header row; column 1 `Time (s)`; then pairs `F<n> (N)` and `L<n> (mm)`
+(force, and length change from the reference length) for each trial n; uniform time.
+Nothing about particular trials is hard-coded: every trial found in a file is read and
+described by the same documented rules (`describe_trial`).
+"""
+
+from __future__ import annotations
+
+import csv
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from wfm_core.protocols import Ramp, Stimulation, Trial
+
+_FORCE = re.compile(r"^F(\w+) \(N\)$")
+_LENGTH = re.compile(r"^L(\w+) \(mm\)$")
+
+# Rules, in one place so the docs and the code cannot disagree.
+SMOOTHING_WINDOW_S = 0.05  # moving average before differentiating
+RAMP_MIN_AMPLITUDE_M = 0.5e-3  # a length change smaller than this is no ramp
+RAMP_EDGE_FRACTION = 0.05  # ramp edges: where 5 % and 95 % of the amplitude are crossed
+STIM_SLOPE_FRACTION = 0.10  # stimulation edges: where |dF/dt| falls to 10 % of its extreme
+STIM_MIN_RISE_FRACTION = 0.25  # stimulated iff force rises by 25 % of its range before any ramp
+POST_RAMP_SETTLE_S = 1.0  # the force transient after a ramp is over within this time
+
+
+class ExperimentFileError(ValueError):
+    """A measurement file that cannot be read; the message names the file and the column."""
+
+
+@dataclass(frozen=True)
+class MeasuredTrial:
+    file: str
+    trial: str  # the <n> of the F<n>/L<n> columns
+    time: np.ndarray  # s
+    force: np.ndarray  # N
+    length_change: np.ndarray  # m, relative to the reference length
+
+
+def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
+    """Read every trial of a file in the Herzog & Leonard format (SI units out)."""
+    path = Path(path)
+    where = str(path)
+    try:
+        with path.open(newline="", encoding="utf-8") as fh:
+            rows = list(csv.reader(fh))
+    except OSError as exc:
+        raise ExperimentFileError(f"{where}: cannot read: {exc.strerror}") from None
+    if len(rows) < 3:
+        raise ExperimentFileError(f"{where}: expected a header row and at least two data rows")
+    header = [h.strip() for h in rows[0]]
+    if header[0] != "Time (s)":
+        raise ExperimentFileError(f"{where}: column 1: expected 'Time (s)', found {header[0]!r}")
+    body = [r for r in rows[1:] if any(c.strip() for c in r)]
+    for i, r in enumerate(body, start=2):
+        if len(r) != len(header):
+            raise ExperimentFileError(f"{where}: row {i}: rows do not all have {len(header)} columns")
+    try:
+        data = np.array([[float(c) if c.strip() else np.nan for c in r] for r in body])
+    except ValueError as exc:
+        raise ExperimentFileError(f"{where}: non-numeric value: {exc}") from None
+    time = data[:, 0]
+    if not (np.isfinite(time).all() and (np.diff(time) > 0).all()):
+        raise ExperimentFileError(f"{where}: column 'Time (s)': must be finite and increasing")
+    force_cols = {m.group(1): i for i, h in enumerate(header) if (m := _FORCE.match(h))}
+    length_cols = {m.group(1): i for i, h in enumerate(header) if (m := _LENGTH.match(h))}
+    unknown = [h for i, h in enumerate(header[1:], 1) if not (_FORCE.match(h) or _LENGTH.match(h))]
+    if unknown:
+        raise ExperimentFileError(f"{where}: column {unknown[0]!r}: expected 'F<n> (N)' or 'L<n> (mm)'")
+    if not force_cols:
+        raise ExperimentFileError(f"{where}: no 'F<n> (N)' columns")
+    trials = []
+    for n, fi in force_cols.items():
+        if n not in length_cols:
+            raise ExperimentFileError(f"{where}: column 'L{n} (mm)': missing (F{n} has no length)")
+        f, ln = data[:, fi], data[:, length_cols[n]]
+        ok = np.isfinite(f) & np.isfinite(ln)
+        if ok.sum() < 3:
+            raise ExperimentFileError(f"{where}: columns F{n}/L{n}: fewer than three samples")
+        trials.append(MeasuredTrial(where, n, time[ok], f[ok], ln[ok] * 1e-3))
+    for n in length_cols:
+        if n not in force_cols:
+            raise ExperimentFileError(f"{where}: column 'F{n} (N)': missing (L{n} has no force)")
+    return trials
+
+
+def _smooth(x: np.ndarray, dt: float) -> np.ndarray:
+    w = max(1, int(round(SMOOTHING_WINDOW_S / dt)))
+    if w == 1:
+        return x.copy()
+    pad = np.pad(x, (w // 2, w - 1 - w // 2), mode="edge")
+    return np.convolve(pad, np.ones(w) / w, mode="valid")
+
+
+def _ramp_of(t: np.ndarray, length: np.ndarray) -> tuple[float, float, Ramp | None]:
+    """Start level, end level [m] and the isovelocity ramp between them (or None).
+
+    Rule: levels are the medians of the first and last 10 % of the trace; the ramp's
+    speed is 90 % of the amplitude over the time between the 5 % and 95 % crossings,
+    and its start is the 5 % crossing moved back by 5 % of the amplitude at that speed.
+    """
+    n = len(t)
+    k = max(3, n // 10)
+    start, end = float(np.median(length[:k])), float(np.median(length[-k:]))
+    amp = end - start
+    if abs(amp) < RAMP_MIN_AMPLITUDE_M:
+        return start, start, None
+    progress = (length - start) / amp
+    i05 = int(np.argmax(progress >= RAMP_EDGE_FRACTION))
+    i95 = int(np.argmax(progress >= 1.0 - RAMP_EDGE_FRACTION))
+    speed = (1.0 - 2 * RAMP_EDGE_FRACTION) * abs(amp) / max(t[i95] - t[i05], t[1] - t[0])
+    velocity = float(np.sign(amp) * speed)
+    t_start = float(t[i05] - RAMP_EDGE_FRACTION * abs(amp) / speed)
+    return start, end, Ramp(max(t_start, 0.0), velocity, end)
+
+
+def _stimulation_of(t: np.ndarray, force: np.ndarray, ramp: Ramp | None, ramp_end: float) -> Stimulation | None:
+    """The stimulation window, or None for a passive trial.
+
+    Rule: stimulated iff the smoothed force rises, before any ramp starts (less two
+    smoothing windows), by more than 25 % of the trial's force range. The window
+    starts where, going back from the steepest rise, dF/dt first falls below 10 % of
+    that slope; it ends where, going back from the steepest fall, |dF/dt| first falls
+    below 10 % of it. The fall is searched after the force peak, and at least 1 s after
+    a ramp's end so that the force transient after a stretch is not taken for it.
+    """
+    dt = float(t[1] - t[0])
+    f = _smooth(force, dt)
+    pre = t < (ramp.start - 2 * SMOOTHING_WINDOW_S if ramp is not None else t[-1] + dt)
+    if pre.sum() < 3:
+        return None
+    rng = float(f.max() - f.min())
+    if rng <= 0 or (f[pre].max() - f[pre][0]) < STIM_MIN_RISE_FRACTION * rng:
+        return None
+    slope = np.gradient(f, t)
+    i_rise = int(np.argmax(np.where(pre, slope, -np.inf)))
+    i_on = i_rise
+    while i_on > 0 and slope[i_on] > STIM_SLOPE_FRACTION * slope[i_rise]:
+        i_on -= 1
+    i_peak = int(np.argmax(f))
+    if ramp is not None:
+        i_peak = max(i_peak, int(np.searchsorted(t, ramp_end + POST_RAMP_SETTLE_S)))
+    i_fall = i_peak + int(np.argmin(slope[i_peak:]))
+    i_off = i_fall
+    while i_off > i_peak and slope[i_off] < STIM_SLOPE_FRACTION * slope[i_fall]:
+        i_off -= 1
+    return Stimulation(float(t[i_on]), float(t[i_off]), 1.0)
+
+
+def describe_trial(m: MeasuredTrial, label: str) -> Trial:
+    """The protocol `Trial` of a measured trial, by the rules above."""
+    start, _end, ramp = _ramp_of(m.time, m.length_change)
+    ramp_end = ramp.start + ramp.duration_from(start) if ramp else 0.0
+    stim = _stimulation_of(m.time, m.force, ramp, ramp_end)
+    if ramp is None:
+        kind = "isometric"
+    elif stim is None:
+        kind = "passive_stretch" if ramp.velocity > 0 else "passive_shortening"
+    else:
+        kind = "active_stretch" if ramp.velocity > 0 else "active_shortening"
+    duration = float(m.time[-1] - m.time[0])
+    return Trial(f"{label}/{m.trial}", kind, duration, start, stim, (ramp,) if ramp else ())

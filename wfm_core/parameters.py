@@ -1,0 +1,308 @@
+"""Parameter sets: data files with a unit and physical bounds on every value.
+
+A parameter set file (YAML, `config/parameter_sets/*.yaml`) looks like::
+
+    name: lemoyne2014_mouse_soleus
+    description: ...
+    options: {wfm_topology: parallel}
+    parameters:
+      series_stiffness: {value: 0.13, unit: N/mm, bounds: [0.005, 50.0], fit: false,
+                         source: "LeMoyne et al. 2014, Sec. III"}
+
+`bounds` are in the same unit as `value`. Each key must be one of `SCHEMA` (a typo is
+an error, never a silently ignored value); its unit must measure the quantity the
+schema declares; the value must lie inside its bounds, and the bounds inside the
+schema's physical limits. Values are held in SI in a frozen `ParameterSet`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+import yaml
+
+from wfm_core.units import SI_UNIT, UnitError, from_si, to_si
+
+
+@dataclass(frozen=True)
+class ParameterSpec:
+    """What the code knows of a parameter: its quantity and its physical limits (SI)."""
+
+    quantity: str
+    description: str
+    physical_min: float = 0.0
+    physical_max: float = math.inf
+    allow_equal_min: bool = False
+
+
+_S = ParameterSpec
+# Physical limits are generous envelopes (a parameter set narrows them with its own
+# bounds); they exist so that no file can ask for a negative mass or stiffness.
+SCHEMA: Mapping[str, ParameterSpec] = MappingProxyType({
+    # --- every model -----------------------------------------------------------------
+    "max_isometric_force": _S("force", "peak active isometric force of the muscle f_o"),
+    "optimal_fiber_length": _S("length", "fibre (CE) length at which active force peaks"),
+    "reference_length": _S("length", "musculotendon length at a protocol's zero length change"),
+    "activation_time_constant": _S("time", "first-order activation time constant"),
+    "deactivation_time_constant": _S("time", "first-order deactivation time constant"),
+    "active_fl_zero_short": _S("dimensionless", "norm. fibre length where active force reaches zero (short side)"),
+    "active_fl_shallow_start": _S("dimensionless", "norm. length where the steep ascending limb turns shallow"),
+    "active_fl_plateau_start": _S("dimensionless", "norm. length where the plateau starts"),
+    "active_fl_plateau_end": _S("dimensionless", "norm. length where the plateau ends"),
+    "active_fl_zero_long": _S("dimensionless", "norm. length where active force reaches zero (long side)"),
+    "active_fl_shallow_slope": _S("dimensionless", "slope of the shallow ascending limb (norm. force per norm. length)",
+                                  0.0, math.inf, True),
+    "passive_strain_at_one_norm_force": _S("dimensionless", "fibre strain at which passive force equals f_o"),
+    "passive_shape": _S("dimensionless", "exponential shape factor of the passive force-length curve"),
+    # --- force-velocity (hill, series-titin) -----------------------------------------
+    "max_contraction_velocity": _S("optimal_lengths_per_second", "maximum shortening velocity v_max"),
+    "fv_curvature": _S("dimensionless", "Hill's a/f_o, curvature of the shortening hyperbola"),
+    "fv_eccentric_slope": _S("dimensionless", "slope of the lengthening side (norm. force per norm. velocity)"),
+    # --- tendon and pennation ---------------------------------------------------------
+    "tendon_slack_length": _S("length", "tendon length at which tendon force starts"),
+    "tendon_strain_at_one_norm_force": _S("dimensionless", "tendon strain at which tendon force equals f_o"),
+    "pennation_angle_at_optimal": _S("angle", "pennation angle at optimal fibre length", 0.0, 1.2, True),
+    "fiber_damping": _S("dimensionless", "parallel fibre damping, norm. force per norm. velocity"),
+    # --- winding filament model -------------------------------------------------------
+    "series_stiffness": _S("stiffness", "series spring K_ss"),
+    "series_slack_length": _S("length", "series spring slack length"),
+    "ce_damping": _S("damping", "viscous damper C_pd in parallel with the CE"),
+    "titin_exp_force_scale": _S("force", "c of the exponential titin spring c(exp(kx)-1)"),
+    "titin_exp_rate": _S("inverse_length", "k of the exponential titin spring c(exp(kx)-1)"),
+    "titin_linear_stiffness": _S("stiffness", "K_ts of the linear titin spring (Petak 2013)"),
+    "titin_radius_ratio": _S("dimensionless", "pulley radius ratio r_ts / r_ce"),
+    "titin_release_time_constant": _S("time", "time constant of titin unbinding at zero activation"),
+    # --- series-titin model -----------------------------------------------------------
+    "titin_slack_length": _S("length", "titin slack length l_s^N"),
+    "titin_strain_at_one_norm_force": _S("dimensionless", "titin strain at which titin force equals f_o"),
+    "titin_shape": _S("dimensionless", "exponential shape factor of the titin force-length curve f^K"),
+    "titin_damping": _S("time", "titin damping beta (norm. force per titin slack lengths per second)"),
+    "titin_damping_onset_strain": _S("dimensionless", "titin strain at the middle of the damping step f^D",
+                                     0.0, math.inf, True),
+    "titin_damping_step_width": _S("dimensionless", "titin strain over which f^D rises from 0 to 1"),
+    "myosin_mass": _S("mass", "mass m^M between myosin and the tendon"),
+    "titin_actin_mass": _S("mass", "mass m^N1 between titin and the neighbouring actin"),
+    "zline_contact_stiffness": _S("dimensionless", "Z-line contact stiffness, norm. force per norm. length squared"),
+})
+
+
+class ParameterFileError(ValueError):
+    """A parameter set file or value that cannot be used; the message names file and key."""
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One validated parameter. `value`, `lower`, `upper` are SI; `unit` is the file's."""
+
+    name: str
+    value: float
+    unit: str
+    lower: float
+    upper: float
+    fit: bool
+    source: str
+
+    @property
+    def quantity(self) -> str:
+        return SCHEMA[self.name].quantity
+
+    @property
+    def si_unit(self) -> str:
+        return SI_UNIT[self.quantity]
+
+
+@dataclass(frozen=True)
+class ParameterSet:
+    """An immutable, validated set of parameters (SI values) loaded from one file."""
+
+    name: str
+    source_path: str
+    description: str
+    options: Mapping[str, str]
+    parameters: Mapping[str, Parameter]
+    extra: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
+
+    def __getitem__(self, key: str) -> Parameter:
+        return self.parameters[key]
+
+    def si(self, key: str) -> float:
+        """The SI value of `key`; a missing key is an error naming the file."""
+        try:
+            return self.parameters[key].value
+        except KeyError:
+            raise ParameterFileError(f"{self.source_path}: parameters.{key}: missing") from None
+
+    def require(self, keys: Iterable[str], *, context: str) -> None:
+        """Refuse the set unless every key is present (all missing keys are listed)."""
+        missing = [k for k in keys if k not in self.parameters]
+        if missing:
+            raise ParameterFileError(
+                f"{self.source_path}: {context} needs parameters.{', parameters.'.join(missing)}: missing"
+            )
+
+    def option(self, key: str) -> str:
+        try:
+            return self.options[key]
+        except KeyError:
+            raise ParameterFileError(f"{self.source_path}: options.{key}: missing") from None
+
+    def free_parameters(self, keys: Iterable[str]) -> list[str]:
+        return [k for k in keys if k in self.parameters and self.parameters[k].fit]
+
+    def with_values(self, **si_values: float) -> ParameterSet:
+        """A copy with new SI values, each checked against its declared bounds."""
+        params = dict(self.parameters)
+        for key, value in si_values.items():
+            if key not in params:
+                raise ParameterFileError(f"{self.source_path}: parameters.{key}: missing")
+            check_in_bounds(params[key], float(value), self.source_path)
+            params[key] = replace(params[key], value=float(value))
+        return replace(self, parameters=MappingProxyType(params))
+
+    def to_document(self) -> dict[str, Any]:
+        """The YAML document (file units) that `load_parameter_set` reads back."""
+        doc: dict[str, Any] = {"name": self.name, "description": self.description}
+        if self.options:
+            doc["options"] = dict(self.options)
+        doc.update({k: v for k, v in self.extra.items()})
+        doc["parameters"] = {
+            p.name: {
+                "value": _round(from_si(p.value, p.unit, p.quantity)),
+                "unit": p.unit,
+                "bounds": [_round(from_si(p.lower, p.unit, p.quantity)),
+                           _round(from_si(p.upper, p.unit, p.quantity))],
+                "fit": p.fit,
+                "source": p.source,
+            }
+            for p in self.parameters.values()
+        }
+        return doc
+
+
+def _round(x: float) -> float:
+    return float(f"{x:.12g}")
+
+
+def check_in_bounds(param: Parameter, value: float, path: str) -> None:
+    if not math.isfinite(value) or not (param.lower <= value <= param.upper):
+        lo = from_si(param.lower, param.unit, param.quantity)
+        hi = from_si(param.upper, param.unit, param.quantity)
+        shown = from_si(value, param.unit, param.quantity) if math.isfinite(value) else value
+        raise ParameterFileError(
+            f"{path}: parameters.{param.name}: value {shown:g} {param.unit} is outside its "
+            f"bounds [{lo:g}, {hi:g}] {param.unit}"
+        )
+
+
+_TOP_LEVEL = {"name", "description", "options", "parameters", "references", "fitted"}
+_ENTRY_KEYS = {"value", "unit", "bounds", "fit", "source"}
+
+
+def load_parameter_set(path: str | Path) -> ParameterSet:
+    """Load and validate a parameter set file; every problem names the file and key."""
+    path = Path(path)
+    where = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ParameterFileError(f"{where}: cannot read: {exc.strerror}") from None
+    try:
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ParameterFileError(f"{where}: not valid YAML: {_yaml_problem(exc)}") from None
+    return parameter_set_from_document(doc, where)
+
+
+def parameter_set_from_document(doc: Any, where: str) -> ParameterSet:
+    if not isinstance(doc, dict):
+        raise ParameterFileError(f"{where}: expected a mapping with 'name' and 'parameters'")
+    unknown = set(doc) - _TOP_LEVEL
+    if unknown:
+        raise ParameterFileError(f"{where}: {sorted(unknown)[0]}: unknown top-level key")
+    for key in ("name", "parameters"):
+        if key not in doc:
+            raise ParameterFileError(f"{where}: {key}: missing")
+    entries = doc["parameters"]
+    if not isinstance(entries, dict) or not entries:
+        raise ParameterFileError(f"{where}: parameters: expected a non-empty mapping")
+    options = doc.get("options") or {}
+    if not isinstance(options, dict) or not all(isinstance(v, str) for v in options.values()):
+        raise ParameterFileError(f"{where}: options: expected a mapping of names to strings")
+
+    params: dict[str, Parameter] = {}
+    for key, entry in entries.items():
+        params[key] = _parse_entry(str(key), entry, where)
+    extra = {k: doc[k] for k in ("references", "fitted") if k in doc}
+    return ParameterSet(
+        name=str(doc["name"]),
+        source_path=where,
+        description=str(doc.get("description", "")),
+        options=MappingProxyType(dict(options)),
+        parameters=MappingProxyType(params),
+        extra=MappingProxyType(extra),
+    )
+
+
+def _parse_entry(key: str, entry: Any, where: str) -> Parameter:
+    loc = f"{where}: parameters.{key}"
+    if key not in SCHEMA:
+        raise ParameterFileError(f"{loc}: unknown parameter (known: see wfm_core.parameters.SCHEMA)")
+    spec = SCHEMA[key]
+    if not isinstance(entry, dict):
+        raise ParameterFileError(f"{loc}: expected a mapping with value, unit, bounds, fit, source")
+    unknown = set(entry) - _ENTRY_KEYS
+    if unknown:
+        raise ParameterFileError(f"{loc}.{sorted(unknown)[0]}: unknown field")
+    for field_name in ("value", "unit", "bounds", "fit", "source"):
+        if field_name not in entry:
+            raise ParameterFileError(f"{loc}.{field_name}: missing")
+    unit = entry["unit"]
+    if not isinstance(unit, str):
+        raise ParameterFileError(f"{loc}.unit: expected a string such as {SI_UNIT[spec.quantity]!r}")
+    value = _number(entry["value"], f"{loc}.value")
+    bounds = entry["bounds"]
+    if not (isinstance(bounds, list) and len(bounds) == 2):
+        raise ParameterFileError(f"{loc}.bounds: expected [lower, upper]")
+    lower = _number(bounds[0], f"{loc}.bounds")
+    upper = _number(bounds[1], f"{loc}.bounds")
+    if not isinstance(entry["fit"], bool):
+        raise ParameterFileError(f"{loc}.fit: expected true or false")
+    try:
+        value_si, lower_si, upper_si = (to_si(x, unit, spec.quantity) for x in (value, lower, upper))
+    except UnitError as exc:
+        raise ParameterFileError(f"{loc}.unit: {exc}") from None
+    if not lower_si <= upper_si:
+        raise ParameterFileError(f"{loc}.bounds: lower {lower:g} exceeds upper {upper:g}")
+    below = lower_si < spec.physical_min or (lower_si == spec.physical_min and not spec.allow_equal_min)
+    if below or upper_si > spec.physical_max:
+        hi = "inf" if math.isinf(spec.physical_max) else f"{spec.physical_max:g}"
+        raise ParameterFileError(
+            f"{loc}.bounds: [{lower:g}, {upper:g}] {unit} leaves the physical range "
+            f"({spec.physical_min:g}, {hi}] {SI_UNIT[spec.quantity]}"
+        )
+    param = Parameter(key, value_si, unit, lower_si, upper_si, entry["fit"], str(entry["source"]))
+    check_in_bounds(param, value_si, where)
+    return param
+
+
+def _number(x: Any, loc: str) -> float:
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        raise ParameterFileError(f"{loc}: expected a number, got {x!r}")
+    if not math.isfinite(x):
+        raise ParameterFileError(f"{loc}: expected a finite number, got {x!r}")
+    return float(x)
+
+
+def _yaml_problem(exc: yaml.YAMLError) -> str:
+    mark = getattr(exc, "problem_mark", None)
+    problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+    return f"{problem} (line {mark.line + 1})" if mark is not None else str(problem)
+
+
+def save_parameter_set(pset: ParameterSet, path: str | Path) -> None:
+    Path(path).write_text(yaml.safe_dump(pset.to_document(), sort_keys=False), encoding="utf-8")
