@@ -50,3 +50,23 @@ def test_hill_model_has_no_residual_enhancement(cat_params):
     k = int(round((STIM_END - 0.05) / 1e-3))
     enhancement = runs["stretch"].outputs["total_force"][k] - runs["iso_long"].outputs["total_force"][k]
     assert abs(enhancement) < 1e-3 * cat_params.si("max_isometric_force")
+
+
+@pytest.mark.parametrize("topology", ["literal", "parallel"])
+def test_unbound_titin_carries_no_force(cat_params, topology):
+    # Titin binds on activation only: a passive stretch leaves it unloaded.
+    model = make_model("wfm-exp", cat_params, topology=topology)
+    run = run_protocol(model, cached_protocol(0.0, 3.0), trial_ids=["passive"])[0]
+    assert run.outputs["titin_force"].max() == 0.0
+    assert run.state_of(model, "titin_bound").max() == 0.0
+
+
+def test_bound_titin_outlasts_deactivation(cat_params):
+    # After deactivation the stretched titin stays loaded for about titin_release_time_constant:
+    # the model's passive force enhancement.
+    model = make_model("wfm-exp", cat_params, topology="parallel")
+    runs = {r.trial.id: r for r in run_protocol(model, cached_protocol(0.0, 3.0), trial_ids=["stretch", "passive"])}
+    k = -1  # 0.5 s after deactivation
+    stretched, passive = runs["stretch"].outputs, runs["passive"].outputs
+    assert stretched["titin_force"][k] > 0.02 * cat_params.si("max_isometric_force")
+    assert stretched["total_force"][k] > passive["total_force"][k] + stretched["titin_force"][k] * 0.5

@@ -76,7 +76,7 @@ SCHEMA: Mapping[str, ParameterSpec] = MappingProxyType({
     "titin_exp_rate": _S("inverse_length", "k of the exponential titin spring c(exp(kx)-1)"),
     "titin_linear_stiffness": _S("stiffness", "K_ts of the linear titin spring (Petak 2013)"),
     "titin_radius_ratio": _S("dimensionless", "pulley radius ratio r_ts / r_ce"),
-    "titin_release_time_constant": _S("time", "time constant of titin unbinding at zero activation"),
+    "titin_release_time_constant": _S("time", "time constant of titin unbinding after deactivation (WFM)"),
     # --- series-titin model -----------------------------------------------------------
     "titin_slack_length": _S("length", "titin slack length l_s^N"),
     "titin_strain_at_one_norm_force": _S("dimensionless", "titin strain at which titin force equals f_o"),

@@ -14,9 +14,12 @@ theta gives X_ce = X_p - r_ce theta and X_ts = X_p + r_ts theta, that is
     X_ts = (1 + rho) X_p - rho X_ce.                                   (kinematics)
 
 Titin engages at activation (winding filament hypothesis: Ca2+ makes titin's N2A region
-bind the thin filament): its rest length X_b is frozen while activation exceeds
-TITIN_BINDING_ACTIVATION and relaxes towards the current titin length, with time
-constant titin_release_time_constant, as activation falls to zero.
+bind the thin filament). A bound fraction b follows activation (target 1 above
+TITIN_BINDING_ACTIVATION, 0 at rest) with TITIN_BINDING_TIME_CONSTANT as it rises and
+titin_release_time_constant as it falls; titin's force is b F_ts(x). Unbound titin
+carries no force: its rest length X_b follows the titin length within
+TITIN_TRACKING_TIME_CONSTANT, slowed by the bound fraction (dX_b/dt = (1 - b)(X_ts -
+X_b) / tau_track), so bound titin keeps the rest length it had at activation.
 
 literal  (massless pulley, everything as drawn). Torque balance F_ts r_ts = F_path r_ce
          and force balance on the pin K_ss (L - X_p - l_ss) = F_path + F_ts give
@@ -57,9 +60,16 @@ from wfm_core.solvers import solve_increasing
 
 TOPOLOGIES = ("literal", "parallel")
 
-# Titin's N2A region is bound to actin whenever activation exceeds this fraction; below
-# it titin releases (smoothly, reaching the full release rate at zero activation).
+# Titin's N2A region binds actin whenever activation exceeds this fraction; below it
+# the bound fraction's target falls smoothly to 0 at zero activation.
 TITIN_BINDING_ACTIVATION = 0.1
+# Unbound titin's rest length follows the filament within this time (s): short against
+# any stretch, so unbound titin stays unloaded; an exact exponential keeps it stable.
+TITIN_TRACKING_TIME_CONSTANT = 0.01
+# Ca2+-triggered binding is fast against force development (s). It must be: in the
+# literal topology nothing but titin resists the CE, which would shorten freely
+# while titin is still unbound.
+TITIN_BINDING_TIME_CONSTANT = 0.01
 
 _COMMON = MUSCLE_PARAMETERS + (
     "series_stiffness", "series_slack_length", "ce_damping",
@@ -67,16 +77,17 @@ _COMMON = MUSCLE_PARAMETERS + (
 )
 
 
-def titin_release_fraction(a: np.ndarray) -> np.ndarray:
-    """1 at zero activation, 0 at and above TITIN_BINDING_ACTIVATION, C1 in between."""
+def titin_binding_target(a: np.ndarray) -> np.ndarray:
+    """Bound fraction titin tends to: 0 at zero activation, 1 at and above
+    TITIN_BINDING_ACTIVATION, C1 in between."""
     t = np.clip(a / TITIN_BINDING_ACTIVATION, 0.0, 1.0)
-    return 1.0 - t * t * (3.0 - 2.0 * t)
+    return t * t * (3.0 - 2.0 * t)
 
 
 class WindingFilamentModel(MuscleModel):
     """WFM base: the titin spring law is chosen by the subclass, the topology by option."""
 
-    state_names: ClassVar[tuple[str, ...]] = ("activation", "ce_length", "titin_rest", "titin_stretch")
+    state_names: ClassVar[tuple[str, ...]] = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound")
     output_names: ClassVar[tuple[str, ...]] = (
         "total_force", "titin_force", "titin_force_elastic", "titin_force_damping",
         "ce_force", "ce_force_active", "ce_force_damping", "passive_force", "series_force",
@@ -116,13 +127,25 @@ class WindingFilamentModel(MuscleModel):
         ce = length - p["series_slack_length"]
         # Titin unstretched at rest. Its rest coordinate is a titin length in `literal`
         # (X_ts = X_ce when theta = 0) and a CE length in `parallel`.
-        return np.stack([activation, ce, ce, np.zeros_like(ce)]).astype(float)
+        bound = titin_binding_target(activation)
+        return np.stack([activation, ce, ce, np.zeros_like(ce), bound]).astype(float)
+
+    def _binding_step(self, bound_old, a, dt):
+        """Exact step of db/dt = (target - b) / tau: binding's tau rising, release's falling."""
+        p = self.p
+        target = titin_binding_target(a)
+        tau = np.where(target > bound_old, TITIN_BINDING_TIME_CONSTANT, p["titin_release_time_constant"])
+        return target + (bound_old - target) * np.exp(-dt / tau)
+
+    def _tracking(self, bound, dt):
+        """Fraction of the gap to the titin length that the rest length closes in dt."""
+        return 1.0 - np.exp(-(1.0 - bound) * dt / TITIN_TRACKING_TIME_CONSTANT)
 
     # -- the implicit step ----------------------------------------------------------
     def step(self, state, activation, length, dt):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
-        a_old, ce_old, rest_old, stretch_old = state
+        a_old, ce_old, rest_old, stretch_old, bound_old = state
         a = activation_dynamics_step(a_old, np.asarray(activation, dtype=float), dt,
                                      p["activation_time_constant"], p["deactivation_time_constant"])
         # f_L: rising part of its slope implicit, falling part lagged (keeps g monotone).
@@ -130,14 +153,15 @@ class WindingFilamentModel(MuscleModel):
         a_f = a * self.f_ce_max
         C, K, rho, l_ss = p["ce_damping"], p["series_stiffness"], self.rho, p["series_slack_length"]
         c_dt = C / dt
-        release = 1.0 - np.exp(-titin_release_fraction(a) * dt / p["titin_release_time_constant"])
+        bound = self._binding_step(bound_old, a, dt)
+        track = self._tracking(bound, dt)
         l_opt = p["optimal_fiber_length"]
 
         if self.topology == "literal":
-            rest = rest_old + stretch_old * release
+            rest = rest_old + stretch_old * track
 
             def residual(u):
-                f, df = self.titin.value_and_derivative(u - rest)
+                f, df = self._titin_force(bound, u - rest)
                 x_p = length - l_ss - (1.0 + rho) * f / K
                 ce = ((1.0 + rho) * x_p - u) / rho
                 d_ce = -(1.0 + (1.0 + rho) ** 2 * df / K) / rho  # d(ce)/du < 0
@@ -147,30 +171,35 @@ class WindingFilamentModel(MuscleModel):
                 return g, dg
 
             u = solve_increasing(residual, rest_old + stretch_old, 1e-3 * l_opt, xtol=1e-12 * l_opt)
-            f = self.titin.value_and_derivative(u - rest)[0]
+            f = self._titin_force(bound, u - rest)[0]
             ce = ((1.0 + rho) * (length - l_ss - (1.0 + rho) * f / K) - u) / rho
-            return np.stack([a, ce, rest, u - rest])
+            return np.stack([a, ce, rest, u - rest, bound])
 
-        rest = rest_old + (ce_old - rest_old) * release
+        rest = rest_old + (ce_old - rest_old) * track
 
         def residual(x):
-            f, df = self.titin.value_and_derivative(rho * (x - rest))
+            f, df = self._titin_force(bound, rho * (x - rest))
             fl, dfl = rising_part_implicit(fl_old, dfl_old, (x - ce_old) / l_opt)
             g = c_dt * (x - ce_old) + a_f * fl + f - K * (length - x - l_ss)
             return g, c_dt + a_f * dfl / l_opt + rho * df + K
 
         x = solve_increasing(residual, ce_old, 1e-3 * l_opt, xtol=1e-12 * l_opt)
-        return np.stack([a, x, rest, rho * (x - rest)])
+        return np.stack([a, x, rest, rho * (x - rest), bound])
 
     algebraic_states = ("titin_stretch",)
 
-    def _literal_titin_stretch(self, ce, rest, length):
+    def _titin_force(self, bound, stretch):
+        """Force [N] of the bound fraction of titin at `stretch` [m], and d/d(stretch)."""
+        f, df = self.titin.value_and_derivative(stretch)
+        return bound * f, bound * df
+
+    def _literal_titin_stretch(self, ce, rest, bound, length):
         """Titin stretch from the pin's force balance at given CE length (literal)."""
         p = self.p
         K, rho, l_ss = p["series_stiffness"], self.rho, p["series_slack_length"]
 
         def residual(u):  # K (L - X_p - l_ss) - (1 + rho) F_ts, X_p = (u + rho X_ce) / (1 + rho)
-            f, df = self.titin.value_and_derivative(u - rest)
+            f, df = self._titin_force(bound, u - rest)
             return (1.0 + rho) * f - K * (length - l_ss - (u + rho * ce) / (1.0 + rho)), \
                 (1.0 + rho) * df + K / (1.0 + rho)
 
@@ -180,21 +209,24 @@ class WindingFilamentModel(MuscleModel):
         return u - rest
 
     def consistent(self, state, activation, length):
-        a, ce, rest, _ = state
+        a, ce, rest, _, bound = state
         if self.topology == "literal":
-            stretch = self._literal_titin_stretch(ce, rest, self.clip_length(np.asarray(length, dtype=float)))
+            stretch = self._literal_titin_stretch(ce, rest, bound, self.clip_length(np.asarray(length, dtype=float)))
         else:
             stretch = self.rho * (ce - rest)
-        return np.stack([a, ce, rest, stretch])
+        return np.stack([a, ce, rest, stretch, bound])
 
     def derivatives(self, state, activation, length):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
-        a, ce, rest, stretch = self.consistent(state, activation, length)
+        a, ce, rest, stretch, bound = self.consistent(state, activation, length)
         u = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
         da = (u - a) / np.where(u > a, p["activation_time_constant"], p["deactivation_time_constant"])
-        rate = titin_release_fraction(a) / p["titin_release_time_constant"]
-        titin = self.titin.value_and_derivative(stretch)[0]
+        target = titin_binding_target(a)
+        dbound = (target - bound) / np.where(target > bound, TITIN_BINDING_TIME_CONSTANT,
+                                             p["titin_release_time_constant"])
+        rate = (1.0 - bound) / TITIN_TRACKING_TIME_CONSTANT
+        titin = self._titin_force(bound, stretch)[0]
         active = self._active(a, ce)
         if self.topology == "literal":
             dce = (self.rho * titin - active) / p["ce_damping"]
@@ -203,15 +235,15 @@ class WindingFilamentModel(MuscleModel):
             series = p["series_stiffness"] * (length - ce - p["series_slack_length"])
             dce = (series - active - titin) / p["ce_damping"]
             drest = rate * (ce - rest)
-        return np.stack([da, dce, drest, np.zeros_like(dce)])
+        return np.stack([da, dce, drest, np.zeros_like(dce), dbound])
 
     def outputs(self, state, length):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
-        a, ce, _rest, stretch = state
+        a, ce, _rest, stretch, bound = state
         active = self._active(a, ce)
         passive = self.passive_force(length)
-        titin = self.titin.value_and_derivative(stretch)[0]
+        titin = self._titin_force(bound, stretch)[0]
         if self.topology == "literal":
             ce_force = self.rho * titin
             series = (1.0 + self.rho) * titin
