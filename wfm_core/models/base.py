@@ -76,6 +76,17 @@ class MuscleModel(ABC):
     def _build(self) -> None:
         """Derive curves and constants from self.p."""
 
+    def activation_step(self, a_old: np.ndarray, activation: np.ndarray, dt: float) -> np.ndarray:
+        """The model's activation state after dt [s] of commanded `activation`."""
+        return activation_dynamics_step(a_old, np.asarray(activation, dtype=float), dt,
+                                        self.p["activation_time_constant"], self.p["deactivation_time_constant"])
+
+    def activation_rate(self, a: np.ndarray, activation: np.ndarray) -> np.ndarray:
+        """da/dt [1/s] of the same first-order dynamics (for `derivatives`)."""
+        u = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
+        tau = np.where(u > a, self.p["activation_time_constant"], self.p["deactivation_time_constant"])
+        return (u - a) / tau
+
     @property
     def n_states(self) -> int:
         return len(self.state_names)

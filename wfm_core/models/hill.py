@@ -20,7 +20,7 @@ from typing import ClassVar
 import numpy as np
 
 from wfm_core.curves import rising_part_implicit
-from wfm_core.models.base import MuscleModel, activation_dynamics_step
+from wfm_core.models.base import MuscleModel
 from wfm_core.models.common import (
     MUSCULOTENDON_PARAMETERS,
     active_force_length_from,
@@ -69,8 +69,7 @@ class HillModel(MuscleModel):
         f_max, l_opt = p["max_isometric_force"], p["optimal_fiber_length"]
         length = self.clip_length(np.asarray(length, dtype=float))
         a_old, l_old, _v_old = state
-        a = activation_dynamics_step(a_old, np.asarray(activation, dtype=float), dt,
-                                     p["activation_time_constant"], p["deactivation_time_constant"])
+        a = self.activation_step(a_old, activation, dt)
         fl_old, dfl_old = self.fl.value_and_derivative(l_old / l_opt)
         a_f = a * f_max
         cos_a = self.mt.cos_pennation(l_old)
@@ -114,10 +113,8 @@ class HillModel(MuscleModel):
         return np.stack([a, fibre, self._fibre_velocity(a, fibre, length)])
 
     def derivatives(self, state, activation, length):
-        p = self.p
         a, _, v = self.consistent(state, activation, length)
-        u = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
-        da = (u - a) / np.where(u > a, p["activation_time_constant"], p["deactivation_time_constant"])
+        da = self.activation_rate(a, activation)
         return np.stack([da, v, np.zeros_like(v)])
 
     def outputs(self, state, length):

@@ -37,7 +37,7 @@ from typing import ClassVar
 import numpy as np
 
 from wfm_core.curves import ExponentialForceLength, rising_part_implicit, smooth_step
-from wfm_core.models.base import MuscleModel, activation_dynamics_step
+from wfm_core.models.base import MuscleModel
 from wfm_core.models.common import (
     MUSCULOTENDON_PARAMETERS,
     active_force_length_from,
@@ -118,8 +118,7 @@ class SeriesTitinModel(MuscleModel):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a_old, xm_old, vm_old, xn_old, vn_old = state
-        a = activation_dynamics_step(a_old, np.asarray(activation, dtype=float), dt,
-                                     p["activation_time_constant"], p["deactivation_time_constant"])
+        a = self.activation_step(a_old, activation, dt)
         f_max, l_opt = p["max_isometric_force"], p["optimal_fiber_length"]
         l_eq = xm_old - (xn_old - p["titin_slack_length"])
         fl_old, dfl_old = self.fl.value_and_derivative(l_eq / l_opt)
@@ -163,8 +162,7 @@ class SeriesTitinModel(MuscleModel):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a, x_m, v_m, x_n, v_n = state
-        u = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
-        da = (u - a) / np.where(u > a, p["activation_time_constant"], p["deactivation_time_constant"])
+        da = self.activation_rate(a, activation)
         f_max, l_opt = p["max_isometric_force"], p["optimal_fiber_length"]
         l_eq = x_m - (x_n - p["titin_slack_length"])
         f_ce = a * f_max * self.fl.value_and_derivative(l_eq / l_opt)[0] * \

@@ -54,7 +54,7 @@ from typing import ClassVar
 import numpy as np
 
 from wfm_core.curves import ExponentialTitinSpring, LinearTitinSpring, rising_part_implicit
-from wfm_core.models.base import MuscleModel, activation_dynamics_step
+from wfm_core.models.base import MuscleModel
 from wfm_core.models.common import MUSCLE_PARAMETERS, active_force_length_from, passive_force_length_from
 from wfm_core.solvers import solve_increasing
 
@@ -146,8 +146,7 @@ class WindingFilamentModel(MuscleModel):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a_old, ce_old, rest_old, stretch_old, bound_old = state
-        a = activation_dynamics_step(a_old, np.asarray(activation, dtype=float), dt,
-                                     p["activation_time_constant"], p["deactivation_time_constant"])
+        a = self.activation_step(a_old, activation, dt)
         # f_L: rising part of its slope implicit, falling part lagged (keeps g monotone).
         fl_old, dfl_old = self.fl.value_and_derivative(ce_old / p["optimal_fiber_length"])
         a_f = a * self.f_ce_max
@@ -220,8 +219,7 @@ class WindingFilamentModel(MuscleModel):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a, ce, rest, stretch, bound = self.consistent(state, activation, length)
-        u = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
-        da = (u - a) / np.where(u > a, p["activation_time_constant"], p["deactivation_time_constant"])
+        da = self.activation_rate(a, activation)
         target = titin_binding_target(a)
         dbound = (target - bound) / np.where(target > bound, TITIN_BINDING_TIME_CONSTANT,
                                              p["titin_release_time_constant"])
