@@ -1,0 +1,102 @@
+"""Scores of simulated against measured force: R^2 in the three windows MODELS.md
+names, and force enhancement. One module, used by the library, the nodes and the bag
+analysis alike. Times in s, forces in N.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from wfm_core.protocols import Trial
+
+# Force "just before deactivation" is the mean over this span before the stimulation
+# ends: long enough to average the recording noise out, short against the hold.
+BEFORE_DEACTIVATION_S = 0.1
+# Passive force enhancement is read this long after deactivation, once the active
+# force has decayed (deactivation time constants are 0.1-0.2 s).
+AFTER_DEACTIVATION_S = 2.0
+
+
+def r_squared(measured: np.ndarray, simulated: np.ndarray) -> float:
+    """Coefficient of determination 1 - SS_res / SS_tot of `simulated` against `measured`.
+
+    NaN when fewer than two samples or when the measured force is constant (R^2 is
+    undefined there, and a number would mislead)."""
+    measured = np.asarray(measured, dtype=float)
+    simulated = np.asarray(simulated, dtype=float)
+    if measured.shape != simulated.shape:
+        raise ValueError(f"measured {measured.shape} and simulated {simulated.shape} differ in shape")
+    if measured.size < 2:
+        return math.nan
+    ss_tot = float(np.sum((measured - measured.mean()) ** 2))
+    if ss_tot == 0.0:
+        return math.nan
+    return 1.0 - float(np.sum((measured - simulated) ** 2)) / ss_tot
+
+
+def trial_windows(trial: Trial) -> dict[str, tuple[float, float] | None]:
+    """The scoring windows [s] of a trial: `stretch` (the ramps), `hold` (end of the
+    last ramp to deactivation) and `stimulated` (the stimulation). None where a trial
+    has no such window (an isometric trial has no stretch; a passive one no hold)."""
+    windows: dict[str, tuple[float, float] | None] = {"stretch": None, "hold": None, "stimulated": None}
+    stim = trial.stimulation
+    if stim is not None:
+        windows["stimulated"] = (stim.on, stim.off)
+    if trial.ramps:
+        level = trial.start_length_change
+        start = trial.ramps[0].start
+        end = start
+        for ramp in trial.ramps:
+            end = ramp.start + ramp.duration_from(level)
+            level = ramp.end_length_change
+        windows["stretch"] = (start, end)
+        if stim is not None and end < stim.off:
+            windows["hold"] = (end, stim.off)
+    return windows
+
+
+def in_window(time: np.ndarray, window: tuple[float, float]) -> np.ndarray:
+    return (time >= window[0]) & (time < window[1])
+
+
+def windowed_r_squared(time: np.ndarray, measured: np.ndarray, simulated: np.ndarray,
+                       trial: Trial) -> dict[str, float]:
+    """R^2 in each window of `trial_windows` (NaN where the window does not exist)."""
+    out = {}
+    for name, window in trial_windows(trial).items():
+        if window is None:
+            out[f"r2_{name}"] = math.nan
+            continue
+        mask = in_window(time, window)
+        out[f"r2_{name}"] = r_squared(measured[mask], simulated[mask])
+    return out
+
+
+def force_before_deactivation(time: np.ndarray, force: np.ndarray, trial: Trial) -> float:
+    """Mean force [N] over the BEFORE_DEACTIVATION_S before the stimulation ends."""
+    if trial.stimulation is None:
+        raise ValueError(f"trial {trial.id} is not stimulated: it has no deactivation")
+    off = trial.stimulation.off
+    mask = in_window(time, (off - BEFORE_DEACTIVATION_S, off))
+    if not mask.any():
+        raise ValueError(f"trial {trial.id}: no samples in the {BEFORE_DEACTIVATION_S} s before deactivation")
+    return float(np.mean(force[mask]))
+
+
+def force_enhancement(time: np.ndarray, force: np.ndarray, trial: Trial,
+                      iso_time: np.ndarray, iso_force: np.ndarray, iso_trial: Trial) -> float:
+    """Residual force enhancement [N]: force just before deactivation after the stretch
+    minus the isometric force at the same final length, just before its deactivation."""
+    return force_before_deactivation(time, force, trial) - force_before_deactivation(iso_time, iso_force, iso_trial)
+
+
+def force_after_deactivation(time: np.ndarray, force: np.ndarray, trial: Trial,
+                             delay: float = AFTER_DEACTIVATION_S) -> float:
+    """Mean force [N] over 0.1 s starting `delay` s after deactivation (or the trial's
+    end, whichever is first): the passive force that remains."""
+    off = trial.stimulation.off if trial.stimulation is not None else 0.0
+    start = min(off + delay, float(time[-1]) - BEFORE_DEACTIVATION_S)
+    mask = in_window(time, (start, start + BEFORE_DEACTIVATION_S))
+    return float(np.mean(force[mask]))
