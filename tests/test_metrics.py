@@ -57,6 +57,6 @@ def test_force_enhancement_of_step_series():
     stretched = np.where((t > 1) & (t < 8), 30.0, 5.0)
     iso = np.where((t > 1) & (t < 8), 26.0, 4.0)
     assert force_enhancement(t, stretched, STRETCH, t, iso, ISO) == pytest.approx(4.0)
-    assert force_after_deactivation(t, stretched, STRETCH) == pytest.approx(5.0)
+    assert force_after_deactivation(t, stretched, STRETCH) == pytest.approx(5.0)  # read at 10 s - 0.1 s
     with pytest.raises(ValueError, match="not stimulated"):
         force_enhancement(t, stretched, Trial("p", "passive_stretch", 10, 0, None, STRETCH.ramps), t, iso, ISO)

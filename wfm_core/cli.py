@@ -4,6 +4,7 @@ field at fault, and exit code 2; it never overwrites an output with a partial on
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -51,6 +52,28 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from wfm_core.evaluation import evaluate, format_table, load_experiments, simulate_experiments
+
+    params = load_parameter_set(args.params)
+    model = make_model(args.model, params, topology=args.topology)
+    experiments = load_experiments(args.data, args.stim_on, args.stim_off)
+    runs = simulate_experiments(model, experiments, dt=args.dt)
+    name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
+    result = evaluate(name, experiments, runs)
+    result["params"] = str(args.params)
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(format_table(result))
+    if args.plot:
+        from wfm_core.plotting import plot_evaluation
+
+        for path in plot_evaluation(experiments, runs, args.plot, f"{name} | {params.name}"):
+            print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
+    return 0
+
+
 def cmd_protocol_from_data(args: argparse.Namespace) -> int:
     trials = []
     for path in args.data:
@@ -86,6 +109,18 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
     sim.add_argument("--trial", action="append", help="run only this trial id (repeatable)")
     sim.set_defaults(func=cmd_simulate)
+
+    ev = sub.add_parser("evaluate", help="score a model against measured trials: R^2 and force enhancement")
+    ev.add_argument("--model", required=True, choices=MODEL_KINDS)
+    ev.add_argument("--params", required=True, help="parameter set YAML")
+    ev.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    ev.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    ev.add_argument("--plot", metavar="DIR", help="write measured vs simulated plots to DIR")
+    ev.add_argument("--stim-on", type=float, help="override the derived stimulation start [s]")
+    ev.add_argument("--stim-off", type=float, help="override the derived stimulation end [s]")
+    ev.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
+    ev.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    ev.set_defaults(func=cmd_evaluate)
 
     pfd = sub.add_parser("protocol-from-data", help="derive a protocol file from measured files")
     pfd.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")

@@ -100,24 +100,28 @@ def trial_inputs(trial: Trial, reference_length: float, dt: float) -> tuple[np.n
 
 def run_protocol(model: MuscleModel, protocol: Protocol, dt: float = REALTIME_DT,
                  trial_ids: list[str] | None = None) -> list[TrialRun]:
-    """Run the protocol's trials (all, or those named) on `model` at step dt [s].
-
-    Trials run side by side as N muscles; shorter trials hold their last input until the
-    longest ends and are cut back afterwards.
-    """
+    """Run the protocol's trials (all, or those named) on `model` at step dt [s]."""
     trials = [protocol.trial(i) for i in trial_ids] if trial_ids else list(protocol.trials)
     ref = float(np.mean(model.p["reference_length"]))
-    inputs = [trial_inputs(tr, ref, dt) for tr in trials]
-    n_steps = max(len(t) for t, *_ in inputs)
+    return run_inputs(model, [(tr, *trial_inputs(tr, ref, dt)) for tr in trials])
+
+
+def run_inputs(model: MuscleModel, inputs: list[tuple[Trial, np.ndarray, np.ndarray, np.ndarray, np.ndarray]]
+               ) -> list[TrialRun]:
+    """Run trials given as (trial, time [s], activation [1], length [m], velocity [m/s])
+    series on one time step, side by side as N muscles of one vectorised simulation;
+    shorter trials hold their last input until the longest ends and are cut back."""
+    dt = float(inputs[0][1][1] - inputs[0][1][0])
+    n_steps = max(len(t) for _, t, *_ in inputs)
     time = np.arange(n_steps) * dt
-    act = np.empty((n_steps, len(trials)))
-    length = np.empty((n_steps, len(trials)))
-    for j, (t, a, ln, _v) in enumerate(inputs):
+    act = np.empty((n_steps, len(inputs)))
+    length = np.empty((n_steps, len(inputs)))
+    for j, (_, t, a, ln, _v) in enumerate(inputs):
         act[:, j] = np.concatenate([a, np.full(n_steps - len(t), a[-1])])
         length[:, j] = np.concatenate([ln, np.full(n_steps - len(t), ln[-1])])
     sim = simulate(model, time, act, length)
     runs = []
-    for j, (tr, (t, a, ln, v)) in enumerate(zip(trials, inputs)):
+    for j, (tr, t, a, ln, v) in enumerate(inputs):
         k = len(t)
         outputs = {name: s[:k, j].copy() for name, s in sim.outputs.items()}
         runs.append(TrialRun(tr, t, a, ln, v, outputs, sim.state[:k, :, j].copy()))

@@ -92,11 +92,21 @@ def force_enhancement(time: np.ndarray, force: np.ndarray, trial: Trial,
     return force_before_deactivation(time, force, trial) - force_before_deactivation(iso_time, iso_force, iso_trial)
 
 
-def force_after_deactivation(time: np.ndarray, force: np.ndarray, trial: Trial,
-                             delay: float = AFTER_DEACTIVATION_S) -> float:
-    """Mean force [N] over 0.1 s starting `delay` s after deactivation (or the trial's
-    end, whichever is first): the passive force that remains."""
+def passive_reading_time(time: np.ndarray, trial: Trial, delay: float = AFTER_DEACTIVATION_S) -> float:
+    """When the remaining passive force is read [s]: `delay` after deactivation, or 0.1 s
+    before the trial's end, whichever is first."""
     off = trial.stimulation.off if trial.stimulation is not None else 0.0
-    start = min(off + delay, float(time[-1]) - BEFORE_DEACTIVATION_S)
+    return min(off + delay, float(time[-1]) - BEFORE_DEACTIVATION_S)
+
+
+def mean_force_from(time: np.ndarray, force: np.ndarray, start: float) -> float:
+    """Mean force [N] over the BEFORE_DEACTIVATION_S starting at `start` [s]."""
     mask = in_window(time, (start, start + BEFORE_DEACTIVATION_S))
+    if not mask.any():
+        raise ValueError(f"no samples in [{start:g}, {start + BEFORE_DEACTIVATION_S:g}) s")
     return float(np.mean(force[mask]))
+
+
+def force_after_deactivation(time: np.ndarray, force: np.ndarray, trial: Trial) -> float:
+    """The passive force [N] that remains after deactivation (at `passive_reading_time`)."""
+    return mean_force_from(time, force, passive_reading_time(time, trial))

@@ -33,3 +33,36 @@ def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_evaluation(experiments, runs, directory: str | Path, title: str) -> list[Path]:
+    """Measured vs simulated force of every trial (one PNG per data file, a panel per
+    trial), like Fig. 4 of LeMoyne et al. 2014."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    written = []
+    files = sorted({e.file for e in experiments})
+    for path in files:
+        pairs = [(e, r) for e, r in zip(experiments, runs) if e.file == path]
+        fig, axes = plt.subplots(len(pairs), 1, figsize=(8, 2.2 * len(pairs)), sharex=True, squeeze=False)
+        for ax, (exp, run) in zip(axes[:, 0], pairs):
+            ax.plot(exp.measured.time - exp.measured.time[0], exp.measured.force, color="0.3", lw=1, label="measured")
+            ax.plot(run.time, run.outputs["total_force"], color="tab:red", lw=1, label="simulated")
+            if "titin_force" in run.outputs and run.outputs["titin_force"].any():
+                ax.plot(run.time, run.outputs["titin_force"], color="tab:blue", lw=0.8, ls="--", label="titin")
+            ax.set_ylabel(f"{exp.trial.id}\nforce [N]")
+            ax.grid(alpha=0.3)
+        axes[0, 0].legend(fontsize=7, loc="upper right")
+        axes[-1, 0].set_xlabel("time [s]")
+        fig.suptitle(f"{title} | {Path(path).name}", fontsize=9)
+        fig.tight_layout()
+        out = directory / f"{Path(path).stem}.png"
+        fig.savefig(out, dpi=110)
+        plt.close(fig)
+        written.append(out)
+    return written

@@ -1,0 +1,78 @@
+"""`wfm evaluate`: a model scored against data it produced itself scores R^2 = 1 and the
+same enhancement; on the real files the JSON has the documented shape."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from tests.conftest import CAT
+from wfm_core.cli import main
+from wfm_core.driver import run_protocol
+from wfm_core.evaluation import evaluate, load_experiments, simulate_experiments
+from wfm_core.models import make_model
+from wfm_core.parameters import load_parameter_set
+from wfm_core.protocols import protocol_from_document
+
+
+def _q(v, u):
+    return {"value": v, "unit": u}
+
+
+def _synthetic_file(tmp_path, model):
+    """A Herzog & Leonard style file (100 Hz) recorded from the model itself."""
+    stim = {"start": _q(1.0, "s"), "end": _q(6.0, "s"), "activation": 1.0}
+    ramp = [{"start": _q(2.5, "s"), "velocity": _q(9.0, "mm/s"), "end_length_change": _q(9.0, "mm")}]
+    trials = [
+        {"id": "1", "kind": "active_stretch", "duration": _q(9.0, "s"), "start_length_change": _q(0, "mm"),
+         "stimulation": stim, "ramps": ramp},
+        {"id": "2", "kind": "isometric", "duration": _q(9.0, "s"), "start_length_change": _q(9, "mm"),
+         "stimulation": stim, "ramps": []},
+        {"id": "3", "kind": "passive_stretch", "duration": _q(9.0, "s"), "start_length_change": _q(0, "mm"),
+         "stimulation": None, "ramps": ramp},
+    ]
+    protocol = protocol_from_document({"name": "synthetic", "sample_rate": _q(100, "Hz"),
+                                       "rest_between_trials": _q(1, "s"), "trials": trials}, "<synthetic>")
+    runs = run_protocol(model, protocol, dt=1e-3)
+    t = runs[0].time[::10]
+    ref = model.p["reference_length"]
+    cols = [t]
+    header = ["Time (s)"]
+    for run in runs:
+        header += [f"F{run.trial.id} (N)", f"L{run.trial.id} (mm)"]
+        cols += [run.outputs["total_force"][::10], (run.length[::10] - ref) * 1e3]
+    path = tmp_path / "synthetic.csv"
+    np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="", fmt="%.9g")
+    return path
+
+
+def test_model_scores_perfectly_against_itself(tmp_path):
+    model = make_model("wfm-exp", load_parameter_set(CAT), topology="parallel")
+    path = _synthetic_file(tmp_path, model)
+    experiments = load_experiments([str(path)], stim_on=1.0, stim_off=6.0)
+    assert [e.trial.kind for e in experiments] == ["active_stretch", "isometric", "passive_stretch"]
+    result = evaluate("wfm-exp", experiments, simulate_experiments(model, experiments))
+    stretch = result["trials"][0]
+    for key in ("r2_stretch", "r2_hold", "r2_stimulated"):
+        assert stretch[key] > 0.999, key
+    assert stretch["fe_simulated_N"] == pytest.approx(stretch["fe_measured_N"], abs=0.02)
+    assert stretch["fe_measured_N"] > 0.5  # the parallel WFM enhances force
+    assert stretch["pfe_simulated_N"] == pytest.approx(stretch["pfe_measured_N"], abs=0.02)
+
+
+def test_evaluate_json_on_the_real_files(hl_files, capsys):
+    assert main(["evaluate", "--model", "hill", "--params", str(CAT), "--data", *map(str, hl_files), "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["model"] == "hill"
+    assert len(result["trials"]) == 12
+    keys = {"file", "trial", "kind", "speed_mm_s", "r2_stretch", "r2_hold", "r2_stimulated",
+            "fe_measured_N", "fe_simulated_N"}
+    for row in result["trials"]:
+        assert keys <= set(row)
+        if row["kind"] == "active_stretch":
+            # Herzog & Leonard: force after the stretch stays above the 9 mm isometric force.
+            assert row["fe_measured_N"] > 1.0
+    assert set(result["mean"]) == {"r2_stretch", "r2_hold", "r2_stimulated"}
+    assert all(np.isfinite(v) for v in result["mean"].values())

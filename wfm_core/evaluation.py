@@ -1,0 +1,141 @@
+"""Score a model against measured experiments (Herzog & Leonard format): simulate each
+measured trial from its own length record and derived stimulation window, then R^2 in
+the three windows and force enhancement, measured vs simulated (wfm_core.metrics)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from wfm_core.driver import REALTIME_DT, TrialRun, run_inputs
+from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard
+from wfm_core.metrics import force_enhancement, mean_force_from, passive_reading_time, windowed_r_squared
+from wfm_core.models.base import MuscleModel
+from wfm_core.protocols import Stimulation, Trial
+
+WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
+# An isometric (or passive) trial is the reference of a stretch that ends within this
+# distance of its length.
+SAME_LENGTH_M = 0.5e-3
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """One measured trial and the protocol derived from it."""
+
+    file: str
+    measured: MeasuredTrial
+    trial: Trial
+
+
+def file_label(path: str | Path) -> str:
+    return Path(path).stem.replace("dataHerzogLeonard2002Figure", "")
+
+
+def load_experiments(paths: list[str], stim_on: float | None = None, stim_off: float | None = None
+                     ) -> list[Experiment]:
+    """Every trial of every file; `stim_on`/`stim_off` [s] override the derived window of
+    stimulated trials."""
+    experiments = []
+    for path in paths:
+        for m in load_herzog_leonard(path):
+            trial = describe_trial(m, file_label(path))
+            if trial.stimulation is not None and (stim_on is not None or stim_off is not None):
+                on = trial.stimulation.on if stim_on is None else stim_on
+                off = trial.stimulation.off if stim_off is None else stim_off
+                if not 0 <= on < off <= trial.duration:
+                    raise ValueError(f"{path}: --stim-on/--stim-off: need 0 <= on < off <= {trial.duration:g} s")
+                trial = replace(trial, stimulation=Stimulation(on, off, trial.stimulation.activation))
+            experiments.append(Experiment(str(path), m, trial))
+    return experiments
+
+
+def experiment_inputs(exp: Experiment, reference_length: float, dt: float):
+    """Model inputs on a dt grid: the measured length record (interpolated), the
+    derived stimulation window as commanded activation."""
+    m = exp.measured
+    t = np.arange(int(round(exp.trial.duration / dt)) + 1) * dt
+    change = np.interp(t + m.time[0], m.time, m.length_change)
+    return exp.trial, t, exp.trial.activation(t), reference_length + change, np.gradient(change, t)
+
+
+def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: float = REALTIME_DT
+                         ) -> list[TrialRun]:
+    ref = float(np.mean(model.p["reference_length"]))
+    return run_inputs(model, [experiment_inputs(e, ref, dt) for e in experiments])
+
+
+def _partner(exp: Experiment, experiments: list[Experiment], kind: str) -> int | None:
+    end = exp.trial.ramps[-1].end_length_change if exp.trial.ramps else exp.trial.start_length_change
+    for i, other in enumerate(experiments):
+        if other.file != exp.file or other.trial.kind != kind:
+            continue
+        other_end = other.trial.ramps[-1].end_length_change if other.trial.ramps else other.trial.start_length_change
+        if abs(other_end - end) <= SAME_LENGTH_M:
+            return i
+    return None
+
+
+def _none_if_nan(x: float) -> float | None:
+    return None if x is None or (isinstance(x, float) and math.isnan(x)) else float(x)
+
+
+def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun]) -> dict:
+    """The evaluation as one JSON-ready object (NaN as None): per trial and mean."""
+    simulated = []
+    for exp, run in zip(experiments, runs):
+        t = exp.measured.time - exp.measured.time[0]
+        simulated.append(np.interp(t, run.time, run.outputs["total_force"]))
+    rows = []
+    for i, exp in enumerate(experiments):
+        t = exp.measured.time - exp.measured.time[0]
+        measured = exp.measured.force
+        row = {"file": exp.file, "trial": exp.trial.id, "kind": exp.trial.kind,
+               "speed_mm_s": round(exp.trial.stretch_speed * 1e3, 3)}
+        row.update({k: _none_if_nan(v) for k, v in windowed_r_squared(t, measured, simulated[i], exp.trial).items()})
+        row.update({"fe_measured_N": None, "fe_simulated_N": None, "pfe_measured_N": None, "pfe_simulated_N": None})
+        if exp.trial.kind == "active_stretch":
+            j = _partner(exp, experiments, "isometric")
+            if j is not None:
+                tj, ref_trial = experiments[j].measured.time - experiments[j].measured.time[0], experiments[j].trial
+                row["fe_measured_N"] = force_enhancement(t, measured, exp.trial, tj, experiments[j].measured.force,
+                                                         ref_trial)
+                row["fe_simulated_N"] = force_enhancement(t, simulated[i], exp.trial, tj, simulated[j], ref_trial)
+            k = _partner(exp, experiments, "passive_stretch")
+            if k is not None:
+                # Passive force enhancement: after deactivation, above the passive stretch
+                # read at the same moment.
+                tk = experiments[k].measured.time - experiments[k].measured.time[0]
+                at = passive_reading_time(t, exp.trial)
+                row["pfe_measured_N"] = mean_force_from(t, measured, at) - mean_force_from(
+                    tk, experiments[k].measured.force, at)
+                row["pfe_simulated_N"] = mean_force_from(t, simulated[i], at) - mean_force_from(tk, simulated[k], at)
+        rows.append(row)
+    mean = {}
+    for key in WINDOWS:
+        values = [r[key] for r in rows if r[key] is not None]
+        mean[key] = float(np.mean(values)) if values else None
+    return {"model": model_name, "trials": rows, "mean": mean}
+
+
+def format_table(result: dict) -> str:
+    """The evaluation as a fixed-width text table."""
+    def f(x, spec):
+        width = int(spec.split(".")[0])
+        return f"{'-':>{width}}" if x is None else format(x, spec)
+    lines = [f"model: {result['model']}",
+             f"{'trial':<8} {'kind':<16} {'speed':>7} {'R2 stretch':>10} {'R2 hold':>8} {'R2 stim':>8} "
+             f"{'FE meas':>8} {'FE sim':>8} {'PFE meas':>9} {'PFE sim':>8}",
+             f"{'':<8} {'':<16} {'[mm/s]':>7} {'':>10} {'':>8} {'':>8} {'[N]':>8} {'[N]':>8} {'[N]':>9} {'[N]':>8}"]
+    for r in result["trials"]:
+        lines.append(f"{r['trial']:<8} {r['kind']:<16} {r['speed_mm_s']:>7.2f} {f(r['r2_stretch'], '10.3f')} "
+                     f"{f(r['r2_hold'], '8.3f')} {f(r['r2_stimulated'], '8.3f')} {f(r['fe_measured_N'], '8.2f')} "
+                     f"{f(r['fe_simulated_N'], '8.2f')} {f(r['pfe_measured_N'], '9.2f')} "
+                     f"{f(r['pfe_simulated_N'], '8.2f')}")
+    m = result["mean"]
+    lines.append(f"{'mean':<8} {'':<16} {'':>7} {f(m['r2_stretch'], '10.3f')} {f(m['r2_hold'], '8.3f')} "
+                 f"{f(m['r2_stimulated'], '8.3f')}")
+    return "\n".join(lines)
