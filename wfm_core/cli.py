@@ -18,6 +18,7 @@ from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
 from wfm_core.parameters import ParameterFileError, load_parameter_set
 from wfm_core.protocols import ProtocolFileError, load_protocol, trial_document
 
+DEFAULT_START = Path(__file__).resolve().parents[1] / "config" / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
 USER_ERRORS = (ParameterFileError, ProtocolFileError, ExperimentFileError, ValueError, KeyError, OSError)
 
 
@@ -74,6 +75,29 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_fit(args: argparse.Namespace) -> int:
+    from wfm_core.evaluation import evaluate, format_table, load_experiments, simulate_experiments
+    from wfm_core.fitting import fit, record_fit
+    from wfm_core.parameters import save_parameter_set
+
+    params = load_parameter_set(args.params)
+    experiments = load_experiments(args.data, args.stim_on, args.stim_off)
+    result = fit(args.model, params, experiments, topology=args.topology, dt=args.dt,
+                 max_evaluations=args.max_evals)
+    model = make_model(args.model, result.params, topology=args.topology)
+    name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
+    scores = evaluate(name, experiments, simulate_experiments(model, experiments, dt=args.dt))
+    fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores,
+                        f"wfm fit --model {args.model} --params {args.params} --data {' '.join(args.data)}")
+    tmp = Path(args.out)
+    save_parameter_set(fitted, tmp)
+    load_parameter_set(tmp)  # what we write must read back
+    print(format_table(scores))
+    print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N after {result.evaluations} evaluations: "
+          f"{result.message})")
+    return 0
+
+
 def cmd_protocol_from_data(args: argparse.Namespace) -> int:
     trials = []
     for path in args.data:
@@ -121,6 +145,19 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
     ev.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
     ev.set_defaults(func=cmd_evaluate)
+
+    ft = sub.add_parser("fit", help="fit a model's free parameters to measured trials")
+    ft.add_argument("--model", required=True, choices=MODEL_KINDS)
+    ft.add_argument("--params", default=str(DEFAULT_START),
+                    help="starting parameter set; its fit: true entries are fitted (default: the cat soleus set)")
+    ft.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    ft.add_argument("--out", required=True, help="fitted parameter set to write")
+    ft.add_argument("--max-evals", type=int, default=40, help="budget of residual evaluations (default 40)")
+    ft.add_argument("--stim-on", type=float, help="override the derived stimulation start [s]")
+    ft.add_argument("--stim-off", type=float, help="override the derived stimulation end [s]")
+    ft.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
+    ft.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    ft.set_defaults(func=cmd_fit)
 
     pfd = sub.add_parser("protocol-from-data", help="derive a protocol file from measured files")
     pfd.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")

@@ -84,10 +84,9 @@ def simulate(model: MuscleModel, time: np.ndarray, activation: np.ndarray, lengt
     for i in range(1, n_steps):
         state = model.step(state, activation[i], length[i], dt)
         states[i] = state
-    # Outputs are pure functions of state and length: one vectorised call for all steps.
-    flat = states.transpose(1, 0, 2).reshape(model.n_states, n_steps * n)
-    out = model.outputs(flat, length.reshape(-1))
-    outputs = {k: v.reshape(n_steps, n) for k, v in out.items()}
+    # Outputs are pure functions of state and length: one vectorised call for all steps
+    # (rows of shape (T, N), so per-muscle parameter arrays broadcast along N).
+    outputs = model.outputs(states.transpose(1, 0, 2), length)
     return Simulation(time, activation, length, states, outputs)
 
 

@@ -1,0 +1,169 @@
+"""Fit a model's free parameters (those marked `fit: true` in its parameter set, within
+their bounds) to measured trials, all at once, with scipy.optimize.least_squares.
+
+Residuals are simulated minus measured force [N] at every measured sample of every
+trial (active stretches, isometric and passive trials alike). Parameters are searched
+in [0, 1] per parameter (log-scaled where the bounds span more than a factor of 20), so
+one step size suits them all. The finite-difference Jacobian is evaluated in one
+vectorised simulation: every perturbed parameter set is a muscle of its own, next to
+the others (`overrides` arrays). Deterministic: no random starts, fixed step sizes.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass, replace
+from pathlib import Path
+from types import MappingProxyType
+from typing import TextIO
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from wfm_core.driver import REALTIME_DT, simulate
+from wfm_core.evaluation import Experiment
+from wfm_core.models import make_model
+from wfm_core.parameters import Parameter, ParameterSet
+
+JACOBIAN_STEP = 1e-3  # in the [0, 1] search coordinates
+LOG_SCALE_RATIO = 20.0
+
+
+@dataclass(frozen=True)
+class Coordinate:
+    """Maps one parameter's SI value to the search interval [0, 1] and back."""
+
+    param: Parameter
+
+    @property
+    def logarithmic(self) -> bool:
+        return self.param.lower > 0 and self.param.upper / self.param.lower > LOG_SCALE_RATIO
+
+    def to_unit(self, value: float) -> float:
+        lo, hi = self.param.lower, self.param.upper
+        if self.logarithmic:
+            return float(np.log(value / lo) / np.log(hi / lo))
+        return float((value - lo) / (hi - lo))
+
+    def from_unit(self, x: np.ndarray) -> np.ndarray:
+        lo, hi = self.param.lower, self.param.upper
+        x = np.clip(x, 0.0, 1.0)
+        return lo * (hi / lo) ** x if self.logarithmic else lo + x * (hi - lo)
+
+
+@dataclass(frozen=True)
+class FitResult:
+    params: ParameterSet
+    cost: float  # 0.5 * sum of squared residuals [N^2]
+    rms_N: float
+    evaluations: int
+    message: str
+
+
+class BatchedSimulator:
+    """Simulates every experiment for several parameter vectors in one call."""
+
+    def __init__(self, kind: str, params: ParameterSet, names: list[str], experiments: list[Experiment],
+                 topology: str | None, dt: float):
+        self.kind, self.params, self.names, self.topology, self.dt = kind, params, names, topology, dt
+        self.experiments = experiments
+        self.coords = [Coordinate(params[n]) for n in names]
+        durations = [e.trial.duration for e in experiments]
+        self.time = np.arange(int(round(max(durations) / dt)) + 1) * dt
+        n_exp = len(experiments)
+        self.activation = np.empty((self.time.size, n_exp))
+        self.change = np.empty((self.time.size, n_exp))
+        for j, e in enumerate(experiments):
+            m = e.measured
+            t_rel = np.minimum(self.time, e.trial.duration)  # hold the last input past a trial's end
+            self.activation[:, j] = e.trial.activation(t_rel)
+            self.change[:, j] = np.interp(t_rel + m.time[0], m.time, m.length_change)
+        # measured samples, as indices into the simulation's time grid
+        self.sample_index = [np.clip(np.round((e.measured.time - e.measured.time[0]) / dt).astype(int), 0,
+                                     self.time.size - 1) for e in experiments]
+        self.measured = np.concatenate([e.measured.force for e in experiments])
+
+    def values(self, x: np.ndarray) -> dict[str, np.ndarray]:
+        """SI values of each parameter for the rows of x (shape (K, P))."""
+        return {n: c.from_unit(x[:, i]) for i, (n, c) in enumerate(zip(self.names, self.coords))}
+
+    def residuals(self, x: np.ndarray) -> np.ndarray:
+        """Simulated minus measured force [N] for each row of x; shape (K, n_samples)."""
+        x = np.atleast_2d(x)
+        k, n_exp = x.shape[0], len(self.experiments)
+        overrides = {n: np.repeat(v, n_exp) for n, v in self.values(x).items()}
+        model = make_model(self.kind, self.params, topology=self.topology, overrides=overrides)
+        ref = np.broadcast_to(np.asarray(model.p["reference_length"], dtype=float), (k * n_exp,))
+        length = np.tile(self.change, (1, k)) + ref[None, :]
+        sim = simulate(model, self.time, np.tile(self.activation, (1, k)), length)
+        force = sim.outputs["total_force"]
+        out = np.empty((k, self.measured.size))
+        for row in range(k):
+            parts = [force[idx, row * n_exp + j] for j, idx in enumerate(self.sample_index)]
+            out[row] = np.concatenate(parts) - self.measured
+        if not np.isfinite(out).all():
+            raise FloatingPointError("non-finite simulated force during the fit (please report this as a bug)")
+        return out
+
+
+def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topology: str | None = None,
+        dt: float = REALTIME_DT, max_evaluations: int = 40, progress: TextIO | None = sys.stderr) -> FitResult:
+    """Least-squares fit of `params`' free parameters for model `kind` to `experiments`."""
+    model = make_model(kind, params, topology=topology)
+    names = params.free_parameters(model.required_parameters)
+    if not names:
+        raise ValueError(f"{params.source_path}: no parameter of model {kind!r} is marked fit: true")
+    sim = BatchedSimulator(kind, params, names, experiments, topology, dt)
+    x0 = np.array([c.to_unit(params.si(n)) for n, c in zip(names, sim.coords)])
+    cache: dict[bytes, np.ndarray] = {}
+    evaluations = 0
+
+    def batch(xs: np.ndarray) -> np.ndarray:
+        nonlocal evaluations
+        evaluations += 1
+        return sim.residuals(xs)
+
+    def fun(x):
+        key = x.tobytes()
+        if key not in cache:
+            cache[key] = batch(x[None, :])[0]
+            if progress:
+                rms = float(np.sqrt(np.mean(cache[key] ** 2)))
+                print(f"[fit {kind}] evaluation {evaluations}: rms residual {rms:.4f} N", file=progress, flush=True)
+        return cache[key]
+
+    def jac(x):
+        steps = np.where(x + JACOBIAN_STEP <= 1.0, JACOBIAN_STEP, -JACOBIAN_STEP)
+        xs = np.vstack([x] + [x + np.eye(x.size)[i] * steps[i] for i in range(x.size)])
+        r = batch(xs)
+        cache[x.tobytes()] = r[0]
+        return ((r[1:] - r[0]) / steps[:, None]).T
+
+    result = least_squares(fun, x0, jac=jac, bounds=(0.0, 1.0), method="trf", max_nfev=max_evaluations,
+                           x_scale=1.0, xtol=1e-6, ftol=1e-8)
+    values = {n: float(v[0]) for n, v in sim.values(result.x[None, :]).items()}
+    fitted = params.with_values(**values)
+    r = fun(result.x)
+    return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(r**2))), evaluations, str(result.message))
+
+
+def record_fit(result: FitResult, kind: str, topology: str | None, data: list[str], scores: dict,
+               command: str) -> ParameterSet:
+    """The fitted set with its provenance: data files, scores and the command, and each
+    fitted parameter's source saying it was fitted."""
+    fitted = result.params
+    params = dict(fitted.parameters)
+    for name, p in params.items():
+        if p.fit:
+            params[name] = replace(p, source=f"fitted by wfm fit ({kind}) to {', '.join(Path(d).name for d in data)}")
+    options = dict(fitted.options)
+    if topology is not None:
+        options["wfm_topology"] = topology
+    extra = dict(fitted.extra)
+    extra["fitted"] = {
+        "model": kind, "topology": topology, "data": [str(d) for d in data], "command": command,
+        "rms_residual_N": round(result.rms_N, 6), "evaluations": result.evaluations, "optimizer": result.message,
+        "mean_r2": {k: (None if v is None else round(v, 6)) for k, v in scores["mean"].items()},
+    }
+    return replace(fitted, name=f"{fitted.name}_fitted_{kind}", parameters=MappingProxyType(params),
+                   options=MappingProxyType(options), extra=MappingProxyType(extra))
