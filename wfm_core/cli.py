@@ -5,15 +5,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 import yaml
 
+from wfm_core.atomic import atomic_write
 from wfm_core.driver import REALTIME_DT, run_protocol
 from wfm_core.experiments import ExperimentFileError, describe_trial, load_herzog_leonard
-from wfm_core.io import atomic_write, write_runs_csv
+from wfm_core.io import write_runs_csv
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
 from wfm_core.parameters import ParameterFileError, load_parameter_set
 from wfm_core.protocols import ProtocolFileError, load_protocol, trial_document
@@ -87,11 +89,12 @@ def cmd_fit(args: argparse.Namespace) -> int:
     model = make_model(args.model, result.params, topology=args.topology)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     scores = evaluate(name, experiments, simulate_experiments(model, experiments, dt=args.dt))
-    fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores,
-                        f"wfm fit --model {args.model} --params {args.params} --data {' '.join(args.data)}")
-    tmp = Path(args.out)
-    save_parameter_set(fitted, tmp)
-    load_parameter_set(tmp)  # what we write must read back
+    topology = f" --topology {args.topology}" if args.topology else ""
+    command = (f"wfm fit --model {args.model}{topology} --params {os.path.relpath(args.params)} "
+               f"--data {' '.join(args.data)} --max-evals {args.max_evals}")
+    fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores, command)
+    save_parameter_set(fitted, args.out)
+    load_parameter_set(args.out)  # what we write must read back
     print(format_table(scores))
     print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N after {result.evaluations} evaluations: "
           f"{result.message})")

@@ -305,4 +305,8 @@ def _yaml_problem(exc: yaml.YAMLError) -> str:
 
 
 def save_parameter_set(pset: ParameterSet, path: str | Path) -> None:
-    Path(path).write_text(yaml.safe_dump(pset.to_document(), sort_keys=False), encoding="utf-8")
+    """Write `pset` as YAML (file units), replacing `path` atomically."""
+    from wfm_core.atomic import atomic_write
+
+    with atomic_write(path) as fh:
+        yaml.safe_dump(pset.to_document(), fh, sort_keys=False)
