@@ -101,6 +101,59 @@ def cmd_fit(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from wfm_core.evaluation import load_experiments
+    from wfm_core.sweep import sweep
+
+    if args.n < 2:
+        raise ValueError("--n: need at least 2 values")
+    params = load_parameter_set(args.params)
+    experiments = load_experiments(args.data)
+    values = np.linspace(args.start, args.stop, args.n)
+    result = sweep(args.model, params, args.param, values, experiments, topology=args.topology,
+                   window=args.window, dt=args.dt)
+    print(f"{args.param} [{result.unit}]   mean R^2 ({args.window})   note")
+    for v, r2, why in zip(result.values, result.mean_r2, result.reasons):
+        print(f"{v:14.6g}   {r2:10.4f}   {why}")
+    rng = result.valid_range
+    if result.optimum is None:
+        raise ValueError(f"sweep of {args.param}: no value gave a valid simulation")
+    best, best_r2 = result.optimum
+    print(f"optimum: {args.param} = {best:g} {result.unit}, mean R^2 {best_r2:.4f}")
+    print("valid range: none" if rng is None else f"valid range: {rng[0]:g} .. {rng[1]:g} {result.unit}")
+    doc = {"model": args.model, "param": args.param, "unit": result.unit, "window": args.window,
+           "values": result.values.tolist(), "mean_r2": [None if np.isnan(x) else x for x in result.mean_r2],
+           "valid": result.valid.tolist(), "reasons": result.reasons, "optimum": best, "valid_range": rng}
+    if args.json:
+        with atomic_write(args.json) as fh:
+            json.dump(doc, fh)
+    if args.plot:
+        from wfm_core.plotting import plot_sweeps
+
+        plot_sweeps([doc], args.plot)
+    return 0
+
+
+def cmd_anova(args: argparse.Namespace) -> int:
+    from scipy.stats import f_oneway
+
+    docs = []
+    for path in args.sweeps:
+        with open(path, encoding="utf-8") as fh:
+            docs.append(json.load(fh))
+    groups = [np.array([x for x in d["mean_r2"] if x is not None]) for d in docs]
+    for d, g in zip(docs, groups):
+        print(f"{d['model']} {d['param']}: {g.size} valid values, mean R^2 {g.mean():.4f}, sd {g.std(ddof=1):.4f}")
+    stat = f_oneway(*groups)
+    print(f"one-way ANOVA: F = {stat.statistic:.4g}, p = {stat.pvalue:.4g}"
+          f" ({'different' if stat.pvalue < 0.05 else 'not different'} at p < 0.05)")
+    if args.plot:
+        from wfm_core.plotting import plot_sweeps
+
+        plot_sweeps(docs, args.plot)
+    return 0
+
+
 def cmd_protocol_from_data(args: argparse.Namespace) -> int:
     trials = []
     for path in args.data:
@@ -161,6 +214,26 @@ def build_parser() -> argparse.ArgumentParser:
     ft.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
     ft.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
     ft.set_defaults(func=cmd_fit)
+
+    sw = sub.add_parser("sweep", help="mean R^2 over trials as one parameter varies (sensitivity study)")
+    sw.add_argument("--model", required=True, choices=MODEL_KINDS)
+    sw.add_argument("--params", default=str(DEFAULT_START), help="parameter set (default: the cat soleus set)")
+    sw.add_argument("--param", required=True, help="parameter to vary")
+    sw.add_argument("--from", dest="start", type=float, required=True, help="first value, in the file's unit")
+    sw.add_argument("--to", dest="stop", type=float, required=True, help="last value, in the file's unit")
+    sw.add_argument("--n", type=int, default=50, help="number of values (default 50)")
+    sw.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    sw.add_argument("--window", choices=("stretch", "hold", "stimulated"), default="stretch")
+    sw.add_argument("--json", metavar="FILE", help="write the profile as JSON (input of 'wfm anova')")
+    sw.add_argument("--plot", metavar="PNG")
+    sw.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
+    sw.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    sw.set_defaults(func=cmd_sweep)
+
+    an = sub.add_parser("anova", help="one-way ANOVA of sweep profiles written by 'wfm sweep --json'")
+    an.add_argument("sweeps", nargs="+")
+    an.add_argument("--plot", metavar="PNG", help="both profiles in one figure (like LeMoyne 2014 Fig. 3)")
+    an.set_defaults(func=cmd_anova)
 
     pfd = sub.add_parser("protocol-from-data", help="derive a protocol file from measured files")
     pfd.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")

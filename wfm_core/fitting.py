@@ -87,23 +87,39 @@ class BatchedSimulator:
         """SI values of each parameter for the rows of x (shape (K, P))."""
         return {n: c.from_unit(x[:, i]) for i, (n, c) in enumerate(zip(self.names, self.coords))}
 
-    def residuals(self, x: np.ndarray) -> np.ndarray:
-        """Simulated minus measured force [N] for each row of x; shape (K, n_samples)."""
+    def forces(self, x: np.ndarray, dt: float | None = None) -> np.ndarray:
+        """Simulated total force [N] at the measured samples, for each row of x (shape
+        (K, P)); shape (K, n_samples), experiments one after another."""
         x = np.atleast_2d(x)
+        dt = self.dt if dt is None else dt
         k, n_exp = x.shape[0], len(self.experiments)
         overrides = {n: np.repeat(v, n_exp) for n, v in self.values(x).items()}
         model = make_model(self.kind, self.params, topology=self.topology, overrides=overrides)
         ref = np.broadcast_to(np.asarray(model.p["reference_length"], dtype=float), (k * n_exp,))
-        length = np.tile(self.change, (1, k)) + ref[None, :]
-        sim = simulate(model, self.time, np.tile(self.activation, (1, k)), length)
-        force = sim.outputs["total_force"]
+        stride = int(round(self.dt / dt))
+        time = np.arange((self.time.size - 1) * stride + 1) * dt
+        act = np.repeat(self.activation, stride, axis=0)[: time.size]
+        change = self.change if stride == 1 else np.column_stack(
+            [np.interp(time, self.time, self.change[:, j]) for j in range(n_exp)])
+        length = np.tile(change, (1, k)) + ref[None, :]
+        force = simulate(model, time, np.tile(act, (1, k)), length).outputs["total_force"]
         out = np.empty((k, self.measured.size))
         for row in range(k):
-            parts = [force[idx, row * n_exp + j] for j, idx in enumerate(self.sample_index)]
-            out[row] = np.concatenate(parts) - self.measured
+            parts = [force[idx * stride, row * n_exp + j] for j, idx in enumerate(self.sample_index)]
+            out[row] = np.concatenate(parts)
+        return out
+
+    def residuals(self, x: np.ndarray) -> np.ndarray:
+        """Simulated minus measured force [N] for each row of x; shape (K, n_samples)."""
+        out = self.forces(x) - self.measured
         if not np.isfinite(out).all():
             raise FloatingPointError("non-finite simulated force during the fit (please report this as a bug)")
         return out
+
+    def split(self, samples: np.ndarray) -> list[np.ndarray]:
+        """Cut a row of concatenated samples back into one array per experiment."""
+        edges = np.cumsum([0] + [idx.size for idx in self.sample_index])
+        return [samples[a:b] for a, b in zip(edges[:-1], edges[1:])]
 
 
 def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topology: str | None = None,

@@ -66,3 +66,26 @@ def plot_evaluation(experiments, runs, directory: str | Path, title: str) -> lis
         plt.close(fig)
         written.append(out)
     return written
+
+
+def plot_sweeps(docs: list[dict], path: str | Path) -> None:
+    """Mean R^2 against each swept parameter (normalised to its sweep range), valid
+    values only, like Fig. 3 of LeMoyne et al. 2014."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for d in docs:
+        values = [v for v, ok in zip(d["values"], d["valid"]) if ok]
+        r2 = [r for r, ok in zip(d["mean_r2"], d["valid"]) if ok]
+        ax.plot(values, r2, marker="o", ms=3, lw=1, label=f"{d['model']}: {d['param']} [{d['unit']}]")
+        ax.axvline(d["optimum"], lw=0.6, ls=":", color=ax.lines[-1].get_color())
+    ax.set_xlabel("parameter value (unit in legend)")
+    ax.set_ylabel(f"mean R^2 ({docs[0]['window']})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,104 @@
+"""Sensitivity sweep (LeMoyne et al. 2014, Fig. 3, generalised): the mean R^2 over
+trials as one parameter varies with the others fixed, its optimum, and the range
+beyond which the simulation becomes unreliable or unphysical, detected per value:
+
+* unreliable: the step-doubling estimate max |F(dt) - F(dt/2)| exceeds
+  UNRELIABLE_FRACTION of f_o (the fixed step no longer resolves the dynamics);
+* unphysical: any force is non-finite or exceeds UNPHYSICAL_MULTIPLE x f_o.
+
+All values run in one vectorised simulation (one muscle per value and trial).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from wfm_core.driver import REALTIME_DT
+from wfm_core.evaluation import Experiment
+from wfm_core.fitting import BatchedSimulator, Coordinate
+from wfm_core.metrics import windowed_r_squared
+from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet
+from wfm_core.units import SI_UNIT, to_si
+
+UNRELIABLE_FRACTION = 0.05
+UNPHYSICAL_MULTIPLE = 10.0
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    param: str
+    unit: str  # the file unit of `values`
+    values: np.ndarray  # in `unit`
+    mean_r2: np.ndarray  # NaN where invalid
+    valid: np.ndarray  # bool
+    reasons: list[str]  # "" where valid
+    window: str
+
+    @property
+    def optimum(self) -> tuple[float, float] | None:
+        """(value in `unit`, mean R^2) of the best valid value; None if none is valid."""
+        if not self.valid.any():
+            return None
+        scores = np.where(self.valid, self.mean_r2, -np.inf)
+        i = int(np.argmax(scores))
+        return float(self.values[i]), float(self.mean_r2[i])
+
+    @property
+    def valid_range(self) -> tuple[float, float] | None:
+        """The contiguous valid range around the optimum, in `unit`."""
+        if not self.valid.any():
+            return None
+        i = int(np.argmax(np.where(self.valid, self.mean_r2, -np.inf)))
+        lo = hi = i
+        while lo > 0 and self.valid[lo - 1]:
+            lo -= 1
+        while hi < self.valid.size - 1 and self.valid[hi + 1]:
+            hi += 1
+        return float(self.values[lo]), float(self.values[hi])
+
+
+def sweep(kind: str, params: ParameterSet, name: str, values_in_unit: np.ndarray,
+          experiments: list[Experiment], *, topology: str | None = None, window: str = "stretch",
+          dt: float = REALTIME_DT) -> SweepResult:
+    """Mean R^2 (in `window`: stretch, hold or stimulated) over the experiments that have
+    that window, for each value of parameter `name` (given in its file unit)."""
+    if name not in params.parameters:
+        raise ParameterFileError(f"{params.source_path}: parameters.{name}: missing")
+    param = params[name]
+    values_si = np.array([to_si(v, param.unit, param.quantity) for v in values_in_unit])
+    spec = SCHEMA[name]
+    low_ok = values_si >= spec.physical_min if spec.allow_equal_min else values_si > spec.physical_min
+    if not (np.isfinite(values_si).all() and low_ok.all() and (values_si <= spec.physical_max).all()):
+        raise ValueError(f"--from/--to: every value of {name} must lie in its physical range "
+                         f"(> {spec.physical_min:g} {SI_UNIT[spec.quantity]})")
+    # The sweep may leave the declared bounds: the point is to find where things break.
+    coord = Coordinate(replace(param, lower=min(param.lower, values_si.min()), upper=max(param.upper, values_si.max())))
+    sim = BatchedSimulator(kind, params, [name], experiments, topology, dt)
+    sim.coords = [coord]
+    x = np.array([[coord.to_unit(v)] for v in values_si])
+    coarse = sim.forces(x)
+    fine = sim.forces(x, dt=dt / 2)
+    f_max = params.si("max_isometric_force")
+    reasons = []
+    scores = np.full(len(values_si), math.nan)
+    for k in range(len(values_si)):
+        if not (np.isfinite(coarse[k]).all() and np.isfinite(fine[k]).all()):
+            reasons.append("non-finite force")
+        elif np.abs(coarse[k]).max() > UNPHYSICAL_MULTIPLE * f_max:
+            reasons.append(f"force above {UNPHYSICAL_MULTIPLE:g} f_o")
+        elif np.abs(coarse[k] - fine[k]).max() > UNRELIABLE_FRACTION * f_max:
+            reasons.append(f"step-doubling error above {UNRELIABLE_FRACTION:.0%} of f_o")
+        else:
+            reasons.append("")
+            r2 = []
+            for exp, force in zip(experiments, sim.split(coarse[k])):
+                t = exp.measured.time - exp.measured.time[0]
+                value = windowed_r_squared(t, exp.measured.force, force, exp.trial)[f"r2_{window}"]
+                if not math.isnan(value):
+                    r2.append(value)
+            scores[k] = float(np.mean(r2)) if r2 else math.nan
+    valid = np.array([r == "" for r in reasons])
+    return SweepResult(name, param.unit, np.asarray(values_in_unit, dtype=float), scores, valid, reasons, window)
