@@ -21,6 +21,7 @@ from wfm_core.parameters import ParameterFileError, load_parameter_set
 from wfm_core.protocols import ProtocolFileError, load_protocol, trial_document
 
 DEFAULT_START = Path(__file__).resolve().parents[1] / "config" / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
+DEFAULT_KIRSCH = Path(__file__).resolve().parents[2] / "shared" / "data" / "kirsch_1994"
 USER_ERRORS = (ParameterFileError, ProtocolFileError, ExperimentFileError, ValueError, KeyError, OSError)
 
 
@@ -154,6 +155,38 @@ def cmd_anova(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_impedance(args: argparse.Namespace) -> int:
+    from wfm_core.impedance import impedance
+
+    model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
+    r = impedance(model, args.force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
+    print(f"{args.model}: mean force {r.mean_force_N:.3f} N (activation {r.activation:.4f}, length "
+          f"{r.length_m * 1e3:.2f} mm), {args.amplitude:g} mm, {args.bandwidth:g} Hz: "
+          f"K = {r.stiffness_N_per_mm:.4g} N/mm, B = {r.damping_Ns_per_mm:.4g} N*s/mm, VAF = {r.vaf:.3f}")
+    return 0
+
+
+def cmd_impedance_table(args: argparse.Namespace) -> int:
+    from wfm_core.impedance import impedance, read_kirsch_curves
+
+    model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
+    k_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_K.csv")["Curve1"]
+    b_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_D.csv")["Curve1"]
+
+    def near(data, force):  # mean of the digitised soleus points within 0.75 N
+        pts = data[np.abs(data[:, 0] - force) <= 0.75, 1]
+        return f"{pts.mean():8.3f}" if pts.size else f"{'-':>8}"
+
+    print(f"{args.model}, {args.amplitude:g} mm, {args.bandwidth:g} Hz; Kirsch 1994 Fig. 12 soleus "
+          f"(mean of digitised points within 0.75 N)")
+    print(f"{'force [N]':>9} {'K [N/mm]':>9} {'Kirsch K':>9} {'B [N s/mm]':>11} {'Kirsch B':>9} {'VAF':>6}")
+    for force in args.forces:
+        r = impedance(model, force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
+        print(f"{r.mean_force_N:9.2f} {r.stiffness_N_per_mm:9.3f} {near(k_data, force):>9} "
+              f"{r.damping_Ns_per_mm:11.4f} {near(b_data, force):>9} {r.vaf:6.3f}")
+    return 0
+
+
 def cmd_protocol_from_data(args: argparse.Namespace) -> int:
     trials = []
     for path in args.data:
@@ -234,6 +267,28 @@ def build_parser() -> argparse.ArgumentParser:
     an.add_argument("sweeps", nargs="+")
     an.add_argument("--plot", metavar="PNG", help="both profiles in one figure (like LeMoyne 2014 Fig. 3)")
     an.set_defaults(func=cmd_anova)
+
+    im = sub.add_parser("impedance", help="stiffness and damping under Kirsch 1994 random perturbations")
+    im.add_argument("--model", required=True, choices=MODEL_KINDS)
+    im.add_argument("--params", required=True, help="parameter set YAML")
+    im.add_argument("--force", type=_positive_float, required=True, help="mean force [N]")
+    im.add_argument("--amplitude", type=_positive_float, default=0.8, help="peak length change [mm] (default 0.8)")
+    im.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz] (default 35)")
+    im.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+    im.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    im.set_defaults(func=cmd_impedance)
+
+    it = sub.add_parser("impedance-table", help="K and B against mean force, next to Kirsch 1994 Fig. 12")
+    it.add_argument("--model", required=True, choices=MODEL_KINDS)
+    it.add_argument("--params", required=True, help="parameter set YAML")
+    it.add_argument("--forces", type=_positive_float, nargs="+", default=[1.0, 2.0, 3.0, 5.0, 7.0, 9.0, 11.0],
+                    help="mean forces [N]")
+    it.add_argument("--amplitude", type=_positive_float, default=0.8, help="peak length change [mm]")
+    it.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz]")
+    it.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
+    it.add_argument("--seed", type=int, default=0)
+    it.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    it.set_defaults(func=cmd_impedance_table)
 
     pfd = sub.add_parser("protocol-from-data", help="derive a protocol file from measured files")
     pfd.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")

@@ -77,7 +77,7 @@ class SeriesTitinModel(MuscleModel):
         """Factor from fibre force to tendon force at equilibrium: 1 / cos(alpha), because
         eq. 3 balances the tendon force's component along the fibre, f^T cos(alpha).
         (The Hill model balances the fibre force's component along the tendon instead,
-        factor cos(alpha); at 7 deg the two differ by 0.75 %.)"""
+        factor cos(alpha); the two factors differ by 1 / cos^2(alpha), 1.5 % at 7 deg.)"""
         return 1.0 / self.mt.cos_pennation(state[self.state_index("fiber_length")])
 
     def rest_guess(self, activation, length):
