@@ -208,59 +208,68 @@ def cmd_protocol_from_data(args: argparse.Namespace) -> int:
     return 0
 
 
+def _model_options(p: argparse.ArgumentParser, *, params_default: Path | None = None) -> None:
+    p.add_argument("--model", required=True, choices=MODEL_KINDS)
+    if params_default is None:
+        p.add_argument("--params", required=True, help="parameter set YAML")
+    else:
+        p.add_argument("--params", default=str(params_default),
+                       help="parameter set YAML (default: the cat soleus set); fit fits its fit: true entries")
+    p.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+
+
+def _data_options(p: argparse.ArgumentParser, *, stimulation_override: bool = True) -> None:
+    p.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    if stimulation_override:
+        p.add_argument("--stim-on", type=float, help="override the derived stimulation start [s]")
+        p.add_argument("--stim-off", type=float, help="override the derived stimulation end [s]")
+
+
+def _step_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="wfm", description="Titin-based muscle models: simulate, fit, evaluate.")
     sub = parser.add_subparsers(dest="command", required=True)
 
     sim = sub.add_parser("simulate", help="run a protocol on a model and write a CSV (and a plot)")
-    sim.add_argument("--model", required=True, choices=MODEL_KINDS)
-    sim.add_argument("--params", required=True, help="parameter set YAML")
+    _model_options(sim)
     sim.add_argument("--protocol", required=True, help="protocol YAML")
     sim.add_argument("--out", required=True, help="CSV to write (units in the header)")
     sim.add_argument("--plot", help="PNG of length, activation and forces")
-    sim.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
-    sim.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
     sim.add_argument("--trial", action="append", help="run only this trial id (repeatable)")
+    _step_option(sim)
     sim.set_defaults(func=cmd_simulate)
 
     ev = sub.add_parser("evaluate", help="score a model against measured trials: R^2 and force enhancement")
-    ev.add_argument("--model", required=True, choices=MODEL_KINDS)
-    ev.add_argument("--params", required=True, help="parameter set YAML")
-    ev.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    _model_options(ev)
+    _data_options(ev)
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     ev.add_argument("--plot", metavar="DIR", help="write measured vs simulated plots to DIR")
-    ev.add_argument("--stim-on", type=float, help="override the derived stimulation start [s]")
-    ev.add_argument("--stim-off", type=float, help="override the derived stimulation end [s]")
-    ev.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
-    ev.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    _step_option(ev)
     ev.set_defaults(func=cmd_evaluate)
 
     ft = sub.add_parser("fit", help="fit a model's free parameters to measured trials")
-    ft.add_argument("--model", required=True, choices=MODEL_KINDS)
-    ft.add_argument("--params", default=str(DEFAULT_START),
-                    help="starting parameter set; its fit: true entries are fitted (default: the cat soleus set)")
-    ft.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    _model_options(ft, params_default=DEFAULT_START)
+    _data_options(ft)
     ft.add_argument("--out", required=True, help="fitted parameter set to write")
-    ft.add_argument("--max-evals", type=int, default=40, help="budget of residual evaluations (default 40)")
-    ft.add_argument("--stim-on", type=float, help="override the derived stimulation start [s]")
-    ft.add_argument("--stim-off", type=float, help="override the derived stimulation end [s]")
-    ft.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
-    ft.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    ft.add_argument("--max-evals", type=int, default=40,
+                    help="budget of residual evaluations, Jacobians not counted (default 40)")
+    _step_option(ft)
     ft.set_defaults(func=cmd_fit)
 
     sw = sub.add_parser("sweep", help="mean R^2 over trials as one parameter varies (sensitivity study)")
-    sw.add_argument("--model", required=True, choices=MODEL_KINDS)
-    sw.add_argument("--params", default=str(DEFAULT_START), help="parameter set (default: the cat soleus set)")
+    _model_options(sw, params_default=DEFAULT_START)
+    _data_options(sw, stimulation_override=False)
     sw.add_argument("--param", required=True, help="parameter to vary")
     sw.add_argument("--from", dest="start", type=float, required=True, help="first value, in the file's unit")
     sw.add_argument("--to", dest="stop", type=float, required=True, help="last value, in the file's unit")
     sw.add_argument("--n", type=int, default=50, help="number of values (default 50)")
-    sw.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
     sw.add_argument("--window", choices=("stretch", "hold", "stimulated"), default="stretch")
     sw.add_argument("--json", metavar="FILE", help="write the profile as JSON (input of 'wfm anova')")
     sw.add_argument("--plot", metavar="PNG")
-    sw.add_argument("--dt", type=_positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
-    sw.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+    _step_option(sw)
     sw.set_defaults(func=cmd_sweep)
 
     an = sub.add_parser("anova", help="one-way ANOVA of sweep profiles written by 'wfm sweep --json'")
@@ -268,30 +277,26 @@ def build_parser() -> argparse.ArgumentParser:
     an.add_argument("--plot", metavar="PNG", help="both profiles in one figure (like LeMoyne 2014 Fig. 3)")
     an.set_defaults(func=cmd_anova)
 
-    im = sub.add_parser("impedance", help="stiffness and damping under Kirsch 1994 random perturbations")
-    im.add_argument("--model", required=True, choices=MODEL_KINDS)
-    im.add_argument("--params", required=True, help="parameter set YAML")
-    im.add_argument("--force", type=_positive_float, required=True, help="mean force [N]")
-    im.add_argument("--amplitude", type=_positive_float, default=0.8, help="peak length change [mm] (default 0.8)")
-    im.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz] (default 35)")
-    im.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
-    im.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
-    im.set_defaults(func=cmd_impedance)
-
-    it = sub.add_parser("impedance-table", help="K and B against mean force, next to Kirsch 1994 Fig. 12")
-    it.add_argument("--model", required=True, choices=MODEL_KINDS)
-    it.add_argument("--params", required=True, help="parameter set YAML")
-    it.add_argument("--forces", type=_positive_float, nargs="+", default=[1.0, 2.0, 3.0, 5.0, 7.0, 9.0, 11.0],
-                    help="mean forces [N]")
-    it.add_argument("--amplitude", type=_positive_float, default=0.8, help="peak length change [mm]")
-    it.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz]")
-    it.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
-    it.add_argument("--seed", type=int, default=0)
-    it.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
-    it.set_defaults(func=cmd_impedance_table)
+    impedance_commands = (
+        ("impedance", cmd_impedance, "stiffness and damping under Kirsch 1994 random perturbations"),
+        ("impedance-table", cmd_impedance_table, "K and B against mean force, next to Kirsch 1994 Fig. 12"),
+    )
+    for name, func, text in impedance_commands:
+        im = sub.add_parser(name, help=text)
+        _model_options(im)
+        if name == "impedance":
+            im.add_argument("--force", type=_positive_float, required=True, help="mean force [N]")
+        else:
+            im.add_argument("--forces", type=_positive_float, nargs="+", default=[1.0, 2.0, 3.0, 5.0, 7.0, 9.0, 11.0],
+                            help="mean forces [N]")
+            im.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
+        im.add_argument("--amplitude", type=_positive_float, default=0.8, help="peak length change [mm] (default 0.8)")
+        im.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz] (default 35)")
+        im.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+        im.set_defaults(func=func)
 
     pfd = sub.add_parser("protocol-from-data", help="derive a protocol file from measured files")
-    pfd.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    _data_options(pfd, stimulation_override=False)
     pfd.add_argument("--out", required=True)
     pfd.add_argument("--name", required=True)
     pfd.add_argument("--sample-rate", type=_positive_float, default=1000.0, help="replay rate [Hz]")
