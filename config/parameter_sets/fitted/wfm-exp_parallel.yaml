@@ -19,8 +19,9 @@ fitted:
   data:
   - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-  command: wfm fit --model wfm-exp --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
+  command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 40
   rms_residual_N: 1.519274
   evaluations: 35
   optimizer: '`ftol` termination condition is satisfied.'
