@@ -128,3 +128,17 @@ def test_model_refuses_a_set_without_its_topology(tmp_path):
 
 def test_cat_set_file_is_the_one_in_config():
     assert CAT.exists() and MOUSE.exists()
+
+
+def test_fitted_sets_load_and_build_their_model():
+    fitted = sorted((CONFIG / "parameter_sets" / "fitted").glob("*.yaml"))
+    assert fitted, "no fitted parameter sets committed"
+    for path in fitted:
+        pset = load_parameter_set(path)
+        record = pset.extra["fitted"]
+        assert record["command"].startswith(f"wfm fit --model {record['model']}")
+        assert record["data"] and all("herzog_leonard_2002" in d for d in record["data"])
+        model = make_model(record["model"], pset)
+        assert getattr(model, "topology", None) == record["topology"]
+        for p in pset.parameters.values():
+            assert p.lower <= p.value <= p.upper
