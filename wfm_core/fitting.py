@@ -98,9 +98,11 @@ class BatchedSimulator:
         ref = np.broadcast_to(np.asarray(model.p["reference_length"], dtype=float), (k * n_exp,))
         stride = int(round(self.dt / dt))
         time = np.arange((self.time.size - 1) * stride + 1) * dt
-        act = np.repeat(self.activation, stride, axis=0)[: time.size]
-        change = self.change if stride == 1 else np.column_stack(
-            [np.interp(time, self.time, self.change[:, j]) for j in range(n_exp)])
+        if stride == 1:
+            act, change = self.activation, self.change
+        else:
+            act = np.column_stack([e.trial.activation(np.minimum(time, e.trial.duration)) for e in self.experiments])
+            change = np.column_stack([np.interp(time, self.time, self.change[:, j]) for j in range(n_exp)])
         length = np.tile(change, (1, k)) + ref[None, :]
         force = simulate(model, time, np.tile(act, (1, k)), length).outputs["total_force"]
         out = np.empty((k, self.measured.size))
