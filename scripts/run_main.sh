@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# Set up (if needed) and run the main job: the Herzog & Leonard (2002) Fig. 7 trials on
-# every model (offline replay through the wfm_core driver for now), with CSVs and plots.
+# Set up (if needed) and run the main job: replay the Herzog & Leonard (2002) Fig. 7
+# trials through every fitted model (offline, through the wfm_core driver, for now) and
+# score each against the measurements: R^2 per window and force enhancement, with plots.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 source scripts/env.sh
+data_dir=${WFM_SHARED_DATA:-../shared/data}/herzog_leonard_2002
+data=("$data_dir/dataHerzogLeonard2002Figure7A.csv" "$data_dir/dataHerzogLeonard2002Figure7C.csv")
 out=runs/main
 mkdir -p "$out"
-params=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-protocol=config/protocols/herzog_leonard_2002_fig7.yaml
-for model in wfm-exp wfm-linear series-titin hill; do
-  echo "[main] $model on $(basename "$protocol")"
-  .venv/bin/wfm simulate --model "$model" --params "$params" --protocol "$protocol" \
-    --out "$out/$model.csv" --plot "$out/$model.png"
+for fitted in config/parameter_sets/fitted/*.yaml; do
+  name=$(basename "$fitted" .yaml)
+  model=${name%%_*}
+  echo "[main] $name: replay of the Herzog & Leonard trials, scored against the measurements"
+  .venv/bin/wfm evaluate --model "$model" --params "$fitted" --data "${data[@]}" --plot "$out/$name" \
+    | tee "$out/$name.txt"
 done
-echo "[main] results in $out/"
+echo "[main] tables and plots in $out/"
