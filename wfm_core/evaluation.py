@@ -69,12 +69,10 @@ def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: 
 
 
 def _partner(exp: Experiment, experiments: list[Experiment], kind: str) -> int | None:
-    end = exp.trial.ramps[-1].end_length_change if exp.trial.ramps else exp.trial.start_length_change
     for i, other in enumerate(experiments):
         if other.file != exp.file or other.trial.kind != kind:
             continue
-        other_end = other.trial.ramps[-1].end_length_change if other.trial.ramps else other.trial.start_length_change
-        if abs(other_end - end) <= SAME_LENGTH_M:
+        if abs(other.trial.final_length_change - exp.trial.final_length_change) <= SAME_LENGTH_M:
             return i
     return None
 

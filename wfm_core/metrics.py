@@ -45,12 +45,8 @@ def trial_windows(trial: Trial) -> dict[str, tuple[float, float] | None]:
     if stim is not None:
         windows["stimulated"] = (stim.on, stim.off)
     if trial.ramps:
-        level = trial.start_length_change
-        start = trial.ramps[0].start
-        end = start
-        for ramp in trial.ramps:
-            end = ramp.start + ramp.duration_from(level)
-            level = ramp.end_length_change
+        intervals = trial.ramp_intervals()
+        start, end = intervals[0][0], intervals[-1][1]
         windows["stretch"] = (start, end)
         if stim is not None and end < stim.off:
             windows["hold"] = (end, stim.off)

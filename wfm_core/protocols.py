@@ -75,11 +75,24 @@ class Trial:
         s = self.stimulation
         return np.where((t >= s.on) & (t < s.off), s.activation, 0.0)
 
+    def ramp_intervals(self) -> list[tuple[float, float]]:
+        """(start, end) [s] of every ramp, in order."""
+        intervals, level = [], self.start_length_change
+        for ramp in self.ramps:
+            intervals.append((ramp.start, ramp.start + ramp.duration_from(level)))
+            level = ramp.end_length_change
+        return intervals
+
+    @property
+    def final_length_change(self) -> float:
+        """Length change [m] after the last ramp (the start level if there is none)."""
+        return self.ramps[-1].end_length_change if self.ramps else self.start_length_change
+
     def _knots(self) -> tuple[np.ndarray, np.ndarray]:
         times, values = [0.0], [self.start_length_change]
         level = self.start_length_change
-        for ramp in self.ramps:
-            times += [ramp.start, ramp.start + ramp.duration_from(level)]
+        for ramp, (start, end) in zip(self.ramps, self.ramp_intervals()):
+            times += [start, end]
             values += [level, ramp.end_length_change]
             level = ramp.end_length_change
         times.append(max(self.duration, times[-1]))
@@ -95,11 +108,8 @@ class Trial:
         """Lengthening velocity [m/s] at times t [s] (0 outside ramps)."""
         t = np.asarray(t, dtype=float)
         v = np.zeros_like(t)
-        level = self.start_length_change
-        for ramp in self.ramps:
-            end = ramp.start + ramp.duration_from(level)
-            v = np.where((t >= ramp.start) & (t < end), ramp.velocity, v)
-            level = ramp.end_length_change
+        for ramp, (start, end) in zip(self.ramps, self.ramp_intervals()):
+            v = np.where((t >= start) & (t < end), ramp.velocity, v)
         return v
 
     @property

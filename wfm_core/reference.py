@@ -17,14 +17,12 @@ from wfm_core.models.base import MuscleModel
 from wfm_core.protocols import Trial
 
 
-def _breakpoints(trial: Trial, reference_length: float) -> list[float]:
+def _breakpoints(trial: Trial) -> list[float]:
     points = {0.0, trial.duration}
     if trial.stimulation is not None:
         points |= {trial.stimulation.on, trial.stimulation.off}
-    level = trial.start_length_change
-    for ramp in trial.ramps:
-        points |= {ramp.start, ramp.start + ramp.duration_from(level)}
-        level = ramp.end_length_change
+    for start, end in trial.ramp_intervals():
+        points |= {start, end}
     return sorted(p for p in points if 0.0 <= p <= trial.duration)
 
 
@@ -38,7 +36,7 @@ def reference_trial(model: MuscleModel, trial: Trial, t_eval: np.ndarray, *, rto
     scale = np.maximum(np.abs(state[diff]), 1e-6)
     t_eval = np.asarray(t_eval, dtype=float)
     states = np.empty((model.n_states, t_eval.size))
-    edges = _breakpoints(trial, ref)
+    edges = _breakpoints(trial)
     for t0, t1 in zip(edges[:-1], edges[1:]):
         u = trial.activation(np.array([0.5 * (t0 + t1)]))  # constant between edges
 
