@@ -7,6 +7,6 @@ from tests.conftest import ROOT
 
 
 def test_ruff_is_clean():
-    result = subprocess.run([sys.executable, "-m", "ruff", "check", "wfm_core", "wfm_ros", "tests", "bench"],
-                            cwd=ROOT, capture_output=True, text=True)
+    paths = ["wfm_core", "wfm_ros", "tests", "bench", "setup.py"]
+    result = subprocess.run([sys.executable, "-m", "ruff", "check", *paths], cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr

@@ -62,7 +62,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     params = load_parameter_set(args.params)
     model = make_model(args.model, params, topology=args.topology)
     experiments = load_experiments(args.data, args.stim_on, args.stim_off)
-    runs = simulate_experiments(model, experiments, dt=args.dt)
+    protocol = load_protocol(args.protocol) if args.protocol else None
+    runs = simulate_experiments(model, experiments, dt=args.dt, protocol=protocol)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     result = evaluate(name, experiments, runs)
     result["params"] = str(args.params)
@@ -208,6 +209,83 @@ def cmd_protocol_from_data(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_bag_info(args: argparse.Namespace) -> int:
+    from wfm_core.bags import bag_summary
+
+    s = bag_summary(args.bag)
+    print(f"bag: {s.path}\nduration: {s.duration_s:.3f} s\nmessages: {sum(c for _, c in s.topics.values())}")
+    print(f"{'topic':<28} {'type':<36} {'count':>8}")
+    for topic, (type_name, count) in sorted(s.topics.items()):
+        print(f"{topic:<28} {type_name:<36} {count:>8}")
+    if s.trials:
+        print(f"trials: {len(s.trials)}")
+        print(f"{'trial':<8} {'kind':<16} {'speed [mm/s]':>12} {'start [s]':>10} {'end [s]':>10}")
+        for t in s.trials:
+            print(f"{t['trial']:<8} {t['kind']:<16} {t['speed_mm_s']:>12.2f} {t['start_s']:>10.3f} {t['end_s']:>10.3f}")
+    if args.forces:
+        from wfm_core.bags import state_series
+
+        series = state_series(args.bag, args.topic, 0)
+        print(f"recorded forces on {args.topic} (muscle 0):")
+        print(f"{'trial':<8} {'speed [mm/s]':>12} {'start [N]':>10} {'peak [N]':>9} {'end [N]':>9} "
+              f"{'peak titin [N]':>14}")
+        for t in s.trials:
+            inside = (series["time"] >= t["start_s"] - 1e-6) & (series["time"] <= t["end_s"] + 1e-6)
+            f, ft = series["force"][inside], series["titin_force"][inside]
+            if f.size:
+                print(f"{t['trial']:<8} {t['speed_mm_s']:>12.2f} {f[0]:>10.3f} {f.max():>9.3f} {f[-1]:>9.3f} "
+                      f"{ft.max():>14.3f}")
+    return 0
+
+
+def cmd_bag_eval(args: argparse.Namespace) -> int:
+    from wfm_core.bags import BagError, recorded_model, state_series, trial_markers
+    from wfm_core.driver import TrialRun
+    from wfm_core.evaluation import evaluate, format_table, load_experiments
+
+    markers = {m["trial"]: m for m in trial_markers(args.bag)}
+    if not markers:
+        raise BagError(f"{args.bag}: no complete trials marked on /trial_marker")
+    series = state_series(args.bag, args.topic, args.muscle)
+    experiments, runs = [], []
+    for exp in load_experiments(args.data, args.stim_on, args.stim_off):
+        marker = markers.get(exp.trial.id)
+        if marker is None:
+            continue
+        # The marker's bounds are sample instants; half a nanosecond-rounding either side.
+        inside = (series["time"] >= marker["start_s"] - 1e-6) & (series["time"] <= marker["end_s"] + 1e-6)
+        if inside.sum() < 2:
+            raise BagError(f"{args.bag}: {args.topic}: no records inside trial {exp.trial.id}")
+        t = series["time"][inside] - marker["start_s"]
+        cols = {k: v[inside] for k, v in series.items()}
+        outputs = {"total_force": cols["force"], "titin_force": cols["titin_force"], "ce_force": cols["ce_force"]}
+        runs.append(TrialRun(exp.trial, t, cols["activation"], cols["length"], np.gradient(cols["length"], t),
+                             outputs, np.empty((t.size, 0))))
+        experiments.append(exp)
+    if not experiments:
+        raise BagError(f"{args.bag}: none of its trials ({', '.join(markers)}) is in the data files")
+    result = evaluate(recorded_model(args.bag) or "unknown model", experiments, runs)
+    result["bag"] = str(args.bag)
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(format_table(result))
+    if args.plot:
+        from wfm_core.plotting import plot_evaluation
+
+        for path in plot_evaluation(experiments, runs, args.plot, f"{result['model']} | {args.bag}"):
+            print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
+    return 0
+
+
+def cmd_bag_recover(args: argparse.Namespace) -> int:
+    from wfm_core.bags import recover_bag
+
+    count, aside = recover_bag(args.bag)
+    print(f"recovered {count} messages into {args.bag} (original kept as {aside})")
+    return 0
+
+
 def _model_options(p: argparse.ArgumentParser, *, params_default: Path | None = None) -> None:
     p.add_argument("--model", required=True, choices=MODEL_KINDS)
     if params_default is None:
@@ -247,6 +325,8 @@ def build_parser() -> argparse.ArgumentParser:
     _data_options(ev)
     ev.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     ev.add_argument("--plot", metavar="DIR", help="write measured vs simulated plots to DIR")
+    ev.add_argument("--protocol", help="drive the model with this protocol's trials (same ids as the data's) "
+                    "instead of the measured length records: what a ROS replay of the protocol does")
     _step_option(ev)
     ev.set_defaults(func=cmd_evaluate)
 
@@ -302,6 +382,23 @@ def build_parser() -> argparse.ArgumentParser:
     pfd.add_argument("--sample-rate", type=_positive_float, default=1000.0, help="replay rate [Hz]")
     pfd.add_argument("--rest", type=_positive_float, default=2.0, help="rest between trials [s]")
     pfd.set_defaults(func=cmd_protocol_from_data)
+
+    bi = sub.add_parser("bag-info", help="topics, counts, duration and trials of a recorded bag")
+    bi.add_argument("bag", help="bag folder (metadata.yaml + .mcap)")
+    bi.add_argument("--forces", action="store_true", help="also print each trial's recorded forces")
+    bi.add_argument("--topic", default="/states", help="state-record topic for --forces (default /states)")
+    bi.set_defaults(func=cmd_bag_info)
+    be = sub.add_parser("bag-eval", help="score a recorded replay against measured trials (as 'evaluate')")
+    be.add_argument("bag", help="bag folder of a replay (trial markers and state records)")
+    _data_options(be)
+    be.add_argument("--topic", default="/states", help="state-record topic (default /states)")
+    be.add_argument("--muscle", type=int, default=0, help="muscle index within the records (default 0)")
+    be.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    be.add_argument("--plot", metavar="DIR", help="write measured vs recorded plots to DIR")
+    be.set_defaults(func=cmd_bag_eval)
+    br = sub.add_parser("bag-recover", help="make a bag whole after its recorder was killed")
+    br.add_argument("bag", help="bag folder without metadata.yaml")
+    br.set_defaults(func=cmd_bag_recover)
     return parser
 
 

@@ -10,11 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
-from wfm_core.driver import REALTIME_DT, TrialRun, run_inputs
+from wfm_core.driver import REALTIME_DT, TrialRun, run_inputs, trial_inputs
 from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard
 from wfm_core.metrics import force_enhancement, mean_force_from, passive_reading_time, windowed_r_squared
 from wfm_core.models.base import MuscleModel
-from wfm_core.protocols import Stimulation, Trial
+from wfm_core.protocols import Protocol, Stimulation, Trial
 
 WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
 # An isometric (or passive) trial is the reference of a stretch that ends within this
@@ -62,9 +62,26 @@ def experiment_inputs(exp: Experiment, reference_length: float, dt: float):
     return exp.trial, t, exp.trial.activation(t), reference_length + change, np.gradient(change, t)
 
 
-def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: float = REALTIME_DT
-                         ) -> list[TrialRun]:
+def with_protocol_trials(experiments: list[Experiment], protocol: Protocol) -> list[Experiment]:
+    """The experiments with each trial replaced by the protocol's trial of the same id, so
+    the model is driven by the protocol (idealised ramps) instead of the measured length
+    record: what a replay of that protocol through ROS gives. Trials the protocol lacks
+    are an error naming them."""
+    ids = {t.id for t in protocol.trials}
+    missing = [e.trial.id for e in experiments if e.trial.id not in ids]
+    if missing:
+        raise ValueError(f"{protocol.source_path}: trials: no trial {', '.join(missing)} (from the data files)")
+    return [replace(e, trial=protocol.trial(e.trial.id)) for e in experiments]
+
+
+def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: float = REALTIME_DT,
+                         protocol: Protocol | None = None) -> list[TrialRun]:
+    """Simulate each experiment from its measured length record, or, given the protocol
+    the experiments were described by, from that protocol's trials."""
     ref = float(np.mean(model.p["reference_length"]))
+    if protocol is not None:
+        return run_inputs(model, [(e.trial, *trial_inputs(e.trial, ref, dt))
+                                  for e in with_protocol_trials(experiments, protocol)])
     return run_inputs(model, [experiment_inputs(e, ref, dt) for e in experiments])
 
 

@@ -1,0 +1,239 @@
+"""muscle_node through ROS 2, measured side by side in one run:
+
+1. activation-to-force latency: a controller publishes an activation value and waits for
+   the first state record that used it; the same round trip through a bare rclpy echo
+   node (`wfm_ros.echo_node`) is the floor. Median and p99, and the ratio.
+2. achieved step rate and period jitter at 1 kHz for N muscles (aggregate `inputs` in at
+   1 kHz, aggregate `states` out), from the records' stamps; the node's own step time
+   (/diagnostics) and its peak resident memory (VmHWM).
+
+Nodes run as separate processes (the controller would otherwise share their GIL), with
+discovery on localhost in a domain of the bench's own. Prints a table and one JSON line
+per figure. Run: bash scripts/bench.sh bench/bench_node.py   (or, with scripts/env.sh
+sourced, .venv/bin/python bench/bench_node.py)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE") != "LOCALHOST" or not os.environ.get("ROS_DOMAIN_ID"):
+    sys.exit("bench_node: source scripts/env.sh first (localhost discovery, own ROS_DOMAIN_ID)")
+
+import rclpy  # noqa: E402
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from rclpy.context import Context  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from sensor_msgs.msg import PointCloud2  # noqa: E402
+from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
+
+from wfm_core.records import unpack_rows  # noqa: E402
+from wfm_ros.muscle_node import QOS  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def start(module: str, params: dict | None = None) -> subprocess.Popen:
+    args = [sys.executable, "-m", module, "--ros-args"]
+    if params:
+        f = tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False)
+        lines = ["/**:", "  ros__parameters:"]
+        lines += [f"    {k}: {json.dumps(v)}" for k, v in params.items()]
+        f.write("\n".join(lines) + "\n")
+        f.close()
+        args += ["--params-file", f.name]
+    return subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+
+
+def stop(proc: subprocess.Popen) -> None:
+    proc.send_signal(signal.SIGTERM)
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
+def peak_rss_mib(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def wait(predicate, timeout: float, what: str) -> None:
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"timed out waiting for {what}")
+        time.sleep(0.001)
+
+
+class Probe:
+    """The controller side, spinning in a thread of the bench process."""
+
+    def __init__(self, context):
+        self.node = Node("bench_probe", context=context)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.thread = threading.Thread(target=self.executor.spin, daemon=True)
+        self.thread.start()
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.thread.join()
+        self.node.destroy_node()
+
+
+def latency(probe: Probe, response_topic: str, decode, samples: int) -> np.ndarray:
+    """Round-trip times [s] from publishing `activation` to a response carrying it."""
+    pub = probe.node.create_publisher(Float64, "activation", QOS)
+    got = threading.Event()
+    expected = [None]
+
+    def on_response(msg):
+        if decode(msg) == expected[0]:
+            got.set()
+
+    msg_type = PointCloud2 if response_topic == "state" else Float64
+    sub = probe.node.create_subscription(msg_type, response_topic, on_response, QOS)
+    wait(lambda: pub.get_subscription_count() > 0 and probe.node.count_publishers(response_topic) > 0, 30, "node")
+    times = []
+    for k in range(samples + 20):
+        expected[0] = (k % 997 + 1) / 1000.0  # distinct activations in (0, 1]
+        got.clear()
+        t0 = time.perf_counter()
+        pub.publish(Float64(data=expected[0]))
+        if not got.wait(2.0):
+            raise RuntimeError(f"no response on {response_topic}")
+        if k >= 20:  # warm-up excluded
+            times.append(time.perf_counter() - t0)
+        time.sleep(0.002 + 0.001 * np.random.default_rng(k).random())  # de-phase from the node's timer
+    probe.node.destroy_publisher(pub)
+    probe.node.destroy_subscription(sub)
+    return np.asarray(times)
+
+
+def state_activation(msg) -> float:
+    return float(unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
+                             [f.datatype for f in msg.fields], msg.width, msg.point_step,
+                             bytes(msg.data))["activation"][0])
+
+
+def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
+    proc = start("wfm_ros.muscle_node", {"muscles": [f"m{i}" for i in range(n)], "per_muscle_topics": False,
+                                         "diagnostics_period_s": 0.5})
+    try:
+        stamps, arrivals, diags = [], [], []
+        inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
+        sub = probe.node.create_subscription(
+            PointCloud2, "states",
+            lambda m: (stamps.append(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9),
+                       arrivals.append(time.perf_counter())), QOS)
+        dsub = probe.node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
+        wait(lambda: inputs.get_subscription_count() > 0 and len(stamps) > 100, 60, f"node with {n} muscles")
+        ref = 0.0733
+        data = np.concatenate([np.ones(n), np.full(n, ref)])
+        t_end = time.perf_counter() + seconds + 1.0
+        k = 0
+        t_next = time.perf_counter()
+        first = None
+        while time.perf_counter() < t_end:
+            data[n:] = ref + 2e-3 * np.sin(2 * np.pi * 2.0 * k * 1e-3)
+            inputs.publish(Float64MultiArray(data=data.tolist() if n < 10 else _as_array(data)))
+            k += 1
+            if first is None and time.perf_counter() > t_end - seconds:
+                first = len(stamps)
+            t_next += 1e-3
+            delay = t_next - time.perf_counter()
+            if delay > 0:
+                time.sleep(delay)
+        window = np.asarray(stamps[first:])
+        periods = np.diff(window)
+        step_us = [float(kv.value) for d in diags[-3:] for s in d.status for kv in s.values
+                   if kv.key == "step_time_mean_us"]
+        rss = peak_rss_mib(proc.pid)
+        probe.node.destroy_subscription(sub)
+        probe.node.destroy_subscription(dsub)
+        probe.node.destroy_publisher(inputs)
+        return {
+            "rate_hz": len(periods) / (window[-1] - window[0]),
+            "jitter_p99_ms": float(np.percentile(np.abs(periods - 1e-3), 99)) * 1e3,
+            "arrival_jitter_p99_ms": float(np.percentile(np.abs(np.diff(arrivals[first:]) - 1e-3), 99)) * 1e3,
+            "step_time_us": float(np.mean(step_us)) if step_us else float("nan"),
+            "peak_rss_mib": rss,
+        }
+    finally:
+        stop(proc)
+
+
+def _as_array(x: np.ndarray):
+    import array
+
+    a = array.array("d")
+    a.frombytes(np.ascontiguousarray(x, dtype=float).tobytes())
+    return a
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--samples", type=int, default=300, help="latency round trips per node")
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1, 100, 1000])
+    parser.add_argument("--seconds", type=float, default=5.0, help="rate/jitter window per size [s]")
+    args = parser.parse_args()
+    context = Context()
+    rclpy.init(context=context)
+    probe = Probe(context)
+    results = []
+    try:
+        echo = start("wfm_ros.echo_node")
+        try:
+            floor = latency(probe, "force", lambda m: m.data, args.samples)
+        finally:
+            stop(echo)
+        muscle = start("wfm_ros.muscle_node", {"aggregate_topics": False})
+        try:
+            through = latency(probe, "state", state_activation, args.samples)
+        finally:
+            stop(muscle)
+        for name, t in (("echo_node", floor), ("muscle_node", through)):
+            results.append({"figure": "activation_to_force_latency", "node": name,
+                            "median_ms": float(np.median(t)) * 1e3, "p99_ms": float(np.percentile(t, 99)) * 1e3,
+                            "ratio_to_echo": float(np.median(t) / np.median(floor))})
+        for n in args.sizes:
+            results.append({"figure": "rate_at_1khz", "muscles": n, **rate_and_jitter(probe, n, args.seconds)})
+    finally:
+        probe.close()
+        rclpy.shutdown(context=context)
+
+    print(f"# muscle_node bench, {time.strftime('%Y-%m-%d')}, {platform.processor() or platform.machine()}, "
+          f"{os.cpu_count()} CPUs, Python {platform.python_version()}")
+    print("| latency | median | p99 | x echo |\n|---|---|---|---|")
+    for r in results:
+        if r["figure"] == "activation_to_force_latency":
+            print(f"| {r['node']} | {r['median_ms']:.3f} ms | {r['p99_ms']:.3f} ms | {r['ratio_to_echo']:.2f} |")
+    print("\n| muscles | rate | period jitter p99 | arrival jitter p99 | step time | peak RSS |")
+    print("|---|---|---|---|---|---|")
+    for r in results:
+        if r["figure"] == "rate_at_1khz":
+            print(f"| {r['muscles']} | {r['rate_hz']:.1f} Hz | {r['jitter_p99_ms']:.3f} ms | "
+                  f"{r['arrival_jitter_p99_ms']:.3f} ms | {r['step_time_us']:.0f} us | {r['peak_rss_mib']:.0f} MiB |")
+    for r in results:
+        print(json.dumps(r))
+
+
+if __name__ == "__main__":
+    main()

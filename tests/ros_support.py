@@ -1,0 +1,86 @@
+"""What every ROS test needs: the network rule enforced, a private rclpy Context, an
+executor spinning in a thread (shut down and joined before any node is destroyed), and
+waits with timeouts instead of fixed sleeps."""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from collections.abc import Callable
+from contextlib import contextmanager
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+from rclpy.context import Context  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+
+from wfm_core.records import unpack_rows  # noqa: E402
+
+DISCOVERY_TIMEOUT_S = 10.0
+
+
+def require_local_discovery() -> None:
+    """The network rule (DEVELOPERS.md): never start DDS unless discovery stays on this machine."""
+    if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE") != "LOCALHOST":
+        pytest.fail("ROS_AUTOMATIC_DISCOVERY_RANGE must be LOCALHOST for ROS tests (source scripts/env.sh)")
+    if not os.environ.get("ROS_DOMAIN_ID", "").isdigit():
+        pytest.fail("ROS_DOMAIN_ID must be set to this project's own domain for ROS tests")
+
+
+def wait_until(predicate: Callable[[], bool], timeout: float = DISCOVERY_TIMEOUT_S, what: str = "condition") -> None:
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+        time.sleep(0.002)
+
+
+def wait_for_subscribers(publisher, count: int = 1, timeout: float = DISCOVERY_TIMEOUT_S) -> None:
+    wait_until(lambda: publisher.get_subscription_count() >= count, timeout, f"{count} subscriber(s) of "
+               f"{publisher.topic_name}")
+
+
+def wait_for_publishers(subscription, node, count: int = 1, timeout: float = DISCOVERY_TIMEOUT_S) -> None:
+    wait_until(lambda: node.count_publishers(subscription.topic_name) >= count, timeout,
+               f"{count} publisher(s) of {subscription.topic_name}")
+
+
+@contextmanager
+def ros_context():
+    require_local_discovery()
+    context = Context()
+    rclpy.init(context=context)
+    try:
+        yield context
+    finally:
+        rclpy.try_shutdown(context=context)
+
+
+@contextmanager
+def spinning(context, *nodes):
+    """Spin `nodes` in a background executor; on exit shut it down, join, then destroy."""
+    executor = SingleThreadedExecutor(context=context)
+    for node in nodes:
+        executor.add_node(node)
+    thread = threading.Thread(target=executor.spin, daemon=True)
+    thread.start()
+    try:
+        yield executor
+    finally:
+        executor.shutdown(timeout_sec=5.0)
+        thread.join(timeout=5.0)
+        for node in nodes:
+            node.destroy_node()
+
+
+def decode_state(msg) -> dict[str, np.ndarray]:
+    return unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
+                       [f.datatype for f in msg.fields], msg.width, msg.point_step, bytes(msg.data),
+                       msg.is_bigendian)
+
+
+def stamp_s(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9

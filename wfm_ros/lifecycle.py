@@ -1,0 +1,54 @@
+"""One way to run a node as a process: init, spin, and stop cleanly on SIGINT or SIGTERM.
+
+rclpy's signal handler shuts the context down from under the executor; depending on
+where the executor is at that moment, spin ends with ExternalShutdownException,
+KeyboardInterrupt, or an RCLError about an invalid context. All three mean "asked to
+stop", so the process exits 0. Errors in the node's configuration exit 2 with one line.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+
+CONFIG_ERRORS: tuple[type[BaseException], ...] = (
+    ValueError, rclpy.exceptions.ParameterException, rclpy.exceptions.InvalidParameterValueException,
+    OSError,
+)
+
+
+def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None,
+             on_stop: Callable[[Node], None] | None = None) -> int:
+    """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
+    executor has stopped and before the node is destroyed (e.g. to close files)."""
+    rclpy.init(args=args)
+    executor = SingleThreadedExecutor()
+    node = None
+    code = 0
+    try:
+        node = make_node()
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except CONFIG_ERRORS as exc:
+        print(f"{name}: {exc}", file=sys.stderr)
+        code = 2
+    except Exception:
+        if rclpy.ok():
+            raise
+        # The context was shut down by a signal while the executor was between waits.
+    finally:
+        executor.shutdown()
+        if node is not None and code == 0:
+            code = int(getattr(node, "exit_code", 0))  # a node may report its own failure
+        if node is not None:
+            if on_stop is not None:
+                on_stop(node)
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

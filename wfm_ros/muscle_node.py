@@ -1,0 +1,461 @@
+"""muscle_node: steps a wfm_core model in real time and serves its forces over ROS 2.
+
+Topics (relative names; with a `muscles` list each muscle's are under its name, e.g.
+`soleus/activation`; with none, one muscle uses the plain names):
+  in   activation    std_msgs/Float64, commanded activation [1], 0..1
+  in   length        std_msgs/Float64, musculotendon length [m], > 0
+  out  titin_force, ce_force, force     std_msgs/Float64 [N]
+  out  state         sensor_msgs/PointCloud2, one-row muscle-state record (wfm_core.records):
+                     the inputs the step used and the three forces, stamped with the node clock
+Aggregate topics, one message per step for all muscles in `muscles` order (for hundreds
+or thousands of muscles, where scalar topics at 1 kHz do not scale):
+  in   inputs        std_msgs/Float64MultiArray, 2 x N: row 0 activation [1], row 1 length [m]
+  out  states        sensor_msgs/PointCloud2, N-row muscle-state record
+
+Stepping: a steady timer at `rate_hz` (real time, one implicit step of 1/rate_hz s per
+tick), or, with `use_sim_time`, on every /clock message: the model is stepped from the
+last clock time to the new one in steps of 1/rate_hz s, so a replay that drives /clock
+gives the same numbers every time.
+
+Services: `~/reset` (std_srvs/Trigger) to the equilibrium under the inputs held (at
+start: activation 0, length = reference_length), and in sim-time mode the next /clock
+starts model time afresh; `~/pause` (std_srvs/SetBool: true pauses, false resumes).
+Diagnostics on /diagnostics once per `diagnostics_period_s` (wall time).
+"""
+
+from __future__ import annotations
+
+import array
+import math
+import sys
+import time
+from collections import deque
+from collections.abc import Sequence
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import ParameterException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.time import Time
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import PointCloud2, PointField
+from std_msgs.msg import Float64, Float64MultiArray
+from std_srvs.srv import SetBool, Trigger
+
+from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
+from wfm_core.models.base import LENGTH_ENVELOPE
+from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet, load_parameter_set
+from wfm_core.records import (
+    FLOAT64_DATATYPE,
+    FORCE_OUTPUTS,
+    INPUT_COLUMNS,
+    STATE_COLUMNS,
+    STATE_UNITS,
+    RecordError,
+    pack_rows,
+    unpack_rows,
+)
+from wfm_ros.inputs import InputGuard
+from wfm_ros.lifecycle import run_node
+from wfm_ros.paths import resolve_config
+
+DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
+QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
+MAX_CATCH_UP_S = 10.0  # a /clock jump longer than this re-bases model time instead of stepping through it
+
+
+def fill_state_record(msg: PointCloud2, stamp, columns: dict[str, np.ndarray],
+                      names: tuple[str, ...] = STATE_COLUMNS) -> PointCloud2:
+    n = int(np.asarray(columns[names[0]]).size)
+    msg.header.stamp = stamp
+    msg.height, msg.width = 1, n
+    msg.point_step = 8 * len(names)
+    msg.row_step = msg.point_step * n
+    msg.data = array.array("B", pack_rows(columns, names))
+    return msg
+
+
+def new_state_record(frame_id: str, names: tuple[str, ...] = STATE_COLUMNS) -> PointCloud2:
+    fields = [PointField(name=name, offset=8 * i, datatype=FLOAT64_DATATYPE, count=1) for i, name in enumerate(names)]
+    msg = PointCloud2(fields=fields, is_bigendian=False, is_dense=True)
+    msg.header.frame_id = frame_id
+    return msg
+
+
+def decode_record(msg: PointCloud2, names: tuple[str, ...] = STATE_COLUMNS) -> dict[str, np.ndarray]:
+    return unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
+                       [f.datatype for f in msg.fields], msg.width, msg.point_step, msg.data,
+                       msg.is_bigendian, names)
+
+
+class StepStats:
+    """Achieved rate, period jitter and step time over the last STATS_WINDOW ticks."""
+
+    def __init__(self, nominal_period_s: float):
+        self.nominal = nominal_period_s
+        self.ticks: deque[float] = deque(maxlen=STATS_WINDOW)
+        self.step_times: deque[float] = deque(maxlen=STATS_WINDOW)
+        self.total_steps = 0
+        self.overruns = 0  # steps that took longer than the period
+
+    def record(self, tick_s: float, step_s: float, steps: int = 1) -> None:
+        self.ticks.append(tick_s)
+        self.step_times.append(step_s)
+        self.total_steps += steps
+        if step_s > self.nominal * steps:
+            self.overruns += 1
+
+    def summary(self) -> dict[str, float]:
+        out = {"steps": float(self.total_steps), "overruns": float(self.overruns)}
+        if len(self.ticks) >= 2:
+            periods = np.diff(np.asarray(self.ticks))
+            out["rate_hz"] = (len(periods)) / (self.ticks[-1] - self.ticks[0])
+            out["period_jitter_p99_ms"] = float(np.percentile(np.abs(periods - self.nominal), 99)) * 1e3
+        if self.step_times:
+            st = np.asarray(self.step_times)
+            out["step_time_mean_us"] = float(st.mean()) * 1e6
+            out["step_time_max_us"] = float(st.max()) * 1e6
+        return out
+
+
+def _descriptor(description: str, *, read_only: bool = False, lower: float | None = None,
+                upper: float | None = None, type_: int | None = None) -> ParameterDescriptor:
+    d = ParameterDescriptor(description=description, read_only=read_only)
+    if type_ is not None:
+        d.type = type_
+    if lower is not None:
+        d.floating_point_range = [FloatingPointRange(from_value=float(lower), to_value=float(upper), step=0.0)]
+    return d
+
+
+class MuscleNode(Node):
+    def __init__(self, node_name: str = "muscle_node", **kwargs):
+        super().__init__(node_name, **kwargs)
+        self._declare_settings()
+        self._pset = self._load_parameter_set()
+        self._physical = self._declare_physical_parameters(self._pset)
+        self._pset = self._pset.with_values(**{k: self.get_parameter(k).value for k in self._physical})
+        self._model = self._build_model(self._pset)
+        self._n = len(self._muscle_names)
+        self._dt = 1.0 / self.get_parameter("rate_hz").value
+        self._paused = False
+        self._sim_time = bool(self.get_parameter("use_sim_time").value)
+        self._model_time: float | None = None  # sim-time mode: clock time the state belongs to [s]
+        self._last_stamp = None  # sim-time mode: stamp of the last record published
+        self._nonfinite_outputs = 0
+        self._clock_rebases = 0
+        self._bad_messages = 0  # aggregate messages of the wrong size
+        self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
+        self._stats = StepStats(self._dt)
+        self._guard = InputGuard(self._n, 0.0, self._reference_length(), self._length_limits(),
+                                 self.get_parameter("input_timeout_s").value, time.monotonic())
+        self._reset_state()
+        self._make_interfaces()
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.get_logger().info(
+            f"{self._model.kind} ({self._pset.source_path}) x {self._n} muscle(s) at {1 / self._dt:g} Hz, "
+            f"{'following /clock' if self._sim_time else 'real time'}")
+
+    # ---- set-up ------------------------------------------------------------------------
+    def _declare_settings(self) -> None:
+        ro = {"read_only": True}
+        self.declare_parameter("model", "wfm-exp", _descriptor(
+            f"model kind: one of {', '.join(MODEL_KINDS)}", **ro))
+        self.declare_parameter("topology", "", _descriptor(
+            f"WFM topology ({', '.join(TOPOLOGIES)}); empty = the parameter set's options.wfm_topology", **ro))
+        self.declare_parameter("parameter_set", DEFAULT_PARAMETER_SET, _descriptor(
+            "parameter set YAML: a path, or one relative to the package's config/ directory", **ro))
+        self.declare_parameter("muscles", Parameter.Type.STRING_ARRAY, _descriptor(
+            "muscle names; each muscle's topics go under its name. Unset: one muscle on the plain topic names",
+            **ro))
+        self.declare_parameter("rate_hz", 1000.0, _descriptor(
+            "step rate [Hz]; each step advances the model by 1/rate_hz s", lower=1.0, upper=100000.0, **ro))
+        self.declare_parameter("per_muscle_topics", True, _descriptor(
+            "publish and subscribe the scalar per-muscle topics", **ro))
+        self.declare_parameter("aggregate_topics", True, _descriptor(
+            "subscribe `inputs` and publish `states` (all muscles in one message per step)", **ro))
+        self.declare_parameter("input_timeout_s", 0.5, _descriptor(
+            "an input older than this [s] is reported stale (its last value is kept)", lower=1e-3, upper=3600.0))
+        self.declare_parameter("diagnostics_period_s", 1.0, _descriptor(
+            "period of /diagnostics messages [s] (wall time)", lower=0.01, upper=3600.0, **ro))
+        try:
+            names = list(self.get_parameter("muscles").value)
+        except rclpy.exceptions.ParameterUninitializedException:
+            names = []
+        if len(set(names)) != len(names) or any(not n for n in names):
+            raise ParameterException("muscles: names must be distinct and non-empty", names)
+        self._muscle_names = names or ["muscle"]
+        self._prefixes = [f"{n}/" for n in names] if names else [""]
+
+    def _load_parameter_set(self) -> ParameterSet:
+        kind = self.get_parameter("model").value
+        if kind not in MODEL_KINDS:
+            raise ParameterFileError(f"model: {kind!r} is not one of {', '.join(MODEL_KINDS)}")
+        return load_parameter_set(resolve_config(self.get_parameter("parameter_set").value))
+
+    def _declare_physical_parameters(self, pset: ParameterSet) -> list[str]:
+        """Every parameter the model uses, in SI, with the set's bounds as its range."""
+        from wfm_core.models import MODEL_CLASSES
+
+        names = [k for k in MODEL_CLASSES[self.get_parameter("model").value].required_parameters]
+        for name in names:
+            p = pset[name]
+            self.declare_parameter(name, float(p.value), _descriptor(
+                f"{SCHEMA[name].description} [{p.si_unit}] (source: {p.source})", lower=p.lower, upper=p.upper))
+        return names
+
+    def _build_model(self, pset: ParameterSet):
+        topology = self.get_parameter("topology").value or None
+        return make_model(self.get_parameter("model").value, pset, topology=topology)
+
+    def _reference_length(self) -> float:
+        return float(self._model.p["reference_length"])
+
+    def _length_limits(self) -> tuple[float, float]:
+        ref = self._reference_length()
+        return (LENGTH_ENVELOPE[0] * ref, LENGTH_ENVELOPE[1] * ref)
+
+    def _make_interfaces(self) -> None:
+        frame = self.get_fully_qualified_name()
+        self._scalar_pubs: list[dict[str, object]] = []
+        self._state_pubs = []
+        self._state_msgs = []
+        self._subs = []
+        if self.get_parameter("per_muscle_topics").value:
+            for i, prefix in enumerate(self._prefixes):
+                self._scalar_pubs.append({col: self.create_publisher(Float64, prefix + col, QOS)
+                                          for col in FORCE_OUTPUTS})
+                self._state_pubs.append(self.create_publisher(PointCloud2, prefix + "state", QOS))
+                self._state_msgs.append(new_state_record(f"{frame}/{self._muscle_names[i]}"))
+                for q in ("activation", "length"):
+                    self._subs.append(self.create_subscription(
+                        Float64, prefix + q, self._scalar_callback(q, i), QOS))
+        self._aggregate_pub = None
+        if self.get_parameter("aggregate_topics").value:
+            self._aggregate_pub = self.create_publisher(PointCloud2, "states", QOS)
+            self._aggregate_msg = new_state_record(frame)
+            self._subs.append(self.create_subscription(Float64MultiArray, "inputs", self._on_inputs, QOS))
+            self._subs.append(self.create_subscription(PointCloud2, "inputs_stamped", self._on_stamped_inputs, QOS))
+        self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.create_service(Trigger, "~/reset", self._on_reset)
+        self.create_service(SetBool, "~/pause", self._on_pause)
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(self.get_parameter("diagnostics_period_s").value, self._publish_diagnostics, clock=steady)
+        if self._sim_time:
+            self._clock_sub = self.create_subscription(ClockMsg, "/clock", self._on_clock, QOS)
+        else:
+            self.create_timer(self._dt, self._on_tick, clock=steady)
+
+    # ---- inputs ------------------------------------------------------------------------
+    def _scalar_callback(self, quantity: str, index: int):
+        def callback(msg: Float64) -> None:
+            self._offer(quantity, msg.data, index)
+        return callback
+
+    def _on_inputs(self, msg: Float64MultiArray) -> None:
+        data = np.frombuffer(msg.data, dtype=float) if isinstance(msg.data, array.array) else np.asarray(msg.data)
+        if data.size != 2 * self._n:
+            self._bad_messages += 1
+            self.get_logger().warning(
+                f"inputs: {data.size} values, expected 2 x {self._n} (activation row, length row); message dropped",
+                throttle_duration_sec=1.0)
+            return
+        self._offer("activation", data[:self._n], slice(None))
+        self._offer("length", data[self._n:], slice(None))
+
+    def _on_stamped_inputs(self, msg: PointCloud2) -> None:
+        """A replay's sample: the inputs from its stamp on. In sim-time mode this message,
+        not /clock, steps the model (to its stamp), so inputs and time cannot race."""
+        try:
+            cols = decode_record(msg, INPUT_COLUMNS)
+            if msg.width != self._n:
+                raise RecordError(f"{msg.width} rows for {self._n} muscles")
+        except RecordError as exc:
+            self._bad_messages += 1
+            self.get_logger().warning(f"inputs_stamped: {exc}; message dropped", throttle_duration_sec=1.0)
+            return
+        self._offer("activation", cols["activation"], slice(None))
+        self._offer("length", cols["length"], slice(None))
+        if self._sim_time:
+            self._stepped_by_inputs = True
+            self._step_to(msg.header.stamp)
+
+    def _offer(self, quantity: str, values, index) -> None:
+        verdict = self._guard.offer(quantity, values, time.monotonic(), index)
+        if verdict.reasons:
+            self.get_logger().warning("; ".join(verdict.reasons), throttle_duration_sec=1.0)
+
+    # ---- stepping ----------------------------------------------------------------------
+    def _reset_state(self) -> None:
+        """The equilibrium under the inputs the node holds (activation 0 and the
+        reference length before any input arrived): where the muscle would settle."""
+        a, length = self._guard.values["activation"], self._guard.values["length"]
+        self._state = self._model.initial_state(a, length)
+        self._outputs = self._model.outputs(self._state, length)
+
+    def _advance(self, steps: int) -> None:
+        a = self._guard.values["activation"]
+        length = self._guard.values["length"]
+        state = self._state
+        for _ in range(steps):
+            state = self._model.step(state, a, length, self._dt)
+        outputs = self._model.outputs(state, length)
+        finite = np.isfinite(state).all(axis=0)
+        for name in FORCE_OUTPUTS.values():
+            finite &= np.isfinite(outputs[name])
+        if not finite.all():
+            # Never publish a non-finite value: those muscles keep their last good state and forces.
+            self._nonfinite_outputs += int((~finite).sum())
+            state = np.where(finite, state, self._state)
+            outputs = {k: np.where(finite, v, self._outputs[k]) for k, v in outputs.items()}
+        self._state, self._outputs = state, outputs
+
+    def _on_tick(self) -> None:
+        if self._paused:
+            return
+        t0 = time.perf_counter()
+        self._advance(1)
+        self._publish(self.get_clock().now().to_msg())
+        self._stats.record(t0, time.perf_counter() - t0)
+
+    def _on_clock(self, msg: ClockMsg) -> None:
+        if not self._stepped_by_inputs:
+            self._step_to(msg.clock)
+
+    def _step_to(self, stamp) -> None:
+        """Sim-time mode: step from the model's time to `stamp` and publish there."""
+        t = Time.from_msg(stamp).nanoseconds * 1e-9
+        if self._paused:
+            self._model_time = None
+            return
+        t0 = time.perf_counter()
+        if self._model_time is None:
+            steps = 0
+            self._model_time = t
+        else:
+            steps = int(round((t - self._model_time) / self._dt))
+            if steps < 0 or steps * self._dt > MAX_CATCH_UP_S:
+                self._clock_rebases += 1
+                self.get_logger().warning(
+                    f"/clock jumped from {self._model_time:.6f} s to {t:.6f} s; model time re-based, not stepped",
+                    throttle_duration_sec=1.0)
+                steps = 0
+                self._model_time = t
+        if steps:
+            self._advance(steps)
+            self._model_time += steps * self._dt
+        self._publish(stamp)
+        self._last_stamp = stamp
+        self._stats.record(t0, time.perf_counter() - t0, steps)
+
+    def _columns(self) -> dict[str, np.ndarray]:
+        cols = {"activation": self._guard.values["activation"], "length": self._guard.values["length"]}
+        cols.update({col: self._outputs[out] for col, out in FORCE_OUTPUTS.items()})
+        return cols
+
+    def _publish(self, stamp) -> None:
+        cols = self._columns()
+        for i, pubs in enumerate(self._scalar_pubs):
+            for col, pub in pubs.items():
+                pub.publish(Float64(data=float(cols[col][i])))
+            row = {k: v[i:i + 1] for k, v in cols.items()}
+            self._state_pubs[i].publish(fill_state_record(self._state_msgs[i], stamp, row))
+        if self._aggregate_pub is not None:
+            self._aggregate_pub.publish(fill_state_record(self._aggregate_msg, stamp, cols))
+
+    # ---- parameters and services ---------------------------------------------------------
+    def _on_set_parameters(self, params: Sequence[Parameter]) -> SetParametersResult:
+        changes = {p.name: p.value for p in params if p.name in self._physical}
+        if not changes:
+            for p in params:
+                if p.name == "input_timeout_s":
+                    self._guard.timeout_s = float(p.value)
+            return SetParametersResult(successful=True)
+        try:
+            values = {k: float(v) for k, v in changes.items()}
+            if not all(math.isfinite(v) for v in values.values()):
+                raise ParameterFileError("values must be finite")
+            pset = self._pset.with_values(**values)
+            model = self._build_model(pset)
+        except (ParameterFileError, ValueError, TypeError) as exc:
+            reason = f"rejected, state untouched: {exc}"
+            self.get_logger().warning(reason)
+            return SetParametersResult(successful=False, reason=reason)
+        # The state carries over: the new parameters act from the next step on.
+        self._pset, self._model = pset, model
+        self._guard.length_limits = tuple(np.full(self._n, x) for x in self._length_limits())
+        for p in params:
+            if p.name == "input_timeout_s":
+                self._guard.timeout_s = float(p.value)
+        return SetParametersResult(successful=True)
+
+    def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        self._reset_state()
+        # The reset state is published at once, stamped with the current model time (a
+        # replay's trial then starts from it; a record re-stamped later supersedes).
+        if self._sim_time and self._last_stamp is not None:
+            self._publish(self._last_stamp)
+        elif not self._sim_time and not self._paused:
+            self._publish(self.get_clock().now().to_msg())
+        response.success = True
+        response.message = f"reset {self._n} muscle(s) to the equilibrium under their current inputs"
+        return response
+
+    def _on_pause(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
+        self._paused = bool(request.data)
+        response.success = True
+        response.message = "paused" if self._paused else "stepping"
+        return response
+
+    def _publish_diagnostics(self) -> None:
+        now = time.monotonic()
+        stale = self._guard.check_stale(now)
+        ages = self._guard.ages(now)
+        figures = self._stats.summary()
+        counts = self._guard.counts.as_dict()
+        counts.update({"nonfinite_outputs": self._nonfinite_outputs, "malformed_messages": self._bad_messages,
+                       "clock_rebases": self._clock_rebases})
+        status = DiagnosticStatus(name=f"{self.get_fully_qualified_name()}: muscle model",
+                                  hardware_id=self._model.kind)
+        problems = []
+        if stale:
+            problems.append(f"{stale} stale input(s)")
+        if self._paused:
+            problems.append("paused")
+        if self._nonfinite_outputs:
+            problems.append("non-finite outputs held")
+        status.level = DiagnosticStatus.WARN if problems else DiagnosticStatus.OK
+        status.message = ", ".join(problems) or "stepping"
+        values = {
+            "model": self._model.kind, "parameter_set": self._pset.source_path, "muscles": str(self._n),
+            "nominal_rate_hz": f"{1 / self._dt:g}", "paused": str(self._paused).lower(),
+            "input_age_max_s": f"{max(float(a.max()) for a in ages.values()):.6g}",
+            "stale_inputs": str(stale),
+        }
+        values.update({k: f"{v:.6g}" for k, v in figures.items()})
+        values.update({k: str(v) for k, v in counts.items()})
+        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self._diag_pub.publish(msg)
+
+    # For tests and tools: what the node would publish now.
+    def snapshot(self) -> dict[str, np.ndarray]:
+        return {k: v.copy() for k, v in self._columns().items()}
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console script and `ros2 run wfm_ros muscle_node` entry point."""
+    return run_node("muscle_node", MuscleNode, args)
+
+
+__all__ = ["STATE_UNITS", "MuscleNode", "main"]
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,29 @@
+"""Where the installed configuration lives: `share/wfm_ros/config` in an ament install,
+else the repository's `config/` (editable install, tests)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+PACKAGE = "wfm_ros"
+REPO_CONFIG = Path(__file__).resolve().parents[1] / "config"
+
+
+def config_dir() -> Path:
+    try:
+        from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
+    except ImportError:  # pragma: no cover - ament_index_python ships with rclpy
+        return REPO_CONFIG
+    try:
+        shared = Path(get_package_share_directory(PACKAGE)) / "config"
+    except (PackageNotFoundError, KeyError, ValueError):
+        return REPO_CONFIG
+    return shared if shared.is_dir() else REPO_CONFIG
+
+
+def resolve_config(path: str) -> Path:
+    """`path` as given if it exists, else relative to the config directory."""
+    p = Path(path).expanduser()
+    if p.is_absolute() or p.exists():
+        return p
+    return config_dir() / path
