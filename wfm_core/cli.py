@@ -57,7 +57,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from wfm_core.evaluation import evaluate, format_table, load_experiments, simulate_experiments
+    from wfm_core.evaluation import evaluate, load_experiments, simulate_experiments
 
     params = load_parameter_set(args.params)
     model = make_model(args.model, params, topology=args.topology)
@@ -67,14 +67,18 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     result = evaluate(name, experiments, runs)
     result["params"] = str(args.params)
-    if args.json:
-        print(json.dumps(result))
-    else:
-        print(format_table(result))
+    return _report_evaluation(args, result, experiments, runs, f"{name} | {params.name}")
+
+
+def _report_evaluation(args: argparse.Namespace, result: dict, experiments, runs, title: str) -> int:
+    """Print an evaluation (table or JSON) and draw its plots: `evaluate` and `bag-eval`."""
+    from wfm_core.evaluation import format_table
+
+    print(json.dumps(result) if args.json else format_table(result))
     if args.plot:
         from wfm_core.plotting import plot_evaluation
 
-        for path in plot_evaluation(experiments, runs, args.plot, f"{name} | {params.name}"):
+        for path in plot_evaluation(experiments, runs, args.plot, title):
             print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
     return 0
 
@@ -241,7 +245,7 @@ def cmd_bag_info(args: argparse.Namespace) -> int:
 def cmd_bag_eval(args: argparse.Namespace) -> int:
     from wfm_core.bags import BagError, recorded_model, state_series, trial_markers
     from wfm_core.driver import TrialRun
-    from wfm_core.evaluation import evaluate, format_table, load_experiments
+    from wfm_core.evaluation import evaluate, load_experiments
 
     markers = {m["trial"]: m for m in trial_markers(args.bag)}
     if not markers:
@@ -266,16 +270,7 @@ def cmd_bag_eval(args: argparse.Namespace) -> int:
         raise BagError(f"{args.bag}: none of its trials ({', '.join(markers)}) is in the data files")
     result = evaluate(recorded_model(args.bag) or "unknown model", experiments, runs)
     result["bag"] = str(args.bag)
-    if args.json:
-        print(json.dumps(result))
-    else:
-        print(format_table(result))
-    if args.plot:
-        from wfm_core.plotting import plot_evaluation
-
-        for path in plot_evaluation(experiments, runs, args.plot, f"{result['model']} | {args.bag}"):
-            print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
-    return 0
+    return _report_evaluation(args, result, experiments, runs, f"{result['model']} | {args.bag}")
 
 
 def cmd_bag_recover(args: argparse.Namespace) -> int:
