@@ -6,4 +6,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh >/dev/null
 WFM_ROS_DOMAIN_ID=${WFM_ROS_DOMAIN_ID:-64}
 source scripts/env.sh
-wfm_isolated .venv/bin/python "$@"
+script=$1
+shift
+module=${script%.py}
+wfm_isolated .venv/bin/python -m "${module//\//.}" "$@"

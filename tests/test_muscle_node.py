@@ -180,6 +180,18 @@ def test_parameter_file_configures_the_node(tmp_path):
             node.destroy_node()
 
 
+def test_the_shipped_node_configuration_loads():
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx, cli_args=["--ros-args", "--params-file",
+                                                 str(CONFIG / "nodes" / "muscle_node.yaml")])
+        try:
+            assert node._muscle_names == ["soleus"] and node._model.kind == "wfm-exp"
+            topics = {name for name, _ in node.get_subscriber_names_and_types_by_node(node.get_name(), "/")}
+            assert {"/soleus/activation", "/soleus/length", "/inputs", "/inputs_stamped"} <= topics
+        finally:
+            node.destroy_node()
+
+
 def test_out_of_range_parameter_in_the_file_refuses_to_start(tmp_path):
     yaml_file = tmp_path / "bad.yaml"
     yaml_file.write_text("muscle_node:\n  ros__parameters:\n    max_isometric_force: 1000.0\n")

@@ -95,18 +95,27 @@ def test_two_independent_readers_agree(replay_bag):
     with open(bags.bag_file(replay_bag), "rb") as fh:
         for _s, channel, message, decoded in make_reader(fh, decoder_factories=[DecoderFactory()]) \
                 .iter_decoded_messages():
-            value = decoded.data if channel.topic in ("/force", "/trial_marker") else None
-            by_mcap.setdefault(channel.topic, []).append((message.log_time, value))
+            by_mcap.setdefault(channel.topic, []).append((message.log_time, _content(channel.topic, decoded)))
     by_rosbags: dict[str, list] = {}
     with AnyReader([replay_bag]) as reader:
         for connection, timestamp, raw in reader.messages():
             msg = reader.deserialize(raw, connection.msgtype)
-            value = msg.data if connection.topic in ("/force", "/trial_marker") else None
-            by_rosbags.setdefault(connection.topic, []).append((timestamp, value))
+            by_rosbags.setdefault(connection.topic, []).append((timestamp, _content(connection.topic, msg)))
     assert set(by_mcap) == set(by_rosbags)
     for topic in by_mcap:
         assert sorted(by_mcap[topic], key=lambda x: x[0]) == sorted(by_rosbags[topic], key=lambda x: x[0]), topic
-    assert len(by_mcap["/force"]) > 1000
+    assert len(by_mcap["/states"]) > 1000
+
+
+def _content(topic: str, msg):
+    """What two readers' decodings of a message must agree on."""
+    if topic == "/trial_marker":
+        return msg.data
+    if topic in ("/states", "/inputs_stamped"):
+        return (msg.header.stamp.sec, msg.header.stamp.nanosec, msg.width, bytes(msg.data))
+    if topic == "/clock":
+        return (msg.clock.sec, msg.clock.nanosec)
+    return None
 
 
 def test_metadata_is_rosbag2_jazzy_version_9(replay_bag):
@@ -207,6 +216,8 @@ def test_sigkill_of_the_recorder_loses_at_most_a_second(tmp_path):
     values = [(t, msg.data) for _topic, t, msg in bags.read_messages(bag, ["/kill_test"])]
     assert values, "nothing recovered"
     last_time, last_value = values[-1]
+    print(f"SIGKILL: {len(sent)} sent, {len(values)} recovered, last {(killed_at - last_time) * 1e-6:.0f} ms "
+          "before the kill")
     assert killed_at - last_time < 1.0e9  # data up to less than a second before the kill
     assert [v for _, v in values] == [float(i + 1) for i in range(len(values))]  # no gaps before the cut
     assert last_value <= len(sent)
@@ -241,3 +252,14 @@ def test_bag_commands_refuse_broken_bags_with_one_line(tmp_path):
         result = subprocess.run([sys.executable, "-m", "wfm_core.cli", *command], capture_output=True, text=True)
         assert result.returncode == 2
         assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+
+
+def test_the_shipped_protocol_node_configuration_loads():
+    """With nobody to replay to it waits, then gives up (exit 1): the file, its protocol
+    and parameter set all loaded (a bad one exits 2 at once)."""
+    require_local_discovery()
+    result = subprocess.run([sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args", "--params-file",
+                             str(CONFIG / "nodes" / "ramp_protocol_node.yaml"), "-p", "start_timeout_s:=1.0"],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 1, result.stdout + result.stderr
+    assert "timed out waiting for the muscle node" in result.stdout + result.stderr

@@ -17,6 +17,7 @@ import json
 import os
 from collections import defaultdict
 from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -151,8 +152,12 @@ def bag_file(bag: str | Path) -> Path:
     try:
         info = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]
         files = info["relative_file_paths"]
-    except (yaml.YAMLError, KeyError, TypeError) as exc:
-        raise BagError(f"{meta}: not rosbag2 metadata ({exc.__class__.__name__}: {exc})") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1})" if mark is not None else ""
+        raise BagError(f"{meta}: not valid YAML{where}; not rosbag2 metadata") from None
+    except (KeyError, TypeError) as exc:
+        raise BagError(f"{meta}: not rosbag2 metadata (missing {exc})") from None
     if info.get("storage_identifier") != "mcap" or len(files) != 1:
         raise BagError(f"{meta}: storage_identifier/relative_file_paths: expected one mcap file")
     path = bag / files[0]
@@ -161,20 +166,31 @@ def bag_file(bag: str | Path) -> Path:
     return path
 
 
-def read_messages(bag: str | Path, topics: list[str] | None = None) -> Iterator[tuple[str, int, Any]]:
-    """(topic, log time [ns], decoded message) in log-time order."""
+MCAP_ERRORS: tuple[type[BaseException], ...] = (ValueError, EOFError, KeyError, IndexError)
+
+
+@contextmanager
+def _mcap_reader(bag: str | Path, decode: bool = False):
+    """The bag's MCAP reader; any failure to parse the file becomes one BagError."""
+    import struct
+
     from mcap.exceptions import McapError
     from mcap.reader import make_reader
     from mcap_ros2.decoder import DecoderFactory
 
     path = bag_file(bag)
     with open(path, "rb") as fh:
-        reader = make_reader(fh, decoder_factories=[DecoderFactory()])
         try:
-            for _schema, channel, message, decoded in reader.iter_decoded_messages(topics=topics):
-                yield channel.topic, message.log_time, decoded
-        except (McapError, ValueError, EOFError) as exc:
+            yield make_reader(fh, decoder_factories=[DecoderFactory()] if decode else ())
+        except (McapError, struct.error, *MCAP_ERRORS) as exc:
             raise BagError(f"{path}: unreadable MCAP ({exc.__class__.__name__}: {exc})") from None
+
+
+def read_messages(bag: str | Path, topics: list[str] | None = None) -> Iterator[tuple[str, int, Any]]:
+    """(topic, log time [ns], decoded message) in log-time order."""
+    with _mcap_reader(bag, decode=True) as reader:
+        for _schema, channel, message, decoded in reader.iter_decoded_messages(topics=topics):
+            yield channel.topic, message.log_time, decoded
 
 
 @dataclass
@@ -191,11 +207,9 @@ class BagSummary:
 
 
 def bag_summary(bag: str | Path) -> BagSummary:
-    from mcap.reader import make_reader
-
     path = bag_file(bag)
-    with open(path, "rb") as fh:
-        summary = make_reader(fh).get_summary()
+    with _mcap_reader(bag) as reader:
+        summary = reader.get_summary()
     if summary is None or summary.statistics is None:
         raise BagError(f"{path}: MCAP has no summary (recorder killed?); run `wfm bag-recover {bag}`")
     stats = summary.statistics

@@ -256,6 +256,10 @@ def cmd_bag_eval(args: argparse.Namespace) -> int:
         marker = markers.get(exp.trial.id)
         if marker is None:
             continue
+        if "gap_s" in marker:  # the muscle node stopped answering during this trial
+            print(f"wfm bag-eval: trial {exp.trial.id} has a gap at {marker['gap_s']:.3f} s (muscle node "
+                  "restarted); not scored", file=sys.stderr)
+            continue
         # The marker's bounds are sample instants; half a nanosecond-rounding either side.
         inside = (series["time"] >= marker["start_s"] - 1e-6) & (series["time"] <= marker["end_s"] + 1e-6)
         if inside.sum() < 2:

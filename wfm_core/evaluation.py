@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from wfm_core.driver import REALTIME_DT, TrialRun, run_inputs, trial_inputs
-from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard
+from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard, smoothed_length_change
 from wfm_core.metrics import force_enhancement, mean_force_from, passive_reading_time, windowed_r_squared
 from wfm_core.models.base import MuscleModel
 from wfm_core.protocols import Protocol, Stimulation, Trial
@@ -53,12 +53,19 @@ def load_experiments(paths: list[str], stim_on: float | None = None, stim_off: f
     return experiments
 
 
-def experiment_inputs(exp: Experiment, reference_length: float, dt: float):
-    """Model inputs on a dt grid: the measured length record (interpolated), the
-    derived stimulation window as commanded activation."""
+def measured_length_change(exp: Experiment, t: np.ndarray) -> np.ndarray:
+    """The length change [m] that drives the model at trial times t [s]: the measured
+    record, low-passed (experiments.LENGTH_CUTOFF_HZ) and interpolated. Evaluation and
+    fitting both use this, so a fit optimises what the evaluation scores."""
     m = exp.measured
+    return np.interp(t + m.time[0], m.time, smoothed_length_change(m))
+
+
+def experiment_inputs(exp: Experiment, reference_length: float, dt: float):
+    """Model inputs on a dt grid: the measured length change (`measured_length_change`),
+    the derived stimulation window as commanded activation."""
     t = np.arange(int(round(exp.trial.duration / dt)) + 1) * dt
-    change = np.interp(t + m.time[0], m.time, m.length_change)
+    change = measured_length_change(exp, t)
     return exp.trial, t, exp.trial.activation(t), reference_length + change, np.gradient(change, t)
 
 

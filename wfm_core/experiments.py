@@ -43,6 +43,24 @@ class MeasuredTrial:
     length_change: np.ndarray  # m, relative to the reference length
 
 
+# The length record's sensor noise (std about 0.035 mm, nearly all above 10 Hz) would
+# reach the simulated force through the stiff series spring (about 0.3 N of noise); the
+# model is driven with the record low-passed at this cutoff, zero-phase (Butterworth,
+# order 2, forward and backward), which keeps a 27 mm/s ramp's corners within ~30 ms.
+LENGTH_CUTOFF_HZ = 10.0
+
+
+def smoothed_length_change(trial: MeasuredTrial) -> np.ndarray:
+    """The trial's length change [m] low-passed at LENGTH_CUTOFF_HZ, zero-phase."""
+    from scipy.signal import butter, filtfilt
+
+    fs = 1.0 / float(np.mean(np.diff(trial.time)))
+    if fs <= 2 * LENGTH_CUTOFF_HZ or trial.time.size <= 9:
+        return trial.length_change.copy()  # too coarse or too short to filter
+    b, a = butter(2, LENGTH_CUTOFF_HZ, fs=fs)
+    return filtfilt(b, a, trial.length_change)
+
+
 def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
     """Read every trial of a file in the Herzog & Leonard format (SI units out)."""
     path = Path(path)

@@ -21,7 +21,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from wfm_core.driver import REALTIME_DT, simulate
-from wfm_core.evaluation import Experiment
+from wfm_core.evaluation import Experiment, measured_length_change
 from wfm_core.models import make_model
 from wfm_core.parameters import Parameter, ParameterSet
 
@@ -74,10 +74,9 @@ class BatchedSimulator:
         self.activation = np.empty((self.time.size, n_exp))
         self.change = np.empty((self.time.size, n_exp))
         for j, e in enumerate(experiments):
-            m = e.measured
             t_rel = np.minimum(self.time, e.trial.duration)  # hold the last input past a trial's end
             self.activation[:, j] = e.trial.activation(t_rel)
-            self.change[:, j] = np.interp(t_rel + m.time[0], m.time, m.length_change)
+            self.change[:, j] = measured_length_change(e, t_rel)
         # measured samples, as indices into the simulation's time grid
         self.sample_index = [np.clip(np.round((e.measured.time - e.measured.time[0]) / dt).astype(int), 0,
                                      self.time.size - 1) for e in experiments]

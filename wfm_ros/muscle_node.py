@@ -152,6 +152,9 @@ class MuscleNode(Node):
         self._clock_rebases = 0
         self._bad_messages = 0  # aggregate messages of the wrong size
         self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
+        self._last_input_stamp_ns = -1
+        self._out_of_order = 0  # stamped inputs older than the last one applied
+        self._input_messages = 0
         self._stats = StepStats(self._dt)
         self._guard = InputGuard(self._n, 0.0, self._reference_length(), self._length_limits(),
                                  self.get_parameter("input_timeout_s").value, time.monotonic())
@@ -280,6 +283,19 @@ class MuscleNode(Node):
             self._bad_messages += 1
             self.get_logger().warning(f"inputs_stamped: {exc}; message dropped", throttle_duration_sec=1.0)
             return
+        stamp_ns = Time.from_msg(msg.header.stamp).nanoseconds
+        if stamp_ns < self._last_input_stamp_ns:
+            if not self._sim_time:
+                # Older than a sample already applied: a late message, not the current input.
+                self._out_of_order += 1
+                self.get_logger().warning("inputs_stamped: stamp older than the last one; message dropped",
+                                          throttle_duration_sec=1.0)
+                return
+            # In sim time, time running backwards is a new timeline (a replay restarted):
+            # model time starts again from this stamp.
+            self._clock_rebases += 1
+            self._model_time = None
+        self._last_input_stamp_ns = stamp_ns
         self._offer("activation", cols["activation"], slice(None))
         self._offer("length", cols["length"], slice(None))
         if self._sim_time:
@@ -287,6 +303,7 @@ class MuscleNode(Node):
             self._step_to(msg.header.stamp)
 
     def _offer(self, quantity: str, values, index) -> None:
+        self._input_messages += 1
         verdict = self._guard.offer(quantity, values, time.monotonic(), index)
         if verdict.reasons:
             self.get_logger().warning("; ".join(verdict.reasons), throttle_duration_sec=1.0)
@@ -420,7 +437,8 @@ class MuscleNode(Node):
         figures = self._stats.summary()
         counts = self._guard.counts.as_dict()
         counts.update({"nonfinite_outputs": self._nonfinite_outputs, "malformed_messages": self._bad_messages,
-                       "clock_rebases": self._clock_rebases})
+                       "out_of_order_inputs": self._out_of_order, "clock_rebases": self._clock_rebases,
+                       "input_values_offered": self._input_messages})
         status = DiagnosticStatus(name=f"{self.get_fully_qualified_name()}: muscle model",
                                   hardware_id=self._model.kind)
         problems = []

@@ -19,8 +19,10 @@ Modes:
 Between trials it calls the muscle node's reset service (`reset_service`) after
 publishing the trial's first inputs, so each trial starts from the equilibrium at its
 own initial length, as each trial of the experiment started from rest (minutes apart).
-The protocol file is validated before anything is published; the node exits 0 when the
-protocol has been replayed, 1 if the muscle node stops answering.
+The protocol file is validated before anything is published. In lockstep, a muscle node
+that stops answering (`response_timeout_s`) is marked as a `gap` on /trial_marker and
+waited for (a restart) up to `start_timeout_s`. The node exits 0 when the protocol has
+been replayed, 1 if the muscle node did not come back, 2 on a bad protocol.
 """
 
 from __future__ import annotations
@@ -72,6 +74,7 @@ class RampProtocolNode(Node):
         # node), 2 with a recorder (which then must also hear the markers and records).
         self.declare_parameter("expected_subscribers", 1)
         self.declare_parameter("start_timeout_s", 30.0)
+        self.declare_parameter("response_timeout_s", 5.0)  # lockstep: no record this long = a gap
         # Everything is validated before a publisher exists.
         self.protocol = load_protocol(resolve_config(self.get_parameter("protocol").value))
         wanted = self._string_list("trials")
@@ -120,8 +123,8 @@ class RampProtocolNode(Node):
             t_ns = 0
             self._publish_clock(t_ns)
             for i, trial in enumerate(self.trials):
-                t_ns += int(round(self.protocol.rest_between_trials * 1e9)) if i else 0
-                t_ns = self._replay(trial, t_ns)
+                rest_s = self.protocol.rest_between_trials if i else 0.0
+                t_ns = self._replay(trial, t_ns + int(round(rest_s * 1e9)), rest_s)
             self.get_logger().info(f"protocol {self.protocol.name}: {len(self.trials)} trial(s) replayed")
         except ReplayFailed as exc:
             self.get_logger().error(str(exc))
@@ -154,14 +157,16 @@ class RampProtocolNode(Node):
                 raise ReplayFailed("timed out waiting for the muscle node (and recorder) to connect")
             time.sleep(0.01)
 
-    def _replay(self, trial: Trial, t0_ns: int) -> int:
+    def _replay(self, trial: Trial, t0_ns: int, rest_s: float) -> int:
+        """One trial from sim time t0_ns (or now, in real time); returns its end [ns]."""
         t, activation, length, _v = trial_inputs(trial, self.reference_length, self.dt_ns * 1e-9)
         self.get_logger().info(f"trial {trial.id} ({trial.kind}, {trial.stretch_speed * 1e3:g} mm/s, "
                                f"{trial.duration:g} s, {len(t)} samples)")
-        self._publish_inputs(activation[0], length[0], t0_ns)
-        if self.drive_clock:
-            self._publish_clock(t0_ns)
-            self._wait_for_record(t0_ns)  # the rest, stepped at this trial's first inputs
+        # The rest before the trial, at its first inputs: stepped through at once in sim
+        # time (the first sample's stamp is rest_s after the last), waited out in real time.
+        self._sample(trial, activation[0], length[0], t0_ns)
+        if not self.drive_clock:
+            time.sleep(rest_s)
         if self.reset_client is not None:
             response = self.reset_client.call(Trigger.Request(), timeout_sec=RESPONSE_TIMEOUT_S)
             if response is None or not response.success:
@@ -170,17 +175,37 @@ class RampProtocolNode(Node):
         start_wall = time.perf_counter()
         for k in range(1, len(t)):
             stamp = t0_ns + k * self.dt_ns
-            self._publish_inputs(activation[k], length[k], stamp)
-            if self.drive_clock:
-                self._publish_clock(stamp)
-                self._wait_for_record(stamp)
-            else:
+            self._sample(trial, activation[k], length[k], stamp)
+            if not self.drive_clock:
                 delay = start_wall + t[k] - time.perf_counter()
                 if delay > 0:
                     time.sleep(delay)
         end_ns = t0_ns + (len(t) - 1) * self.dt_ns
         self._marker("end", trial, end_ns)
         return end_ns
+
+    def _sample(self, trial: Trial, activation: float, length: float, stamp_ns: int) -> None:
+        """Publish one sample; in lockstep, wait for the muscle's record of it. A muscle
+        node that stops answering is a gap: marked on /trial_marker, then the replay
+        waits for the node to come back (a restart) and sends the sample again."""
+        self._publish_inputs(activation, length, stamp_ns)
+        if not self.drive_clock:
+            return
+        self._publish_clock(stamp_ns)
+        if self._wait_for_record(stamp_ns, self.get_parameter("response_timeout_s").value):
+            return
+        self._marker("gap", trial, stamp_ns)
+        self.get_logger().warning(f"trial {trial.id}: no muscle record for t = {stamp_ns * 1e-9:.3f} s; "
+                                  "marked a gap, waiting for the muscle node to come back")
+        deadline = time.monotonic() + self.get_parameter("start_timeout_s").value
+        while time.monotonic() < deadline:
+            self._publish_inputs(activation, length, stamp_ns)
+            self._publish_clock(stamp_ns)
+            if self._wait_for_record(stamp_ns, 0.5):
+                self.get_logger().info(f"trial {trial.id}: muscle node back at t = {stamp_ns * 1e-9:.3f} s")
+                return
+        raise ReplayFailed(f"trial {trial.id}: muscle node did not come back within "
+                           f"{self.get_parameter('start_timeout_s').value:g} s")
 
     def _publish_inputs(self, activation: float, length: float, stamp_ns: int) -> None:
         if self.drive_clock:
@@ -208,12 +233,12 @@ class RampProtocolNode(Node):
             self._latest_stamp_ns = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
             self._stamp_cv.notify_all()
 
-    def _wait_for_record(self, stamp_ns: int) -> None:
+    def _wait_for_record(self, stamp_ns: int, timeout_s: float) -> bool:
+        """True once the muscle's record for `stamp_ns` arrived (always without lockstep)."""
         if self.lockstep_sub is None:
-            return
+            return True
         with self._stamp_cv:
-            if not self._stamp_cv.wait_for(lambda: self._latest_stamp_ns >= stamp_ns, RESPONSE_TIMEOUT_S):
-                raise ReplayFailed(f"no muscle record for t = {stamp_ns * 1e-9:.3f} s within 10 s")
+            return self._stamp_cv.wait_for(lambda: self._latest_stamp_ns >= stamp_ns, timeout_s)
 
     def _marker(self, event: str, trial: Trial, t_ns: int) -> None:
         now_ns = t_ns if self.drive_clock else self.get_clock().now().nanoseconds

@@ -21,8 +21,10 @@ import tempfile
 import time
 from pathlib import Path
 
-RECORDED_TOPICS = ["/inputs_stamped", "/activation", "/length", "/force", "/titin_force", "/ce_force", "/state",
-                   "/states", "/trial_marker", "/clock", "/diagnostics"]
+# The protocol's samples, the node's outputs (all three forces and the inputs used, per
+# muscle, in one record), the trial markers, time and the node's health. The muscle
+# node's per-muscle scalar topics are off in a replay: they repeat what /states holds.
+RECORDED_TOPICS = ["/inputs_stamped", "/states", "/trial_marker", "/clock", "/diagnostics"]
 
 
 def _params_file(params: dict[str, dict]) -> str:
@@ -62,7 +64,7 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     if trials:
         ramp["trials"] = trials
     params_file = _params_file({
-        "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True},
+        "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False},
         "bag_recorder": {"output": str(bag), "topics": topics or RECORDED_TOPICS, "use_sim_time": True},
         "ramp_protocol_node": ramp,
     })

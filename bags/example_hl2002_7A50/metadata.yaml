@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 31980000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 60034
+  message_count: 60042
   topics_with_message_count:
   - topic_metadata:
       name: /inputs_stamped
@@ -94,7 +94,7 @@ rosbag2_bagfile_information:
           nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 63
+    message_count: 71
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -105,6 +105,6 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 31980000000
-    message_count: 60034
+    message_count: 60042
   custom_data: {}
   ros_distro: jazzy

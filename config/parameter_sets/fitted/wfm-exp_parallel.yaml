@@ -22,16 +22,16 @@ fitted:
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
     --max-evals 40
-  rms_residual_N: 1.519274
-  evaluations: 35
+  rms_residual_N: 1.485601
+  evaluations: 38
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -2.175948
-    r2_hold: -1.067472
-    r2_stimulated: 0.765631
+    r2_stretch: -2.37025
+    r2_hold: -0.92668
+    r2_stimulated: 0.790341
 parameters:
   max_isometric_force:
-    value: 22.5050075967
+    value: 22.4642733884
     unit: N
     bounds:
     - 5.0
@@ -47,7 +47,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 73.2809362791
+    value: 72.5771581314
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +55,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.19007354979
+    value: 0.202865707823
     unit: s
     bounds:
     - 0.005
@@ -63,7 +63,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.211090764817
+    value: 0.233879803311
     unit: s
     bounds:
     - 0.005
@@ -119,7 +119,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.275053189458
+    value: 0.25371535172
     unit: '1'
     bounds:
     - 0.2
@@ -191,7 +191,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 6.91403144568
+    value: 9.71043858647
     unit: N/mm
     bounds:
     - 0.5
@@ -207,7 +207,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.336528535515
+    value: 0.34025066326
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -223,7 +223,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.274290703763
+    value: 0.25029815809
     unit: 1/mm
     bounds:
     - 0.005
@@ -247,7 +247,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 99.9999999928
     unit: s
     bounds:
     - 0.01

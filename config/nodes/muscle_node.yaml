@@ -1,0 +1,15 @@
+# muscle_node parameters: .venv/bin/muscle_node --ros-args --params-file config/nodes/muscle_node.yaml
+# (in a Jazzy workspace: ros2 run wfm_ros muscle_node --ros-args --params-file
+#  $(ros2 pkg prefix wfm_ros)/share/wfm_ros/config/nodes/muscle_node.yaml)
+# Physical parameters may be overridden here too, in SI units (e.g. max_isometric_force: 25.0).
+muscle_node:
+  ros__parameters:
+    model: wfm-exp                                               # wfm-exp, wfm-linear, series-titin, hill
+    parameter_set: parameter_sets/fitted/wfm-exp_parallel.yaml   # relative to config/, or a path
+    topology: ""                                                 # "" = the set's options.wfm_topology
+    muscles: [soleus]                                            # topics under each name: soleus/activation ...
+    rate_hz: 1000.0                                              # Hz
+    per_muscle_topics: true
+    aggregate_topics: true                                       # inputs / inputs_stamped in, states out
+    input_timeout_s: 0.5                                         # s
+    diagnostics_period_s: 1.0                                    # s

@@ -1,0 +1,15 @@
+# ramp_protocol_node parameters (real time, to the muscle of config/nodes/muscle_node.yaml):
+#   .venv/bin/ramp_protocol_node --ros-args --params-file config/nodes/ramp_protocol_node.yaml
+# For a deterministic replay faster than real time, use wfm_ros.replay (drive_clock: true).
+ramp_protocol_node:
+  ros__parameters:
+    protocol: protocols/lemoyne2014_table1.yaml      # relative to config/, or a path
+    parameter_set: parameter_sets/lemoyne2014_mouse_soleus.yaml   # its reference_length anchors the lengths
+    muscles: [soleus]
+    aggregate_inputs: false
+    drive_clock: false
+    reset_between_trials: true
+    reset_service: /muscle_node/reset
+    expected_subscribers: 1
+    start_timeout_s: 30.0                            # s
+    response_timeout_s: 5.0                          # s (lockstep only)

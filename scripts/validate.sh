@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The validation study (README "Validation"), every number from the project's own code:
+#  1. in-sample fits of every model on both Herzog & Leonard files -> config/parameter_sets/fitted/
+#  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse -> docs/validation/loso/
+#  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
+# Takes about half an hour on 2 cores (each fit 1-4 minutes).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+source scripts/env.sh
+data_dir=${WFM_SHARED_DATA:-../shared/data}/herzog_leonard_2002
+slow=$data_dir/dataHerzogLeonard2002Figure7A.csv   # 3 mm/s
+fast=$data_dir/dataHerzogLeonard2002Figure7C.csv   # 27 mm/s
+start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
+out=docs/validation
+mkdir -p "$out/loso" "$out/traces"
+for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal hill:}; do
+  model=${spec%%:*}; topology=${spec#*:}
+  name=$model${topology:+_$topology}
+  topo_args=(); [[ -n $topology ]] && topo_args=(--topology "$topology")
+  echo "[validate] $name: in-sample fit on both speeds"
+  .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \
+    --out "config/parameter_sets/fitted/$name.yaml"
+  .venv/bin/wfm evaluate --model "$model" --params "config/parameter_sets/fitted/$name.yaml" \
+    --data "$slow" "$fast" --json --plot "$out/traces/$name" > "$out/in-sample_$name.json"
+  for direction in 3:27 27:3; do
+    fit_speed=${direction%%:*}; score_speed=${direction#*:}
+    if [[ $fit_speed == 3 ]]; then fit_file=$slow; score_file=$fast; else fit_file=$fast; score_file=$slow; fi
+    set_file=$out/loso/${name}_fit-${fit_speed}mm_s.yaml
+    echo "[validate] $name: fit on $fit_speed mm/s, score on $score_speed mm/s"
+    .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$fit_file" --out "$set_file"
+    .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json \
+      > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${score_speed}mm_s.json"
+  done
+done
+echo "[validate] done: config/parameter_sets/fitted/, $out/"

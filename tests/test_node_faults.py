@@ -1,0 +1,186 @@
+"""muscle_node under abuse: input bursts at 10 kHz, out-of-order stamps, its controller
+killed, and itself killed and restarted in the middle of a replay."""
+
+from __future__ import annotations
+
+import json
+import math
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from tests.ros_support import decode_state, ros_context, spinning, stamp_s, wait_for_subscribers, wait_until
+
+rclpy = pytest.importorskip("rclpy")
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
+from rclpy.time import Time  # noqa: E402
+from rosgraph_msgs.msg import Clock  # noqa: E402
+from sensor_msgs.msg import PointCloud2  # noqa: E402
+from std_msgs.msg import Float64, String  # noqa: E402
+
+from wfm_core.records import INPUT_COLUMNS  # noqa: E402
+from wfm_ros.muscle_node import MuscleNode, fill_state_record, new_state_record  # noqa: E402
+
+QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+
+
+class Listener:
+    def __init__(self, context, name="fault_listener"):
+        self.node = Node(name, context=context)
+        self.forces: list[float] = []
+        self.records: list[tuple[float, dict]] = []
+        self.diagnostics: list[dict[str, str]] = []
+        self.node.create_subscription(Float64, "force", lambda m: self.forces.append(m.data), QOS)
+        self.node.create_subscription(PointCloud2, "states", lambda m: self.records.append(
+            (stamp_s(m), decode_state(m))), QOS)
+        self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, 10)
+
+    def _on_diag(self, msg):
+        for s in msg.status:
+            self.diagnostics.append({kv.key: kv.value for kv in s.values} | {"_message": s.message})
+
+
+def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
+    """10,000 bad activations in one second (NaN, inf, 7, -1): every one that arrives is
+    rejected or clamped and counted, the node keeps stepping, and the next good value
+    takes effect. (Under overload DDS may drop some of a reliable KEEP_LAST burst; for a
+    control input only the latest value matters, and none is ever applied unchecked.)"""
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx, parameter_overrides=[Parameter("diagnostics_period_s", value=0.25)])
+        listen = Listener(ctx)
+        pub = listen.node.create_publisher(Float64, "activation", QOS)
+        with spinning(ctx, node, listen.node):
+            wait_for_subscribers(pub)
+            wait_until(lambda: len(listen.diagnostics) >= 2, what="diagnostics")
+            values = np.tile([math.nan, math.inf, 7.0, -1.0], 2500)
+            t0 = time.perf_counter()
+            for k, v in enumerate(values):  # 10 kHz, in bursts of ten per millisecond
+                pub.publish(Float64(data=float(v)))
+                if k % 10 == 9:
+                    time.sleep(max(0.0, t0 + (k + 1) * 1e-4 - time.perf_counter()))
+            burst_s = time.perf_counter() - t0
+            pub.publish(Float64(data=0.3))
+            wait_until(lambda: node.snapshot()["activation"][0] == 0.3, 20.0, "the good value after the burst")
+            steps = node._stats.total_steps
+            wait_until(lambda: node._stats.total_steps > steps + 200, 10.0, "stepping after the burst")
+            counts = node._guard.counts
+            received = node._input_messages - 1  # the good value after the burst
+            diag = listen.diagnostics[-1]
+    print(f"burst: {len(values)} sent in {burst_s:.2f} s, {received} received; "
+          f"rejected {counts.rejected_nonfinite}, clamped {counts.clamped_activation}")
+    assert received >= 500
+    assert counts.rejected_nonfinite + counts.clamped_activation == received
+    assert float(diag["rate_hz"]) > 100.0  # still stepping (the rate itself is the benchmark's business)
+    assert all(np.isfinite(listen.forces))
+    assert all(np.isfinite(col).all() for _, rec in listen.records for col in rec.values())
+
+
+def test_out_of_order_stamped_inputs_are_dropped_and_counted():
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx)
+        listen = Listener(ctx)
+        pub = listen.node.create_publisher(PointCloud2, "inputs_stamped", QOS)
+        msg = new_state_record("test", INPUT_COLUMNS)
+        ref = node._reference_length()
+
+        def send(stamp_s_: float, activation: float) -> None:
+            cols = {"activation": np.array([activation]), "length": np.array([ref])}
+            pub.publish(fill_state_record(msg, Time(nanoseconds=int(stamp_s_ * 1e9)).to_msg(), cols, INPUT_COLUMNS))
+
+        with spinning(ctx, node, listen.node):
+            wait_for_subscribers(pub)
+            send(2.0, 0.6)
+            wait_until(lambda: node.snapshot()["activation"][0] == 0.6, what="first stamped input")
+            send(1.0, 0.2)  # older: dropped
+            send(2.5, 0.8)
+            wait_until(lambda: node.snapshot()["activation"][0] == 0.8, what="newer stamped input")
+            assert node._out_of_order == 1
+
+
+def test_a_killed_controller_shows_as_stale_input(tmp_path):
+    """The protocol node killed mid-replay (real time): the muscle node keeps the last
+    inputs and reports them stale on /diagnostics."""
+    params = tmp_path / "ramp.yaml"
+    params.write_text(yaml.safe_dump({"ramp_protocol_node": {"ros__parameters": {
+        "protocol": "protocols/herzog_leonard_2002_fig7.yaml", "trials": ["7A/50"],
+        "reset_between_trials": False}}}))
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx, parameter_overrides=[Parameter("diagnostics_period_s", value=0.1),
+                                                            Parameter("input_timeout_s", value=0.3)])
+        listen = Listener(ctx)
+        with spinning(ctx, node, listen.node):
+            ramp = subprocess.Popen([sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args",
+                                     "--params-file", str(params)], stdout=subprocess.DEVNULL,
+                                    stderr=subprocess.DEVNULL)
+            try:
+                wait_until(lambda: node._input_messages > 200, 30.0, "the replay to run")
+                wait_until(lambda: listen.diagnostics and listen.diagnostics[-1]["stale_inputs"] == "0",
+                           what="fresh inputs")
+                ramp.send_signal(signal.SIGKILL)
+                ramp.wait(timeout=10)
+                held = node.snapshot()
+                wait_until(lambda: listen.diagnostics[-1]["stale_inputs"] == "2", 5.0, "stale report")
+                assert "stale" in listen.diagnostics[-1]["_message"]
+                assert node.snapshot()["length"][0] == held["length"][0]  # last value kept
+                steps = node._stats.total_steps
+                wait_until(lambda: node._stats.total_steps > steps + 100, what="stepping on")
+            finally:
+                if ramp.poll() is None:
+                    ramp.kill()
+
+
+def test_muscle_node_killed_and_restarted_mid_replay(tmp_path):
+    """SIGKILL of muscle_node during a lockstep replay, then a restart from the same
+    parameters: the replay notices the gap (a marker), waits, and goes on to the end."""
+    params = tmp_path / "nodes.yaml"
+    params.write_text(yaml.safe_dump({
+        "muscle_node": {"ros__parameters": {"use_sim_time": True}},
+        "ramp_protocol_node": {"ros__parameters": {
+            "protocol": "protocols/herzog_leonard_2002_fig7.yaml", "trials": ["7A/50"], "drive_clock": True,
+            "response_timeout_s": 1.0, "expected_subscribers": 2}},
+    }))
+
+    def start_muscle():
+        return subprocess.Popen([sys.executable, "-m", "wfm_ros.muscle_node", "--ros-args", "--params-file",
+                                 str(params)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    markers: list[dict] = []
+    with ros_context() as ctx:
+        listen = Node("marker_listener", context=ctx)
+        listen.create_subscription(String, "/trial_marker", lambda m: markers.append(json.loads(m.data)), QOS)
+        records: list[float] = []
+        listen.create_subscription(PointCloud2, "states", lambda m: records.append(stamp_s(m)), QOS)
+        # Listening like a recorder, so the replay waits for this node before it starts.
+        listen.create_subscription(PointCloud2, "inputs_stamped", lambda m: None, QOS)
+        listen.create_subscription(Clock, "/clock", lambda m: None, QOS)
+        with spinning(ctx, listen):
+            muscle = start_muscle()
+            ramp = subprocess.Popen([sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args",
+                                     "--params-file", str(params)], stdout=subprocess.PIPE,
+                                    stderr=subprocess.STDOUT, text=True)
+            try:
+                wait_until(lambda: len(records) > 1000, 60.0, "the replay to run")
+                muscle.send_signal(signal.SIGKILL)
+                muscle.wait(timeout=10)
+                killed_at = records[-1]
+                wait_until(lambda: any(m["event"] == "gap" for m in markers), 20.0, "the gap marker")
+                muscle = start_muscle()
+                out, _ = ramp.communicate(timeout=240)
+                assert ramp.returncode == 0, out
+            finally:
+                for p in (muscle, ramp):
+                    if p.poll() is None:
+                        p.send_signal(signal.SIGTERM)
+                        p.wait(timeout=10)
+    gap = next(m for m in markers if m["event"] == "gap")
+    assert gap["trial"] == "7A/50" and gap["time_s"] >= killed_at
+    assert [m["event"] for m in markers] == ["start", "gap", "end"]
+    assert records[-1] == pytest.approx(14.99, abs=1e-6)  # the replay reached the end of the trial
