@@ -21,8 +21,19 @@ def _q(v, u):
     return {"value": v, "unit": u}
 
 
+def _write_file(path, time, forces, length_changes):
+    """A Herzog & Leonard style CSV: time [s], then F<id> [N] and L<id> [mm] per trial."""
+    header, cols = ["Time (s)"], [time]
+    for trial_id in forces:
+        header += [f"F{trial_id} (N)", f"L{trial_id} (mm)"]
+        cols += [forces[trial_id], length_changes[trial_id] * 1e3]
+    np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="", fmt="%.9g")
+    return path
+
+
 def _synthetic_file(tmp_path, model):
-    """A Herzog & Leonard style file (100 Hz) recorded from the model itself."""
+    """A Herzog & Leonard style file (100 Hz) recorded from the model itself, driven by
+    exact ramps."""
     stim = {"start": _q(1.0, "s"), "end": _q(6.0, "s"), "activation": 1.0}
     ramp = [{"start": _q(2.5, "s"), "velocity": _q(9.0, "mm/s"), "end_length_change": _q(9.0, "mm")}]
     trials = [
@@ -36,30 +47,48 @@ def _synthetic_file(tmp_path, model):
     protocol = protocol_from_document({"name": "synthetic", "sample_rate": _q(100, "Hz"),
                                        "rest_between_trials": _q(1, "s"), "trials": trials}, "<synthetic>")
     runs = run_protocol(model, protocol, dt=1e-3)
-    t = runs[0].time[::10]
     ref = model.p["reference_length"]
-    cols = [t]
-    header = ["Time (s)"]
-    for run in runs:
-        header += [f"F{run.trial.id} (N)", f"L{run.trial.id} (mm)"]
-        cols += [run.outputs["total_force"][::10], (run.length[::10] - ref) * 1e3]
-    path = tmp_path / "synthetic.csv"
-    np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="", fmt="%.9g")
-    return path
+    return _write_file(tmp_path / "synthetic.csv", runs[0].time[::10],
+                       {r.trial.id: r.outputs["total_force"][::10] for r in runs},
+                       {r.trial.id: r.length[::10] - ref for r in runs})
+
+
+def _self_recorded_file(tmp_path, model):
+    """The synthetic file's length records with the forces the model gives when driven
+    the way `evaluate` drives it (the low-passed record): scoring must then be exact."""
+    path = _synthetic_file(tmp_path, model)
+    experiments = load_experiments([str(path)], stim_on=1.0, stim_off=6.0)
+    runs = simulate_experiments(model, experiments)
+    return _write_file(tmp_path / "self_recorded.csv", experiments[0].measured.time,
+                       {e.trial.id.split("/")[-1]: r.outputs["total_force"][::10] for e, r in zip(experiments, runs)},
+                       {e.trial.id.split("/")[-1]: e.measured.length_change for e in experiments})
 
 
 def test_model_scores_perfectly_against_itself(tmp_path):
     model = make_model("wfm-exp", load_parameter_set(CAT), topology="parallel")
-    path = _synthetic_file(tmp_path, model)
-    experiments = load_experiments([str(path)], stim_on=1.0, stim_off=6.0)
+    experiments = load_experiments([str(_self_recorded_file(tmp_path, model))], stim_on=1.0, stim_off=6.0)
     assert [e.trial.kind for e in experiments] == ["active_stretch", "isometric", "passive_stretch"]
     result = evaluate("wfm-exp", experiments, simulate_experiments(model, experiments))
     stretch = result["trials"][0]
     for key in ("r2_stretch", "r2_hold", "r2_stimulated"):
-        assert stretch[key] > 0.999, key
-    assert stretch["fe_simulated_N"] == pytest.approx(stretch["fe_measured_N"], abs=0.02)
+        assert stretch[key] > 0.99999, key
+    assert stretch["fe_simulated_N"] == pytest.approx(stretch["fe_measured_N"], abs=1e-6)
     assert stretch["fe_measured_N"] > 0.5  # the parallel WFM enhances force
-    assert stretch["pfe_simulated_N"] == pytest.approx(stretch["pfe_measured_N"], abs=0.02)
+    assert stretch["pfe_simulated_N"] == pytest.approx(stretch["pfe_measured_N"], abs=1e-6)
+
+
+def test_the_length_filter_barely_changes_a_clean_record(tmp_path):
+    """Driven by exact ramps the model makes the 'measurement'; driven by the low-passed
+    record (experiments.LENGTH_CUTOFF_HZ) it must reproduce it closely. The hold window
+    is the sensitive one: its force barely varies, so the ramp corner's rounding (tens
+    of ms) shows most there."""
+    model = make_model("wfm-exp", load_parameter_set(CAT), topology="parallel")
+    experiments = load_experiments([str(_synthetic_file(tmp_path, model))], stim_on=1.0, stim_off=6.0)
+    stretch = evaluate("wfm-exp", experiments, simulate_experiments(model, experiments))["trials"][0]
+    assert stretch["r2_stretch"] > 0.999 and stretch["r2_stimulated"] > 0.999
+    assert stretch["r2_hold"] > 0.6
+    assert stretch["fe_simulated_N"] == pytest.approx(stretch["fe_measured_N"], abs=0.05)
+    assert stretch["pfe_simulated_N"] == pytest.approx(stretch["pfe_measured_N"], abs=0.05)
 
 
 def test_evaluate_json_on_the_real_files(hl_files, capsys):

@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from tests.conftest import CAT
-from tests.test_evaluation import _synthetic_file
+from tests.test_evaluation import _self_recorded_file
 from wfm_core.evaluation import load_experiments
 from wfm_core.fitting import Coordinate, fit
 from wfm_core.models import make_model
@@ -36,7 +36,7 @@ def test_fit_recovers_planted_parameters(tmp_path):
     start = _start_set(tmp_path)
     truth = {"titin_exp_rate": 260.0, "ce_damping": 90.0}  # 0.26 1/mm and 0.09 N/(mm/s)
     true_model = make_model("wfm-exp", start.with_values(**truth), topology="parallel")
-    data = _synthetic_file(tmp_path, true_model)
+    data = _self_recorded_file(tmp_path, true_model)
     experiments = load_experiments([str(data)], stim_on=1.0, stim_off=6.0)
     result = fit("wfm-exp", start, experiments, topology="parallel", dt=1e-3, max_evaluations=30, progress=None)
     for name, value in truth.items():

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import CAT
-from tests.test_evaluation import _synthetic_file
+from tests.test_evaluation import _self_recorded_file
 from wfm_core.cli import main
 from wfm_core.evaluation import load_experiments
 from wfm_core.models import make_model
@@ -20,7 +20,7 @@ from wfm_core.sweep import sweep
 def planted(tmp_path_factory):
     params = load_parameter_set(CAT)
     truth = params.with_values(titin_exp_rate=260.0)  # 0.26 1/mm
-    path = _synthetic_file(tmp_path_factory.mktemp("sweep"), make_model("wfm-exp", truth, topology="parallel"))
+    path = _self_recorded_file(tmp_path_factory.mktemp("sweep"), make_model("wfm-exp", truth, topology="parallel"))
     return params, path
 
 
