@@ -21,7 +21,7 @@ from wfm_core.units import from_si
 FL_KEYS = ("active_fl_zero_short", "active_fl_shallow_start", "active_fl_plateau_start",
            "active_fl_plateau_end", "active_fl_zero_long", "active_fl_shallow_slope")
 N_STEPS = 120
-SETTINGS = settings(max_examples=30, deadline=None, derandomize=True,
+SETTINGS = settings(max_examples=30, deadline=None, derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
 
@@ -103,7 +103,7 @@ def test_any_in_bounds_model_on_any_finite_trajectory(kind, topology):
     check()
 
 
-@settings(max_examples=40, deadline=None, derandomize=True)
+@settings(max_examples=40, deadline=None, derandomize=True, database=None)
 @given(key=st.sampled_from(sorted(load_parameter_set(CAT).parameters)), side=st.sampled_from(["below", "above"]),
        factor=st.floats(1e-3, 10.0))
 def test_values_outside_the_bounds_are_refused_at_load(tmp_path_factory, key, side, factor):

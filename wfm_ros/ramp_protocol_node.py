@@ -35,6 +35,7 @@ import time
 
 import numpy as np
 import rclpy
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.time import Time
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -52,6 +53,7 @@ from wfm_ros.paths import resolve_config
 
 MARKER_TOPIC = "/trial_marker"
 RESPONSE_TIMEOUT_S = 10.0
+FINAL_ACK_TIMEOUT = Duration(seconds=5.0)
 
 
 class ReplayFailed(RuntimeError):
@@ -125,6 +127,10 @@ class RampProtocolNode(Node):
             for i, trial in enumerate(self.trials):
                 rest_s = self.protocol.rest_between_trials if i else 0.0
                 t_ns = self._replay(trial, t_ns + int(round(rest_s * 1e9)), rest_s)
+            # Reliable delivery of the last messages (the final `end` marker above all)
+            # before the process goes: a writer destroyed early takes them with it.
+            for pub in (self.marker_pub, *self.input_pubs, *([self.clock_pub] if self.clock_pub else [])):
+                pub.wait_for_all_acked(FINAL_ACK_TIMEOUT)
             self.get_logger().info(f"protocol {self.protocol.name}: {len(self.trials)} trial(s) replayed")
         except ReplayFailed as exc:
             self.get_logger().error(str(exc))

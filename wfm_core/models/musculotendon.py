@@ -15,6 +15,9 @@ from wfm_core.curves import TendonForceStrain
 # A fibre may not become shorter than this multiple of its thickness: at x = h the
 # fibre would stand perpendicular to the tendon (alpha = 90 deg).
 MIN_FIBRE_OVER_THICKNESS = 1.02
+# Nor shorter than this fraction of its optimal length: with no pennation the thickness
+# is 0 and only this keeps cos(alpha) = along / x defined (found by tests/test_properties.py).
+MIN_FIBRE_OVER_OPTIMAL = 0.01
 
 
 class Musculotendon:
@@ -24,16 +27,17 @@ class Musculotendon:
         self.thickness = self.l_opt * np.sin(p["pennation_angle_at_optimal"])
         self.tendon_slack = p["tendon_slack_length"]
         self.tendon = TendonForceStrain(p["tendon_strain_at_one_norm_force"])
+        self.min_fibre = np.maximum(MIN_FIBRE_OVER_THICKNESS * self.thickness, MIN_FIBRE_OVER_OPTIMAL * self.l_opt)
 
     def projection(self, fibre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Fibre length along the tendon [m] and its derivative with fibre length."""
-        x = np.maximum(fibre, MIN_FIBRE_OVER_THICKNESS * self.thickness)
+        x = np.maximum(fibre, self.min_fibre)
         along = np.sqrt(x * x - self.thickness**2)
         # Below the minimum the projection is held constant: zero slope there.
         return along, np.where(fibre >= x, x / along, 0.0)
 
     def cos_pennation(self, fibre: np.ndarray) -> np.ndarray:
-        x = np.maximum(fibre, MIN_FIBRE_OVER_THICKNESS * self.thickness)
+        x = np.maximum(fibre, self.min_fibre)
         return np.sqrt(x * x - self.thickness**2) / x
 
     def tendon_force(self, length: np.ndarray, fibre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
