@@ -22,35 +22,52 @@ def _f(x, spec=".3f") -> str:
     return "-" if x is None else format(x, spec)
 
 
+LOSO = {"fit 3 mm/s, score 27 mm/s": "{name}_fit-3mm_s_on-27mm_s.json",
+        "fit 27 mm/s, score 3 mm/s": "{name}_fit-27mm_s_on-3mm_s.json"}
+
+
+def _runs(name: str) -> dict[str, dict]:
+    runs = {"in-sample (both speeds)": _load(OUT / f"in-sample_{name}.json")}
+    runs.update({label: _load(OUT / "loso" / pattern.format(name=name)) for label, pattern in LOSO.items()})
+    return {label: r for label, r in runs.items() if r is not None}
+
+
 def main() -> int:
-    rows = []
-    fe_rows = []
-    for name in MODELS:
-        runs = {"in-sample (both speeds)": _load(OUT / f"in-sample_{name}.json"),
-                "fit 3 mm/s, score 27 mm/s": _load(OUT / "loso" / f"{name}_fit-3mm_s_on-27mm_s.json"),
-                "fit 27 mm/s, score 3 mm/s": _load(OUT / "loso" / f"{name}_fit-27mm_s_on-3mm_s.json")}
-        for label, result in runs.items():
-            if result is None:
-                continue
-            m = result["mean"]
-            rows.append(f"| {name} | {label} | {_f(m['r2_stretch'])} | {_f(m['r2_hold'])} | "
-                        f"{_f(m['r2_stimulated'])} |")
-            for t in result["trials"]:
-                if t["fe_measured_N"] is not None:
-                    fe_rows.append(f"| {name} | {label} | {t['trial']} | {t['speed_mm_s']:.1f} | "
-                                   f"{_f(t['fe_measured_N'], '.2f')} | {_f(t['fe_simulated_N'], '.2f')} | "
-                                   f"{_f(t['pfe_measured_N'], '.2f')} | {_f(t['pfe_simulated_N'], '.2f')} |")
-    if not rows:
+    results = {name: _runs(name) for name in MODELS}
+    if not any(results.values()):
         print("no results in docs/validation: run scripts/validate.sh", file=sys.stderr)
         return 1
     print("| model | fit / score | mean R^2 stretch | mean R^2 hold | mean R^2 stimulated |")
     print("|---|---|---|---|---|")
-    print("\n".join(rows))
+    for name, runs in results.items():
+        for label, result in runs.items():
+            m = result["mean"]
+            print(f"| {name} | {label} | {_f(m['r2_stretch'])} | {_f(m['r2_hold'])} | {_f(m['r2_stimulated'])} |")
+    # Force enhancement, in-sample: one row per active stretch, one column per model.
+    names = [n for n in MODELS if "in-sample (both speeds)" in results[n]]
+    rows = {n: {t["trial"]: t for t in results[n]["in-sample (both speeds)"]["trials"]} for n in names}
+    first = rows[names[0]]
+    stretches = [k for k, t in first.items() if t["fe_measured_N"] is not None]
+    for key, label in (("fe", "FE"), ("pfe", "PFE")):
+        print()
+        print(f"| trial | speed [mm/s] | {label} measured [N] | " + " | ".join(f"{n} [N]" for n in names) + " |")
+        print("|---|---|---|" + "---|" * len(names))
+        for k in stretches:
+            t = first[k]
+            sims = " | ".join(_f(rows[n][k][f"{key}_simulated_N"], ".2f") for n in names)
+            print(f"| {k} | {t['speed_mm_s']:.1f} | {_f(t[f'{key}_measured_N'], '.2f')} | {sims} |")
+    # Force enhancement on the held-out speed: the target is within 2 N of measured.
     print()
-    print("| model | fit / score | trial | speed [mm/s] | FE measured [N] | FE simulated [N] | PFE measured [N] | "
-          "PFE simulated [N] |")
-    print("|---|---|---|---|---|---|---|---|")
-    print("\n".join(fe_rows))
+    print("| model | fit / score | max abs FE error [N] | mean abs FE error [N] |")
+    print("|---|---|---|---|")
+    for name, runs in results.items():
+        for label, result in runs.items():
+            if label not in LOSO:
+                continue
+            errors = [abs(t["fe_simulated_N"] - t["fe_measured_N"]) for t in result["trials"]
+                      if t["fe_measured_N"] is not None and t["fe_simulated_N"] is not None]
+            if errors:
+                print(f"| {name} | {label} | {max(errors):.2f} | {sum(errors) / len(errors):.2f} |")
     return 0
 
 

@@ -22,16 +22,16 @@ fitted:
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
     --max-evals 40
-  rms_residual_N: 2.245176
-  evaluations: 32
+  rms_residual_N: 2.184372
+  evaluations: 34
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -0.656162
-    r2_hold: -4.262991
-    r2_stimulated: 0.413783
+    r2_stretch: -0.738084
+    r2_hold: -3.75743
+    r2_stimulated: 0.469019
 parameters:
   max_isometric_force:
-    value: 25.1006968156
+    value: 25.0180381828
     unit: N
     bounds:
     - 5.0
@@ -47,7 +47,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.2087748501
+    value: 71.2136174414
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +55,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.320021853865
+    value: 0.314730112771
     unit: s
     bounds:
     - 0.005
@@ -63,7 +63,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.318213040828
+    value: 0.316498205831
     unit: s
     bounds:
     - 0.005
@@ -151,7 +151,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 3.24518757057
+    value: 3.04142141471
     unit: '1'
     bounds:
     - 0.1
@@ -183,7 +183,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 0.001
+    value: 0.602968098231
     unit: '1'
     bounds:
     - 0.001

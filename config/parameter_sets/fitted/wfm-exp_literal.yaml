@@ -22,16 +22,16 @@ fitted:
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
     --max-evals 40
-  rms_residual_N: 2.189984
-  evaluations: 69
+  rms_residual_N: 2.187863
+  evaluations: 68
   optimizer: The maximum number of function evaluations is exceeded.
   mean_r2:
-    r2_stretch: -1.118573
-    r2_hold: -0.807944
-    r2_stimulated: 0.194333
+    r2_stretch: -1.122505
+    r2_hold: -0.807535
+    r2_stimulated: 0.195825
 parameters:
   max_isometric_force:
-    value: 22.3328907634
+    value: 22.3389695571
     unit: N
     bounds:
     - 5.0
@@ -47,7 +47,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 85.6128233047
+    value: 85.578989419
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +55,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.00724757275959
+    value: 0.00587964155878
     unit: s
     bounds:
     - 0.005
@@ -63,7 +63,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.0766936002714
+    value: 0.0738947586322
     unit: s
     bounds:
     - 0.005
@@ -119,7 +119,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.657903505571
+    value: 0.656778480737
     unit: '1'
     bounds:
     - 0.2
@@ -191,7 +191,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 1.55473824033
+    value: 1.5505478244
     unit: N/mm
     bounds:
     - 0.5
@@ -207,7 +207,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0885689535813
+    value: 0.0894987125746
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -223,7 +223,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 1.5274179799
+    value: 1.61839647827
     unit: 1/mm
     bounds:
     - 0.005
@@ -247,7 +247,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 78.1839537026
+    value: 86.1392323934
     unit: s
     bounds:
     - 0.01

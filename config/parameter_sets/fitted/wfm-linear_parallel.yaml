@@ -22,16 +22,16 @@ fitted:
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
     --max-evals 40
-  rms_residual_N: 1.42752
-  evaluations: 40
+  rms_residual_N: 1.365803
+  evaluations: 38
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -2.193408
-    r2_hold: -0.936031
-    r2_stimulated: 0.835177
+    r2_stretch: -2.177768
+    r2_hold: -0.589434
+    r2_stimulated: 0.87033
 parameters:
   max_isometric_force:
-    value: 22.3423273266
+    value: 22.2315174982
     unit: N
     bounds:
     - 5.0
@@ -47,7 +47,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 73.047706271
+    value: 72.0335315313
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +55,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.19297169664
+    value: 0.210830768278
     unit: s
     bounds:
     - 0.005
@@ -63,7 +63,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.222609254208
+    value: 0.245972153528
     unit: s
     bounds:
     - 0.005
@@ -119,7 +119,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.26937498616
+    value: 0.238564946279
     unit: '1'
     bounds:
     - 0.2
@@ -191,7 +191,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 8.6384456321
+    value: 19.1130319115
     unit: N/mm
     bounds:
     - 0.5
@@ -207,7 +207,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.326013476422
+    value: 0.318480119171
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -231,7 +231,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   titin_linear_stiffness:
-    value: 0.76544141751
+    value: 0.705172305207
     unit: N/mm
     bounds:
     - 0.001
