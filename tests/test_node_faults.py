@@ -27,7 +27,7 @@ from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, String  # noqa: E402
 
 from wfm_core.records import INPUT_COLUMNS  # noqa: E402
-from wfm_ros.muscle_node import MuscleNode, fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.muscle_node import STATS_WINDOW, MuscleNode, fill_state_record, new_state_record  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -75,7 +75,8 @@ def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
             received = node._input_messages - 1  # the good value after the burst
             diag = listen.diagnostics[-1]
     print(f"burst: {len(values)} sent in {burst_s:.2f} s, {received} received; "
-          f"rejected {counts.rejected_nonfinite}, clamped {counts.clamped_activation}")
+          f"rejected {counts.rejected_nonfinite}, clamped {counts.clamped_activation}; "
+          f"rate over the last {STATS_WINDOW} ticks {float(diag['rate_hz']):.0f} Hz")
     assert received >= 500
     assert counts.rejected_nonfinite + counts.clamped_activation == received
     assert float(diag["rate_hz"]) > 100.0  # still stepping (the rate itself is the benchmark's business)
