@@ -4,7 +4,6 @@ killed, and itself killed and restarted in the middle of a replay."""
 from __future__ import annotations
 
 import json
-import math
 import signal
 import subprocess
 import sys
@@ -27,7 +26,7 @@ from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, String  # noqa: E402
 
 from wfm_core.records import INPUT_COLUMNS  # noqa: E402
-from wfm_ros.muscle_node import STATS_WINDOW, MuscleNode, fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.muscle_node import MuscleNode, fill_state_record, new_state_record  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -48,40 +47,64 @@ class Listener:
             self.diagnostics.append({kv.key: kv.value for kv in s.values} | {"_message": s.message})
 
 
+BURSTER = """
+import math, sys, time
+import rclpy
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Float64
+rclpy.init()
+node = Node("burster")
+pub = node.create_publisher(Float64, "activation", QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+deadline = time.monotonic() + 30
+while pub.get_subscription_count() < 1 and time.monotonic() < deadline:
+    time.sleep(0.01)
+values = [math.nan, math.inf, 7.0, -1.0] * 2500
+t0 = time.perf_counter()
+for k, v in enumerate(values):  # 10 kHz, ten per millisecond
+    pub.publish(Float64(data=v))
+    if k % 10 == 9:
+        time.sleep(max(0.0, t0 + (k + 1) * 1e-4 - time.perf_counter()))
+print(f"{time.perf_counter() - t0:.3f}")
+time.sleep(0.5)
+pub.publish(Float64(data=0.3))
+time.sleep(1.0)
+node.destroy_node()
+rclpy.shutdown()
+"""
+
+
 def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
-    """10,000 bad activations in one second (NaN, inf, 7, -1): every one that arrives is
-    rejected or clamped and counted, the node keeps stepping, and the next good value
-    takes effect. (Under overload DDS may drop some of a reliable KEEP_LAST burst; for a
-    control input only the latest value matters, and none is ever applied unchecked.)"""
+    """10,000 bad activations in one second (NaN, inf, 7, -1) from another process: every
+    one that arrives is rejected or clamped and counted, the node keeps stepping, and the
+    next good value takes effect. (Under overload DDS may drop some of a reliable
+    KEEP_LAST burst; for a control input only the latest value matters, and none is ever
+    applied unchecked.)"""
     with ros_context() as ctx:
         node = MuscleNode(context=ctx, parameter_overrides=[Parameter("diagnostics_period_s", value=0.25)])
         listen = Listener(ctx)
-        pub = listen.node.create_publisher(Float64, "activation", QOS)
         with spinning(ctx, node, listen.node):
-            wait_for_subscribers(pub)
             wait_until(lambda: len(listen.diagnostics) >= 2, what="diagnostics")
-            values = np.tile([math.nan, math.inf, 7.0, -1.0], 2500)
-            t0 = time.perf_counter()
-            for k, v in enumerate(values):  # 10 kHz, in bursts of ten per millisecond
-                pub.publish(Float64(data=float(v)))
-                if k % 10 == 9:
-                    time.sleep(max(0.0, t0 + (k + 1) * 1e-4 - time.perf_counter()))
-            burst_s = time.perf_counter() - t0
-            pub.publish(Float64(data=0.3))
+            steps_before = node._stats.total_steps
+            t_start = time.perf_counter()
+            burster = subprocess.run([sys.executable, "-c", BURSTER], capture_output=True, text=True, timeout=60)
+            assert burster.returncode == 0, burster.stderr
             wait_until(lambda: node.snapshot()["activation"][0] == 0.3, 20.0, "the good value after the burst")
-            steps = node._stats.total_steps
-            wait_until(lambda: node._stats.total_steps > steps + 200, 10.0, "stepping after the burst")
+            elapsed = time.perf_counter() - t_start
+            steps = node._stats.total_steps - steps_before
             counts = node._guard.counts
             received = node._input_messages - 1  # the good value after the burst
             diag = listen.diagnostics[-1]
-    print(f"burst: {len(values)} sent in {burst_s:.2f} s, {received} received; "
-          f"rejected {counts.rejected_nonfinite}, clamped {counts.clamped_activation}; "
-          f"rate over the last {STATS_WINDOW} ticks {float(diag['rate_hz']):.0f} Hz")
+    burst_s = float(burster.stdout.strip())
+    print(f"burst: 10000 sent in {burst_s:.2f} s, {received} received; rejected {counts.rejected_nonfinite}, "
+          f"clamped {counts.clamped_activation}; {steps} steps in {elapsed:.2f} s "
+          f"({steps / elapsed:.0f} Hz, burster start-up included)")
     assert received >= 500
     assert counts.rejected_nonfinite + counts.clamped_activation == received
-    assert float(diag["rate_hz"]) > 100.0  # still stepping (the rate itself is the benchmark's business)
+    assert steps / elapsed > 500.0  # kept stepping throughout (the rate is the benchmark's business)
     assert all(np.isfinite(listen.forces))
     assert all(np.isfinite(col).all() for _, rec in listen.records for col in rec.values())
+    assert int(diag["rejected_nonfinite"]) <= counts.rejected_nonfinite
 
 
 def test_out_of_order_stamped_inputs_are_dropped_and_counted():
