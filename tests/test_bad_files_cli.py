@@ -58,27 +58,26 @@ def _check(result: subprocess.CompletedProcess, path: Path, field: str) -> None:
         assert field in lines[0], lines[0]
 
 
-def test_bad_parameter_files(tmp_path):
+def _simulate_refuses(tmp_path, cases: dict[str, tuple[str, str]], kind: str, args_for) -> None:
+    """Each case written to a file and passed to `wfm simulate` through `args_for(path)`:
+    refused as `_check` requires, and the existing output left as it was."""
     out = tmp_path / "keep.csv"
-    for case, (text, field) in _param_cases(tmp_path).items():
+    for case, (text, field) in cases.items():
         out.write_text("precious")
-        bad = tmp_path / f"params_{case.replace(' ', '_')}.yaml"
+        bad = tmp_path / f"{kind}_{case.replace(' ', '_')}.yaml"
         bad.write_text(text)
-        result = _wfm("simulate", "--model", "wfm-exp", "--params", str(bad), "--protocol", str(ISOMETRIC),
-                      "--out", str(out))
-        _check(result, bad, field)
+        _check(_wfm("simulate", *args_for(bad), "--out", str(out)), bad, field)
         assert out.read_text() == "precious", case
+
+
+def test_bad_parameter_files(tmp_path):
+    _simulate_refuses(tmp_path, _param_cases(tmp_path), "params",
+                      lambda bad: ["--model", "wfm-exp", "--params", str(bad), "--protocol", str(ISOMETRIC)])
 
 
 def test_bad_protocol_files(tmp_path):
-    out = tmp_path / "keep.csv"
-    for case, (text, field) in _protocol_cases(tmp_path).items():
-        out.write_text("precious")
-        bad = tmp_path / f"protocol_{case.replace(' ', '_')}.yaml"
-        bad.write_text(text)
-        result = _wfm("simulate", "--model", "hill", "--params", str(CAT), "--protocol", str(bad), "--out", str(out))
-        _check(result, bad, field)
-        assert out.read_text() == "precious", case
+    _simulate_refuses(tmp_path, _protocol_cases(tmp_path), "protocol",
+                      lambda bad: ["--model", "hill", "--params", str(CAT), "--protocol", str(bad)])
 
 
 def test_bad_measurement_files(tmp_path):
