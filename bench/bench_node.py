@@ -40,7 +40,7 @@ from rclpy.node import Node  # noqa: E402
 from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 
-from wfm_core.records import unpack_rows  # noqa: E402
+from wfm_core.records import decode_record, stamp_seconds  # noqa: E402
 from wfm_ros.muscle_node import QOS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -67,9 +67,11 @@ def stop(proc: subprocess.Popen) -> None:
         proc.wait()
 
 
-def peak_rss_mib(pid: int) -> float:
+def memory_mib(pid: int, key: str = "VmHWM") -> float:
+    """A process's memory figure from /proc/<pid>/status [MiB]: VmHWM (peak resident)
+    or VmRSS (resident now)."""
     for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmHWM:"):
+        if line.startswith(f"{key}:"):
             return int(line.split()[1]) / 1024.0
     return float("nan")
 
@@ -128,9 +130,7 @@ def latency(probe: Probe, response_topic: str, decode, samples: int) -> np.ndarr
 
 
 def state_activation(msg) -> float:
-    return float(unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
-                             [f.datatype for f in msg.fields], msg.width, msg.point_step,
-                             bytes(msg.data))["activation"][0])
+    return float(decode_record(msg)["activation"][0])
 
 
 def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
@@ -141,7 +141,7 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
         inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
         sub = probe.node.create_subscription(
             PointCloud2, "states",
-            lambda m: (stamps.append(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9),
+            lambda m: (stamps.append(stamp_seconds(m.header.stamp)),
                        arrivals.append(time.perf_counter())), QOS)
         dsub = probe.node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
         wait(lambda: inputs.get_subscription_count() > 0 and len(stamps) > 100, 60, f"node with {n} muscles")
@@ -153,7 +153,7 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
         first = None
         while time.perf_counter() < t_end:
             data[n:] = ref + 2e-3 * np.sin(2 * np.pi * 2.0 * k * 1e-3)
-            inputs.publish(Float64MultiArray(data=data.tolist() if n < 10 else _as_array(data)))
+            inputs.publish(Float64MultiArray(data=data.tolist() if n < 10 else as_float64_array(data)))
             k += 1
             if first is None and time.perf_counter() > t_end - seconds:
                 first = len(stamps)
@@ -165,7 +165,7 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
         periods = np.diff(window)
         step_us = [float(kv.value) for d in diags[-3:] for s in d.status for kv in s.values
                    if kv.key == "step_time_mean_us"]
-        rss = peak_rss_mib(proc.pid)
+        rss = memory_mib(proc.pid, "VmHWM")
         probe.node.destroy_subscription(sub)
         probe.node.destroy_subscription(dsub)
         probe.node.destroy_publisher(inputs)
@@ -180,7 +180,7 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
         stop(proc)
 
 
-def _as_array(x: np.ndarray):
+def as_float64_array(x: np.ndarray):
     import array
 
     a = array.array("d")

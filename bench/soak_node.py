@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from pathlib import Path
 
 import numpy as np
 import rclpy
@@ -19,15 +18,9 @@ from rclpy.context import Context
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64MultiArray
 
-from bench.bench_node import Probe, _as_array, start, stop, wait
+from bench.bench_node import Probe, as_float64_array, memory_mib, start, stop, wait
+from wfm_core.records import stamp_seconds
 from wfm_ros.muscle_node import QOS
-
-
-def rss_mib(pid: int) -> float:
-    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1]) / 1024.0
-    return float("nan")
 
 
 def main() -> None:
@@ -42,8 +35,8 @@ def main() -> None:
     probe = Probe(context)
     proc = start("wfm_ros.muscle_node", {"muscles": [f"m{i}" for i in range(n)], "per_muscle_topics": False})
     stamps: list[float] = []
-    probe.node.create_subscription(PointCloud2, "states", lambda m: stamps.append(
-        m.header.stamp.sec + m.header.stamp.nanosec * 1e-9), QOS)
+    probe.node.create_subscription(PointCloud2, "states", lambda m: stamps.append(stamp_seconds(m.header.stamp)),
+                                   QOS)
     inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
     windows = []
     try:
@@ -56,7 +49,7 @@ def main() -> None:
         mark = len(stamps)
         while time.perf_counter() - t_start < args.minutes * 60:
             data[n:] = 0.0733 + 2e-3 * np.sin(2 * np.pi * 2.0 * k * 1e-3)
-            inputs.publish(Float64MultiArray(data=_as_array(data)))
+            inputs.publish(Float64MultiArray(data=as_float64_array(data)))
             k += 1
             t_next += 1e-3
             now = time.perf_counter()
@@ -68,7 +61,7 @@ def main() -> None:
                 missed = int(np.sum(np.round(periods / 1e-3)) - periods.size) if periods.size else 0
                 row = {"t_s": round(now - t_start, 1), "rate_hz": periods.size / (window[-1] - window[0]),
                        "jitter_p99_ms": float(np.percentile(np.abs(periods - 1e-3), 99)) * 1e3,
-                       "ticks_missed": missed, "rss_mib": rss_mib(proc.pid)}
+                       "ticks_missed": missed, "rss_mib": memory_mib(proc.pid, "VmRSS")}
                 windows.append(row)
                 print(json.dumps(row), flush=True)
                 next_report += args.window

@@ -17,7 +17,7 @@ rclpy = pytest.importorskip("rclpy")
 from rclpy.context import Context  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
-from wfm_core.records import unpack_rows  # noqa: E402
+from wfm_core.records import decode_record, stamp_seconds  # noqa: E402
 
 DISCOVERY_TIMEOUT_S = 10.0
 
@@ -77,10 +77,8 @@ def spinning(context, *nodes):
 
 
 def decode_state(msg) -> dict[str, np.ndarray]:
-    return unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
-                       [f.datatype for f in msg.fields], msg.width, msg.point_step, bytes(msg.data),
-                       msg.is_bigendian)
+    return decode_record(msg)
 
 
 def stamp_s(msg) -> float:
-    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+    return stamp_seconds(msg.header.stamp)

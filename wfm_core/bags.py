@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import json
 import os
-from collections import defaultdict
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -239,19 +238,17 @@ def trial_markers(bag: str | Path) -> list[dict[str, Any]]:
 def state_series(bag: str | Path, topic: str, muscle: int = 0) -> dict[str, np.ndarray]:
     """Every state record on `topic` for one muscle: `time` [s] from the header stamps and
     the record's columns (wfm_core.records)."""
-    from wfm_core.records import STATE_COLUMNS, RecordError, unpack_rows
+    from wfm_core.records import STATE_COLUMNS, RecordError, decode_record, stamp_seconds
 
     stamps, rows = [], []
     for _topic, _t, msg in read_messages(bag, [topic]):
         try:
-            cols = unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
-                               [f.datatype for f in msg.fields], msg.width, msg.point_step, msg.data,
-                               msg.is_bigendian)
+            cols = decode_record(msg)
         except RecordError as exc:
             raise BagError(f"{bag}: {topic}: {exc}") from None
         if muscle >= msg.width:
             raise BagError(f"{bag}: {topic}: muscle index {muscle} but records have {msg.width} muscle(s)")
-        stamps.append(msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9)
+        stamps.append(stamp_seconds(msg.header.stamp))
         rows.append([cols[c][muscle] for c in STATE_COLUMNS])
     if not rows:
         raise BagError(f"{bag}: no messages on {topic}")
@@ -265,6 +262,12 @@ def state_series(bag: str | Path, topic: str, muscle: int = 0) -> dict[str, np.n
     out = {"time": time}
     out.update({c: table[:, i] for i, c in enumerate(STATE_COLUMNS)})
     return out
+
+
+def within_trial(time: np.ndarray, marker: dict[str, Any]) -> np.ndarray:
+    """Mask of the record times [s] inside a marked trial (its bounds are sample instants;
+    a microsecond either side absorbs the nanosecond rounding of the stamps)."""
+    return (time >= marker["start_s"] - 1e-6) & (time <= marker["end_s"] + 1e-6)
 
 
 def recorded_model(bag: str | Path) -> str | None:
@@ -317,11 +320,9 @@ def recover_bag(bag: str | Path) -> tuple[int, Path]:
         qos = yaml.safe_load(channel.metadata.get("offered_qos_profiles", "[]")) or []
         writer.add_topic(TopicInfo(channel.topic, schema.name, schema.data.decode(), qos,
                                    channel.metadata.get("topic_type_hash", "")))
-    by_channel = defaultdict(int)
-    for m in messages:
-        if m.channel_id in channels:
-            writer.write(channels[m.channel_id].topic, m.data, m.log_time, m.publish_time)
-            by_channel[m.channel_id] += 1
+    kept = [m for m in messages if m.channel_id in channels]
+    for m in kept:
+        writer.write(channels[m.channel_id].topic, m.data, m.log_time, m.publish_time)
     writer.close()
-    return sum(by_channel.values()), aside
+    return len(kept), aside
 

@@ -227,14 +227,14 @@ def cmd_bag_info(args: argparse.Namespace) -> int:
         for t in s.trials:
             print(f"{t['trial']:<8} {t['kind']:<16} {t['speed_mm_s']:>12.2f} {t['start_s']:>10.3f} {t['end_s']:>10.3f}")
     if args.forces:
-        from wfm_core.bags import state_series
+        from wfm_core.bags import state_series, within_trial
 
         series = state_series(args.bag, args.topic, 0)
         print(f"recorded forces on {args.topic} (muscle 0):")
         print(f"{'trial':<8} {'speed [mm/s]':>12} {'start [N]':>10} {'peak [N]':>9} {'end [N]':>9} "
               f"{'peak titin [N]':>14}")
         for t in s.trials:
-            inside = (series["time"] >= t["start_s"] - 1e-6) & (series["time"] <= t["end_s"] + 1e-6)
+            inside = within_trial(series["time"], t)
             f, ft = series["force"][inside], series["titin_force"][inside]
             if f.size:
                 print(f"{t['trial']:<8} {t['speed_mm_s']:>12.2f} {f[0]:>10.3f} {f.max():>9.3f} {f[-1]:>9.3f} "
@@ -243,7 +243,7 @@ def cmd_bag_info(args: argparse.Namespace) -> int:
 
 
 def cmd_bag_eval(args: argparse.Namespace) -> int:
-    from wfm_core.bags import BagError, recorded_model, state_series, trial_markers
+    from wfm_core.bags import BagError, recorded_model, state_series, trial_markers, within_trial
     from wfm_core.driver import TrialRun
     from wfm_core.evaluation import evaluate, load_experiments
 
@@ -260,8 +260,7 @@ def cmd_bag_eval(args: argparse.Namespace) -> int:
             print(f"wfm bag-eval: trial {exp.trial.id} has a gap at {marker['gap_s']:.3f} s (muscle node "
                   "restarted); not scored", file=sys.stderr)
             continue
-        # The marker's bounds are sample instants; half a nanosecond-rounding either side.
-        inside = (series["time"] >= marker["start_s"] - 1e-6) & (series["time"] <= marker["end_s"] + 1e-6)
+        inside = within_trial(series["time"], marker)
         if inside.sum() < 2:
             raise BagError(f"{args.bag}: {args.topic}: no records inside trial {exp.trial.id}")
         t = series["time"][inside] - marker["start_s"]

@@ -30,7 +30,6 @@ INPUT_COLUMNS: tuple[str, ...] = ("activation", "length")
 FORCE_OUTPUTS: Mapping[str, str] = {"titin_force": "titin_force", "ce_force": "ce_force", "force": "total_force"}
 
 FLOAT64_DATATYPE = 8  # sensor_msgs/PointField.FLOAT64
-ROW_BYTES = 8 * len(STATE_COLUMNS)
 
 
 class RecordError(ValueError):
@@ -64,3 +63,16 @@ def unpack_rows(field_names: Sequence[str], offsets: Sequence[int], datatypes: S
             raise RecordError(f"state record field {name!r} is not a float64 inside the point")
         out[name] = rows[:, offset:offset + 8].copy().view("<f8").ravel()
     return out
+
+
+def decode_record(msg, names: Sequence[str] = STATE_COLUMNS) -> dict[str, np.ndarray]:
+    """Columns `names` of a PointCloud2-shaped record: an rclpy message or one decoded
+    from a bag (anything with fields, width, point_step, data, is_bigendian)."""
+    return unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
+                       [f.datatype for f in msg.fields], msg.width, msg.point_step, msg.data,
+                       msg.is_bigendian, names)
+
+
+def stamp_seconds(stamp) -> float:
+    """A builtin_interfaces/Time (sec, nanosec) in seconds."""
+    return stamp.sec + stamp.nanosec * 1e-9

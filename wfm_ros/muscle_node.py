@@ -55,10 +55,9 @@ from wfm_core.records import (
     FORCE_OUTPUTS,
     INPUT_COLUMNS,
     STATE_COLUMNS,
-    STATE_UNITS,
     RecordError,
+    decode_record,
     pack_rows,
-    unpack_rows,
 )
 from wfm_ros.inputs import InputGuard
 from wfm_ros.lifecycle import run_node
@@ -88,10 +87,12 @@ def new_state_record(frame_id: str, names: tuple[str, ...] = STATE_COLUMNS) -> P
     return msg
 
 
-def decode_record(msg: PointCloud2, names: tuple[str, ...] = STATE_COLUMNS) -> dict[str, np.ndarray]:
-    return unpack_rows([f.name for f in msg.fields], [f.offset for f in msg.fields],
-                       [f.datatype for f in msg.fields], msg.width, msg.point_step, msg.data,
-                       msg.is_bigendian, names)
+def string_list_parameter(node: Node, name: str) -> list[str]:
+    """A STRING_ARRAY parameter declared without a default: [] when it was not set."""
+    try:
+        return list(node.get_parameter(name).value)
+    except rclpy.exceptions.ParameterUninitializedException:
+        return []
 
 
 class StepStats:
@@ -187,10 +188,7 @@ class MuscleNode(Node):
             "an input older than this [s] is reported stale (its last value is kept)", lower=1e-3, upper=3600.0))
         self.declare_parameter("diagnostics_period_s", 1.0, _descriptor(
             "period of /diagnostics messages [s] (wall time)", lower=0.01, upper=3600.0, **ro))
-        try:
-            names = list(self.get_parameter("muscles").value)
-        except rclpy.exceptions.ParameterUninitializedException:
-            names = []
+        names = string_list_parameter(self, "muscles")
         if len(set(names)) != len(names) or any(not n for n in names):
             raise ParameterException("muscles: names must be distinct and non-empty", names)
         self._muscle_names = names or ["muscle"]
@@ -473,7 +471,7 @@ def main(args: list[str] | None = None) -> int:
     return run_node("muscle_node", MuscleNode, args)
 
 
-__all__ = ["STATE_UNITS", "MuscleNode", "main"]
+__all__ = ["MuscleNode", "main", "string_list_parameter"]
 
 if __name__ == "__main__":
     sys.exit(main())

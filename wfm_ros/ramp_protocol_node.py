@@ -48,7 +48,7 @@ from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import Trial, load_protocol
 from wfm_core.records import INPUT_COLUMNS
 from wfm_ros.lifecycle import run_node
-from wfm_ros.muscle_node import DEFAULT_PARAMETER_SET, QOS, fill_state_record, new_state_record
+from wfm_ros.muscle_node import DEFAULT_PARAMETER_SET, QOS, fill_state_record, new_state_record, string_list_parameter
 from wfm_ros.paths import resolve_config
 
 MARKER_TOPIC = "/trial_marker"
@@ -79,13 +79,13 @@ class RampProtocolNode(Node):
         self.declare_parameter("response_timeout_s", 5.0)  # lockstep: no record this long = a gap
         # Everything is validated before a publisher exists.
         self.protocol = load_protocol(resolve_config(self.get_parameter("protocol").value))
-        wanted = self._string_list("trials")
+        wanted = string_list_parameter(self, "trials")
         self.trials: list[Trial] = [self.protocol.trial(t) for t in wanted] if wanted else list(self.protocol.trials)
         self.reference_length = load_parameter_set(
             resolve_config(self.get_parameter("parameter_set").value)).si("reference_length")
         self.dt_ns = int(round(1e9 / self.protocol.sample_rate))
         self.drive_clock = bool(self.get_parameter("drive_clock").value)
-        names = self._string_list("muscles")
+        names = string_list_parameter(self, "muscles")
         self.n_muscles = max(1, len(names))
         prefixes = [f"{n}/" for n in names] if names else [""]
         self.aggregate = bool(self.get_parameter("aggregate_inputs").value)
@@ -111,12 +111,6 @@ class RampProtocolNode(Node):
         self.exit_code = 0
         self._worker = threading.Thread(target=self._run, daemon=True)
         self._worker.start()
-
-    def _string_list(self, name: str) -> list[str]:
-        try:
-            return list(self.get_parameter(name).value)
-        except rclpy.exceptions.ParameterUninitializedException:
-            return []
 
     # ---- the replay (worker thread; the executor keeps spinning the node) ------------------
     def _run(self) -> None:
