@@ -43,10 +43,12 @@ class MeasuredTrial:
     length_change: np.ndarray  # m, relative to the reference length
 
 
-# The length record's sensor noise (std about 0.035 mm, nearly all above 10 Hz) would
-# reach the simulated force through the stiff series spring (about 0.3 N of noise); the
-# model is driven with the record low-passed at this cutoff, zero-phase (Butterworth,
-# order 2, forward and backward), which keeps a 27 mm/s ramp's corners within ~30 ms.
+# The length record's sensor noise (std about 0.035 mm in the HL files, nearly all above
+# 10 Hz) would reach the simulated force through the stiff series spring (0.3 N at a
+# fitted K_ss of 8.6 N/mm); the model is driven with the record low-passed at this
+# cutoff, zero-phase (Butterworth, order 2, forward and backward). On an ideal 27 mm/s,
+# 9 mm ramp sampled at 100 Hz it moves only the two corner samples by more than 1 % of
+# the amplitude (0.15 mm at most).
 LENGTH_CUTOFF_HZ = 10.0
 
 
