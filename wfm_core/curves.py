@@ -63,7 +63,7 @@ class ActiveForceLength:
         return (self.zero_short, self.shallow_start, self.plateau_start, self.plateau_end, self.zero_long)
 
     @property
-    def _slope_changes(self) -> tuple[float, ...]:
+    def slope_changes(self) -> tuple[float, ...]:
         shallow_value = 1.0 - self.shallow_slope * (self.plateau_start - self.shallow_start)
         steep = shallow_value / (self.shallow_start - self.zero_short)
         descending = -1.0 / (self.zero_long - self.plateau_end)
@@ -71,15 +71,15 @@ class ActiveForceLength:
         return tuple(b - a for a, b in zip(slopes, slopes[1:]))
 
     @property
-    def _half_width(self) -> float:
+    def half_width(self) -> float:
         xs = self.corners
         return 0.3 * min(b - a for a, b in zip(xs, xs[1:]))
 
     def value_and_derivative(self, l_norm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         value = np.zeros_like(l_norm, dtype=float)
         slope = np.zeros_like(l_norm, dtype=float)
-        h = self._half_width
-        for x_i, ds in zip(self.corners, self._slope_changes):
+        h = self.half_width
+        for x_i, ds in zip(self.corners, self.slope_changes):
             r, dr = smooth_ramp(l_norm - x_i, h)
             value += ds * r
             slope += ds * dr

@@ -90,6 +90,21 @@ def simulate(model: MuscleModel, time: np.ndarray, activation: np.ndarray, lengt
     return Simulation(time, activation, length, states, outputs)
 
 
+def simulate_total_force(model: MuscleModel, time: np.ndarray, activation: np.ndarray,
+                         length: np.ndarray) -> np.ndarray:
+    """Total force [N], (T, N), of the same run as `simulate`, keeping nothing else: the
+    fit's and the sweep's path (a sweep of 600 muscles over 15 s would otherwise hold
+    360 MB of states). Compiled models run the series in one call per CPU core."""
+    time = np.asarray(time, dtype=float)
+    activation = np.asarray(activation, dtype=float)
+    length = np.asarray(length, dtype=float)
+    if activation.ndim == 1:
+        activation, length = activation[:, None], length[:, None]
+    dt = _check_inputs(time, activation, length)
+    state = model.initial_state(activation[0], length[0])
+    return model.total_force_series(state, activation, length, dt)
+
+
 def trial_inputs(trial: Trial, reference_length: float, dt: float) -> tuple[np.ndarray, ...]:
     """Sampled time [s], activation [1], length [m], velocity [m/s] of one trial."""
     n = int(round(trial.duration / dt)) + 1

@@ -20,7 +20,7 @@ from typing import TextIO
 import numpy as np
 from scipy.optimize import least_squares
 
-from wfm_core.driver import REALTIME_DT, simulate
+from wfm_core.driver import REALTIME_DT, simulate_total_force
 from wfm_core.evaluation import Experiment, measured_length_change
 from wfm_core.models import make_model
 from wfm_core.parameters import Parameter, ParameterSet
@@ -88,25 +88,31 @@ class BatchedSimulator:
 
     def forces(self, x: np.ndarray, dt: float | None = None) -> np.ndarray:
         """Simulated total force [N] at the measured samples, for each row of x (shape
-        (K, P)); shape (K, n_samples), experiments one after another."""
+        (K, P)); shape (K, n_samples), experiments one after another. At the fit's own
+        dt a sample takes the nearest step; at any other dt (the sweep's step-doubling
+        check) the force is interpolated linearly to the sample's time."""
         x = np.atleast_2d(x)
         dt = self.dt if dt is None else dt
         k, n_exp = x.shape[0], len(self.experiments)
         overrides = {n: np.repeat(v, n_exp) for n, v in self.values(x).items()}
         model = make_model(self.kind, self.params, topology=self.topology, overrides=overrides)
         ref = np.broadcast_to(np.asarray(model.p["reference_length"], dtype=float), (k * n_exp,))
-        stride = int(round(self.dt / dt))
-        time = np.arange((self.time.size - 1) * stride + 1) * dt
-        if stride == 1:
-            act, change = self.activation, self.change
+        own_grid = dt == self.dt
+        if own_grid:
+            time, act, change = self.time, self.activation, self.change
         else:
+            time = np.arange(int(round(self.time[-1] / dt)) + 1) * dt
             act = np.column_stack([e.trial.activation(np.minimum(time, e.trial.duration)) for e in self.experiments])
             change = np.column_stack([np.interp(time, self.time, self.change[:, j]) for j in range(n_exp)])
         length = np.tile(change, (1, k)) + ref[None, :]
-        force = simulate(model, time, np.tile(act, (1, k)), length).outputs["total_force"]
+        force = simulate_total_force(model, time, np.tile(act, (1, k)), length)
         out = np.empty((k, self.measured.size))
         for row in range(k):
-            parts = [force[idx * stride, row * n_exp + j] for j, idx in enumerate(self.sample_index)]
+            columns = [force[:, row * n_exp + j] for j in range(n_exp)]
+            if own_grid:
+                parts = [col[idx] for col, idx in zip(columns, self.sample_index)]
+            else:
+                parts = [np.interp(idx * self.dt, time, col) for col, idx in zip(columns, self.sample_index)]
             out[row] = np.concatenate(parts)
         return out
 

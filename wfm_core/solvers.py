@@ -17,6 +17,12 @@ import numpy as np
 Residual = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 
+# Newton iterations plus bracket expansions per solve: a fourfold expansion from a 1e-3
+# relative step spans any physical range in well under 40, and bisection then halves a
+# bracket to 1e-12 of its width in another 40.
+MAX_ITERATIONS = 120
+
+
 class SolverError(RuntimeError):
     """The bracket could not be found (the residual was not increasing and unbounded)."""
 
@@ -27,41 +33,29 @@ def solve_increasing(
     step: np.ndarray | float,
     *,
     xtol: float,
-    max_iter: int = 80,
-    max_expand: int = 40,
+    max_iter: int = MAX_ITERATIONS,
 ) -> np.ndarray:
     """Solve residual(x) = 0 elementwise for a strictly increasing residual.
 
     residual: maps x (shape (N,)) to (g, dg/dx), both shape (N,).
     guess:    starting point, shape (N,) (the previous step's solution is a good one).
-    step:     initial half-width of the bracket search (same unit as x).
+    step:     initial width of the bracket search (same unit as x).
     xtol:     absolute tolerance on x; iteration stops when the bracket is this narrow
               or the Newton update is smaller than it.
+
+    Newton's method from the guess, with every evaluated point narrowing a bracket
+    [lo, hi] (g(lo) <= 0 <= g(hi)). A Newton step that is not finite or leaves the
+    bracket is replaced by bisection once both ends are known, and until then by a step
+    of `step`, growing fourfold, away from the known end (the residual is unbounded,
+    so that finds the other end). No evaluation is spent on the bracket when Newton's
+    steps behave, which they do in nearly every real-time step.
     """
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        x0 = np.asarray(guess, dtype=float).copy()
-        g0, dg0 = residual(x0)
-        lo = np.where(g0 <= 0.0, x0, -np.inf)
-        hi = np.where(g0 >= 0.0, x0, np.inf)
-        width = np.broadcast_to(np.abs(np.asarray(step, dtype=float)), x0.shape).copy()
-        for _ in range(max_expand):
-            need_hi = ~np.isfinite(hi)
-            need_lo = ~np.isfinite(lo)
-            if not (need_hi.any() or need_lo.any()):
-                break
-            trial = np.where(need_hi, x0 + width, np.where(need_lo, x0 - width, x0))
-            g, _ = residual(trial)
-            hi = np.where(need_hi & (g >= 0.0), trial, hi)
-            lo = np.where(need_hi & (g <= 0.0), trial, lo)
-            lo = np.where(need_lo & (g <= 0.0), trial, lo)
-            hi = np.where(need_lo & (g >= 0.0), trial, hi)
-            width *= 4.0
-        else:
-            if not (np.isfinite(lo).all() and np.isfinite(hi).all()):
-                raise SolverError("no bracket found: residual is not increasing and unbounded")
-
-        x = x0
-        g, dg = g0, dg0
+        x = np.asarray(guess, dtype=float).copy()
+        g, dg = residual(x)
+        lo = np.full(x.shape, -np.inf)
+        hi = np.full(x.shape, np.inf)
+        width = np.broadcast_to(np.abs(np.asarray(step, dtype=float)), x.shape).copy()
         done = np.zeros(x.shape, dtype=bool)
         for _ in range(max_iter):
             lo = np.where(g <= 0.0, x, lo)
@@ -69,9 +63,14 @@ def solve_increasing(
             newton = x - g / dg
             # Converged: the Newton correction is below tolerance, or the bracket is.
             done |= (np.abs(newton - x) <= xtol) | (hi - lo <= xtol) | (g == 0.0)
-            bad = ~np.isfinite(newton) | (newton <= lo) | (newton >= hi) | (dg <= 0.0)
-            x = np.where(done, x, np.where(bad, 0.5 * (lo + hi), newton))
             if done.all():
-                break
+                return x
+            bad = ~np.isfinite(newton) | (newton <= lo) | (newton >= hi) | (dg <= 0.0)
+            bracketed = np.isfinite(lo) & np.isfinite(hi)
+            fallback = np.where(bracketed, 0.5 * (lo + hi), np.where(np.isfinite(lo), lo + width, hi - width))
+            width = np.where(bad & ~bracketed, 4.0 * width, width)
+            x = np.where(done, x, np.where(bad, fallback, newton))
             g, dg = residual(x)
+        if not (np.isfinite(lo) & np.isfinite(hi) | done).all():
+            raise SolverError("no bracket found: residual is not increasing and unbounded")
         return x

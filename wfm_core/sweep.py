@@ -2,8 +2,10 @@
 trials as one parameter varies with the others fixed, its optimum, and the range
 beyond which the simulation becomes unreliable or unphysical, detected per value:
 
-* unreliable: the step-doubling estimate max |F(dt) - F(dt/2)| exceeds
-  UNRELIABLE_FRACTION of f_o (the fixed step no longer resolves the dynamics);
+* unreliable: the step-doubling estimate max |F(2 dt) - F(dt)| exceeds
+  UNRELIABLE_FRACTION of f_o (the fixed step no longer resolves the dynamics). For a
+  first-order step this difference estimates F(dt)'s own error (F(dt) - F(dt/2) would
+  estimate half of it), and the doubled step costs half a run rather than two;
 * unphysical: any force is non-finite or exceeds UNPHYSICAL_MULTIPLE x f_o.
 
 All values run in one vectorised simulation (one muscle per value and trial).
@@ -79,22 +81,22 @@ def sweep(kind: str, params: ParameterSet, name: str, values_in_unit: np.ndarray
     sim = BatchedSimulator(kind, params, [name], experiments, topology, dt)
     sim.coords = [coord]
     x = np.array([[coord.to_unit(v)] for v in values_si])
-    coarse = sim.forces(x)
-    fine = sim.forces(x, dt=dt / 2)
+    forces = sim.forces(x)
+    doubled = sim.forces(x, dt=2 * dt)
     f_max = params.si("max_isometric_force")
     reasons = []
     scores = np.full(len(values_si), math.nan)
     for k in range(len(values_si)):
-        if not (np.isfinite(coarse[k]).all() and np.isfinite(fine[k]).all()):
+        if not (np.isfinite(forces[k]).all() and np.isfinite(doubled[k]).all()):
             reasons.append("non-finite force")
-        elif np.abs(coarse[k]).max() > UNPHYSICAL_MULTIPLE * f_max:
+        elif np.abs(forces[k]).max() > UNPHYSICAL_MULTIPLE * f_max:
             reasons.append(f"force above {UNPHYSICAL_MULTIPLE:g} f_o")
-        elif np.abs(coarse[k] - fine[k]).max() > UNRELIABLE_FRACTION * f_max:
+        elif np.abs(doubled[k] - forces[k]).max() > UNRELIABLE_FRACTION * f_max:
             reasons.append(f"step-doubling error above {UNRELIABLE_FRACTION:.0%} of f_o")
         else:
             reasons.append("")
             r2 = []
-            for exp, force in zip(experiments, sim.split(coarse[k])):
+            for exp, force in zip(experiments, sim.split(forces[k])):
                 t = exp.measured.time - exp.measured.time[0]
                 value = windowed_r_squared(t, exp.measured.force, force, exp.trial)[f"r2_{window}"]
                 if not math.isnan(value):

@@ -13,6 +13,10 @@ Outputs (`outputs`): forces in N, arrays of shape (N,); `titin_force`, `ce_force
 The real-time path is `step` (fixed dt, implicit, never returns NaN or inf for finite
 inputs and in-bounds parameters). The offline path is the same step at a finer dt
 (`wfm_core.driver.run_protocol(..., dt=...)`).
+
+Each model defines its step and outputs in numpy (`reference_step`, `reference_outputs`)
+and may provide a compiled path with the same results (`_compiled_path`, see
+wfm_core.kernels); `step` and `outputs` use the compiled path when there is one.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from wfm_core.kernels import CompiledPath, kernels_enabled
 from wfm_core.parameters import ParameterSet
 
 # Every output is a force in newtons. Descriptions say which part of the model it is.
@@ -71,6 +76,7 @@ class MuscleModel(ABC):
             values[key] = np.asarray(value, dtype=float)
         self.p = values
         self._build()
+        self._compiled = self._compiled_path() if kernels_enabled() else None
 
     @abstractmethod
     def _build(self) -> None:
@@ -95,20 +101,67 @@ class MuscleModel(ABC):
         return self.state_names.index(name)
 
     def clip_length(self, length: np.ndarray) -> np.ndarray:
-        ref = self.p["reference_length"]
-        return np.clip(length, LENGTH_ENVELOPE[0] * ref, LENGTH_ENVELOPE[1] * ref)
+        return np.clip(length, *self.length_envelope())
 
     @abstractmethod
     def rest_guess(self, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
         """A cheap state near equilibrium, used to start `initial_state`."""
 
-    @abstractmethod
     def step(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray, dt: float) -> np.ndarray:
         """Advance every muscle by dt seconds; returns a new (n_states, N) array."""
+        if self._compiled is None:
+            return self.reference_step(state, activation, length, dt)
+        return self._compiled.step(state, activation, length, dt)
 
-    @abstractmethod
     def outputs(self, state: np.ndarray, length: np.ndarray) -> dict[str, np.ndarray]:
         """Forces [N] of the state at musculotendon length `length` [m]."""
+        if self._compiled is None:
+            return self.reference_outputs(state, length)
+        return dict(zip(self.output_names, self._compiled.outputs(state, length)))
+
+    def total_force_series(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                           dt: float) -> np.ndarray:
+        """Total force [N], shape (T, N), from `state` (the first sample's) through T - 1
+        steps of activation and length (T, N). Keeps no states: what fitting and sweeps
+        need, without the memory of all T states."""
+        if self._compiled is not None:
+            return self._compiled.total_force_series(state, activation, length, dt)
+        force = np.empty(np.shape(activation))
+        force[0] = self.outputs(state, length[0])["total_force"]
+        for k in range(1, force.shape[0]):
+            state = self.step(state, activation[k], length[k], dt)
+            force[k] = self.outputs(state, length[k])["total_force"]
+        return force
+
+    @property
+    def compiled(self) -> bool:
+        """Whether `step` and `outputs` run the compiled kernels."""
+        return self._compiled is not None
+
+    @abstractmethod
+    def reference_step(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                       dt: float) -> np.ndarray:
+        """`step` in numpy: the definition the compiled kernel is held to."""
+
+    @abstractmethod
+    def reference_outputs(self, state: np.ndarray, length: np.ndarray) -> dict[str, np.ndarray]:
+        """`outputs` in numpy, keyed by `output_names` in that order."""
+
+    def _compiled_path(self) -> CompiledPath | None:
+        """The model's compiled step and outputs, or None to use the reference path."""
+        return None
+
+    def _kernel_values(self, **derived) -> dict[str, np.ndarray | float]:
+        """The model's parameters plus what every kernel reads (length envelope) and the
+        model's own `derived` values, for `wfm_core.kernels.pack_parameters`."""
+        length_min, length_max = self.length_envelope()
+        return {**self.p, "length_min": length_min, "length_max": length_max,
+                "passive_denominator": np.expm1(self.p["passive_shape"]), **derived}
+
+    def length_envelope(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lowest and highest musculotendon length [m] the step accepts (`clip_length`)."""
+        ref = self.p["reference_length"]
+        return LENGTH_ENVELOPE[0] * ref, LENGTH_ENVELOPE[1] * ref
 
     # Rows of the state that are algebraic (fixed by the others and the inputs) rather
     # than integrated; `consistent` recomputes them, `derivatives` returns 0 for them.

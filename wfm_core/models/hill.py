@@ -48,6 +48,14 @@ class HillModel(MuscleModel):
         self.mt = Musculotendon(p)
         self.v_scale = p["max_contraction_velocity"] * p["optimal_fiber_length"]  # m/s
 
+    def _compiled_path(self):
+        from wfm_core.kernels import CompiledPath, active_fl_coefficients, pack_parameters
+        from wfm_core.kernels import hill as kernel
+
+        values = self._kernel_values(velocity_scale=self.v_scale, **self.mt.kernel_values())
+        return CompiledPath(kernel.step, kernel.outputs, kernel.run, pack_parameters(kernel.PARAMETERS, values),
+                            active_fl_coefficients(self.fl), len(self.output_names))
+
     def fibre_to_tendon(self, state):
         """Factor from fibre force to tendon force at equilibrium: cos(alpha)."""
         return self.mt.cos_pennation(state[self.state_index("fiber_length")])
@@ -64,7 +72,7 @@ class HillModel(MuscleModel):
         damper = f_max * p["fiber_damping"] * velocity / self.v_scale
         return f_max * fpe, f_max * dfpe / l_opt, damper
 
-    def step(self, state, activation, length, dt):
+    def reference_step(self, state, activation, length, dt):
         p = self.p
         f_max, l_opt = p["max_isometric_force"], p["optimal_fiber_length"]
         length = self.clip_length(np.asarray(length, dtype=float))
@@ -117,7 +125,7 @@ class HillModel(MuscleModel):
         da = self.activation_rate(a, activation)
         return np.stack([da, v, np.zeros_like(v)])
 
-    def outputs(self, state, length):
+    def reference_outputs(self, state, length):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a, fibre, v = state

@@ -29,6 +29,10 @@ class Musculotendon:
         self.tendon = TendonForceStrain(p["tendon_strain_at_one_norm_force"])
         self.min_fibre = np.maximum(MIN_FIBRE_OVER_THICKNESS * self.thickness, MIN_FIBRE_OVER_OPTIMAL * self.l_opt)
 
+    def kernel_values(self) -> dict[str, np.ndarray | float]:
+        """The derived values the compiled kernels read (wfm_core.kernels.musculotendon)."""
+        return {"thickness": self.thickness, "min_fibre": self.min_fibre}
+
     def projection(self, fibre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Fibre length along the tendon [m] and its derivative with fibre length."""
         x = np.maximum(fibre, self.min_fibre)

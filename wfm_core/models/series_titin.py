@@ -73,6 +73,16 @@ class SeriesTitinModel(MuscleModel):
         self.v_scale = p["max_contraction_velocity"] * p["optimal_fiber_length"]
         self.zline = float(p["active_fl_zero_short"])
 
+    def _compiled_path(self):
+        from wfm_core.kernels import CompiledPath, active_fl_coefficients, pack_parameters
+        from wfm_core.kernels import series_titin as kernel
+
+        values = self._kernel_values(velocity_scale=self.v_scale, zline_length=self.zline,
+                                     titin_denominator=np.expm1(self.p["titin_shape"]),
+                                     **self.mt.kernel_values())
+        return CompiledPath(kernel.step, kernel.outputs, kernel.run, pack_parameters(kernel.PARAMETERS, values),
+                            active_fl_coefficients(self.fl), len(self.output_names))
+
     def fibre_to_tendon(self, state):
         """Factor from fibre force to tendon force at equilibrium: 1 / cos(alpha), because
         eq. 3 balances the tendon force's component along the fibre, f^T cos(alpha).
@@ -114,7 +124,7 @@ class SeriesTitinModel(MuscleModel):
         d_zline = -2.0 * f_max * k_z * gap / l_opt
         return f_max * ecm, zline, f_max * decm / l_opt - d_zline
 
-    def step(self, state, activation, length, dt):
+    def reference_step(self, state, activation, length, dt):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a_old, xm_old, vm_old, xn_old, vn_old = state
@@ -174,7 +184,7 @@ class SeriesTitinModel(MuscleModel):
         dv_n = (f_ce - titin) / p["titin_actin_mass"]
         return np.stack([da, v_m, dv_m, v_n, dv_n])
 
-    def outputs(self, state, length):
+    def reference_outputs(self, state, length):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a, x_m, v_m, x_n, v_n = state

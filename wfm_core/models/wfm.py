@@ -104,6 +104,23 @@ class WindingFilamentModel(MuscleModel):
     def _titin_spring(self):
         raise NotImplementedError
 
+    def _spring_constants(self) -> tuple[int, np.ndarray | float, np.ndarray | float]:
+        """The titin law as the kernel reads it: (kind, a, b); see kernels.wfm.titin_force."""
+        raise NotImplementedError
+
+    def _compiled_path(self):
+        from wfm_core.kernels import CompiledPath, active_fl_coefficients, pack_parameters
+        from wfm_core.kernels import wfm as kernel
+
+        spring, spring_a, spring_b = self._spring_constants()
+        values = self._kernel_values(
+            f_ce_max=self.f_ce_max, titin_binding_activation=TITIN_BINDING_ACTIVATION,
+            titin_binding_time_constant=TITIN_BINDING_TIME_CONSTANT,
+            titin_tracking_time_constant=TITIN_TRACKING_TIME_CONSTANT, spring_a=spring_a, spring_b=spring_b)
+        return CompiledPath(kernel.step, kernel.outputs, kernel.run, pack_parameters(kernel.PARAMETERS, values),
+                            active_fl_coefficients(self.fl), len(self.output_names),
+                            (spring, int(self.topology == "literal")))
+
     def _build(self) -> None:
         p = self.p
         self.fl = active_force_length_from(p)
@@ -142,7 +159,7 @@ class WindingFilamentModel(MuscleModel):
         return 1.0 - np.exp(-(1.0 - bound) * dt / TITIN_TRACKING_TIME_CONSTANT)
 
     # -- the implicit step ----------------------------------------------------------
-    def step(self, state, activation, length, dt):
+    def reference_step(self, state, activation, length, dt):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a_old, ce_old, rest_old, stretch_old, bound_old = state
@@ -235,7 +252,7 @@ class WindingFilamentModel(MuscleModel):
             drest = rate * (ce - rest)
         return np.stack([da, dce, drest, np.zeros_like(dce), dbound])
 
-    def outputs(self, state, length):
+    def reference_outputs(self, state, length):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
         a, ce, _rest, stretch, bound = state
@@ -271,6 +288,11 @@ class ExponentialWFM(WindingFilamentModel):
     def _titin_spring(self):
         return ExponentialTitinSpring(self.p["titin_exp_force_scale"], self.p["titin_exp_rate"])
 
+    def _spring_constants(self):
+        from wfm_core.kernels.wfm import EXPONENTIAL
+
+        return EXPONENTIAL, self.p["titin_exp_force_scale"], self.p["titin_exp_rate"]
+
 
 class LinearWFM(WindingFilamentModel):
     """WFM with titin F = K_ts x (Petak et al. 2013)."""
@@ -280,3 +302,8 @@ class LinearWFM(WindingFilamentModel):
 
     def _titin_spring(self):
         return LinearTitinSpring(self.p["titin_linear_stiffness"])
+
+    def _spring_constants(self):
+        from wfm_core.kernels.wfm import LINEAR
+
+        return LINEAR, self.p["titin_linear_stiffness"], 0.0

@@ -1,0 +1,155 @@
+"""Compiled (numba) per-muscle kernels of each model's real-time step and outputs.
+
+Why compiled: a numpy call costs about a microsecond whatever the array size, and one
+implicit step is some hundred array operations (bracket search and Newton iterations
+included), so for N up to a few thousand muscles the numpy step is overhead, not
+arithmetic (bench/bench_step.py measures both side by side). The kernels loop over the
+muscles in compiled code with one scalar monotone solve each.
+
+The numpy code in wfm_core.models (`reference_step`, `reference_outputs`) stays the
+readable definition of every model and the path for anything not time-critical;
+tests/test_kernels.py holds each kernel to its reference. WFM_KERNELS=numpy in the
+environment makes every model use the reference path.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from wfm_core.curves import ActiveForceLength
+
+# A series run is split across the CPU cores (the kernels release the GIL) only when
+# every thread gets at least this many muscles; below that, thread start-up dominates.
+MIN_MUSCLES_PER_THREAD = 32
+
+KERNELS_ENV = "WFM_KERNELS"
+
+
+def kernels_enabled() -> bool:
+    """True unless WFM_KERNELS=numpy; any value other than numpy/compiled is an error."""
+    choice = os.environ.get(KERNELS_ENV, "compiled")
+    if choice not in ("compiled", "numpy"):
+        raise ValueError(f"{KERNELS_ENV}={choice!r}: use 'compiled' or 'numpy'")
+    return choice == "compiled"
+
+
+def pack_parameters(names: Sequence[str], values: Mapping[str, float | np.ndarray]) -> np.ndarray:
+    """Parameters as a (M, len(names)) float array, one row per parameter column: M = 1
+    when every value is a scalar, else the number of muscles (a scalar is repeated down
+    its column). A muscle's values are contiguous, so each step reads one or two cache
+    lines of parameters, not one per parameter."""
+    columns = [np.atleast_1d(np.asarray(values[name], dtype=float)) for name in names]
+    width = max(col.size for col in columns)
+    for name, col in zip(names, columns):
+        if col.ndim != 1 or col.size not in (1, width):
+            raise ValueError(f"parameter {name}: {col.size} values where 1 or {width} (one per muscle) are expected")
+    packed = np.empty((width, len(names)))
+    for k, col in enumerate(columns):
+        packed[:, k] = col
+    return packed
+
+
+def active_fl_coefficients(fl: ActiveForceLength) -> np.ndarray:
+    """The active force-length curve as the kernels read it (kernels.curves)."""
+    return np.array([fl.half_width, *fl.corners, *fl.slope_changes], dtype=float)
+
+
+def make_series_runner(step_kernel: Callable, total_force_kernel: Callable) -> Callable:
+    """A compiled loop over time for one model: T - 1 steps from `state`, writing the
+    total force of every step into `force` (T, N). One call per series instead of one
+    per step saves the per-call overhead (microseconds) T times; and the model's
+    `total_force` kernel computes that one output, not all of them.
+
+    Call it only from a module-level compiled function: numba keys its on-disk cache of
+    a closure by the closure's contents, and a dispatcher's pickle differs per process,
+    so a closure called directly from Python would be compiled anew in every process."""
+    from wfm_core.kernels.jit import jit
+
+    @jit
+    def run(state, activation, length, dt, params, curve, flags, force):
+        current = state.copy()
+        following = np.empty_like(state)
+        total_force_kernel(current, length[0], params, curve, *flags, force[0])
+        for k in range(1, activation.shape[0]):
+            step_kernel(current, activation[k], length[k], dt, params, curve, *flags, following)
+            current, following = following, current
+            total_force_kernel(current, length[k], params, curve, *flags, force[k])
+
+    return run
+
+
+def _threads() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def _per_muscle(values, n: int) -> np.ndarray:
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(values, dtype=float), (n,)))
+
+
+class CompiledPath:
+    """A model's compiled `step` and `outputs`, bound to its packed parameters.
+
+    step_kernel(state, activation, length, dt, params, curve, *flags, out) and
+    outputs_kernel(state, length, params, curve, *flags, out) fill `out` in place;
+    params is `pack_parameters`' array, curve `active_fl_coefficients`'.
+    """
+
+    def __init__(self, step_kernel: Callable, outputs_kernel: Callable, series_runner: Callable,
+                 params: np.ndarray, curve: np.ndarray, n_outputs: int, flags: tuple[int, ...] = ()):
+        self._step, self._outputs, self._run = step_kernel, outputs_kernel, series_runner
+        self.params, self.curve, self.n_outputs, self.flags = params, curve, n_outputs, flags
+
+    def _check_width(self, n: int) -> None:
+        width = self.params.shape[0]
+        if width > 1 and n != width:
+            raise ValueError(f"{n} muscles, but per-muscle parameters have {width} values")
+
+    def step(self, state: np.ndarray, activation, length, dt: float) -> np.ndarray:
+        state = np.ascontiguousarray(state, dtype=float)
+        n = state.shape[1]
+        self._check_width(n)
+        out = np.empty_like(state)
+        self._step(state, _per_muscle(activation, n), _per_muscle(length, n), float(dt),
+                   self.params, self.curve, *self.flags, out)
+        return out
+
+    def total_force_series(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                           dt: float) -> np.ndarray:
+        """Total force [N], (T, N), of T - 1 steps from `state` through activation and
+        length (T, N); the muscles are shared out among the CPU cores."""
+        state = np.ascontiguousarray(state, dtype=float)
+        activation = np.ascontiguousarray(activation, dtype=float)
+        length = np.ascontiguousarray(length, dtype=float)
+        n = state.shape[1]
+        self._check_width(n)
+        force = np.empty(activation.shape)
+        threads = max(1, min(_threads(), n // MIN_MUSCLES_PER_THREAD))
+        bounds = np.linspace(0, n, threads + 1).round().astype(int)
+
+        def run(lo: int, hi: int) -> None:
+            # Column views, not copies: a copy would be made while holding the GIL.
+            params = self.params if self.params.shape[0] == 1 else self.params[lo:hi]
+            self._run(np.ascontiguousarray(state[:, lo:hi]), activation[:, lo:hi], length[:, lo:hi], float(dt),
+                      params, self.curve, self.flags, force[:, lo:hi])
+
+        if threads == 1:
+            run(0, n)
+        else:
+            with ThreadPoolExecutor(threads) as pool:
+                list(pool.map(run, bounds[:-1], bounds[1:]))
+        return force
+
+    def outputs(self, state: np.ndarray, length) -> np.ndarray:
+        """(n_outputs, *state.shape[1:]) forces [N]; the last axis is the muscle."""
+        state = np.asarray(state, dtype=float)
+        shape = state.shape[1:]
+        self._check_width(shape[-1])
+        flat = np.ascontiguousarray(state.reshape(state.shape[0], -1))
+        lengths = np.ascontiguousarray(np.broadcast_to(np.asarray(length, dtype=float), shape).reshape(-1))
+        out = np.empty((self.n_outputs, flat.shape[1]))
+        self._outputs(flat, lengths, self.params, self.curve, *self.flags, out)
+        return out.reshape((self.n_outputs, *shape))

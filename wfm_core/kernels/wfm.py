@@ -1,0 +1,179 @@
+"""Compiled per-muscle step and outputs of the winding filament model
+(wfm_core.models.wfm, which holds the derivation and the numpy reference).
+
+Parameters arrive as a (M, len(PARAMETERS)) array, M = 1 or N (one row per muscle);
+`spring` selects the titin law and `literal` the topology.
+"""
+
+from __future__ import annotations
+
+import math
+
+from wfm_core.kernels import make_series_runner
+from wfm_core.kernels.curves import (
+    active_force_length,
+    clip,
+    decay_factors,
+    exponential_force_length,
+    exponential_titin,
+    first_order_step,
+    linear_titin,
+    next_column,
+    rising_part_implicit,
+)
+from wfm_core.kernels.jit import jit
+from wfm_core.kernels.solver import monotone_solver
+
+PARAMETERS = (
+    "reference_length", "length_min", "length_max",
+    "activation_time_constant", "deactivation_time_constant",
+    "max_isometric_force", "optimal_fiber_length", "passive_strain_at_one_norm_force", "passive_shape",
+    "passive_denominator",
+    "f_ce_max", "titin_radius_ratio", "series_stiffness", "series_slack_length", "ce_damping",
+    "titin_release_time_constant", "titin_binding_activation", "titin_binding_time_constant",
+    "titin_tracking_time_constant", "spring_a", "spring_b",
+)
+(REF, L_MIN, L_MAX, TAU_ACT, TAU_DEACT, F_MAX, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, F_CE_MAX, RHO, K_SS, L_SS,
+ C_PD, TAU_RELEASE, BIND_ACT, TAU_BIND, TAU_TRACK, SPRING_A, SPRING_B) = range(len(PARAMETERS))
+EXPONENTIAL, LINEAR = 0, 1
+N_OUTPUTS = 9  # order of WindingFilamentModel.output_names
+
+
+@jit
+def titin_force(bound, stretch, spring, a, b):
+    """Bound titin's force [N] at `stretch` [m] and d/d(stretch): F = c (exp(k x) - 1)
+    (a = c, b = k) or F = K_ts x (a = K_ts)."""
+    if spring == EXPONENTIAL:
+        f, df = exponential_titin(stretch, a, b)
+    else:
+        f, df = linear_titin(stretch, a)
+    return bound * f, bound * df
+
+
+@jit
+def _parallel_residual(x, args):
+    bound, rest, rho, spring, sa, sb, fl_old, dfl_old, ce_old, l_opt, c_dt, a_f, k_ss, length, l_ss = args
+    f, df = titin_force(bound, rho * (x - rest), spring, sa, sb)
+    fl, dfl = rising_part_implicit(fl_old, dfl_old, (x - ce_old) / l_opt)
+    g = c_dt * (x - ce_old) + a_f * fl + f - k_ss * (length - x - l_ss)
+    return g, c_dt + a_f * dfl / l_opt + rho * df + k_ss
+
+
+@jit
+def _literal_residual(u, args):
+    bound, rest, rho, spring, sa, sb, fl_old, dfl_old, ce_old, l_opt, c_dt, a_f, k_ss, length, l_ss = args
+    f, df = titin_force(bound, u - rest, spring, sa, sb)
+    x_p = length - l_ss - (1.0 + rho) * f / k_ss
+    ce = ((1.0 + rho) * x_p - u) / rho
+    d_ce = -(1.0 + (1.0 + rho) ** 2 * df / k_ss) / rho
+    fl, dfl = rising_part_implicit(fl_old, dfl_old, (ce - ce_old) / l_opt)
+    g = rho * f - a_f * fl - c_dt * (ce - ce_old)
+    return g, rho * df - (a_f * dfl / l_opt + c_dt) * d_ce
+
+
+_solve_parallel = monotone_solver(_parallel_residual)
+_solve_literal = monotone_solver(_literal_residual)
+
+
+@jit
+def binding_target(a, binding_activation):
+    t = clip(a / binding_activation, 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
+@jit
+def step(state, activation, length, dt, p, fl, spring, literal, out):
+    m = p.shape[0]
+    c = m - 1
+    decay = decay_factors(p, (TAU_ACT, TAU_DEACT, TAU_BIND, TAU_RELEASE), dt)
+    for i in range(state.shape[1]):
+        c = next_column(c, m)
+        length_i = clip(length[i], p[c, L_MIN], p[c, L_MAX])
+        a_old, ce_old, rest_old, stretch_old, bound_old = (state[0, i], state[1, i], state[2, i], state[3, i],
+                                                           state[4, i])
+        l_opt, rho, k_ss, l_ss = p[c, L_OPT], p[c, RHO], p[c, K_SS], p[c, L_SS]
+        a = first_order_step(a_old, clip(activation[i], 0.0, 1.0), decay[0, c], decay[1, c])
+        fl_old, dfl_old = active_force_length(ce_old / l_opt, fl)
+        a_f = a * p[c, F_CE_MAX]
+        c_dt = p[c, C_PD] / dt
+        target = binding_target(a, p[c, BIND_ACT])
+        bound = first_order_step(bound_old, target, decay[2, c], decay[3, c])
+        track = 1.0 - math.exp(-(1.0 - bound) * dt / p[c, TAU_TRACK])
+        sa, sb = p[c, SPRING_A], p[c, SPRING_B]
+        if literal:
+            rest = rest_old + stretch_old * track
+            args = (bound, rest, rho, spring, sa, sb, fl_old, dfl_old, ce_old, l_opt, c_dt, a_f, k_ss, length_i, l_ss)
+            u = _solve_literal(args, rest_old + stretch_old, 1e-3 * l_opt, 1e-12 * l_opt)
+            f = titin_force(bound, u - rest, spring, sa, sb)[0]
+            out[1, i] = ((1.0 + rho) * (length_i - l_ss - (1.0 + rho) * f / k_ss) - u) / rho
+            out[3, i] = u - rest
+        else:
+            rest = rest_old + (ce_old - rest_old) * track
+            args = (bound, rest, rho, spring, sa, sb, fl_old, dfl_old, ce_old, l_opt, c_dt, a_f, k_ss, length_i, l_ss)
+            x = _solve_parallel(args, ce_old, 1e-3 * l_opt, 1e-12 * l_opt)
+            out[1, i] = x
+            out[3, i] = rho * (x - rest)
+        out[0, i] = a
+        out[2, i] = rest
+        out[4, i] = bound
+
+
+@jit
+def _passive(length_i, p, c):
+    """Parallel elastic force [N] at musculotendon length length_i [m]."""
+    strain = (length_i - p[c, L_SS]) / p[c, L_OPT] - 1.0
+    return p[c, F_MAX] * exponential_force_length(strain, p[c, PE_STRAIN], p[c, PE_SHAPE], p[c, PE_DENOM])[0]
+
+
+@jit
+def _series_and_titin(ce, stretch, bound, length_i, p, c, spring, literal):
+    """Series (pin) force and titin force [N]."""
+    titin = titin_force(bound, stretch, spring, p[c, SPRING_A], p[c, SPRING_B])[0]
+    if literal:
+        return (1.0 + p[c, RHO]) * titin, titin
+    return p[c, K_SS] * (length_i - ce - p[c, L_SS]), titin
+
+
+@jit
+def outputs(state, length, p, fl, spring, literal, out):
+    m = p.shape[0]
+    c = m - 1
+    for i in range(state.shape[1]):
+        c = next_column(c, m)
+        length_i = clip(length[i], p[c, L_MIN], p[c, L_MAX])
+        a, ce, stretch, bound = state[0, i], state[1, i], state[3, i], state[4, i]
+        active = a * p[c, F_CE_MAX] * active_force_length(ce / p[c, L_OPT], fl)[0]
+        passive = _passive(length_i, p, c)
+        series, titin = _series_and_titin(ce, stretch, bound, length_i, p, c, spring, literal)
+        ce_force = p[c, RHO] * titin if literal else series - titin
+        out[0, i] = series + passive
+        out[1, i] = titin
+        out[2, i] = titin
+        out[3, i] = 0.0
+        out[4, i] = ce_force
+        out[5, i] = active
+        out[6, i] = ce_force - active
+        out[7, i] = passive
+        out[8, i] = series
+
+
+@jit
+def total_force(state, length, p, fl, spring, literal, out):
+    """outputs' row 0 alone, into out (N,)."""
+    m = p.shape[0]
+    c = m - 1
+    for i in range(state.shape[1]):
+        c = next_column(c, m)
+        length_i = clip(length[i], p[c, L_MIN], p[c, L_MAX])
+        series = _series_and_titin(state[1, i], state[3, i], state[4, i], length_i, p, c, spring, literal)[0]
+        out[i] = series + _passive(length_i, p, c)
+
+
+_run = make_series_runner(step, total_force)
+
+
+@jit
+def run(state, activation, length, dt, p, fl, flags, force):
+    """The series runner, called through a module-level function so that numba can
+    cache it (see make_series_runner)."""
+    _run(state, activation, length, dt, p, fl, flags, force)
