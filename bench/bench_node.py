@@ -1,8 +1,11 @@
 """muscle_node through ROS 2, measured side by side in one run:
 
 1. activation-to-force latency: a controller publishes an activation value and waits for
-   the first state record that used it; the same round trip through a bare rclpy echo
-   node (`wfm_ros.echo_node`) is the floor. Median and p99, and the ratio.
+   its answer on `force`; the same round trip through a bare rclpy echo node
+   (`wfm_ros.echo_node`) is the floor. Median and p99, and the ratio. The muscle node
+   runs with step_on=input (each activation message is one step, answered at once); a
+   timer-stepped node (step_on=timer) is measured too, on the first state record that
+   used the activation, which waits for the next tick (half a period on average).
 2. achieved step rate and period jitter at 1 kHz for N muscles (aggregate `inputs` in at
    1 kHz, aggregate `states` out), from the records' stamps; the node's own step time
    (/diagnostics) and its peak resident memory (VmHWM).
@@ -25,6 +28,8 @@ import sys
 import tempfile
 import threading
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -46,8 +51,10 @@ from wfm_ros.muscle_node import QOS  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def start(module: str, params: dict | None = None) -> subprocess.Popen:
+def start(module: str, params: dict | None = None, namespace: str | None = None) -> subprocess.Popen:
     args = [sys.executable, "-m", module, "--ros-args"]
+    if namespace:
+        args += ["-r", f"__ns:=/{namespace}"]
     if params:
         f = tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False)
         lines = ["/**:", "  ros__parameters:"]
@@ -100,37 +107,70 @@ class Probe:
         self.node.destroy_node()
 
 
-def latency(probe: Probe, response_topic: str, decode, samples: int) -> np.ndarray:
-    """Round-trip times [s] from publishing `activation` to a response carrying it."""
-    pub = probe.node.create_publisher(Float64, "activation", QOS)
+@dataclass
+class Target:
+    """A node under test, in its own namespace: where to send an activation, where its
+    answer comes, and how to tell the answer."""
+
+    name: str
+    namespace: str
+    response_topic: str
+    answers: Callable[[object, float], bool]
+
+
+def latency(probe: Probe, targets: list[Target], samples: int) -> dict[str, np.ndarray]:
+    """Round-trip times [s] from publishing an activation to each target's answer.
+    Samples alternate between the targets (order reversed every other round), so a slow
+    spell of this shared machine lands on all of them alike."""
     got = threading.Event()
     expected = [None]
+    pubs, subs = [], []
+    for target in targets:
+        pubs.append(probe.node.create_publisher(Float64, f"/{target.namespace}/activation", QOS))
+        msg_type = PointCloud2 if target.response_topic == "state" else Float64
 
-    def on_response(msg):
-        if decode(msg) == expected[0]:
-            got.set()
+        def on_response(msg, answers=target.answers):
+            if answers(msg, expected[0]):
+                got.set()
 
-    msg_type = PointCloud2 if response_topic == "state" else Float64
-    sub = probe.node.create_subscription(msg_type, response_topic, on_response, QOS)
-    wait(lambda: pub.get_subscription_count() > 0 and probe.node.count_publishers(response_topic) > 0, 30, "node")
-    times = []
+        subs.append(probe.node.create_subscription(msg_type, f"/{target.namespace}/{target.response_topic}",
+                                                   on_response, QOS))
+    for pub, target in zip(pubs, targets):
+        wait(lambda pub=pub, target=target: pub.get_subscription_count() > 0 and probe.node.count_publishers(
+            f"/{target.namespace}/{target.response_topic}") > 0, 30, target.name)
+    times: dict[str, list[float]] = {target.name: [] for target in targets}
+    rng = np.random.default_rng(0)
     for k in range(samples + 20):
-        expected[0] = (k % 997 + 1) / 1000.0  # distinct activations in (0, 1]
-        got.clear()
-        t0 = time.perf_counter()
-        pub.publish(Float64(data=expected[0]))
-        if not got.wait(2.0):
-            raise RuntimeError(f"no response on {response_topic}")
-        if k >= 20:  # warm-up excluded
-            times.append(time.perf_counter() - t0)
-        time.sleep(0.002 + 0.001 * np.random.default_rng(k).random())  # de-phase from the node's timer
-    probe.node.destroy_publisher(pub)
-    probe.node.destroy_subscription(sub)
-    return np.asarray(times)
+        order = list(zip(pubs, targets))
+        for pub, target in order if k % 2 == 0 else order[::-1]:
+            expected[0] = (k % 997 + 1) / 1000.0  # distinct activations in (0, 1]
+            got.clear()
+            t0 = time.perf_counter()
+            pub.publish(Float64(data=expected[0]))
+            if not got.wait(2.0):
+                raise RuntimeError(f"no answer from {target.name}")
+            if k >= 20:  # warm-up excluded
+                times[target.name].append(time.perf_counter() - t0)
+            time.sleep(0.002 + 0.001 * rng.random())  # de-phase from a node's timer
+    for pub in pubs:
+        probe.node.destroy_publisher(pub)
+    for sub in subs:
+        probe.node.destroy_subscription(sub)
+    return {name: np.asarray(v) for name, v in times.items()}
 
 
-def state_activation(msg) -> float:
-    return float(decode_record(msg)["activation"][0])
+def carries(msg, activation) -> bool:
+    """A state record that used this activation (a timer-stepped node's answer)."""
+    return float(decode_record(msg)["activation"][0]) == activation
+
+
+def echoes(msg, activation) -> bool:
+    return msg.data == activation
+
+
+def any_message(msg, activation) -> bool:
+    """An input-stepped node publishes nothing but answers: the first force is the one."""
+    return True
 
 
 def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
@@ -199,17 +239,25 @@ def main() -> None:
     probe = Probe(context)
     results = []
     try:
-        echo = start("wfm_ros.echo_node")
+        # The echo and the input-stepped muscle node are idle between samples, so they
+        # run side by side; the timer-stepped node ticks at 1 kHz and would load the
+        # machine under the others, so it is measured alone, after them.
+        echo = start("wfm_ros.echo_node", namespace="echo")
+        muscle = start("wfm_ros.muscle_node", {"aggregate_topics": False, "step_on": "input"}, namespace="muscle")
         try:
-            floor = latency(probe, "force", lambda m: m.data, args.samples)
+            side_by_side = latency(probe, [Target("echo_node", "echo", "force", echoes),
+                                           Target("muscle_node (step_on=input)", "muscle", "force", any_message)],
+                                   args.samples)
         finally:
             stop(echo)
-        muscle = start("wfm_ros.muscle_node", {"aggregate_topics": False})
-        try:
-            through = latency(probe, "state", state_activation, args.samples)
-        finally:
             stop(muscle)
-        for name, t in (("echo_node", floor), ("muscle_node", through)):
+        timed = start("wfm_ros.muscle_node", {"aggregate_topics": False, "step_on": "timer"}, namespace="timed")
+        try:
+            alone = latency(probe, [Target("muscle_node (step_on=timer)", "timed", "state", carries)], args.samples)
+        finally:
+            stop(timed)
+        floor = side_by_side["echo_node"]
+        for name, t in {**side_by_side, **alone}.items():
             results.append({"figure": "activation_to_force_latency", "node": name,
                             "median_ms": float(np.median(t)) * 1e3, "p99_ms": float(np.percentile(t, 99)) * 1e3,
                             "ratio_to_echo": float(np.median(t) / np.median(floor))})

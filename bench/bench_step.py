@@ -106,7 +106,9 @@ def opensim_entry(n: int) -> Entry:
     state.setTime(0.0)
     manager.initialize(state)
 
-    def step(k):
+    keep_alive = (model, controller, state)  # the Manager holds raw pointers into these
+
+    def step(k, _owned=keep_alive):
         manager.integrate((k + 1) * DT)
 
     return Entry("OpenSim Millard2012", n, step)

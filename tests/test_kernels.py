@@ -125,3 +125,22 @@ def test_series_runner_matches_step_by_step(kind, topology):
     series = simulate_total_force(model, time, activation, length)
     np.testing.assert_allclose(series, stepped, rtol=1e-12, atol=1e-12)
     assert np.ptp(series[:, 0]) > 0.01 * f_max[0]  # the run does exercise the muscle
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    ({"activation": np.nan}, "activation contains NaN or inf"),
+    ({"length": np.inf}, "length contains NaN or inf"),
+    ({"activation": 1.5}, r"activation must lie in \[0, 1\]"),
+    ({"activation": -0.1}, r"activation must lie in \[0, 1\]"),
+    ({"length": 0.0}, r"length must be positive \[m\]"),
+])
+def test_the_driver_refuses_bad_inputs_with_their_reason(cat_params, change, message):
+    """Both driver entry points (all states, force only) check the series the same way."""
+    model = make_model("hill", cat_params)
+    time = np.arange(5) * 1e-3
+    inputs = {"activation": np.full((5, 3), 0.5), "length": np.full((5, 3), 0.07)}
+    for name, value in change.items():
+        inputs[name][3, 1] = value
+    for run in (simulate, simulate_total_force):
+        with pytest.raises(ValueError, match=message):
+            run(model, time, inputs["activation"], inputs["length"])

@@ -153,6 +153,41 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
     np.testing.assert_array_equal(np.asarray(ctl.forces), rec["force"])
 
 
+def test_input_triggered_stepping_steps_once_per_activation_message():
+    """step_on=input: each activation message is one step of 1/rate_hz s, answered at once;
+    nothing steps between messages; the forces are the driver's on the same inputs."""
+    ref = load_parameter_set(FITTED).si("reference_length")
+    activation = np.concatenate([np.zeros(5), np.linspace(0.1, 1.0, 40), np.ones(55)])
+    with ros_context() as ctx:
+        node = _node(ctx, step_on="input")
+        ctl = Controller(ctx)
+        with spinning(ctx, node, ctl.node):
+            ctl.wait_connected()
+            for k, a in enumerate(activation):
+                ctl.send(activation=a)
+                wait_until(lambda k=k: len(ctl.forces) > k and len(ctl.records) > k, what=f"the answer to {k}")
+            idle = len(ctl.records)
+            stop = threading.Event()
+            stop.wait(0.05)  # 50 timer periods at 1 kHz: an input-stepped node publishes nothing
+            assert len(ctl.records) == idle == len(activation) == node._stats.total_steps
+    rec = {k: np.concatenate([r[k] for _, r in ctl.records]) for k in ctl.records[0][1]}
+    np.testing.assert_array_equal(rec["activation"], activation)
+    expected = _driver_forces(np.concatenate([[0.0], activation]), np.full(activation.size + 1, ref), 1e-3)
+    np.testing.assert_allclose(rec["force"], expected["total_force"][1:, 0], rtol=0, atol=FORCE_TOLERANCE_N)
+    np.testing.assert_array_equal(np.asarray(ctl.forces), rec["force"])
+    assert rec["force"][-1] > rec["force"][0] + 2.0  # it did activate: not a comparison of resting forces
+
+
+@pytest.mark.parametrize(("overrides", "message"), [
+    ({"step_on": "clock"}, "step_on: 'clock' is not one of timer, input"),
+    ({"step_on": "input", "use_sim_time": True}, "real-time mode"),
+    ({"step_on": "input", "muscles": ["a", "b"], "aggregate_topics": False}, "set aggregate_topics to true"),
+])
+def test_bad_stepping_settings_refuse_to_start(overrides, message):
+    with ros_context() as ctx, pytest.raises(rclpy.exceptions.ParameterException, match=message):
+        _node(ctx, **overrides)
+
+
 def test_parameter_file_configures_the_node(tmp_path):
     yaml_file = tmp_path / "muscle.yaml"
     yaml_file.write_text(

@@ -56,14 +56,17 @@ def _check_inputs(time: np.ndarray, activation: np.ndarray, length: np.ndarray) 
         raise ValueError("time must be uniformly spaced and increasing [s]")
     if activation.shape != length.shape or activation.shape[0] != time.size:
         raise ValueError("activation and length must both be (T,) or (T, N) with T = len(time)")
+    # Two reductions per array settle the common case (a sweep's inputs are 9 million
+    # values): min and max are NaN if any value is, so every bad case fails these tests.
+    a_lo, a_hi, l_lo, l_hi = activation.min(), activation.max(), length.min(), length.max()
+    if 0.0 <= a_lo and a_hi <= 1.0 and l_lo > 0.0 and np.isfinite(l_hi):
+        return dt
     for name, arr in (("activation", activation), ("length", length)):
         if not np.isfinite(arr).all():
             raise ValueError(f"{name} contains NaN or inf")
-    if (activation < 0).any() or (activation > 1).any():
+    if not (0.0 <= a_lo and a_hi <= 1.0):
         raise ValueError("activation must lie in [0, 1]")
-    if (length <= 0).any():
-        raise ValueError("length must be positive [m]")
-    return dt
+    raise ValueError("length must be positive [m]")
 
 
 def simulate(model: MuscleModel, time: np.ndarray, activation: np.ndarray, length: np.ndarray) -> Simulation:

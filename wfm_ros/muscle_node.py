@@ -12,10 +12,15 @@ or thousands of muscles, where scalar topics at 1 kHz do not scale):
   in   inputs        std_msgs/Float64MultiArray, 2 x N: row 0 activation [1], row 1 length [m]
   out  states        sensor_msgs/PointCloud2, N-row muscle-state record
 
-Stepping: a steady timer at `rate_hz` (real time, one implicit step of 1/rate_hz s per
-tick), or, with `use_sim_time`, on every /clock message: the model is stepped from the
-last clock time to the new one in steps of 1/rate_hz s, so a replay that drives /clock
-gives the same numbers every time.
+Stepping (`step_on`, real time):
+  timer  a steady timer at `rate_hz`, one implicit step of 1/rate_hz s per tick (default);
+  input  the controller's messages are the clock: each `inputs` message (and, for one
+         muscle, each `activation` message) advances the model by 1/rate_hz s and the
+         forces go out at once, `force` first. A controller loop gets the force of the
+         activation it just sent after one round trip, not up to a timer period later.
+With `use_sim_time`, the node steps on every /clock message instead: the model is
+stepped from the last clock time to the new one in steps of 1/rate_hz s, so a replay
+that drives /clock gives the same numbers every time.
 
 Services: `~/reset` (std_srvs/Trigger) to the equilibrium under the inputs held (at
 start: activation 0, length = reference_length), and in sim-time mode the next /clock
@@ -66,6 +71,7 @@ from wfm_ros.paths import resolve_config
 DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
+STEP_MODES = ("timer", "input")
 MAX_CATCH_UP_S = 10.0  # a /clock jump longer than this re-bases model time instead of stepping through it
 
 
@@ -180,6 +186,9 @@ class MuscleNode(Node):
             **ro))
         self.declare_parameter("rate_hz", 1000.0, _descriptor(
             "step rate [Hz]; each step advances the model by 1/rate_hz s", lower=1.0, upper=100000.0, **ro))
+        self.declare_parameter("step_on", "timer", _descriptor(
+            "real-time stepping: 'timer' (every 1/rate_hz s) or 'input' (one step per inputs message, "
+            "or per activation message for one muscle)", **ro))
         self.declare_parameter("per_muscle_topics", True, _descriptor(
             "publish and subscribe the scalar per-muscle topics", **ro))
         self.declare_parameter("aggregate_topics", True, _descriptor(
@@ -188,11 +197,21 @@ class MuscleNode(Node):
             "an input older than this [s] is reported stale (its last value is kept)", lower=1e-3, upper=3600.0))
         self.declare_parameter("diagnostics_period_s", 1.0, _descriptor(
             "period of /diagnostics messages [s] (wall time)", lower=0.01, upper=3600.0, **ro))
+        step_on = self.get_parameter("step_on").value
+        if step_on not in STEP_MODES:
+            raise ParameterException(f"step_on: {step_on!r} is not one of {', '.join(STEP_MODES)}", step_on)
         names = string_list_parameter(self, "muscles")
         if len(set(names)) != len(names) or any(not n for n in names):
             raise ParameterException("muscles: names must be distinct and non-empty", names)
         self._muscle_names = names or ["muscle"]
         self._prefixes = [f"{n}/" for n in names] if names else [""]
+        self._step_on_input = step_on == "input"
+        if self._step_on_input and self.get_parameter("use_sim_time").value:
+            raise ParameterException("step_on: 'input' is a real-time mode; with use_sim_time the node "
+                                     "follows /clock or the stamped inputs", step_on)
+        if self._step_on_input and len(self._muscle_names) > 1 and not self.get_parameter("aggregate_topics").value:
+            raise ParameterException("step_on: 'input' with several muscles steps on the aggregate `inputs` "
+                                     "topic; set aggregate_topics to true", step_on)
 
     def _load_parameter_set(self) -> ParameterSet:
         kind = self.get_parameter("model").value
@@ -231,7 +250,7 @@ class MuscleNode(Node):
         if self.get_parameter("per_muscle_topics").value:
             for i, prefix in enumerate(self._prefixes):
                 self._scalar_pubs.append({col: self.create_publisher(Float64, prefix + col, QOS)
-                                          for col in FORCE_OUTPUTS})
+                                          for col in sorted(FORCE_OUTPUTS, key=lambda c: c != "force")})
                 self._state_pubs.append(self.create_publisher(PointCloud2, prefix + "state", QOS))
                 self._state_msgs.append(new_state_record(f"{frame}/{self._muscle_names[i]}"))
                 for q in ("activation", "length"):
@@ -250,13 +269,17 @@ class MuscleNode(Node):
         self.create_timer(self.get_parameter("diagnostics_period_s").value, self._publish_diagnostics, clock=steady)
         if self._sim_time:
             self._clock_sub = self.create_subscription(ClockMsg, "/clock", self._on_clock, QOS)
-        else:
+        elif not self._step_on_input:
             self.create_timer(self._dt, self._on_tick, clock=steady)
 
     # ---- inputs ------------------------------------------------------------------------
     def _scalar_callback(self, quantity: str, index: int):
+        steps = self._step_on_input and quantity == "activation" and self._n == 1
+
         def callback(msg: Float64) -> None:
             self._offer(quantity, msg.data, index)
+            if steps:
+                self._on_tick()
         return callback
 
     def _on_inputs(self, msg: Float64MultiArray) -> None:
@@ -269,6 +292,8 @@ class MuscleNode(Node):
             return
         self._offer("activation", data[:self._n], slice(None))
         self._offer("length", data[self._n:], slice(None))
+        if self._step_on_input:
+            self._on_tick()
 
     def _on_stamped_inputs(self, msg: PointCloud2) -> None:
         """A replay's sample: the inputs from its stamp on. In sim-time mode this message,
@@ -377,7 +402,7 @@ class MuscleNode(Node):
     def _publish(self, stamp) -> None:
         cols = self._columns()
         for i, pubs in enumerate(self._scalar_pubs):
-            for col, pub in pubs.items():
+            for col, pub in pubs.items():  # `force` first: what a controller waits for
                 pub.publish(Float64(data=float(cols[col][i])))
             row = {k: v[i:i + 1] for k, v in cols.items()}
             self._state_pubs[i].publish(fill_state_record(self._state_msgs[i], stamp, row))

@@ -9,6 +9,7 @@ muscle_node:
     topology: ""                                                 # "" = the set's options.wfm_topology
     muscles: [soleus]                                            # topics under each name: soleus/activation ...
     rate_hz: 1000.0                                              # Hz
+    step_on: timer                                               # timer, or input (one step per inputs message)
     per_muscle_topics: true
     aggregate_topics: true                                       # inputs / inputs_stamped in, states out
     input_timeout_s: 0.5                                         # s

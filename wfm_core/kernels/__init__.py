@@ -58,7 +58,8 @@ def active_fl_coefficients(fl: ActiveForceLength) -> np.ndarray:
     return np.array([fl.half_width, *fl.corners, *fl.slope_changes], dtype=float)
 
 
-def make_series_runner(step_kernel: Callable, total_force_kernel: Callable) -> Callable:
+def make_series_runner(step_kernel: Callable, total_force_kernel: Callable, decay_rows: tuple[int, ...]
+                       ) -> Callable:
     """A compiled loop over time for one model: T - 1 steps from `state`, writing the
     total force of every step into `force` (T, N). One call per series instead of one
     per step saves the per-call overhead (microseconds) T times; and the model's
@@ -67,15 +68,17 @@ def make_series_runner(step_kernel: Callable, total_force_kernel: Callable) -> C
     Call it only from a module-level compiled function: numba keys its on-disk cache of
     a closure by the closure's contents, and a dispatcher's pickle differs per process,
     so a closure called directly from Python would be compiled anew in every process."""
+    from wfm_core.kernels.curves import decay_factors
     from wfm_core.kernels.jit import jit
 
     @jit
     def run(state, activation, length, dt, params, curve, flags, force):
         current = state.copy()
         following = np.empty_like(state)
+        decay = decay_factors(params, decay_rows, dt)
         total_force_kernel(current, length[0], params, curve, *flags, force[0])
         for k in range(1, activation.shape[0]):
-            step_kernel(current, activation[k], length[k], dt, params, curve, *flags, following)
+            step_kernel(current, activation[k], length[k], dt, params, curve, decay, *flags, following)
             current, following = following, current
             total_force_kernel(current, length[k], params, curve, *flags, force[k])
 
@@ -87,21 +90,39 @@ def _threads() -> int:
 
 
 def _per_muscle(values, n: int) -> np.ndarray:
+    """values as a contiguous float64 (n,) array; the common case (already one) costs a
+    few attribute checks, where broadcasting would cost microseconds at every step."""
+    if type(values) is np.ndarray and values.shape == (n,) and values.dtype == np.float64 \
+            and values.flags.c_contiguous:
+        return values
+    if np.ndim(values) == 0:
+        return np.full(n, float(values))
     return np.ascontiguousarray(np.broadcast_to(np.asarray(values, dtype=float), (n,)))
 
 
 class CompiledPath:
     """A model's compiled `step` and `outputs`, bound to its packed parameters.
 
-    step_kernel(state, activation, length, dt, params, curve, *flags, out) and
-    outputs_kernel(state, length, params, curve, *flags, out) fill `out` in place;
-    params is `pack_parameters`' array, curve `active_fl_coefficients`'.
+    `kernel` is the model's kernel module: step(state, activation, length, dt, params,
+    curve, decay, *flags, out), outputs(state, length, params, curve, *flags, out) and
+    run(...) (`make_series_runner`), filling `out` in place; params is
+    `pack_parameters`' array for kernel.PARAMETERS, curve `active_fl_coefficients`',
+    decay the exp(-dt / tau) of kernel.DECAY_ROWS, cached per dt.
     """
 
-    def __init__(self, step_kernel: Callable, outputs_kernel: Callable, series_runner: Callable,
-                 params: np.ndarray, curve: np.ndarray, n_outputs: int, flags: tuple[int, ...] = ()):
-        self._step, self._outputs, self._run = step_kernel, outputs_kernel, series_runner
+    def __init__(self, kernel, params: np.ndarray, curve: np.ndarray, n_outputs: int,
+                 flags: tuple[int, ...] = ()):
+        self._step, self._outputs, self._run = kernel.step, kernel.outputs, kernel.run
+        self._decay_rows = kernel.DECAY_ROWS
+        self._decay_dt, self._decay = None, None
         self.params, self.curve, self.n_outputs, self.flags = params, curve, n_outputs, flags
+
+    def _decay_for(self, dt: float) -> np.ndarray:
+        if dt != self._decay_dt:
+            from wfm_core.kernels.curves import decay_factors
+
+            self._decay, self._decay_dt = decay_factors(self.params, self._decay_rows, dt), dt
+        return self._decay
 
     def _check_width(self, n: int) -> None:
         width = self.params.shape[0]
@@ -109,12 +130,14 @@ class CompiledPath:
             raise ValueError(f"{n} muscles, but per-muscle parameters have {width} values")
 
     def step(self, state: np.ndarray, activation, length, dt: float) -> np.ndarray:
-        state = np.ascontiguousarray(state, dtype=float)
+        if not (type(state) is np.ndarray and state.dtype == np.float64 and state.flags.c_contiguous):
+            state = np.ascontiguousarray(state, dtype=float)
         n = state.shape[1]
         self._check_width(n)
         out = np.empty_like(state)
-        self._step(state, _per_muscle(activation, n), _per_muscle(length, n), float(dt),
-                   self.params, self.curve, *self.flags, out)
+        dt = float(dt)
+        self._step(state, _per_muscle(activation, n), _per_muscle(length, n), dt,
+                   self.params, self.curve, self._decay_for(dt), *self.flags, out)
         return out
 
     def total_force_series(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
@@ -146,8 +169,14 @@ class CompiledPath:
     def outputs(self, state: np.ndarray, length) -> np.ndarray:
         """(n_outputs, *state.shape[1:]) forces [N]; the last axis is the muscle."""
         state = np.asarray(state, dtype=float)
+        if state.ndim == 2 and state.flags.c_contiguous:  # the real-time case: one row per state
+            n = state.shape[1]
+            self._check_width(n)
+            out = np.empty((self.n_outputs, n))
+            self._outputs(state, _per_muscle(length, n), self.params, self.curve, *self.flags, out)
+            return out
         shape = state.shape[1:]
-        self._check_width(shape[-1])
+        self._check_width(shape[-1] if shape else 1)
         flat = np.ascontiguousarray(state.reshape(state.shape[0], -1))
         lengths = np.ascontiguousarray(np.broadcast_to(np.asarray(length, dtype=float), shape).reshape(-1))
         out = np.empty((self.n_outputs, flat.shape[1]))

@@ -7,7 +7,6 @@ from wfm_core.kernels import make_series_runner
 from wfm_core.kernels.curves import (
     active_force_length,
     clip,
-    decay_factors,
     exponential_force_length,
     first_order_step,
     force_velocity,
@@ -27,6 +26,8 @@ PARAMETERS = (
 )
 (L_MIN, L_MAX, TAU_ACT, TAU_DEACT, F_MAX, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, FV_CURV, FV_ECC, V_SCALE, BETA,
  THICK, MIN_FIBRE, T_SLACK, T_STRAIN) = range(len(PARAMETERS))
+# Time constants whose exp(-dt / tau) a step needs (kernels.curves.decay_factors).
+DECAY_ROWS = (TAU_ACT, TAU_DEACT)
 N_OUTPUTS = 7  # order of HillModel.output_names
 
 
@@ -49,10 +50,10 @@ _solve = monotone_solver(_residual)
 
 
 @jit
-def step(state, activation, length, dt, p, fl, out):
+def step(state, activation, length, dt, p, fl, decay, out):
+    """decay: decay_factors(p, DECAY_ROWS, dt)."""
     m = p.shape[0]
     c = m - 1
-    decay = decay_factors(p, (TAU_ACT, TAU_DEACT), dt)
     for i in range(state.shape[1]):
         c = next_column(c, m)
         length_i = clip(length[i], p[c, L_MIN], p[c, L_MAX])
@@ -110,7 +111,7 @@ def total_force(state, length, p, fl, out):
         out[i] = _tendon(clip(length[i], p[c, L_MIN], p[c, L_MAX]), state[1, i], p, c)
 
 
-_run = make_series_runner(step, total_force)
+_run = make_series_runner(step, total_force, DECAY_ROWS)
 
 
 @jit

@@ -17,7 +17,6 @@ from wfm_core.kernels import make_series_runner
 from wfm_core.kernels.curves import (
     active_force_length,
     clip,
-    decay_factors,
     exponential_force_length,
     first_order_step,
     force_velocity,
@@ -42,6 +41,8 @@ PARAMETERS = (
 (L_MIN, L_MAX, TAU_ACT, TAU_DEACT, F_MAX, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, FV_CURV, FV_ECC, V_SCALE,
  THICK, MIN_FIBRE, T_SLACK, T_STRAIN, N_SLACK, N_STRAIN, N_SHAPE, N_DENOM, N_DAMPING, N_ONSET, N_WIDTH,
  M_MYOSIN, M_TITIN, K_Z, Z_LINE) = range(len(PARAMETERS))
+# Time constants whose exp(-dt / tau) a step needs (kernels.curves.decay_factors).
+DECAY_ROWS = (TAU_ACT, TAU_DEACT)
 N_OUTPUTS = 9  # order of SeriesTitinModel.output_names
 
 
@@ -153,10 +154,10 @@ def _newton_2d(p, c, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, c
 
 
 @jit
-def step(state, activation, length, dt, p, fl, out):
+def step(state, activation, length, dt, p, fl, decay, out):
+    """decay: decay_factors(p, DECAY_ROWS, dt)."""
     m = p.shape[0]
     c = m - 1
-    decay = decay_factors(p, (TAU_ACT, TAU_DEACT), dt)
     for i in range(state.shape[1]):
         c = next_column(c, m)
         length_i = clip(length[i], p[c, L_MIN], p[c, L_MAX])
@@ -220,7 +221,7 @@ def total_force(state, length, p, fl, out):
         out[i] = _tendon(clip(length[i], p[c, L_MIN], p[c, L_MAX]), state[1, i], p, c)
 
 
-_run = make_series_runner(step, total_force)
+_run = make_series_runner(step, total_force, DECAY_ROWS)
 
 
 @jit

@@ -13,7 +13,6 @@ from wfm_core.kernels import make_series_runner
 from wfm_core.kernels.curves import (
     active_force_length,
     clip,
-    decay_factors,
     exponential_force_length,
     exponential_titin,
     first_order_step,
@@ -35,6 +34,8 @@ PARAMETERS = (
 )
 (REF, L_MIN, L_MAX, TAU_ACT, TAU_DEACT, F_MAX, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, F_CE_MAX, RHO, K_SS, L_SS,
  C_PD, TAU_RELEASE, BIND_ACT, TAU_BIND, TAU_TRACK, SPRING_A, SPRING_B) = range(len(PARAMETERS))
+# Time constants whose exp(-dt / tau) a step needs (kernels.curves.decay_factors).
+DECAY_ROWS = (TAU_ACT, TAU_DEACT, TAU_BIND, TAU_RELEASE)
 EXPONENTIAL, LINEAR = 0, 1
 N_OUTPUTS = 9  # order of WindingFilamentModel.output_names
 
@@ -82,10 +83,10 @@ def binding_target(a, binding_activation):
 
 
 @jit
-def step(state, activation, length, dt, p, fl, spring, literal, out):
+def step(state, activation, length, dt, p, fl, decay, spring, literal, out):
+    """decay: decay_factors(p, DECAY_ROWS, dt)."""
     m = p.shape[0]
     c = m - 1
-    decay = decay_factors(p, (TAU_ACT, TAU_DEACT, TAU_BIND, TAU_RELEASE), dt)
     for i in range(state.shape[1]):
         c = next_column(c, m)
         length_i = clip(length[i], p[c, L_MIN], p[c, L_MAX])
@@ -169,7 +170,7 @@ def total_force(state, length, p, fl, spring, literal, out):
         out[i] = series + _passive(length_i, p, c)
 
 
-_run = make_series_runner(step, total_force)
+_run = make_series_runner(step, total_force, DECAY_ROWS)
 
 
 @jit

@@ -53,8 +53,8 @@ class HillModel(MuscleModel):
         from wfm_core.kernels import hill as kernel
 
         values = self._kernel_values(velocity_scale=self.v_scale, **self.mt.kernel_values())
-        return CompiledPath(kernel.step, kernel.outputs, kernel.run, pack_parameters(kernel.PARAMETERS, values),
-                            active_fl_coefficients(self.fl), len(self.output_names))
+        return CompiledPath(kernel, pack_parameters(kernel.PARAMETERS, values), active_fl_coefficients(self.fl),
+                            len(self.output_names))
 
     def fibre_to_tendon(self, state):
         """Factor from fibre force to tendon force at equilibrium: cos(alpha)."""

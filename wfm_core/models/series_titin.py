@@ -80,8 +80,8 @@ class SeriesTitinModel(MuscleModel):
         values = self._kernel_values(velocity_scale=self.v_scale, zline_length=self.zline,
                                      titin_denominator=np.expm1(self.p["titin_shape"]),
                                      **self.mt.kernel_values())
-        return CompiledPath(kernel.step, kernel.outputs, kernel.run, pack_parameters(kernel.PARAMETERS, values),
-                            active_fl_coefficients(self.fl), len(self.output_names))
+        return CompiledPath(kernel, pack_parameters(kernel.PARAMETERS, values), active_fl_coefficients(self.fl),
+                            len(self.output_names))
 
     def fibre_to_tendon(self, state):
         """Factor from fibre force to tendon force at equilibrium: 1 / cos(alpha), because

@@ -117,9 +117,8 @@ class WindingFilamentModel(MuscleModel):
             f_ce_max=self.f_ce_max, titin_binding_activation=TITIN_BINDING_ACTIVATION,
             titin_binding_time_constant=TITIN_BINDING_TIME_CONSTANT,
             titin_tracking_time_constant=TITIN_TRACKING_TIME_CONSTANT, spring_a=spring_a, spring_b=spring_b)
-        return CompiledPath(kernel.step, kernel.outputs, kernel.run, pack_parameters(kernel.PARAMETERS, values),
-                            active_fl_coefficients(self.fl), len(self.output_names),
-                            (spring, int(self.topology == "literal")))
+        return CompiledPath(kernel, pack_parameters(kernel.PARAMETERS, values), active_fl_coefficients(self.fl),
+                            len(self.output_names), (spring, int(self.topology == "literal")))
 
     def _build(self) -> None:
         p = self.p
