@@ -23,6 +23,7 @@ import json
 import os
 import platform
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -45,7 +46,7 @@ from rclpy.node import Node  # noqa: E402
 from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 
-from wfm_core.records import decode_record, stamp_seconds  # noqa: E402
+from wfm_core.records import decode_record  # noqa: E402
 from wfm_ros.muscle_node import QOS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -179,10 +180,12 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
     try:
         stamps, arrivals, diags = [], [], []
         inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
+        # Raw: only the stamp is needed, and deserialising 40 kB records at 1 kHz in the
+        # probe would take CPU the node under test shares.
         sub = probe.node.create_subscription(
             PointCloud2, "states",
-            lambda m: (stamps.append(stamp_seconds(m.header.stamp)),
-                       arrivals.append(time.perf_counter())), QOS)
+            lambda raw: (stamps.append(cdr_header_stamp(raw)), arrivals.append(time.perf_counter())), QOS,
+            raw=True)
         dsub = probe.node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
         wait(lambda: inputs.get_subscription_count() > 0 and len(stamps) > 100, 60, f"node with {n} muscles")
         ref = 0.0733
@@ -220,6 +223,13 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
         stop(proc)
 
 
+def cdr_header_stamp(raw: bytes) -> float:
+    """header.stamp [s] of a serialised message that starts with a std_msgs/Header: after
+    the 4-byte CDR encapsulation, int32 sec and uint32 nanosec (little-endian here)."""
+    sec, nanosec = struct.unpack_from("<iI", raw, 4)
+    return sec + nanosec * 1e-9
+
+
 def as_float64_array(x: np.ndarray):
     import array
 
@@ -233,6 +243,7 @@ def main() -> None:
     parser.add_argument("--samples", type=int, default=300, help="latency round trips per node")
     parser.add_argument("--sizes", type=int, nargs="+", default=[1, 100, 1000])
     parser.add_argument("--seconds", type=float, default=5.0, help="rate/jitter window per size [s]")
+    parser.add_argument("--repeats", type=int, default=3, help="rate/jitter runs per size")
     args = parser.parse_args()
     context = Context()
     rclpy.init(context=context)
@@ -261,8 +272,20 @@ def main() -> None:
             results.append({"figure": "activation_to_force_latency", "node": name,
                             "median_ms": float(np.median(t)) * 1e3, "p99_ms": float(np.percentile(t, 99)) * 1e3,
                             "ratio_to_echo": float(np.median(t) / np.median(floor))})
+        # Each size several times, sizes interleaved: a run on this shared machine varies
+        # (p99 jitter by up to 2x from run to run), so the table gives the median run and
+        # the worst.
+        for repeat in range(args.repeats):
+            for n in args.sizes:
+                results.append({"figure": "rate_at_1khz_run", "muscles": n, "repeat": repeat,
+                                **rate_and_jitter(probe, n, args.seconds)})
         for n in args.sizes:
-            results.append({"figure": "rate_at_1khz", "muscles": n, **rate_and_jitter(probe, n, args.seconds)})
+            runs = [r for r in results if r["figure"] == "rate_at_1khz_run" and r["muscles"] == n]
+            summary = {key: float(np.median([r[key] for r in runs])) for key in runs[0]
+                       if key not in ("figure", "muscles", "repeat")}
+            summary["jitter_p99_ms_worst_run"] = max(r["jitter_p99_ms"] for r in runs)
+            summary["rate_hz_worst_run"] = min(r["rate_hz"] for r in runs)
+            results.append({"figure": "rate_at_1khz", "muscles": n, "runs": len(runs), **summary})
     finally:
         probe.close()
         rclpy.shutdown(context=context)
@@ -273,11 +296,13 @@ def main() -> None:
     for r in results:
         if r["figure"] == "activation_to_force_latency":
             print(f"| {r['node']} | {r['median_ms']:.3f} ms | {r['p99_ms']:.3f} ms | {r['ratio_to_echo']:.2f} |")
-    print("\n| muscles | rate | period jitter p99 | arrival jitter p99 | step time | peak RSS |")
+    print(f"\nmedian of {args.repeats} runs (worst run in brackets):")
+    print("| muscles | rate | period jitter p99 | arrival jitter p99 | tick time | peak RSS |")
     print("|---|---|---|---|---|---|")
     for r in results:
         if r["figure"] == "rate_at_1khz":
-            print(f"| {r['muscles']} | {r['rate_hz']:.1f} Hz | {r['jitter_p99_ms']:.3f} ms | "
+            print(f"| {r['muscles']} | {r['rate_hz']:.1f} Hz ({r['rate_hz_worst_run']:.1f}) | "
+                  f"{r['jitter_p99_ms']:.3f} ms ({r['jitter_p99_ms_worst_run']:.3f}) | "
                   f"{r['arrival_jitter_p99_ms']:.3f} ms | {r['step_time_us']:.0f} us | {r['peak_rss_mib']:.0f} MiB |")
     for r in results:
         print(json.dumps(r))

@@ -18,8 +18,7 @@ from rclpy.context import Context
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64MultiArray
 
-from bench.bench_node import Probe, as_float64_array, memory_mib, start, stop, wait
-from wfm_core.records import stamp_seconds
+from bench.bench_node import Probe, as_float64_array, cdr_header_stamp, memory_mib, start, stop, wait
 from wfm_ros.muscle_node import QOS
 
 
@@ -35,8 +34,8 @@ def main() -> None:
     probe = Probe(context)
     proc = start("wfm_ros.muscle_node", {"muscles": [f"m{i}" for i in range(n)], "per_muscle_topics": False})
     stamps: list[float] = []
-    probe.node.create_subscription(PointCloud2, "states", lambda m: stamps.append(stamp_seconds(m.header.stamp)),
-                                   QOS)
+    probe.node.create_subscription(PointCloud2, "states", lambda raw: stamps.append(cdr_header_stamp(raw)), QOS,
+                                   raw=True)
     inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
     windows = []
     try:

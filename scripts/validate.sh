@@ -3,7 +3,8 @@
 #  1. in-sample fits of every model on both Herzog & Leonard files -> config/parameter_sets/fitted/
 #  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-# Takes about half an hour on 2 cores (each fit 1-4 minutes).
+# Takes a few minutes on 2 cores: each fit takes seconds since the compiled kernels
+# (series-titin in-sample: 10 s, measured 2026-12-15; it was 25 min on the numpy path).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

@@ -24,6 +24,23 @@ def test_good_values_replace_the_last_ones():
     np.testing.assert_array_equal(g.values["length"], [0.07, 0.08, 0.07])
 
 
+@pytest.mark.parametrize("quantity", ["activation", "length"])
+def test_whole_arrays_take_the_same_verdicts_as_single_values(quantity):
+    """An aggregate message (a float64 array for every muscle, the node's fast path) is
+    judged value by value exactly like the same values offered one at a time."""
+    bad = {"activation": [0.5, math.nan, 1.5, -0.2, 1.0, 0.0], "length": [0.07, math.inf, 0.0, 3.0, 1e-4, 0.08]}
+    for values in (np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]) * (0.1 if quantity == "length" else 1.0),
+                   np.array(bad[quantity])):
+        whole, single = _guard(6), _guard(6)
+        verdict = whole.offer(quantity, values, 2.0)
+        verdicts = [single.offer(quantity, float(x), 2.0, index=i) for i, x in enumerate(values)]
+        np.testing.assert_array_equal(whole.values[quantity], single.values[quantity])
+        np.testing.assert_array_equal(whole.received_at[quantity], single.received_at[quantity])
+        assert whole.counts == single.counts
+        assert verdict.accepted == sum(v.accepted for v in verdicts)
+        assert verdict.clamped == sum(v.clamped for v in verdicts)
+
+
 def test_non_finite_and_non_positive_are_rejected_and_counted():
     g = _guard()
     g.offer("activation", [math.nan, 0.3, math.inf], 1.0)

@@ -178,6 +178,24 @@ def test_input_triggered_stepping_steps_once_per_activation_message():
     assert rec["force"][-1] > rec["force"][0] + 2.0  # it did activate: not a comparison of resting forces
 
 
+def test_an_incompatible_subscriber_is_reported():
+    """The publishers carry no QoS event handlers (latency); the diagnostics timer finds
+    a subscriber whose QoS cannot match and reports it."""
+    from rclpy.qos import DurabilityPolicy
+
+    with ros_context() as ctx:
+        node = _node(ctx, diagnostics_period_s=0.1)
+        ctl = Controller(ctx)
+        wants_history = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                                   durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        with spinning(ctx, node, ctl.node):
+            wait_until(lambda: ctl.diagnostics, what="diagnostics")
+            assert ctl.last_diagnostic()["incompatible_subscribers"] == "0"
+            ctl.node.create_subscription(Float64, "force", lambda m: None, wants_history)
+            wait_until(lambda: ctl.last_diagnostic()["incompatible_subscribers"] == "1", 10.0,
+                       "the incompatible subscriber to be reported")
+
+
 @pytest.mark.parametrize(("overrides", "message"), [
     ({"step_on": "clock"}, "step_on: 'clock' is not one of timer, input"),
     ({"step_on": "input", "use_sim_time": True}, "real-time mode"),

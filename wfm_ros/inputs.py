@@ -70,6 +70,13 @@ class InputGuard:
         """Offer values for the muscles at `index`; good ones replace the last values."""
         if quantity not in QUANTITIES:
             raise ValueError(f"unknown input {quantity!r}")
+        if self._all_good(quantity, values, index):
+            # The common case, every value in range (checked in a few whole-array
+            # operations, NaN failing every comparison): no per-value bookkeeping.
+            self.values[quantity][index] = values
+            self.received_at[quantity][index] = now_s
+            self._stale[quantity][index] = False
+            return Verdict(accepted=self.n if isinstance(index, slice) else 1)
         idx = np.atleast_1d(np.arange(self.n)[index])
         x = np.array(values, dtype=float, ndmin=1)
         if x.shape != idx.shape:
@@ -106,6 +113,20 @@ class InputGuard:
         self.received_at[quantity][target] = now_s
         self._stale[quantity][target] = False
         return verdict
+
+    def _all_good(self, quantity: str, values, index) -> bool:
+        """True for a whole float64 array (index = all) or one float (an int index) whose
+        values need neither rejecting nor clamping."""
+        if type(index) is int and type(values) is float and 0 <= index < self.n:
+            if quantity == "activation":
+                return 0.0 <= values <= 1.0
+            return self.length_limits[0][index] <= values <= self.length_limits[1][index]
+        if not (isinstance(index, slice) and index == slice(None) and isinstance(values, np.ndarray)
+                and values.shape == (self.n,)):
+            return False
+        if quantity == "activation":
+            return bool(values.min() >= 0.0 and values.max() <= 1.0)
+        return bool((values >= self.length_limits[0]).all() and (values <= self.length_limits[1]).all())
 
     def ages(self, now_s: float) -> dict[str, np.ndarray]:
         return {q: now_s - self.received_at[q] for q in QUANTITIES}

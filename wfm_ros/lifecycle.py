@@ -8,6 +8,7 @@ stop", so the process exits 0. Errors in the node's configuration exit 2 with on
 
 from __future__ import annotations
 
+import gc
 import sys
 from collections.abc import Callable
 
@@ -32,6 +33,12 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     try:
         node = make_node()
         executor.add_node(node)
+        # Everything built so far (rclpy, numpy, numba, the model) lives as long as the
+        # process: move it out of the collector's sight. A full collection over it costs
+        # ~17 ms here, a missed deadline whenever one falls during stepping; after
+        # freezing, collections only walk what the loop itself allocates.
+        gc.collect()
+        gc.freeze()
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

@@ -42,10 +42,11 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.qos import QoSCompatibility, QoSProfile, ReliabilityPolicy, qos_check_compatible
 from rclpy.time import Time
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import PointCloud2, PointField
@@ -71,6 +72,11 @@ from wfm_ros.paths import resolve_config
 DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
+# The node's publishers carry no QoS event handlers: each handler is one more entity the
+# executor walks at every wake-up (about 10 us each here, measured), and the latency of
+# an input-stepped node is mostly such wake-ups. Incompatible subscribers are found by
+# the diagnostics timer instead (`_check_subscriber_qos`) and warned about there.
+NO_EVENT_HANDLERS = PublisherEventCallbacks(use_default_callbacks=False)
 STEP_MODES = ("timer", "input")
 MAX_CATCH_UP_S = 10.0  # a /clock jump longer than this re-bases model time instead of stepping through it
 
@@ -241,6 +247,9 @@ class MuscleNode(Node):
         ref = self._reference_length()
         return (LENGTH_ENVELOPE[0] * ref, LENGTH_ENVELOPE[1] * ref)
 
+    def _publisher(self, msg_type, topic: str, qos=QOS):
+        return self.create_publisher(msg_type, topic, qos, event_callbacks=NO_EVENT_HANDLERS)
+
     def _make_interfaces(self) -> None:
         frame = self.get_fully_qualified_name()
         self._scalar_pubs: list[dict[str, object]] = []
@@ -249,20 +258,20 @@ class MuscleNode(Node):
         self._subs = []
         if self.get_parameter("per_muscle_topics").value:
             for i, prefix in enumerate(self._prefixes):
-                self._scalar_pubs.append({col: self.create_publisher(Float64, prefix + col, QOS)
+                self._scalar_pubs.append({col: self._publisher(Float64, prefix + col)
                                           for col in sorted(FORCE_OUTPUTS, key=lambda c: c != "force")})
-                self._state_pubs.append(self.create_publisher(PointCloud2, prefix + "state", QOS))
+                self._state_pubs.append(self._publisher(PointCloud2, prefix + "state"))
                 self._state_msgs.append(new_state_record(f"{frame}/{self._muscle_names[i]}"))
                 for q in ("activation", "length"):
                     self._subs.append(self.create_subscription(
                         Float64, prefix + q, self._scalar_callback(q, i), QOS))
         self._aggregate_pub = None
         if self.get_parameter("aggregate_topics").value:
-            self._aggregate_pub = self.create_publisher(PointCloud2, "states", QOS)
+            self._aggregate_pub = self._publisher(PointCloud2, "states")
             self._aggregate_msg = new_state_record(frame)
             self._subs.append(self.create_subscription(Float64MultiArray, "inputs", self._on_inputs, QOS))
             self._subs.append(self.create_subscription(PointCloud2, "inputs_stamped", self._on_stamped_inputs, QOS))
-        self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self._diag_pub = self._publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_service(Trigger, "~/reset", self._on_reset)
         self.create_service(SetBool, "~/pause", self._on_pause)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
@@ -453,6 +462,34 @@ class MuscleNode(Node):
         response.message = "paused" if self._paused else "stepping"
         return response
 
+    def _outgoing(self):
+        for pubs in self._scalar_pubs:
+            yield from pubs.values()
+        yield from self._state_pubs
+        if self._aggregate_pub is not None:
+            yield self._aggregate_pub
+
+    def _check_subscriber_qos(self) -> int:
+        """Subscribers of our topics whose QoS cannot match ours (they get nothing);
+        each is warned about, throttled."""
+        incompatible = 0
+        me = (self.get_name(), self.get_namespace())
+        for pub in self._outgoing():
+            # Our own offer as the graph reports it: the graph spells defaults (deadline,
+            # lease) as explicit infinities, and a profile must be compared to its like.
+            offered = [i.qos_profile for i in self.get_publishers_info_by_topic(pub.topic_name)
+                       if (i.node_name, i.node_namespace) == me]
+            if not offered:
+                continue
+            for info in self.get_subscriptions_info_by_topic(pub.topic_name):
+                verdict, reason = qos_check_compatible(offered[0], info.qos_profile)
+                if verdict == QoSCompatibility.ERROR:
+                    incompatible += 1
+                    self.get_logger().warning(
+                        f"{pub.topic_name}: subscriber {info.node_namespace.rstrip('/')}/{info.node_name} requests "
+                        f"incompatible QoS and gets nothing: {reason}", throttle_duration_sec=10.0)
+        return incompatible
+
     def _publish_diagnostics(self) -> None:
         now = time.monotonic()
         stale = self._guard.check_stale(now)
@@ -461,7 +498,8 @@ class MuscleNode(Node):
         counts = self._guard.counts.as_dict()
         counts.update({"nonfinite_outputs": self._nonfinite_outputs, "malformed_messages": self._bad_messages,
                        "out_of_order_inputs": self._out_of_order, "clock_rebases": self._clock_rebases,
-                       "input_values_offered": self._input_messages})
+                       "input_values_offered": self._input_messages,
+                       "incompatible_subscribers": self._check_subscriber_qos()})
         status = DiagnosticStatus(name=f"{self.get_fully_qualified_name()}: muscle model",
                                   hardware_id=self._model.kind)
         problems = []

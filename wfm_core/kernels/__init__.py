@@ -38,10 +38,10 @@ def kernels_enabled() -> bool:
 
 
 def pack_parameters(names: Sequence[str], values: Mapping[str, float | np.ndarray]) -> np.ndarray:
-    """Parameters as a (M, len(names)) float array, one row per parameter column: M = 1
-    when every value is a scalar, else the number of muscles (a scalar is repeated down
-    its column). A muscle's values are contiguous, so each step reads one or two cache
-    lines of parameters, not one per parameter."""
+    """Parameters as a (M, len(names)) float array, row c for muscle c: M = 1 when
+    every value is a scalar (all muscles read row 0), else the number of muscles (a
+    scalar is repeated down its column). A muscle's values are contiguous, so a step
+    reads one or two cache lines of parameters, not one per parameter."""
     columns = [np.atleast_1d(np.asarray(values[name], dtype=float)) for name in names]
     width = max(col.size for col in columns)
     for name, col in zip(names, columns):
