@@ -38,6 +38,7 @@ AMPLITUDE, FREQUENCY = 3e-3, 2.0  # m, Hz
 # The "C figure" of the issue: a C implementation of a three-state WFM-like implicit
 # step, about 30 ns per muscle-step on this machine (quoted, not measured here).
 C_FIGURE_NS = 30.0
+ENGINES = ("numpy", "mujoco", "opensim")
 
 
 def length_at(k: int, base: np.ndarray) -> np.ndarray:
@@ -185,17 +186,20 @@ def main() -> None:
     parser.add_argument("--opensim-max", type=int, default=100,
                         help="largest N for OpenSim (its step grows faster than N: 35 ms at 100)")
     parser.add_argument("--numpy-max", type=int, default=10000, help="largest N for the numpy reference path")
+    parser.add_argument("--engines", nargs="+", choices=ENGINES, default=list(ENGINES),
+                        help="what to measure besides the compiled models (always measured: the ratios' baseline)")
     args = parser.parse_args()
 
     entries: list[Entry] = []
     for n in args.sizes:
         for kind, topology in MODELS:
             entries.append(our_model(kind, topology, n, compiled=True))
-        if n <= args.numpy_max:
+        if "numpy" in args.engines and n <= args.numpy_max:
             for kind, topology in MODELS:
                 entries.append(our_model(kind, topology, n, compiled=False))
-        entries.append(mujoco_entry(n))
-        if n <= args.opensim_max:
+        if "mujoco" in args.engines:
+            entries.append(mujoco_entry(n))
+        if "opensim" in args.engines and n <= args.opensim_max:
             entries.append(opensim_entry(n))
     os.environ.pop("WFM_KERNELS", None)
 
