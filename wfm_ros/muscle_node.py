@@ -77,6 +77,7 @@ STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
 # an input-stepped node is mostly such wake-ups. Incompatible subscribers are found by
 # the diagnostics timer instead (`_check_subscriber_qos`) and warned about there.
 NO_EVENT_HANDLERS = PublisherEventCallbacks(use_default_callbacks=False)
+QOS_CHECKS_PER_PERIOD = 16  # published topics whose subscribers one diagnostics period checks
 STEP_MODES = ("timer", "input")
 MAX_CATCH_UP_S = 10.0  # a /clock jump longer than this re-bases model time instead of stepping through it
 
@@ -168,6 +169,9 @@ class MuscleNode(Node):
         self._last_input_stamp_ns = -1
         self._out_of_order = 0  # stamped inputs older than the last one applied
         self._input_messages = 0
+        self._qos_cursor = 0  # next published topic whose subscribers' QoS to check
+        self._incompatible: dict[str, int] = {}  # topic -> incompatible subscribers, last check
+        self._unmatched: dict[str, int] = {}  # topic -> listed but unmatched subscribers, last check
         self._stats = StepStats(self._dt)
         self._guard = InputGuard(self._n, 0.0, self._reference_length(), self._length_limits(),
                                  self.get_parameter("input_timeout_s").value, time.monotonic())
@@ -470,25 +474,40 @@ class MuscleNode(Node):
             yield self._aggregate_pub
 
     def _check_subscriber_qos(self) -> int:
-        """Subscribers of our topics whose QoS cannot match ours (they get nothing);
-        each is warned about, throttled."""
-        incompatible = 0
+        """Subscribers of our topics whose QoS cannot match ours (they get nothing):
+        those the graph lists on a topic but the publisher has not matched, at two checks
+        running (discovery matches a new subscriber a moment after listing it). Each is
+        warned about with the reason. QOS_CHECKS_PER_PERIOD topics per call, in turn, so
+        thousands of per-muscle topics cost the timer a bounded time; returns the count
+        over every topic checked so far."""
+        publishers = list(self._outgoing())
+        if not publishers:
+            return 0
+        start = self._qos_cursor % len(publishers)
+        self._qos_cursor = start + QOS_CHECKS_PER_PERIOD
+        for pub in (publishers + publishers)[start:start + min(QOS_CHECKS_PER_PERIOD, len(publishers))]:
+            topic = pub.topic_name
+            unmatched = max(0, self.count_subscribers(topic) - pub.get_subscription_count())
+            confirmed = min(unmatched, self._unmatched.get(topic, 0))
+            self._unmatched[topic] = unmatched
+            self._incompatible[topic] = confirmed
+            if confirmed:
+                self._warn_incompatible(pub)
+        return sum(self._incompatible.values())
+
+    def _warn_incompatible(self, pub) -> None:
+        """The rare path: which subscriber, and why (the graph's endpoint details)."""
         me = (self.get_name(), self.get_namespace())
-        for pub in self._outgoing():
-            # Our own offer as the graph reports it: the graph spells defaults (deadline,
-            # lease) as explicit infinities, and a profile must be compared to its like.
-            offered = [i.qos_profile for i in self.get_publishers_info_by_topic(pub.topic_name)
-                       if (i.node_name, i.node_namespace) == me]
-            if not offered:
-                continue
-            for info in self.get_subscriptions_info_by_topic(pub.topic_name):
-                verdict, reason = qos_check_compatible(offered[0], info.qos_profile)
-                if verdict == QoSCompatibility.ERROR:
-                    incompatible += 1
-                    self.get_logger().warning(
-                        f"{pub.topic_name}: subscriber {info.node_namespace.rstrip('/')}/{info.node_name} requests "
-                        f"incompatible QoS and gets nothing: {reason}", throttle_duration_sec=10.0)
-        return incompatible
+        # Our own offer as the graph reports it: the graph spells defaults (deadline,
+        # lease) as explicit infinities, and a profile must be compared to its like.
+        offered = [i.qos_profile for i in self.get_publishers_info_by_topic(pub.topic_name)
+                   if (i.node_name, i.node_namespace) == me]
+        for info in self.get_subscriptions_info_by_topic(pub.topic_name):
+            verdict, reason = qos_check_compatible(offered[0], info.qos_profile) if offered else (None, "")
+            if verdict == QoSCompatibility.ERROR:
+                self.get_logger().warning(
+                    f"{pub.topic_name}: subscriber {info.node_namespace.rstrip('/')}/{info.node_name} requests "
+                    f"incompatible QoS and gets nothing: {reason}", throttle_duration_sec=10.0)
 
     def _publish_diagnostics(self) -> None:
         now = time.monotonic()
