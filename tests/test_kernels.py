@@ -144,3 +144,25 @@ def test_the_driver_refuses_bad_inputs_with_their_reason(cat_params, change, mes
     for run in (simulate, simulate_total_force):
         with pytest.raises(ValueError, match=message):
             run(model, time, inputs["activation"], inputs["length"])
+
+
+def test_kernel_cache_is_keyed_by_every_source_the_kernels_compile_from(tmp_path):
+    """numba re-validates a cached function against its own file only; the kernels'
+    cache directory is named by a digest of all of their sources, so an edit to a
+    helper in another file (kernels/curves.py, say) cannot leave stale code running."""
+    from wfm_core.kernels import hill, wfm
+    from wfm_core.kernels.jit import KERNEL_SOURCES, SOURCE_DIGEST, KernelCacheLocator, cache_root, source_digest
+
+    assert {p.name for p in KERNEL_SOURCES} >= {"curves.py", "solver.py", "wfm.py", "solvers.py", "__init__.py"}
+    for dispatcher in (wfm.step, wfm.run, hill.outputs):
+        locator = dispatcher._cache._impl.locator
+        assert isinstance(locator, KernelCacheLocator)
+        assert locator.get_cache_path().startswith(str(cache_root() / SOURCE_DIGEST))
+    a, b = tmp_path / "a.py", tmp_path / "b.py"
+    a.write_text("x = 1\n")
+    b.write_text("y = 2\n")
+    before = source_digest([a, b])
+    b.write_text("y = 3\n")
+    assert source_digest([a, b]) != before
+    # Functions outside wfm_core/kernels keep numba's own cache locations.
+    assert KernelCacheLocator.from_function(test_the_reference_path_can_be_chosen, str(a)) is None

@@ -1,13 +1,71 @@
-"""The one set of numba options every kernel is compiled with.
+"""The one set of numba options every kernel is compiled with, and where the compiled
+code is cached.
 
-cache: compiled code is kept next to the source (__pycache__), so a node process starts
-in well under a second after the first run. error_model="numpy": a division by zero
-gives inf/NaN as in numpy (the solver's safeguards rely on that) instead of raising.
-No fastmath: kernels must round like their numpy references.
+cache: compiled code is kept on disk, so a node process starts in well under a second
+after the first run. error_model="numpy": a division by zero gives inf/NaN as in numpy
+(the solver's safeguards rely on that) instead of raising. No fastmath: kernels must
+round like their numpy references (with `arcp` and `contract` the series-titin kernel
+left its 1e-9 agreement with the reference; tests/test_kernels.py).
+
+numba invalidates a cached function when its own source file changes, not when a
+function it calls, in another file, does: after an edit to kernels/curves.py the kernels
+in kernels/wfm.py would keep running the old curves. So the kernels' cache lives in a
+directory named by a digest of every source they are compiled from (KernelCacheLocator):
+any edit starts a fresh cache. Root: $NUMBA_CACHE_DIR if set, else $XDG_CACHE_HOME or
+~/.cache, under wfm/numba/; if that is not writable, numba's own locations are used.
 """
 
 from __future__ import annotations
 
+import hashlib
+import os
+from pathlib import Path
+
 from numba import njit
+from numba.core.caching import CacheImpl, UserProvidedCacheLocator
+
+KERNEL_DIR = Path(__file__).resolve().parent
+# Everything the compiled code is built from: the kernels and the two core modules whose
+# constants and exception they compile in.
+KERNEL_SOURCES = (*sorted(KERNEL_DIR.glob("*.py")), KERNEL_DIR.parent / "curves.py", KERNEL_DIR.parent / "solvers.py")
+
+
+def source_digest(paths) -> str:
+    """A short digest of the files' names and contents."""
+    digest = hashlib.sha256()
+    for path in paths:
+        digest.update(Path(path).name.encode() + b"\0" + Path(path).read_bytes() + b"\0")
+    return digest.hexdigest()[:16]
+
+
+def cache_root() -> Path:
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return Path(os.environ["NUMBA_CACHE_DIR"])
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "wfm" / "numba"
+
+
+SOURCE_DIGEST = source_digest(KERNEL_SOURCES)
+
+
+class KernelCacheLocator(UserProvidedCacheLocator):
+    """numba's cache location for functions defined in wfm_core/kernels only:
+    cache_root()/SOURCE_DIGEST/... (other numba code in the process is untouched)."""
+
+    def __init__(self, py_func, py_file):
+        self._py_file = py_file
+        self._lineno = py_func.__code__.co_firstlineno
+        self._cache_path = str(cache_root() / SOURCE_DIGEST / self.get_suitable_cache_subpath(py_file))
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if Path(py_file).resolve().parent != KERNEL_DIR:
+            return None
+        # The source-file mixin's from_function: None unless the file exists and the
+        # cache directory can be created and written (then numba tries its own).
+        return super(UserProvidedCacheLocator, cls).from_function(py_func, py_file)
+
+
+if KernelCacheLocator not in CacheImpl._locator_classes:
+    CacheImpl._locator_classes.insert(0, KernelCacheLocator)
 
 jit = njit(cache=True, error_model="numpy", nogil=True)
