@@ -144,6 +144,8 @@ def test_the_driver_refuses_bad_inputs_with_their_reason(cat_params, change, mes
     for run in (simulate, simulate_total_force):
         with pytest.raises(ValueError, match=message):
             run(model, time, inputs["activation"], inputs["length"])
+        with pytest.raises(ValueError, match="N must be at least one muscle"):
+            run(model, time, np.empty((5, 0)), np.empty((5, 0)))
 
 
 def test_kernel_cache_is_keyed_by_every_source_the_kernels_compile_from(tmp_path):

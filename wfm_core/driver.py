@@ -56,6 +56,8 @@ def _check_inputs(time: np.ndarray, activation: np.ndarray, length: np.ndarray) 
         raise ValueError("time must be uniformly spaced and increasing [s]")
     if activation.shape != length.shape or activation.shape[0] != time.size:
         raise ValueError("activation and length must both be (T,) or (T, N) with T = len(time)")
+    if activation.size == 0:
+        raise ValueError("activation and length have no columns: N must be at least one muscle")
     # Two reductions per array settle the common case (a sweep's inputs are 9 million
     # values): min and max are NaN if any value is, so every bad case fails these tests.
     a_lo, a_hi, l_lo, l_hi = activation.min(), activation.max(), length.min(), length.max()
