@@ -71,17 +71,22 @@ def _check_inputs(time: np.ndarray, activation: np.ndarray, length: np.ndarray) 
     raise ValueError("length must be positive [m]")
 
 
-def simulate(model: MuscleModel, time: np.ndarray, activation: np.ndarray, length: np.ndarray) -> Simulation:
-    """Run `model` from equilibrium at the first inputs through the whole series.
-
-    time [s] (T,), activation [1] and length [m] (T,) or (T, N).
-    """
+def _series(time, activation, length) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """Inputs as float arrays, (T,) series as one muscle (T, 1), checked; and dt [s]."""
     time = np.asarray(time, dtype=float)
     activation = np.asarray(activation, dtype=float)
     length = np.asarray(length, dtype=float)
     if activation.ndim == 1:
         activation, length = activation[:, None], length[:, None]
-    dt = _check_inputs(time, activation, length)
+    return time, activation, length, _check_inputs(time, activation, length)
+
+
+def simulate(model: MuscleModel, time: np.ndarray, activation: np.ndarray, length: np.ndarray) -> Simulation:
+    """Run `model` from equilibrium at the first inputs through the whole series.
+
+    time [s] (T,), activation [1] and length [m] (T,) or (T, N).
+    """
+    time, activation, length, dt = _series(time, activation, length)
     n_steps, n = activation.shape
     states = np.empty((n_steps, model.n_states, n))
     state = model.initial_state(activation[0], length[0])
@@ -100,12 +105,7 @@ def simulate_total_force(model: MuscleModel, time: np.ndarray, activation: np.nd
     """Total force [N], (T, N), of the same run as `simulate`, keeping nothing else: the
     fit's and the sweep's path (a sweep of 600 muscles over 15 s would otherwise hold
     360 MB of states). Compiled models run the series in one call per CPU core."""
-    time = np.asarray(time, dtype=float)
-    activation = np.asarray(activation, dtype=float)
-    length = np.asarray(length, dtype=float)
-    if activation.ndim == 1:
-        activation, length = activation[:, None], length[:, None]
-    dt = _check_inputs(time, activation, length)
+    time, activation, length, dt = _series(time, activation, length)
     state = model.initial_state(activation[0], length[0])
     return model.total_force_series(state, activation, length, dt)
 
