@@ -14,18 +14,29 @@ from wfm_core.kernels.curves import (
     rising_part_implicit,
 )
 from wfm_core.kernels.jit import jit
-from wfm_core.kernels.musculotendon import cos_pennation, tendon_force
+from wfm_core.kernels.musculotendon import (
+    F_MAX,
+    L_MAX,
+    L_MIN,
+    MIN_FIBRE,
+    MUSCULOTENDON_PARAMETERS,
+    T_SLACK,
+    T_STRAIN,
+    THICK,
+    cos_pennation,
+    tendon_force,
+    tendon_force_of,
+    total_force,
+)
 from wfm_core.kernels.solver import monotone_solver
 
-PARAMETERS = (
-    "length_min", "length_max", "activation_time_constant", "deactivation_time_constant",
-    "max_isometric_force", "optimal_fiber_length", "passive_strain_at_one_norm_force", "passive_shape",
-    "passive_denominator",
+PARAMETERS = MUSCULOTENDON_PARAMETERS + (
+    "activation_time_constant", "deactivation_time_constant",
+    "optimal_fiber_length", "passive_strain_at_one_norm_force", "passive_shape", "passive_denominator",
     "fv_curvature", "fv_eccentric_slope", "velocity_scale", "fiber_damping",
-    "thickness", "min_fibre", "tendon_slack_length", "tendon_strain_at_one_norm_force",
 )
-(L_MIN, L_MAX, TAU_ACT, TAU_DEACT, F_MAX, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, FV_CURV, FV_ECC, V_SCALE, BETA,
- THICK, MIN_FIBRE, T_SLACK, T_STRAIN) = range(len(PARAMETERS))
+(TAU_ACT, TAU_DEACT, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, FV_CURV, FV_ECC, V_SCALE,
+ BETA) = range(len(MUSCULOTENDON_PARAMETERS), len(PARAMETERS))
 # Time constants whose exp(-dt / tau) a step needs (kernels.curves.decay_factors).
 DECAY_ROWS = (TAU_ACT, TAU_DEACT)
 N_OUTPUTS = 7  # order of HillModel.output_names
@@ -72,11 +83,6 @@ def step(state, activation, length, dt, p, fl, decay, out):
 
 
 @jit
-def _tendon(length_i, fibre, p, c):
-    return tendon_force(length_i, fibre, p[c, THICK], p[c, MIN_FIBRE], p[c, T_SLACK], p[c, T_STRAIN], p[c, F_MAX])[0]
-
-
-@jit
 def outputs(state, length, p, fl, out):
     m = p.shape[0]
     c = m - 1
@@ -90,7 +96,7 @@ def outputs(state, length, p, fl, out):
         passive = f_max * exponential_force_length(fibre / l_opt - 1.0, p[c, PE_STRAIN], p[c, PE_SHAPE],
                                                    p[c, PE_DENOM])[0]
         damper = f_max * p[c, BETA] * v / v_scale
-        tendon = _tendon(length_i, fibre, p, c)
+        tendon = tendon_force_of(length_i, fibre, p, c)[0]
         ce = active * fv + damper
         out[0, i] = tendon
         out[1, i] = 0.0
@@ -99,16 +105,6 @@ def outputs(state, length, p, fl, out):
         out[4, i] = ce - active
         out[5, i] = passive
         out[6, i] = tendon
-
-
-@jit
-def total_force(state, length, p, fl, out):
-    """outputs' row 0 (the tendon force) alone, into out (N,)."""
-    m = p.shape[0]
-    c = m - 1
-    for i in range(state.shape[1]):
-        c = next_column(c, m)
-        out[i] = _tendon(clip(length[i], p[c, L_MIN], p[c, L_MAX]), state[1, i], p, c)
 
 
 _run = make_series_runner(step, total_force, DECAY_ROWS)

@@ -25,22 +25,30 @@ from wfm_core.kernels.curves import (
     smooth_step,
 )
 from wfm_core.kernels.jit import jit
-from wfm_core.kernels.musculotendon import cos_pennation, tendon_force
+from wfm_core.kernels.musculotendon import (
+    F_MAX,
+    L_MAX,
+    L_MIN,
+    MIN_FIBRE,
+    MUSCULOTENDON_PARAMETERS,
+    THICK,
+    cos_pennation,
+    tendon_force_of,
+    total_force,
+)
 from wfm_core.kernels.solver import monotone_solver
 
-PARAMETERS = (
-    "length_min", "length_max", "activation_time_constant", "deactivation_time_constant",
-    "max_isometric_force", "optimal_fiber_length", "passive_strain_at_one_norm_force", "passive_shape",
-    "passive_denominator",
+PARAMETERS = MUSCULOTENDON_PARAMETERS + (
+    "activation_time_constant", "deactivation_time_constant",
+    "optimal_fiber_length", "passive_strain_at_one_norm_force", "passive_shape", "passive_denominator",
     "fv_curvature", "fv_eccentric_slope", "velocity_scale",
-    "thickness", "min_fibre", "tendon_slack_length", "tendon_strain_at_one_norm_force",
     "titin_slack_length", "titin_strain_at_one_norm_force", "titin_shape", "titin_denominator", "titin_damping",
     "titin_damping_onset_strain", "titin_damping_step_width", "myosin_mass", "titin_actin_mass",
     "zline_contact_stiffness", "zline_length",
 )
-(L_MIN, L_MAX, TAU_ACT, TAU_DEACT, F_MAX, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, FV_CURV, FV_ECC, V_SCALE,
- THICK, MIN_FIBRE, T_SLACK, T_STRAIN, N_SLACK, N_STRAIN, N_SHAPE, N_DENOM, N_DAMPING, N_ONSET, N_WIDTH,
- M_MYOSIN, M_TITIN, K_Z, Z_LINE) = range(len(PARAMETERS))
+(TAU_ACT, TAU_DEACT, L_OPT, PE_STRAIN, PE_SHAPE, PE_DENOM, FV_CURV, FV_ECC, V_SCALE, N_SLACK, N_STRAIN, N_SHAPE,
+ N_DENOM, N_DAMPING, N_ONSET, N_WIDTH, M_MYOSIN, M_TITIN, K_Z, Z_LINE) = range(len(MUSCULOTENDON_PARAMETERS),
+                                                                             len(PARAMETERS))
 # Time constants whose exp(-dt / tau) a step needs (kernels.curves.decay_factors).
 DECAY_ROWS = (TAU_ACT, TAU_DEACT)
 N_OUTPUTS = 9  # order of SeriesTitinModel.output_names
@@ -113,8 +121,7 @@ def _myosin_residual(v_m, args):
     v_n = _titin_velocity(v_m, p, c, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
     _, g2_dvn, f_ce, c_ce = _titin_balance(v_n, v_m, p, c, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
     x_m = xm_old + dt * v_m
-    force, d_tendon = tendon_force(length, x_m, p[c, THICK], p[c, MIN_FIBRE], p[c, T_SLACK], p[c, T_STRAIN],
-                                   p[c, F_MAX])
+    force, d_tendon = tendon_force_of(length, x_m, p, c)
     ecm, zline, d_par = fibre_parallel(x_m, p, c)
     m_m_dt = p[c, M_MYOSIN] / dt
     g = m_m_dt * (v_m - vm_old) - force * cos_a + f_ce + ecm - zline
@@ -136,8 +143,7 @@ def _newton_2d(p, c, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, c
     for _ in range(NEWTON_2D_ITERATIONS):
         g2, b, f_ce, c_ce = _titin_balance(v_n, v_m, p, c, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
         x_m = xm_old + dt * v_m
-        force, d_tendon = tendon_force(length, x_m, p[c, THICK], p[c, MIN_FIBRE], p[c, T_SLACK],
-                                       p[c, T_STRAIN], p[c, F_MAX])
+        force, d_tendon = tendon_force_of(length, x_m, p, c)
         ecm, zline, d_par = fibre_parallel(x_m, p, c)
         g1 = m_m_dt * (v_m - vm_old) - force * cos_a + f_ce + ecm - zline
         a = m_m_dt - dt * d_tendon * cos_a + c_ce + dt * d_par
@@ -181,11 +187,6 @@ def step(state, activation, length, dt, p, fl, decay, out):
 
 
 @jit
-def _tendon(length_i, x_m, p, c):
-    return tendon_force(length_i, x_m, p[c, THICK], p[c, MIN_FIBRE], p[c, T_SLACK], p[c, T_STRAIN], p[c, F_MAX])[0]
-
-
-@jit
 def outputs(state, length, p, fl, out):
     m = p.shape[0]
     c = m - 1
@@ -199,7 +200,7 @@ def outputs(state, length, p, fl, out):
         ce = active * force_velocity((v_m - v_n) / p[c, V_SCALE], p[c, FV_CURV], p[c, FV_ECC])[0]
         elastic, damping, force, _, _ = titin(x_n, v_n, p, c)
         ecm = fibre_parallel(x_m, p, c)[0]
-        tendon = _tendon(length_i, x_m, p, c)
+        tendon = tendon_force_of(length_i, x_m, p, c)[0]
         out[0, i] = tendon
         out[1, i] = force
         out[2, i] = elastic
@@ -209,16 +210,6 @@ def outputs(state, length, p, fl, out):
         out[6, i] = ce - active
         out[7, i] = ecm
         out[8, i] = tendon
-
-
-@jit
-def total_force(state, length, p, fl, out):
-    """outputs' row 0 (the tendon force) alone, into out (N,)."""
-    m = p.shape[0]
-    c = m - 1
-    for i in range(state.shape[1]):
-        c = next_column(c, m)
-        out[i] = _tendon(clip(length[i], p[c, L_MIN], p[c, L_MAX]), state[1, i], p, c)
 
 
 _run = make_series_runner(step, total_force, DECAY_ROWS)
