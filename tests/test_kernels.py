@@ -8,11 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
 
 from tests.conftest import VARIANT_IDS, VARIANTS, params_for
-from tests.test_properties import N_STEPS, SETTINGS, _model_strategy, trajectories
+from tests.test_properties import for_any_model_and_trajectory
 from wfm_core.driver import simulate, simulate_total_force
 from wfm_core.kernels import KERNELS_ENV, MIN_MUSCLES_PER_THREAD, kernels_enabled
 from wfm_core.models import make_model
@@ -49,20 +47,11 @@ def assert_paths_agree(model, state, activation, length, dt):
 
 @pytest.mark.parametrize(("kind", "topology"), VARIANTS, ids=VARIANT_IDS)
 def test_kernel_matches_reference_on_any_model_and_trajectory(kind, topology):
-    ref = params_for(kind, topology).si("reference_length")
-
-    @SETTINGS
-    @given(model=_model_strategy(kind, topology), inputs=trajectories(ref),
-           dt=st.sampled_from([1e-4, 1e-3, 1e-2]))
-    def check(model, inputs, dt):
+    def check_step(model, state, activation, length, dt):
         assert model.compiled
-        act, length = inputs
-        length = length * model.p["reference_length"] / ref
-        state = model.initial_state(act[0], length[0])
-        for k in range(1, N_STEPS):
-            state = assert_paths_agree(model, state, np.atleast_1d(act[k]), np.atleast_1d(length[k]), dt)
+        return assert_paths_agree(model, state, np.atleast_1d(activation), np.atleast_1d(length), dt)
 
-    check()
+    for_any_model_and_trajectory(kind, topology, check_step)
 
 
 @pytest.mark.parametrize(("kind", "topology"), VARIANTS, ids=VARIANT_IDS)

@@ -81,8 +81,11 @@ def _model_strategy(kind, topology):
     return models()
 
 
-@pytest.mark.parametrize(("kind", "topology"), VARIANTS, ids=VARIANT_IDS)
-def test_any_in_bounds_model_on_any_finite_trajectory(kind, topology):
+def for_any_model_and_trajectory(kind, topology, check_step):
+    """Run check_step(model, state, activation, length, dt) -> next state (inputs as
+    scalars, one muscle) along every drawn trajectory (N_STEPS steps, from the
+    equilibrium at its first inputs) of every drawn in-bounds model of this variant, at
+    dt 0.1, 1 or 10 ms. Shared by the robustness and the kernel-agreement properties."""
     ref = params_for(kind, topology).si("reference_length")
 
     @SETTINGS
@@ -93,14 +96,23 @@ def test_any_in_bounds_model_on_any_finite_trajectory(kind, topology):
         length = length * model.p["reference_length"] / ref  # the drawn set's own reference length
         state = model.initial_state(act[0], length[0])
         for k in range(1, N_STEPS):
-            state = model.step(state, act[k], length[k], dt)
-            assert np.isfinite(state).all(), f"state not finite at step {k}"
-            out = model.outputs(state, length[k])
-            for name, value in out.items():
-                assert np.isfinite(value).all(), f"{name} not finite at step {k}"
-            assert (out["titin_force"] >= -1e-9).all(), f"titin pushes at step {k}: {out['titin_force']}"
+            state = check_step(model, state, act[k], length[k], dt)
 
     check()
+
+
+@pytest.mark.parametrize(("kind", "topology"), VARIANTS, ids=VARIANT_IDS)
+def test_any_in_bounds_model_on_any_finite_trajectory(kind, topology):
+    def check_step(model, state, activation, length, dt):
+        state = model.step(state, activation, length, dt)
+        assert np.isfinite(state).all(), "state not finite"
+        out = model.outputs(state, length)
+        for name, value in out.items():
+            assert np.isfinite(value).all(), f"{name} not finite"
+        assert (out["titin_force"] >= -1e-9).all(), f"titin pushes: {out['titin_force']}"
+        return state
+
+    for_any_model_and_trajectory(kind, topology, check_step)
 
 
 @settings(max_examples=40, deadline=None, derandomize=True, database=None)
