@@ -54,7 +54,6 @@ from std_msgs.msg import Float64, Float64MultiArray
 from std_srvs.srv import SetBool, Trigger
 
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
-from wfm_core.models.base import LENGTH_ENVELOPE
 from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet, load_parameter_set
 from wfm_core.records import (
     FLOAT64_DATATYPE,
@@ -248,8 +247,9 @@ class MuscleNode(Node):
         return float(self._model.p["reference_length"])
 
     def _length_limits(self) -> tuple[float, float]:
-        ref = self._reference_length()
-        return (LENGTH_ENVELOPE[0] * ref, LENGTH_ENVELOPE[1] * ref)
+        """The model's own length envelope [m]: the gate clamps where the step would."""
+        low, high = self._model.length_envelope()
+        return float(low), float(high)
 
     def _publisher(self, msg_type, topic: str, qos=QOS):
         return self.create_publisher(msg_type, topic, qos, event_callbacks=NO_EVENT_HANDLERS)
