@@ -20,8 +20,9 @@ import os
 import platform
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
@@ -30,8 +31,10 @@ from wfm_core.parameters import load_parameter_set
 
 ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "config" / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
-MODELS = [("wfm-exp", "parallel"), ("wfm-exp", "literal"), ("wfm-linear", "parallel"),
-          ("series-titin", None), ("hill", None)]
+# (kind, WFM topology, WFM CE law): None takes the set's own (the cat set's CE law is
+# force_velocity); the damper row shows what the force-velocity CE costs.
+MODELS = [("wfm-exp", "parallel", None), ("wfm-exp", "parallel", "damper"), ("wfm-exp", "literal", None),
+          ("wfm-linear", "parallel", None), ("series-titin", None, None), ("hill", None, None)]
 BASELINE = "wfm-exp (parallel)"
 DT = 1e-3  # s
 AMPLITUDE, FREQUENCY = 3e-3, 2.0  # m, Hz
@@ -53,9 +56,12 @@ class Entry:
     prepare: Callable[[int], None] = lambda k: None
 
 
-def our_model(kind: str, topology: str | None, n: int, compiled: bool) -> Entry:
+def our_model(kind: str, topology: str | None, ce_law: str | None, n: int, compiled: bool) -> Entry:
     os.environ["WFM_KERNELS"] = "compiled" if compiled else "numpy"
-    model = make_model(kind, load_parameter_set(PARAMS), topology=topology)
+    pset = load_parameter_set(PARAMS)
+    if ce_law is not None:
+        pset = replace(pset, options=MappingProxyType({**pset.options, "wfm_ce_law": ce_law}))
+    model = make_model(kind, pset, topology=topology)
     base = model.p["reference_length"] + np.linspace(-2e-3, 2e-3, n)
     holder = {"state": model.initial_state(1.0, base), "length": base}
     activation = np.ones(n)
@@ -66,7 +72,7 @@ def our_model(kind: str, topology: str | None, n: int, compiled: bool) -> Entry:
     def step(k):
         holder["state"] = model.step(holder["state"], activation, holder["length"], DT)
 
-    name = f"{kind} ({topology})" if topology else kind
+    name = f"{kind} ({topology}{f', {ce_law} CE' if ce_law else ''})" if topology else kind
     return Entry(name if compiled else f"{name} numpy", n, step, prepare)
 
 
@@ -192,11 +198,11 @@ def main() -> None:
 
     entries: list[Entry] = []
     for n in args.sizes:
-        for kind, topology in MODELS:
-            entries.append(our_model(kind, topology, n, compiled=True))
+        for kind, topology, ce_law in MODELS:
+            entries.append(our_model(kind, topology, ce_law, n, compiled=True))
         if "numpy" in args.engines and n <= args.numpy_max:
-            for kind, topology in MODELS:
-                entries.append(our_model(kind, topology, n, compiled=False))
+            for kind, topology, ce_law in MODELS:
+                entries.append(our_model(kind, topology, ce_law, n, compiled=False))
         if "mujoco" in args.engines:
             entries.append(mujoco_entry(n))
         if "opensim" in args.engines and n <= args.opensim_max:

@@ -13,13 +13,22 @@ source scripts/env.sh
 data_dir=${WFM_SHARED_DATA:-../shared/data}/herzog_leonard_2002
 slow=$data_dir/dataHerzogLeonard2002Figure7A.csv   # 3 mm/s
 fast=$data_dir/dataHerzogLeonard2002Figure7C.csv   # 27 mm/s
-start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
+default_start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
 out=docs/validation
 mkdir -p "$out/loso" "$out/traces"
-for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal hill:}; do
-  model=${spec%%:*}; topology=${spec#*:}
-  name=$model${topology:+_$topology}
+# model:topology[:ce_law]; a CE law other than the starting set's (wfm_ce_law) is fitted
+# from a copy of that set with the option changed, kept beside the results.
+for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
+    series-titin: hill:}; do
+  IFS=: read -r model topology ce_law <<< "$spec"
+  name=$model${topology:+_$topology}${ce_law:+_$ce_law}
   topo_args=(); [[ -n $topology ]] && topo_args=(--topology "$topology")
+  start=$default_start
+  if [[ -n $ce_law ]]; then
+    start=$out/start_ce-law_$ce_law.yaml
+    sed "s/^  wfm_ce_law: .*/  wfm_ce_law: $ce_law/" "$default_start" > "$start"
+    grep -q "^  wfm_ce_law: $ce_law\$" "$start" || { echo "[validate] $start: could not set wfm_ce_law" >&2; exit 1; }
+  fi
   echo "[validate] $name: in-sample fit on both speeds"
   .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \
     --out "config/parameter_sets/fitted/$name.yaml"

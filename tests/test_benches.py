@@ -18,7 +18,7 @@ def test_step_bench_prints_a_figure_per_model_and_size():
         cwd=ROOT, capture_output=True, text=True, timeout=600, check=True).stdout
     figures = [json.loads(line) for line in out.splitlines() if line.startswith('{"bench": "step"')]
     engines = {f["engine"] for f in figures}
-    assert len(engines) == 10  # five model variants, compiled and numpy
+    assert len(engines) == 12  # six model variants (one the damper-CE WFM), compiled and numpy
     assert {(f["engine"], f["n_muscles"]) for f in figures} == {(e, n) for e in engines for n in (1, 3)}
     for f in figures:
         assert f["per_muscle_step_ns"] > 0 and len(f["rounds_s"]) == 1

@@ -81,12 +81,16 @@ def test_the_length_filter_barely_changes_a_clean_record(tmp_path):
     """Driven by exact ramps the model makes the 'measurement'; driven by the low-passed
     record (experiments.LENGTH_CUTOFF_HZ) it must reproduce it closely. The hold window
     is the sensitive one: its force barely varies, so the ramp corner's rounding (tens
-    of ms) shows most there."""
+    of ms) shows most there; and the CE's force-velocity curve (wfm_ce_law) feels the
+    rounded velocity during the stretch. Measured with the cat starting set: R^2 stretch
+    0.9969, hold 0.974, stimulated 0.9998 at the 10 Hz cutoff; a 7 Hz cutoff would give
+    0.991, 0.948 and fail."""
     model = make_model("wfm-exp", load_parameter_set(CAT), topology="parallel")
+    assert model.ce_law == "force_velocity"
     experiments = load_experiments([str(_synthetic_file(tmp_path, model))], stim_on=1.0, stim_off=6.0)
     stretch = evaluate("wfm-exp", experiments, simulate_experiments(model, experiments))["trials"][0]
-    assert stretch["r2_stretch"] > 0.999 and stretch["r2_stimulated"] > 0.999
-    assert stretch["r2_hold"] > 0.6
+    assert stretch["r2_stretch"] > 0.995 and stretch["r2_stimulated"] > 0.999
+    assert stretch["r2_hold"] > 0.95
     assert stretch["fe_simulated_N"] == pytest.approx(stretch["fe_measured_N"], abs=0.05)
     assert stretch["pfe_simulated_N"] == pytest.approx(stretch["pfe_measured_N"], abs=0.05)
 

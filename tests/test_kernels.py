@@ -6,14 +6,18 @@ loop the fit and the sweep use."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+from types import MappingProxyType
+
 import numpy as np
 import pytest
 
-from tests.conftest import VARIANT_IDS, VARIANTS, params_for
+from tests.conftest import CAT, VARIANT_IDS, VARIANTS, params_for
 from tests.test_properties import for_any_model_and_trajectory
 from wfm_core.driver import simulate, simulate_total_force
 from wfm_core.kernels import KERNELS_ENV, MIN_MUSCLES_PER_THREAD, kernels_enabled
 from wfm_core.models import make_model
+from wfm_core.parameters import load_parameter_set
 
 # Each solve stops within 1e-12 of its scale (wfm_core.solvers); the two paths may stop
 # at different iterates (and series-titin's kernel solves its pair jointly), so steps
@@ -22,19 +26,23 @@ from wfm_core.models import make_model
 AGREEMENT = 1e-9
 
 
-def state_scales(model) -> np.ndarray:
+def state_scales(model, dt: float) -> np.ndarray:
     """The scale of each state row: 1 for activation and bound fraction, l_opt for
-    lengths [m], v_max l_opt for velocities [m/s]."""
+    lengths [m], v_max l_opt for velocities [m/s], f_o for forces [N]. The WFM's
+    ce_velocity is the step's (X_ce - X_ce,old) / dt, as exact as X_ce over dt: l_opt / dt
+    (the literal topology solves for titin length, and X_ce inherits its tolerance
+    amplified by the pulley's gearing)."""
     l_opt = np.max(model.p["optimal_fiber_length"])
     velocity = l_opt * np.max(model.p.get("max_contraction_velocity", 10.0))
-    return np.array([1.0 if name in ("activation", "titin_bound") else velocity if "velocity" in name else l_opt
-                     for name in model.state_names])
+    f_max = np.max(model.p["max_isometric_force"])
+    scales = {"activation": 1.0, "titin_bound": 1.0, "passive_relaxation": f_max, "ce_velocity": l_opt / dt}
+    return np.array([scales.get(name, velocity if "velocity" in name else l_opt) for name in model.state_names])
 
 
 def assert_paths_agree(model, state, activation, length, dt):
     compiled = model.step(state, activation, length, dt)
     reference = model.reference_step(state, activation, length, dt)
-    scale = state_scales(model)[:, None]
+    scale = state_scales(model, dt)[:, None]
     worst = np.max(np.abs(compiled - reference) / np.maximum(scale, np.abs(reference)))
     assert worst <= AGREEMENT, f"step differs by {worst:.3g} of scale"
     out_c, out_r = model.outputs(compiled, length), model.reference_outputs(compiled, length)
@@ -52,6 +60,28 @@ def test_kernel_matches_reference_on_any_model_and_trajectory(kind, topology):
         return assert_paths_agree(model, state, np.atleast_1d(activation), np.atleast_1d(length), dt)
 
     for_any_model_and_trajectory(kind, topology, check_step)
+
+
+@pytest.mark.parametrize(("kind", "topology", "ce_law"), [
+    ("wfm-exp", "parallel", "damper"), ("wfm-linear", "parallel", "damper"),
+    ("wfm-exp", "literal", "force_velocity"), ("wfm-linear", "literal", "force_velocity")])
+def test_kernel_matches_reference_under_the_other_ce_law(kind, topology, ce_law):
+    """VARIANTS run each topology under its set's own CE law (cat: force_velocity,
+    mouse: damper); here the other pairing, on a fixed trajectory: activation on, ramps
+    both ways, a length jump, release, at three step sizes."""
+    # The force-velocity curve's values are in the cat set only.
+    pset = load_parameter_set(CAT) if ce_law == "force_velocity" else params_for(kind, topology)
+    pset = replace(pset, options=MappingProxyType({**pset.options, "wfm_ce_law": ce_law}))
+    model = make_model(kind, pset, topology=topology)
+    assert model.ce_law == ce_law
+    ref = pset.si("reference_length")
+    t = np.linspace(0.0, 1.0, 41)
+    activation = np.where((t > 0.05) & (t < 0.8), 1.0, 0.0)
+    length = ref + np.interp(t, [0, 0.3, 0.45, 0.6, 0.61, 1.0], [0, 0, 6e-3, 2e-3, 8e-3, 8e-3])
+    for dt in (1e-4, 1e-3, 1e-2):
+        state = model.initial_state(activation[0], length[0])
+        for k in range(1, t.size):
+            state = assert_paths_agree(model, state, activation[k:k + 1], length[k:k + 1], dt)
 
 
 @pytest.mark.parametrize(("kind", "topology"), VARIANTS, ids=VARIANT_IDS)
@@ -88,7 +118,7 @@ def test_kernel_outputs_cover_a_whole_simulation(variant):
 def test_mismatched_per_muscle_parameters_are_refused(cat_params):
     model = make_model("wfm-exp", cat_params, overrides={"max_isometric_force": np.array([20.0, 30.0])})
     with pytest.raises(ValueError, match="3 muscles, but per-muscle parameters have 2 values"):
-        model.step(model.rest_guess(np.ones(3), np.full(3, 0.07)), 1.0, 0.07, 1e-3)
+        model.step(np.full((model.n_states, 3), 0.04), 1.0, 0.07, 1e-3)
 
 
 def test_the_reference_path_can_be_chosen(cat_params, monkeypatch):

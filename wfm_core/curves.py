@@ -176,6 +176,35 @@ class ForceVelocity:
 
 
 @dataclass(frozen=True)
+class SaturatingForceVelocity:
+    """Force-velocity curve whose lengthening side saturates: Hill's (1938) hyperbola
+    when shortening (as `ForceVelocity`), and when lengthening the hyperbola
+    1 + (f_ecc - 1) v / (v + v_half), v_half = (f_ecc - 1) / slope, which starts with
+    `eccentric_slope` at zero velocity and tends to `eccentric_max` (f_ecc): the
+    lengthening force of muscle rises steeply at low speed and levels off (Katz 1939).
+    Argument and value as in `ForceVelocity`.
+    """
+
+    curvature: float
+    eccentric_slope: float
+    eccentric_max: float
+
+    def __post_init__(self) -> None:
+        ForceVelocity(self.curvature, self.eccentric_slope)  # the shared checks
+        if not np.all(np.asarray(self.eccentric_max) > 1.0):
+            raise ValueError("the eccentric force maximum must exceed the isometric force (1)")
+
+    def value_and_derivative(self, v_norm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        value, slope = ForceVelocity(self.curvature, self.eccentric_slope).value_and_derivative(v_norm)
+        rise = self.eccentric_max - 1.0
+        v_half = rise / self.eccentric_slope
+        v = np.maximum(v_norm, 0.0)
+        lengthening = v_norm > 0.0
+        return (np.where(lengthening, 1.0 + rise * v / (v + v_half), value),
+                np.where(lengthening, rise * v_half / (v + v_half) ** 2, slope))
+
+
+@dataclass(frozen=True)
 class ExponentialTitinSpring:
     """Titin spring of LeMoyne et al. (2014), eq. 1: F = c (exp(k x) - 1) for x >= 0.
     Titin is a filament: it cannot push, so F = 0 for x < 0. x in m, F in N."""

@@ -63,6 +63,8 @@ SCHEMA: Mapping[str, ParameterSpec] = MappingProxyType({
     "max_contraction_velocity": _S("optimal_lengths_per_second", "maximum shortening velocity v_max"),
     "fv_curvature": _S("dimensionless", "Hill's a/f_o, curvature of the shortening hyperbola"),
     "fv_eccentric_slope": _S("dimensionless", "slope of the lengthening side (norm. force per norm. velocity)"),
+    "fv_eccentric_max": _S("dimensionless", "norm. force the lengthening side levels off at (WFM force_velocity CE)",
+                           1.0),
     # --- tendon and pennation ---------------------------------------------------------
     "tendon_slack_length": _S("length", "tendon length at which tendon force starts"),
     "tendon_strain_at_one_norm_force": _S("dimensionless", "tendon strain at which tendon force equals f_o"),
@@ -77,6 +79,9 @@ SCHEMA: Mapping[str, ParameterSpec] = MappingProxyType({
     "titin_linear_stiffness": _S("stiffness", "K_ts of the linear titin spring (Petak 2013)"),
     "titin_radius_ratio": _S("dimensionless", "pulley radius ratio r_ts / r_ce"),
     "titin_release_time_constant": _S("time", "time constant of titin unbinding after deactivation (WFM)"),
+    "passive_relaxation_fraction": _S("dimensionless", "fraction of the passive force that relaxes at constant "
+                                      "length (WFM; 0: elastic)", 0.0, 1.0, True),
+    "passive_relaxation_time_constant": _S("time", "time constant of passive stress relaxation (WFM)"),
     # --- series-titin model -----------------------------------------------------------
     "titin_slack_length": _S("length", "titin slack length l_s^N"),
     "titin_strain_at_one_norm_force": _S("dimensionless", "titin strain at which titin force equals f_o"),

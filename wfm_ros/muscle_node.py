@@ -230,9 +230,8 @@ class MuscleNode(Node):
 
     def _declare_physical_parameters(self, pset: ParameterSet) -> list[str]:
         """Every parameter the model uses, in SI, with the set's bounds as its range."""
-        from wfm_core.models import MODEL_CLASSES
-
-        names = [k for k in MODEL_CLASSES[self.get_parameter("model").value].required_parameters]
+        # The model's own list: it depends on the set's options (the WFM's CE law).
+        names = list(self._build_model(pset).required_parameters)
         for name in names:
             p = pset[name]
             self.declare_parameter(name, float(p.value), _descriptor(

@@ -10,6 +10,9 @@ description: >
   derived from them where the literature gives none.
 options:
   wfm_topology: parallel
+  # The WFM paper gives its CE no force law; cat soleus is given Hill's shortening
+  # hyperbola and a saturating lengthening side (wfm_core.models.wfm, "CE law").
+  wfm_ce_law: force_velocity
 references:
   - "Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283"
   - "Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)"
@@ -17,6 +20,7 @@ references:
   - "Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219"
   - "Thelen DG (2003) J Biomech Eng 125:70-77"
   - "LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin"
+  - "Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)"
 parameters:
   max_isometric_force:
     {value: 21.0, unit: N, bounds: [5.0, 60.0], fit: true,
@@ -45,15 +49,23 @@ parameters:
   passive_strain_at_one_norm_force:
     {value: 0.7, unit: "1", bounds: [0.2, 2.0], fit: true, source: "OpenSim Millard2012 default; fitted"}
   passive_shape:
-    {value: 5.0, unit: "1", bounds: [0.5, 12.0], fit: false, source: "Thelen 2003, k_PE"}
+    {value: 5.0, unit: "1", bounds: [0.5, 12.0], fit: true, source: "starting point: Thelen 2003, k_PE; fitted"}
+  passive_relaxation_fraction:
+    {value: 0.2, unit: "1", bounds: [0.0, 0.9], fit: true,
+     source: "starting point, assumed: passive muscle loses a fraction of its force under a held stretch; fitted"}
+  passive_relaxation_time_constant:
+    {value: 1.0, unit: s, bounds: [0.05, 30.0], fit: true, source: "starting point, assumed (seconds); fitted"}
   max_contraction_velocity:
     {value: 4.65, unit: l_opt/s, bounds: [1.0, 15.0], fit: false, source: "Scott, Brown & Loeb 1996, cat soleus"}
   fv_curvature:
     {value: 0.25, unit: "1", bounds: [0.05, 1.0], fit: false,
      source: "derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature"}
   fv_eccentric_slope:
-    {value: 5.0, unit: "1", bounds: [0.1, 20.0], fit: true,
-     source: "derived: equal to the isometric slope 1 + 1/curvature (C1 at zero velocity); fitted"}
+    {value: 5.0, unit: "1", bounds: [0.1, 30.0], fit: true,
+     source: "derived: equal to the isometric slope 1 + 1/curvature (C1 at zero velocity); fitted. Upper bound: six times the shortening slope (Katz 1939)"}
+  fv_eccentric_max:
+    {value: 1.55, unit: "1", bounds: [1.1, 2.0], fit: true,
+     source: "Millard et al. 2023 (VEXAT), cat soleus eccentric force-velocity maximum; fitted (WFM force_velocity CE)"}
   tendon_slack_length:
     {value: 30.45, unit: mm, bounds: [20.0, 45.0], fit: false, source: "Millard et al. 2023 (VEXAT), cat soleus"}
   tendon_strain_at_one_norm_force:

@@ -7,6 +7,8 @@ description: WFM parameters of LeMoyne et al. 2014 (exponential titin) and Petak
 options:
   # The paper's mechanism drawn literally (massless pulley, torque balance).
   wfm_topology: literal
+  # The paper's CE: active force and the damper C_pd, no force-velocity curve.
+  wfm_ce_law: damper
 references:
   - "LeMoyne R, Petak J, Tester J, Nishikawa K (2014), Simulation of a computational winding filament model with an exponential spring to represent titin"
   - "Petak J et al. (2013) Proc. 37th ASB Annual Meeting; Dynamic Walking 2013"
@@ -54,3 +56,7 @@ parameters:
     {value: 0.7, unit: "1", bounds: [0.2, 2.0], fit: false, source: "OpenSim Millard2012 default"}
   passive_shape:
     {value: 5.0, unit: "1", bounds: [0.5, 12.0], fit: false, source: "Thelen 2003, k_PE"}
+  passive_relaxation_fraction:
+    {value: 0.0, unit: "1", bounds: [0.0, 0.9], fit: false, source: "assumed elastic: the paper has no passive element, ours (added) has no relaxation"}
+  passive_relaxation_time_constant:
+    {value: 1.0, unit: s, bounds: [0.05, 30.0], fit: false, source: "unused while the relaxation fraction is 0"}

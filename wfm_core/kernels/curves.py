@@ -110,6 +110,16 @@ def force_velocity(v_norm, curvature, eccentric_slope):
 
 
 @jit
+def saturating_force_velocity(v_norm, curvature, eccentric_slope, eccentric_max):
+    """wfm_core.curves.SaturatingForceVelocity."""
+    if v_norm > 0.0:
+        rise = eccentric_max - 1.0
+        v_half = rise / eccentric_slope
+        return 1.0 + rise * v_norm / (v_norm + v_half), rise * v_half / (v_norm + v_half) ** 2
+    return force_velocity(v_norm, curvature, eccentric_slope)
+
+
+@jit
 def exponential_titin(x, force_scale, rate):
     e, de = capped_exp(rate * max(x, 0.0))
     value = force_scale * (e - 1.0)

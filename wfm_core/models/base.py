@@ -39,7 +39,7 @@ OUTPUT_DESCRIPTIONS: Mapping[str, str] = {
     "ce_force": "contractile element (path) force [N]",
     "ce_force_active": "active (cross-bridge) part of CE force at zero CE velocity [N]",
     "ce_force_damping": "velocity-dependent part of CE force (damper / force-velocity) [N]",
-    "passive_force": "parallel elastic (passive, ECM) force [N]",
+    "passive_force": "parallel passive (ECM) force, its relaxation included where the model has one [N]",
     "series_force": "series elastic element / tendon force [N]",
 }
 

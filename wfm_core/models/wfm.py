@@ -17,9 +17,12 @@ Titin engages at activation (winding filament hypothesis: Ca2+ makes titin's N2A
 bind the thin filament). A bound fraction b follows activation (target 1 above
 TITIN_BINDING_ACTIVATION, 0 at rest) with TITIN_BINDING_TIME_CONSTANT as it rises and
 titin_release_time_constant as it falls; titin's force is b F_ts(x). Unbound titin
-carries no force: its rest length X_b follows the titin length within
-TITIN_TRACKING_TIME_CONSTANT, slowed by the bound fraction (dX_b/dt = (1 - b)(X_ts -
-X_b) / tau_track), so bound titin keeps the rest length it had at activation.
+carries no force. X_b is the mean rest coordinate of the bound titin: titin binds
+unstretched, so binding moves X_b towards the current coordinate by the newly bound
+share, dX_b/dt = max(db/dt, 0) / b (X - X_b), and release leaves it where it is (the
+strands that stay bound keep their stretch). With nothing bound X_b follows X. So
+titin bound at activation keeps the rest length it had then, through the whole hold
+and after deactivation until it lets go.
 
 literal  (massless pulley, everything as drawn). Torque balance F_ts r_ts = F_path r_ce
          and force balance on the pin K_ss (L - X_p - l_ss) = F_path + F_ts give
@@ -36,15 +39,29 @@ parallel (the variant the hypothesis implies). Cross-bridges hold the pulley's r
            C_pd dX_ce/dt = K_ss (L - X_ce - l_ss) - a F_max f_L(X_ce/l_opt) - F_ts(rho (X_ce - X_b))
            total force   = K_ss (L - X_ce - l_ss) + F_pe(L).
 
+Contractile element law (options.wfm_ce_law; the paper gives the CE no force law):
+damper          the CE's force is a F_max f_L(X_ce / l_opt); all velocity dependence is
+                the damper C_pd (LeMoyne 2014 as drawn; the default).
+force_velocity  a F_max f_L f_V(v), v = dX_ce/dt / (v_max l_opt), f_V Hill's hyperbola
+                when shortening and a saturating hyperbola when lengthening
+                (curves.SaturatingForceVelocity), with C_pd still in parallel.
+
 F_pe is a passive parallel element on the fibre length L - l_ss (the paper has none;
-passive muscle bears force, so every model here has one). F_ce,max is chosen so that
+passive muscle bears force, so every model here has one). Passive muscle relaxes under a
+held stretch (Herzog & Leonard 2002's passive trials lose about a sixth of their force
+within seconds), so F_pe is quasi-linear viscoelastic with one relaxation term: force
+F_pe(L) - g w, dw/dt = (F_pe(L) - w) / tau_r, g = passive_relaxation_fraction (0 makes
+it elastic), tau_r = passive_relaxation_time_constant; at constant length it relaxes to
+(1 - g) F_pe(L). F_ce,max is chosen so that
 the peak active isometric force of the muscle equals max_isometric_force:
 F_max rho / (1 + rho) in `literal`, F_max in `parallel`.
 
 Implicit step: backward Euler with the falling part of f_L's slope lagged one step
 (`rising_part_implicit`), which turns each step into one strictly increasing scalar
 equation per muscle (in titin length for `literal`, in CE
-length for `parallel`), solved by `solve_increasing`.
+length for `parallel`), solved by `solve_increasing`: f_V rises with velocity, so
+f_L f_V still rises with the unknown. Binding, release, the rest coordinate and the
+passive relaxation take exact exponential or explicit steps before the solve.
 """
 
 from __future__ import annotations
@@ -53,19 +70,25 @@ from typing import ClassVar
 
 import numpy as np
 
-from wfm_core.curves import ExponentialTitinSpring, LinearTitinSpring, rising_part_implicit
+from wfm_core.curves import ExponentialTitinSpring, LinearTitinSpring, SaturatingForceVelocity, rising_part_implicit
 from wfm_core.models.base import MuscleModel
 from wfm_core.models.common import MUSCLE_PARAMETERS, active_force_length_from, passive_force_length_from
 from wfm_core.solvers import solve_increasing
 
 TOPOLOGIES = ("literal", "parallel")
+CE_LAWS = ("damper", "force_velocity")
+DEFAULT_CE_LAW = "damper"  # a set without options.wfm_ce_law (LeMoyne's CE)
+FORCE_VELOCITY_PARAMETERS = ("max_contraction_velocity", "fv_curvature", "fv_eccentric_slope", "fv_eccentric_max")
 
 # Titin's N2A region binds actin whenever activation exceeds this fraction; below it
 # the bound fraction's target falls smoothly to 0 at zero activation.
 TITIN_BINDING_ACTIVATION = 0.1
-# Unbound titin's rest length follows the filament within this time (s): short against
-# any stretch, so unbound titin stays unloaded; an exact exponential keeps it stable.
-TITIN_TRACKING_TIME_CONSTANT = 0.01
+# Below this bound fraction titin counts as unbound: its rest coordinate follows the
+# filament (its force, b F_ts, is below 1e-12 of F_ts anyway).
+UNBOUND_FRACTION = 1e-12
+# In the continuous form (`derivatives`), unbound titin's rest coordinate follows the
+# filament within this time [s]: the step does it at once.
+UNBOUND_FOLLOW_TIME_CONSTANT = 1e-3
 # Ca2+-triggered binding is fast against force development (s). It must be: in the
 # literal topology nothing but titin resists the CE, which would shorten freely
 # while titin is still unbound.
@@ -74,6 +97,7 @@ TITIN_BINDING_TIME_CONSTANT = 0.01
 _COMMON = MUSCLE_PARAMETERS + (
     "series_stiffness", "series_slack_length", "ce_damping",
     "titin_radius_ratio", "titin_release_time_constant",
+    "passive_relaxation_fraction", "passive_relaxation_time_constant",
 )
 
 
@@ -84,10 +108,18 @@ def titin_binding_target(a: np.ndarray) -> np.ndarray:
     return t * t * (3.0 - 2.0 * t)
 
 
+def newly_bound_share(bound_old: np.ndarray, bound: np.ndarray) -> np.ndarray:
+    """The share of the bound titin that bound during the step (it binds unstretched):
+    1 when nothing is bound, so that the rest coordinate then follows the filament."""
+    return np.where(bound > UNBOUND_FRACTION, np.maximum(bound - bound_old, 0.0) / np.maximum(bound, UNBOUND_FRACTION),
+                    1.0)
+
+
 class WindingFilamentModel(MuscleModel):
     """WFM base: the titin spring law is chosen by the subclass, the topology by option."""
 
-    state_names: ClassVar[tuple[str, ...]] = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound")
+    state_names: ClassVar[tuple[str, ...]] = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound",
+                                              "passive_relaxation", "ce_velocity")
     output_names: ClassVar[tuple[str, ...]] = (
         "total_force", "titin_force", "titin_force_elastic", "titin_force_damping",
         "ce_force", "ce_force_active", "ce_force_damping", "passive_force", "series_force",
@@ -99,6 +131,13 @@ class WindingFilamentModel(MuscleModel):
             raise ValueError(
                 f"{params.source_path}: options.wfm_topology: {self.topology!r} is not one of {TOPOLOGIES}"
             )
+        self.ce_law = params.options.get("wfm_ce_law", DEFAULT_CE_LAW)
+        if self.ce_law not in CE_LAWS:
+            raise ValueError(f"{params.source_path}: options.wfm_ce_law: {self.ce_law!r} is not one of {CE_LAWS}")
+        # This instance's parameters: the class's, plus the force-velocity curve's when the
+        # CE has one.
+        if self.ce_law == "force_velocity":
+            self.required_parameters = type(self).required_parameters + FORCE_VELOCITY_PARAMETERS
         super().__init__(params, overrides)
 
     def _titin_spring(self):
@@ -113,12 +152,16 @@ class WindingFilamentModel(MuscleModel):
         from wfm_core.kernels import wfm as kernel
 
         spring, spring_a, spring_b = self._spring_constants()
+        # Under the damper law the kernel never reads the force-velocity rows; they are
+        # filled with a valid curve so that the packed array has one layout.
+        fv = {} if self.ce_law == "force_velocity" else {"max_contraction_velocity": 1.0, "fv_curvature": 1.0,
+                                                         "fv_eccentric_slope": 1.0, "fv_eccentric_max": 2.0}
         values = self._kernel_values(
             f_ce_max=self.f_ce_max, titin_binding_activation=TITIN_BINDING_ACTIVATION,
-            titin_binding_time_constant=TITIN_BINDING_TIME_CONSTANT,
-            titin_tracking_time_constant=TITIN_TRACKING_TIME_CONSTANT, spring_a=spring_a, spring_b=spring_b)
+            titin_binding_time_constant=TITIN_BINDING_TIME_CONSTANT, spring_a=spring_a, spring_b=spring_b, **fv)
         return CompiledPath(kernel, pack_parameters(kernel.PARAMETERS, values), active_fl_coefficients(self.fl),
-                            len(self.output_names), (spring, int(self.topology == "literal")))
+                            len(self.output_names),
+                            (spring, int(self.topology == "literal"), int(self.ce_law == "force_velocity")))
 
     def _build(self) -> None:
         p = self.p
@@ -128,12 +171,24 @@ class WindingFilamentModel(MuscleModel):
         rho = p["titin_radius_ratio"]
         self.rho = rho
         self.f_ce_max = p["max_isometric_force"] * (rho / (1.0 + rho) if self.topology == "literal" else 1.0)
+        self.fv = None
+        if self.ce_law == "force_velocity":
+            self.fv = SaturatingForceVelocity(p["fv_curvature"], p["fv_eccentric_slope"], p["fv_eccentric_max"])
+            self.v_scale = p["max_contraction_velocity"] * p["optimal_fiber_length"]  # m/s
 
     # -- helpers --------------------------------------------------------------------
     def passive_force(self, length: np.ndarray) -> np.ndarray:
+        """F_pe(L) [N], the passive element's elastic (unrelaxed) force."""
         p = self.p
         strain = (length - p["series_slack_length"]) / p["optimal_fiber_length"] - 1.0
         return p["max_isometric_force"] * self.fpe.value_and_derivative(strain)[0]
+
+    def _force_velocity(self, velocity: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """f_V at CE velocity [m/s] and d f_V / d velocity [s/m]; (1, 0) under the damper law."""
+        if self.fv is None:
+            return np.ones_like(velocity), np.zeros_like(velocity)
+        f, df = self.fv.value_and_derivative(velocity / self.v_scale)
+        return f, df / self.v_scale
 
     def _active(self, a: np.ndarray, ce_length: np.ndarray) -> np.ndarray:
         return a * self.f_ce_max * self.fl.value_and_derivative(ce_length / self.p["optimal_fiber_length"])[0]
@@ -144,7 +199,8 @@ class WindingFilamentModel(MuscleModel):
         # Titin unstretched at rest. Its rest coordinate is a titin length in `literal`
         # (X_ts = X_ce when theta = 0) and a CE length in `parallel`.
         bound = titin_binding_target(activation)
-        return np.stack([activation, ce, ce, np.zeros_like(ce), bound]).astype(float)
+        zeros = np.zeros_like(ce)
+        return np.stack([activation, ce, ce, zeros, bound, self.passive_force(length), zeros]).astype(float)
 
     def _binding_step(self, bound_old, a, dt):
         """Exact step of db/dt = (target - b) / tau: binding's tau rising, release's falling."""
@@ -153,15 +209,16 @@ class WindingFilamentModel(MuscleModel):
         tau = np.where(target > bound_old, TITIN_BINDING_TIME_CONSTANT, p["titin_release_time_constant"])
         return target + (bound_old - target) * np.exp(-dt / tau)
 
-    def _tracking(self, bound, dt):
-        """Fraction of the gap to the titin length that the rest length closes in dt."""
-        return 1.0 - np.exp(-(1.0 - bound) * dt / TITIN_TRACKING_TIME_CONSTANT)
+    def _relaxation_step(self, relaxation_old, length, dt):
+        """Exact step of dw/dt = (F_pe(L) - w) / tau_r at the new length."""
+        elastic = self.passive_force(length)
+        return elastic + (relaxation_old - elastic) * np.exp(-dt / self.p["passive_relaxation_time_constant"])
 
     # -- the implicit step ----------------------------------------------------------
     def reference_step(self, state, activation, length, dt):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
-        a_old, ce_old, rest_old, stretch_old, bound_old = state
+        a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old = state
         a = self.activation_step(a_old, activation, dt)
         # f_L: rising part of its slope implicit, falling part lagged (keeps g monotone).
         fl_old, dfl_old = self.fl.value_and_derivative(ce_old / p["optimal_fiber_length"])
@@ -169,39 +226,50 @@ class WindingFilamentModel(MuscleModel):
         C, K, rho, l_ss = p["ce_damping"], p["series_stiffness"], self.rho, p["series_slack_length"]
         c_dt = C / dt
         bound = self._binding_step(bound_old, a, dt)
-        track = self._tracking(bound, dt)
+        uptake = newly_bound_share(bound_old, bound)
+        relaxation = self._relaxation_step(relaxation_old, length, dt)
         l_opt = p["optimal_fiber_length"]
 
+        def active_and_slope(ce):
+            """a F f_L f_V at CE length ce, and its derivative in ce."""
+            fl, dfl = rising_part_implicit(fl_old, dfl_old, (ce - ce_old) / l_opt)
+            fv, dfv = self._force_velocity((ce - ce_old) / dt)
+            return a_f * fl * fv, a_f * (dfl / l_opt * fv + fl * dfv / dt)
+
         if self.topology == "literal":
-            rest = rest_old + stretch_old * track
+            rest = rest_old + stretch_old * uptake
 
             def residual(u):
                 f, df = self._titin_force(bound, u - rest)
                 x_p = length - l_ss - (1.0 + rho) * f / K
                 ce = ((1.0 + rho) * x_p - u) / rho
                 d_ce = -(1.0 + (1.0 + rho) ** 2 * df / K) / rho  # d(ce)/du < 0
-                fl, dfl = rising_part_implicit(fl_old, dfl_old, (ce - ce_old) / l_opt)
-                g = rho * f - a_f * fl - c_dt * (ce - ce_old)
-                dg = rho * df - (a_f * dfl / l_opt + c_dt) * d_ce
+                active, d_active = active_and_slope(ce)
+                g = rho * f - active - c_dt * (ce - ce_old)
+                dg = rho * df - (d_active + c_dt) * d_ce
                 return g, dg
 
             u = solve_increasing(residual, rest_old + stretch_old, 1e-3 * l_opt, xtol=1e-12 * l_opt)
             f = self._titin_force(bound, u - rest)[0]
             ce = ((1.0 + rho) * (length - l_ss - (1.0 + rho) * f / K) - u) / rho
-            return np.stack([a, ce, rest, u - rest, bound])
+            return np.stack([a, ce, rest, u - rest, bound, relaxation, (ce - ce_old) / dt])
 
-        rest = rest_old + (ce_old - rest_old) * track
+        rest = rest_old + (ce_old - rest_old) * uptake
 
         def residual(x):
             f, df = self._titin_force(bound, rho * (x - rest))
-            fl, dfl = rising_part_implicit(fl_old, dfl_old, (x - ce_old) / l_opt)
-            g = c_dt * (x - ce_old) + a_f * fl + f - K * (length - x - l_ss)
-            return g, c_dt + a_f * dfl / l_opt + rho * df + K
+            active, d_active = active_and_slope(x)
+            g = c_dt * (x - ce_old) + active + f - K * (length - x - l_ss)
+            return g, c_dt + d_active + rho * df + K
 
-        x = solve_increasing(residual, ce_old, 1e-3 * l_opt, xtol=1e-12 * l_opt)
-        return np.stack([a, x, rest, rho * (x - rest), bound])
+        # The CE keeps its last velocity to first order: the guess that saves Newton the
+        # walk along f_V's steep lengthening branch (half the residual evaluations).
+        x = solve_increasing(residual, ce_old + velocity_old * dt, 1e-3 * l_opt, xtol=1e-12 * l_opt)
+        return np.stack([a, x, rest, rho * (x - rest), bound, relaxation, (x - ce_old) / dt])
 
-    algebraic_states = ("titin_stretch",)
+    # The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form
+    # dX_ce/dt itself; the step reads it only as its first guess.
+    algebraic_states = ("titin_stretch", "ce_velocity")
 
     def _titin_force(self, bound, stretch):
         """Force [N] of the bound fraction of titin at `stretch` [m], and d/d(stretch)."""
@@ -224,39 +292,52 @@ class WindingFilamentModel(MuscleModel):
         return u - rest
 
     def consistent(self, state, activation, length):
-        a, ce, rest, _, bound = state
+        a, ce, rest, _, bound, relaxation, _ = state
+        length = self.clip_length(np.asarray(length, dtype=float))
         if self.topology == "literal":
-            stretch = self._literal_titin_stretch(ce, rest, bound, self.clip_length(np.asarray(length, dtype=float)))
+            stretch = self._literal_titin_stretch(ce, rest, bound, length)
+            velocity = self._ce_velocity(self.rho * self._titin_force(bound, stretch)[0], ce, a)
         else:
             stretch = self.rho * (ce - rest)
-        return np.stack([a, ce, rest, stretch, bound])
+            series = self.p["series_stiffness"] * (length - ce - self.p["series_slack_length"])
+            velocity = self._ce_velocity(series - self._titin_force(bound, stretch)[0], ce, a)
+        return np.stack([a, ce, rest, stretch, bound, relaxation, velocity])
+
+    def _ce_velocity(self, path_force, ce, a):
+        """CE velocity [m/s] at which a F f_L f_V(v) + C_pd v equals `path_force` [N]
+        (the force the CE path carries); closed form under the damper law."""
+        active = self._active(a, ce)
+        C = self.p["ce_damping"]
+        if self.fv is None:
+            return (path_force - active) / C
+
+        def residual(v):
+            fv, dfv = self._force_velocity(v)
+            return active * fv + C * v - path_force, active * dfv + C
+
+        return solve_increasing(residual, np.zeros_like(ce), 1e-3 * self.v_scale, xtol=1e-13 * self.v_scale)
 
     def derivatives(self, state, activation, length):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
-        a, ce, rest, stretch, bound = self.consistent(state, activation, length)
+        a, ce, rest, stretch, bound, relaxation, dce = self.consistent(state, activation, length)
         da = self.activation_rate(a, activation)
         target = titin_binding_target(a)
         dbound = (target - bound) / np.where(target > bound, TITIN_BINDING_TIME_CONSTANT,
                                              p["titin_release_time_constant"])
-        rate = (1.0 - bound) / TITIN_TRACKING_TIME_CONSTANT
-        titin = self._titin_force(bound, stretch)[0]
-        active = self._active(a, ce)
-        if self.topology == "literal":
-            dce = (self.rho * titin - active) / p["ce_damping"]
-            drest = rate * stretch
-        else:
-            series = p["series_stiffness"] * (length - ce - p["series_slack_length"])
-            dce = (series - active - titin) / p["ce_damping"]
-            drest = rate * (ce - rest)
-        return np.stack([da, dce, drest, np.zeros_like(dce), dbound])
+        rate = np.where(bound > UNBOUND_FRACTION, np.maximum(dbound, 0.0) / np.maximum(bound, UNBOUND_FRACTION),
+                        1.0 / UNBOUND_FOLLOW_TIME_CONSTANT)
+        drest = rate * (stretch if self.topology == "literal" else ce - rest)
+        drelax = (self.passive_force(length) - relaxation) / p["passive_relaxation_time_constant"]
+        zeros = np.zeros_like(dce)
+        return np.stack([da, dce, drest, zeros, dbound, drelax, zeros])
 
     def reference_outputs(self, state, length):
         p = self.p
         length = self.clip_length(np.asarray(length, dtype=float))
-        a, ce, _rest, stretch, bound = state
+        a, ce, _rest, stretch, bound, relaxation, _velocity = state
         active = self._active(a, ce)
-        passive = self.passive_force(length)
+        passive = self.passive_force(length) - p["passive_relaxation_fraction"] * relaxation
         titin = self._titin_force(bound, stretch)[0]
         if self.topology == "literal":
             ce_force = self.rho * titin

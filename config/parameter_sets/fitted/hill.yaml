@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,25 +14,27 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: hill
   topology: null
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 2.184372
-  evaluations: 34
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    40
+  rms_residual_N: 1.934015
+  evaluations: 30
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -0.738084
-    r2_hold: -3.75743
-    r2_stimulated: 0.469019
+    r2_stretch: -0.664062
+    r2_hold: -1.571777
+    r2_stimulated: 0.504105
 parameters:
   max_isometric_force:
-    value: 25.0180381828
+    value: 23.1862901807
     unit: N
     bounds:
     - 5.0
@@ -47,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.2136174414
+    value: 69.4714645112
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.314730112771
+    value: 0.25514248918
     unit: s
     bounds:
     - 0.005
@@ -63,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.316498205831
+    value: 0.335942174508
     unit: s
     bounds:
     - 0.005
@@ -119,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.2
+    value: 0.248878778478
     unit: '1'
     bounds:
     - 0.2
@@ -127,13 +130,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.0
+    value: 1.17099635227
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.2
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -151,11 +170,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 3.04142141471
+    value: 3.83858397008
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.55
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   tendon_slack_length:
@@ -183,7 +210,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 0.602968098231
+    value: 0.457594356504
     unit: '1'
     bounds:
     - 0.001

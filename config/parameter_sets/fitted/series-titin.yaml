@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,25 +14,27 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: series-titin
   topology: null
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model series-titin --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 1.760176
-  evaluations: 58
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    40
+  rms_residual_N: 1.750379
+  evaluations: 48
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -0.633037
-    r2_hold: -1.020619
-    r2_stimulated: 0.66532
+    r2_stretch: -0.833676
+    r2_hold: -0.82586
+    r2_stimulated: 0.661974
 parameters:
   max_isometric_force:
-    value: 22.5458574348
+    value: 22.8637785213
     unit: N
     bounds:
     - 5.0
@@ -48,7 +51,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 80.3351579282
+    value: 81.0879257536
     unit: mm
     bounds:
     - 55.0
@@ -57,7 +60,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.106988529557
+    value: 0.089991145319
     unit: s
     bounds:
     - 0.005
@@ -66,7 +69,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.300647509602
+    value: 0.295231785985
     unit: s
     bounds:
     - 0.005
@@ -123,7 +126,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.468824260859
+    value: 0.466152675133
     unit: '1'
     bounds:
     - 0.2
@@ -132,13 +135,32 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.0
+    value: 6.28581519883
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
+      dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.2
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
+      dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
+      dataHerzogLeonard2002Figure7C.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -156,11 +178,20 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 6.08455608136
+    value: 6.64422581571
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
+      dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.55
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
@@ -276,7 +307,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 1.34339571899
+    value: 1.42642788538
     unit: '1'
     bounds:
     - 0.1
@@ -293,7 +324,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 1.2247815713
+    value: 0.966913179836
     unit: s
     bounds:
     - 0.001

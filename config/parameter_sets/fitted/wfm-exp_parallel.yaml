@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,25 +14,27 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: wfm-exp
   topology: parallel
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 1.485601
-  evaluations: 38
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    40
+  rms_residual_N: 0.916923
+  evaluations: 43
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -2.37025
-    r2_hold: -0.92668
-    r2_stimulated: 0.790341
+    r2_stretch: 0.815624
+    r2_hold: 0.166417
+    r2_stimulated: 0.94644
 parameters:
   max_isometric_force:
-    value: 22.4642733884
+    value: 22.0188060149
     unit: N
     bounds:
     - 5.0
@@ -47,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.5771581314
+    value: 72.1829858158
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.202865707823
+    value: 0.185803115123
     unit: s
     bounds:
     - 0.005
@@ -63,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.233879803311
+    value: 0.248849063195
     unit: s
     bounds:
     - 0.005
@@ -119,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.25371535172
+    value: 0.242879279929
     unit: '1'
     bounds:
     - 0.2
@@ -127,13 +130,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.0
+    value: 4.08947963179
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.310686885705
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 7.88536137622
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -151,11 +170,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.0
+    value: 30.0
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.40641684581
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   tendon_slack_length:
@@ -191,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.71043858647
+    value: 9.02905634959
     unit: N/mm
     bounds:
     - 0.5
@@ -207,7 +234,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.34025066326
+    value: 0.0193659160304
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -223,7 +250,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.25029815809
+    value: 0.215680176536
     unit: 1/mm
     bounds:
     - 0.005
@@ -247,7 +274,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 99.9999999928
+    value: 5.51954179109
     unit: s
     bounds:
     - 0.01

@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,25 +14,27 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: wfm-linear
   topology: parallel
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 1.365803
-  evaluations: 38
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    40
+  rms_residual_N: 0.868662
+  evaluations: 49
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -2.177768
-    r2_hold: -0.589434
-    r2_stimulated: 0.87033
+    r2_stretch: 0.824526
+    r2_hold: 0.162971
+    r2_stimulated: 0.951925
 parameters:
   max_isometric_force:
-    value: 22.2315174982
+    value: 21.7560385149
     unit: N
     bounds:
     - 5.0
@@ -47,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.0335315313
+    value: 71.7188906836
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.210830768278
+    value: 0.198796590544
     unit: s
     bounds:
     - 0.005
@@ -63,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.245972153528
+    value: 0.25579975572
     unit: s
     bounds:
     - 0.005
@@ -119,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.238564946279
+    value: 0.239638638842
     unit: '1'
     bounds:
     - 0.2
@@ -127,13 +130,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.0
+    value: 3.23493042236
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.296557683103
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 2.24628301156
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -151,11 +170,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.0
+    value: 30.0
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.34526522147
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   tendon_slack_length:
@@ -191,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 19.1130319115
+    value: 16.5719538603
     unit: N/mm
     bounds:
     - 0.5
@@ -207,7 +234,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.318480119171
+    value: 0.0310669769839
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -231,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   titin_linear_stiffness:
-    value: 0.705172305207
+    value: 0.615669975643
     unit: N/mm
     bounds:
     - 0.001
@@ -247,7 +274,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 6.10823114936
     unit: s
     bounds:
     - 0.01

@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: hill
   topology: null
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 2.009271
-  evaluations: 30
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 40
+  rms_residual_N: 1.757478
+  evaluations: 26
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: 0.362599
-    r2_hold: -3.489188
-    r2_stimulated: 0.590836
+    r2_stretch: 0.62004
+    r2_hold: -1.270255
+    r2_stimulated: 0.603812
 parameters:
   max_isometric_force:
-    value: 24.7317182401
+    value: 22.7791311794
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.139291769
+    value: 68.84373392
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.317925241895
+    value: 0.242473580625
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.344952145643
+    value: 0.367955906323
     unit: s
     bounds:
     - 0.005
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.0
+    value: 1.5750445518
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.2
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 2.2988368577
+    value: 2.86563724184
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.55
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   tendon_slack_length:
@@ -182,7 +208,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 0.421257653781
+    value: 0.426625745601
     unit: '1'
     bounds:
     - 0.001

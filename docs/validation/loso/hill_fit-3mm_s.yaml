@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: hill
   topology: null
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 2.133895
-  evaluations: 32
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    --max-evals 40
+  rms_residual_N: 1.80664
+  evaluations: 34
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: 0.301752
-    r2_hold: -5.51219
-    r2_stimulated: 0.549891
+    r2_stretch: 0.509602
+    r2_hold: -1.812529
+    r2_stimulated: 0.527555
 parameters:
   max_isometric_force:
-    value: 24.4483539466
+    value: 22.7436223752
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.4051890554
+    value: 68.999646289
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.258745053219
+    value: 0.205021622924
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.267188096013
+    value: 0.283765643572
     unit: s
     bounds:
     - 0.005
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 5.0
+    value: 1.40467239911
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_fraction:
+    value: 0.2
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 12.2742809423
+    value: 15.0583834236
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
+  fv_eccentric_max:
+    value: 1.55
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   tendon_slack_length:
@@ -182,7 +208,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 1.85699630905
+    value: 1.73449149332
     unit: '1'
     bounds:
     - 0.001

@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: series-titin
   topology: null
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model series-titin --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 1.575258
-  evaluations: 30
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    --max-evals 40
+  rms_residual_N: 1.542299
+  evaluations: 42
   optimizer: '`xtol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: 0.638552
-    r2_hold: -0.495975
-    r2_stimulated: 0.754877
+    r2_stretch: 0.501745
+    r2_hold: -0.026213
+    r2_stimulated: 0.777862
 parameters:
   max_isometric_force:
-    value: 22.4311961747
+    value: 22.5254997433
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 79.47693245
+    value: 79.9638661946
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.111351614658
+    value: 0.0961949112979
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.241023505875
+    value: 0.219194301816
     unit: s
     bounds:
     - 0.005
@@ -118,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.436310526238
+    value: 0.427258997499
     unit: '1'
     bounds:
     - 0.2
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 5.0
+    value: 6.33213974492
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_fraction:
+    value: 0.2
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 20.0
+    value: 29.8307878854
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  fv_eccentric_max:
+    value: 1.55
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   tendon_slack_length:
@@ -263,7 +289,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 1.22536029571
+    value: 1.29485164417
     unit: '1'
     bounds:
     - 0.1
@@ -279,7 +305,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 2.49221780008
+    value: 2.40176332854
     unit: s
     bounds:
     - 0.001

@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: literal
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: wfm-exp
   topology: literal
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 2.277937
-  evaluations: 75
-  optimizer: The maximum number of function evaluations is exceeded.
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    --max-evals 40
+  rms_residual_N: 1.938213
+  evaluations: 45
+  optimizer: '`xtol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -0.268672
-    r2_hold: -1.046061
-    r2_stimulated: 0.012212
+    r2_stretch: 0.35145
+    r2_hold: -0.125265
+    r2_stimulated: 0.62609
 parameters:
   max_isometric_force:
-    value: 22.5834133282
+    value: 21.9724961977
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 84.9921349526
+    value: 79.5217527581
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.00500082480026
+    value: 0.00500008606294
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.0558852171803
+    value: 0.213929963731
     unit: s
     bounds:
     - 0.005
@@ -118,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.637708893841
+    value: 0.613684959354
     unit: '1'
     bounds:
     - 0.2
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 5.0
+    value: 0.501443774658
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_fraction:
+    value: 0.570910668809
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_time_constant:
+    value: 29.9999999999
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.0
+    value: 7.32154661414
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
+  fv_eccentric_max:
+    value: 1.99997879846
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   tendon_slack_length:
@@ -190,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 1.81812865281
+    value: 4.09418461162
     unit: N/mm
     bounds:
     - 0.5
@@ -206,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.098006691866
+    value: 0.010480886478
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -222,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.765595456487
+    value: 0.250404361056
     unit: 1/mm
     bounds:
     - 0.005
@@ -246,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 0.939820384297
     unit: s
     bounds:
     - 0.01

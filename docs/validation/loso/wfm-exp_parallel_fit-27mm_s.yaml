@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: wfm-exp
   topology: parallel
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 1.284601
-  evaluations: 39
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 40
+  rms_residual_N: 0.879415
+  evaluations: 43
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -1.549862
-    r2_hold: -0.853511
-    r2_stimulated: 0.879087
+    r2_stretch: 0.809436
+    r2_hold: 0.520668
+    r2_stimulated: 0.964696
 parameters:
   max_isometric_force:
-    value: 21.8371716446
+    value: 21.7935077301
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.8822514638
+    value: 71.9814209942
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.215776674264
+    value: 0.184889657816
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.282257369343
+    value: 0.275451618781
     unit: s
     bounds:
     - 0.005
@@ -118,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.232857899317
+    value: 0.228423584186
     unit: '1'
     bounds:
     - 0.2
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.0
+    value: 4.99513444157
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.310181700344
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 10.1947026068
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.0
+    value: 30.0
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.38213630211
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   tendon_slack_length:
@@ -190,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 14.1230923671
+    value: 9.31801734104
     unit: N/mm
     bounds:
     - 0.5
@@ -206,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.247951267021
+    value: 0.0452015557659
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -222,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.223830475801
+    value: 0.202231407427
     unit: 1/mm
     bounds:
     - 0.005
@@ -246,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 5.82543880151
     unit: s
     bounds:
     - 0.01

@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: wfm-exp
   topology: parallel
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 1.281978
-  evaluations: 40
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    --max-evals 40
+  rms_residual_N: 0.781902
+  evaluations: 43
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: 0.374774
-    r2_hold: -0.743554
-    r2_stimulated: 0.869677
+    r2_stretch: 0.928915
+    r2_hold: 0.437691
+    r2_stimulated: 0.963435
 parameters:
   max_isometric_force:
-    value: 22.2563225376
+    value: 22.1014189878
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 73.3806615155
+    value: 72.3460782719
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.023122581027
+    value: 0.161507417629
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.0691912477803
+    value: 0.217657410866
     unit: s
     bounds:
     - 0.005
@@ -118,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.273867482644
+    value: 0.239001097675
     unit: '1'
     bounds:
     - 0.2
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 5.0
+    value: 4.13504388747
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_fraction:
+    value: 0.343248242744
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_time_constant:
+    value: 5.12423204142
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.0
+    value: 30.0
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
+  fv_eccentric_max:
+    value: 1.35175266738
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   tendon_slack_length:
@@ -190,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 6.87073879967
+    value: 9.04317558423
     unit: N/mm
     bounds:
     - 0.5
@@ -206,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 1.26034075441
+    value: 0.11744451416
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -222,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.295390361302
+    value: 0.230890073573
     unit: 1/mm
     bounds:
     - 0.005
@@ -246,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 5.73468457181
     unit: s
     bounds:
     - 0.01

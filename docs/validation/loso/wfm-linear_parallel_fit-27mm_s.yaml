@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: wfm-linear
   topology: parallel
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 1.163648
-  evaluations: 46
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 40
+  rms_residual_N: 0.820371
+  evaluations: 43
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -1.34029
-    r2_hold: -0.356216
-    r2_stimulated: 0.937596
+    r2_stretch: 0.792173
+    r2_hold: 0.483293
+    r2_stimulated: 0.969588
 parameters:
   max_isometric_force:
-    value: 21.6189596709
+    value: 21.5767093195
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.6260065078
+    value: 71.6908825193
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.215745865039
+    value: 0.197674359222
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.278621230648
+    value: 0.279181782126
     unit: s
     bounds:
     - 0.005
@@ -118,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.22609474822
+    value: 0.232875653497
     unit: '1'
     bounds:
     - 0.2
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.0
+    value: 3.96647089157
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.274817517867
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 4.10159021608
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.0
+    value: 30.0
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.36989068053
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   tendon_slack_length:
@@ -190,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 32.2959817271
+    value: 14.6280328967
     unit: N/mm
     bounds:
     - 0.5
@@ -206,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.229912702732
+    value: 0.0403931528226
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -230,7 +256,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   titin_linear_stiffness:
-    value: 0.636974230641
+    value: 0.551592844522
     unit: N/mm
     bounds:
     - 0.001
@@ -246,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 6.97534639869
     unit: s
     bounds:
     - 0.01

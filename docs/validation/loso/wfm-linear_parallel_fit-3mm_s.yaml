@@ -6,6 +6,7 @@ description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog
   '
 options:
   wfm_topology: parallel
+  wfm_ce_law: force_velocity
 references:
 - Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
 - Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
@@ -13,24 +14,25 @@ references:
 - Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
 - Thelen DG (2003) J Biomech Eng 125:70-77
 - LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
 fitted:
   model: wfm-linear
   topology: parallel
   data:
-  - ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data ../shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 1.167442
-  evaluations: 42
-  optimizer: '`xtol` termination condition is satisfied.'
+    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+    --max-evals 40
+  rms_residual_N: 0.739311
+  evaluations: 38
+  optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: 0.378862
-    r2_hold: -0.233227
-    r2_stimulated: 0.91913
+    r2_stretch: 0.951793
+    r2_hold: 0.506483
+    r2_stimulated: 0.970862
 parameters:
   max_isometric_force:
-    value: 22.064733443
+    value: 21.9121748169
     unit: N
     bounds:
     - 5.0
@@ -46,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.047956083
+    value: 71.8790067329
     unit: mm
     bounds:
     - 55.0
@@ -54,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.141837584196
+    value: 0.180824311867
     unit: s
     bounds:
     - 0.005
@@ -62,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.181394239679
+    value: 0.230021898847
     unit: s
     bounds:
     - 0.005
@@ -118,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.235443920577
+    value: 0.230290380492
     unit: '1'
     bounds:
     - 0.2
@@ -126,13 +128,29 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 5.0
+    value: 3.32104937458
     unit: '1'
     bounds:
     - 0.5
     - 12.0
-    fit: false
-    source: Thelen 2003, k_PE
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_fraction:
+    value: 0.366573475715
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
+  passive_relaxation_time_constant:
+    value: 1.7270646568
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   max_contraction_velocity:
     value: 4.65
     unit: l_opt/s
@@ -150,11 +168,19 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.0
+    value: 29.9999999582
     unit: '1'
     bounds:
     - 0.1
-    - 20.0
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
+  fv_eccentric_max:
+    value: 1.26073688744
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   tendon_slack_length:
@@ -190,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 18.5984294524
+    value: 15.6966688436
     unit: N/mm
     bounds:
     - 0.5
@@ -206,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 1.11889407379
+    value: 0.131493864259
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -230,7 +256,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   titin_linear_stiffness:
-    value: 0.740885822354
+    value: 0.660987910857
     unit: N/mm
     bounds:
     - 0.001
@@ -246,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 6.15794336401
     unit: s
     bounds:
     - 0.01
