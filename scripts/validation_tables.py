@@ -1,16 +1,27 @@
 """Print the README's validation tables from what scripts/validate.sh wrote
 (docs/validation/in-sample_*.json and docs/validation/loso/*_on-*.json, each the JSON
-of `wfm evaluate --json`). Run: .venv/bin/python scripts/validation_tables.py"""
+of `wfm evaluate --json`), and the reproducibility of the recordings themselves, which
+bounds what any model can score in the hold window.
+Run: .venv/bin/python scripts/validation_tables.py"""
 
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+from wfm_core.evaluation import load_experiments  # noqa: E402
+from wfm_core.metrics import force_before_deactivation, in_window, r_squared, trial_windows  # noqa: E402
+
 OUT = ROOT / "docs" / "validation"
-MODELS = ["wfm-exp_parallel", "wfm-linear_parallel", "wfm-exp_literal", "series-titin", "hill"]
+DATA = Path(os.environ.get("WFM_SHARED_DATA", ROOT.parent / "shared" / "data")) / "herzog_leonard_2002"
+MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-exp_literal", "series-titin",
+          "hill"]
 WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
 
 
@@ -68,7 +79,47 @@ def main() -> int:
                       if t["fe_measured_N"] is not None and t["fe_simulated_N"] is not None]
             if errors:
                 print(f"| {name} | {label} | {max(errors):.2f} | {sum(errors) / len(errors):.2f} |")
+    print()
+    reproducibility()
     return 0
+
+
+def reproducibility() -> None:
+    """How far the same muscle differs from itself between the two files (sessions): the
+    isometric force before deactivation at the same length, 3 mm/s file minus 27 mm/s
+    file; and the hold-window R^2 that the measured record itself would score if it were
+    off by that much (R^2 = 1 - offset^2 / variance of the hold force)."""
+    files = sorted(DATA.glob("dataHerzogLeonard2002Figure7*.csv"))
+    if len(files) < 2:
+        print(f"(reproducibility: no Herzog & Leonard files in {DATA})")
+        return
+    experiments = load_experiments([str(f) for f in files])
+    by_file: dict[str, dict[float, float]] = {}
+    for e in experiments:
+        if e.trial.kind == "isometric":
+            t = e.measured.time - e.measured.time[0]
+            length_mm = round(e.trial.final_length_change * 1e3)
+            by_file.setdefault(e.file, {})[length_mm] = force_before_deactivation(t, e.measured.force, e.trial)
+    slow, fast = (by_file[str(f)] for f in files[:2])
+    offsets = {mm: slow[mm] - fast[mm] for mm in sorted(slow) if mm in fast}
+    print("| isometric at [mm] | " + " | ".join(f"{Path(f).stem[-2:]} [N]" for f in files[:2]) + " | difference [N] |")
+    print("|---|---|---|---|")
+    for mm, d in offsets.items():
+        print(f"| {mm} | {slow[mm]:.2f} | {fast[mm]:.2f} | {d:+.2f} |")
+    print()
+    worst = max(abs(d) for d in offsets.values())
+    print(f"| trial | hold force s.d. [N] | hold R^2 of the record offset by {worst:.2f} N |")
+    print("|---|---|---|")
+    scores = []
+    for e in experiments:
+        window = trial_windows(e.trial)["hold"]
+        if window is None:
+            continue
+        t = e.measured.time - e.measured.time[0]
+        hold = e.measured.force[in_window(t, window)]
+        scores.append(r_squared(hold, hold + worst))
+        print(f"| {e.trial.id} | {np.std(hold):.2f} | {scores[-1]:.2f} |")
+    print(f"| mean | | {np.mean(scores):.2f} |")
 
 
 if __name__ == "__main__":
