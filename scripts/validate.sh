@@ -3,9 +3,10 @@
 #  1. in-sample fits of every model on both Herzog & Leonard files -> config/parameter_sets/fitted/
 #  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-# Takes 72 s on 2 cores (measured 2026-12-15; about half an hour on the numpy path
-# before the compiled kernels), and reproduced the committed fitted sets and scores to
-# about 1e-10.
+# Takes 2 min 16 s to 2 min 57 s on 2 cores for the six models below, three fits each
+# (measured 2026-12-15; about half an hour on the numpy path before the compiled
+# kernels), and a second run reproduced the committed scores to the digits the README
+# shows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
