@@ -249,7 +249,10 @@ class WindingFilamentModel(MuscleModel):
                 dg = rho * df - (d_active + c_dt) * d_ce
                 return g, dg
 
-            u = solve_increasing(residual, rest_old + stretch_old, 1e-3 * l_opt, xtol=1e-12 * l_opt)
+            # First guess: the CE keeps its velocity and titin its force, and the pin's force
+            # balance at the new length gives the titin length (`_literal_guess`).
+            u = solve_increasing(residual, self._literal_guess(bound_old, stretch_old, ce_old + velocity_old * dt,
+                                                               length), 1e-3 * l_opt, xtol=1e-12 * l_opt)
             f = self._titin_force(bound, u - rest)[0]
             ce = ((1.0 + rho) * (length - l_ss - (1.0 + rho) * f / K) - u) / rho
             return np.stack([a, ce, rest, u - rest, bound, relaxation, (ce - ce_old) / dt])
@@ -275,6 +278,14 @@ class WindingFilamentModel(MuscleModel):
         """Force [N] of the bound fraction of titin at `stretch` [m], and d/d(stretch)."""
         f, df = self.titin.value_and_derivative(stretch)
         return bound * f, bound * df
+
+    def _literal_guess(self, bound_old, stretch_old, ce, length):
+        """Titin length u [m] (literal) at CE length ce and musculotendon length L, were the
+        titin force still b_old F_ts(stretch_old): from (F) and (K), u = (1 + rho) X_p -
+        rho X_ce with X_p = L - l_ss - (1 + rho) F_ts / K_ss."""
+        p, rho = self.p, self.rho
+        f = self._titin_force(bound_old, stretch_old)[0]
+        return (1.0 + rho) * (length - p["series_slack_length"] - (1.0 + rho) * f / p["series_stiffness"]) - rho * ce
 
     def _literal_titin_stretch(self, ce, rest, bound, length):
         """Titin stretch from the pin's force balance at given CE length (literal)."""

@@ -25,16 +25,16 @@ fitted:
     --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
     /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
     40
-  rms_residual_N: 1.964652
-  evaluations: 77
-  optimizer: The maximum number of function evaluations is exceeded.
+  rms_residual_N: 1.962993
+  evaluations: 46
+  optimizer: '`xtol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: 0.269943
-    r2_hold: -0.668609
-    r2_stimulated: 0.599967
+    r2_stretch: 0.239346
+    r2_hold: -0.598106
+    r2_stimulated: 0.608096
 parameters:
   max_isometric_force:
-    value: 21.7348730952
+    value: 21.711431305
     unit: N
     bounds:
     - 5.0
@@ -50,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 79.0137838308
+    value: 78.9513257563
     unit: mm
     bounds:
     - 55.0
@@ -58,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.00502878986781
+    value: 0.00500818198094
     unit: s
     bounds:
     - 0.005
@@ -66,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.298005107816
+    value: 0.296443570583
     unit: s
     bounds:
     - 0.005
@@ -122,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.60021206749
+    value: 0.61011211991
     unit: '1'
     bounds:
     - 0.2
@@ -130,7 +130,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 0.618410986803
+    value: 0.517000179891
     unit: '1'
     bounds:
     - 0.5
@@ -138,7 +138,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.573438308357
+    value: 0.570032894642
     unit: '1'
     bounds:
     - 0.0
@@ -146,7 +146,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 29.9938115716
+    value: 29.9999844218
     unit: s
     bounds:
     - 0.05
@@ -170,7 +170,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 12.4242438235
+    value: 12.2561573347
     unit: '1'
     bounds:
     - 0.1
@@ -178,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.30067116516
+    value: 1.29946981841
     unit: '1'
     bounds:
     - 1.1
@@ -218,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 7.11333342214
+    value: 6.18033575945
     unit: N/mm
     bounds:
     - 0.5
@@ -234,7 +234,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0093237455838
+    value: 0.00989992435735
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -250,7 +250,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.184991947337
+    value: 0.197656728596
     unit: 1/mm
     bounds:
     - 0.005
@@ -274,7 +274,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 0.770169809486
+    value: 0.217592250403
     unit: s
     bounds:
     - 0.01
