@@ -3,7 +3,7 @@
 #  1. in-sample fits of every model on both Herzog & Leonard files -> config/parameter_sets/fitted/
 #  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-# Takes 2 min 16 s to 2 min 57 s on 2 cores for the six models below, three fits each
+# Takes about 3 min on 2 cores for the seven models below, three fits each
 # (measured 2026-12-15; about half an hour on the numpy path before the compiled
 # kernels), and a second run reproduced the committed scores to the digits the README
 # shows.
@@ -17,18 +17,22 @@ fast=$data_dir/dataHerzogLeonard2002Figure7C.csv   # 27 mm/s
 default_start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
 out=docs/validation
 mkdir -p "$out/loso" "$out/traces"
-# model:topology[:ce_law]; a CE law other than the starting set's (wfm_ce_law) is fitted
-# from a copy of that set with the option changed, kept beside the results.
+# model:topology[:control]. A control is fitted from a variant of the starting set, kept
+# beside the results (scripts/variant_start.py): `damper`, the WFM with the paper's CE
+# law; `no-titin`, the WFM with titin switched off.
 for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
-    series-titin: hill:}; do
-  IFS=: read -r model topology ce_law <<< "$spec"
-  name=$model${topology:+_$topology}${ce_law:+_$ce_law}
+    wfm-linear:parallel:no-titin series-titin: hill:}; do
+  IFS=: read -r model topology control <<< "$spec"
+  name=$model${topology:+_$topology}${control:+_$control}
   topo_args=(); [[ -n $topology ]] && topo_args=(--topology "$topology")
   start=$default_start
-  if [[ -n $ce_law ]]; then
-    start=$out/start_ce-law_$ce_law.yaml
-    sed "s/^  wfm_ce_law: .*/  wfm_ce_law: $ce_law/" "$default_start" > "$start"
-    grep -q "^  wfm_ce_law: $ce_law\$" "$start" || { echo "[validate] $start: could not set wfm_ce_law" >&2; exit 1; }
+  if [[ -n $control ]]; then
+    start=$out/start_$control.yaml
+    case $control in
+      no-titin) variant=(--titin-off) ;;
+      *) variant=(--ce-law "$control") ;;
+    esac
+    .venv/bin/python scripts/variant_start.py "$default_start" "$start" "${variant[@]}"
   fi
   echo "[validate] $name: in-sample fit on both speeds"
   .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \

@@ -20,8 +20,8 @@ from wfm_core.metrics import force_before_deactivation, in_window, r_squared, tr
 
 OUT = ROOT / "docs" / "validation"
 DATA = Path(os.environ.get("WFM_SHARED_DATA", ROOT.parent / "shared" / "data")) / "herzog_leonard_2002"
-MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-exp_literal", "series-titin",
-          "hill"]
+MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-linear_parallel_no-titin",
+          "wfm-exp_literal", "series-titin", "hill"]
 WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
 
 

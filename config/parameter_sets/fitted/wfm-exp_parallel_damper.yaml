@@ -1,9 +1,8 @@
-name: herzog_leonard2002_cat_soleus_fitted_wfm-exp
+name: herzog_leonard2002_cat_soleus_variant_fitted_wfm-exp
 description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog (VEXAT,
   2023) and the OpenSim Millard2012EquilibriumMuscle defaults, with WFM and series-titin
-  constants derived from them where the literature gives none.
-
-  '
+  constants derived from them where the literature gives none. Variant for the validation
+  controls: options.wfm_ce_law = damper (scripts/variant_start.py).'
 options:
   wfm_topology: parallel
   wfm_ce_law: damper
@@ -21,7 +20,7 @@ fitted:
   data:
   - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-  command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_ce-law_damper.yaml
+  command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_damper.yaml
     --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
     /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
     40
