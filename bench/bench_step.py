@@ -20,9 +20,8 @@ import os
 import platform
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
-from types import MappingProxyType
 
 import numpy as np
 
@@ -60,7 +59,7 @@ def our_model(kind: str, topology: str | None, ce_law: str | None, n: int, compi
     os.environ["WFM_KERNELS"] = "compiled" if compiled else "numpy"
     pset = load_parameter_set(PARAMS)
     if ce_law is not None:
-        pset = replace(pset, options=MappingProxyType({**pset.options, "wfm_ce_law": ce_law}))
+        pset = pset.with_options(wfm_ce_law=ce_law)
     model = make_model(kind, pset, topology=topology)
     base = model.p["reference_length"] + np.linspace(-2e-3, 2e-3, n)
     holder = {"state": model.initial_state(1.0, base), "length": base}

@@ -36,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     pset = load_parameter_set(args.source)
     changes = []
     if args.ce_law:
-        pset = replace(pset, options=MappingProxyType({**pset.options, "wfm_ce_law": args.ce_law}))
+        pset = pset.with_options(wfm_ce_law=args.ce_law)
         changes.append(f"options.wfm_ce_law = {args.ce_law}")
     if args.titin_off:
         params = dict(pset.parameters)

@@ -6,9 +6,6 @@ loop the fit and the sweep use."""
 
 from __future__ import annotations
 
-from dataclasses import replace
-from types import MappingProxyType
-
 import numpy as np
 import pytest
 
@@ -70,8 +67,8 @@ def test_kernel_matches_reference_under_the_other_ce_law(kind, topology, ce_law)
     mouse: damper); here the other pairing, on a fixed trajectory: activation on, ramps
     both ways, a length jump, release, at three step sizes."""
     # The force-velocity curve's values are in the cat set only.
-    pset = load_parameter_set(CAT) if ce_law == "force_velocity" else params_for(kind, topology)
-    pset = replace(pset, options=MappingProxyType({**pset.options, "wfm_ce_law": ce_law}))
+    pset = (load_parameter_set(CAT) if ce_law == "force_velocity" else params_for(kind, topology)).with_options(
+        wfm_ce_law=ce_law)
     model = make_model(kind, pset, topology=topology)
     assert model.ce_law == ce_law
     ref = pset.si("reference_length")

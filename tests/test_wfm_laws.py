@@ -4,9 +4,6 @@ element's stress relaxation."""
 
 from __future__ import annotations
 
-from dataclasses import replace
-from types import MappingProxyType
-
 import numpy as np
 import pytest
 
@@ -14,10 +11,6 @@ from tests.harness import RAMP_END, RAMP_START, STIM_END, protocol_for
 from wfm_core.curves import ForceVelocity, SaturatingForceVelocity
 from wfm_core.driver import run_protocol, simulate
 from wfm_core.models import make_model
-
-
-def with_options(pset, **options):
-    return replace(pset, options=MappingProxyType({**pset.options, **options}))
 
 
 def test_saturating_force_velocity_starts_at_its_slope_and_levels_off():
@@ -45,12 +38,12 @@ def test_saturating_force_velocity_refuses_a_maximum_at_or_below_isometric():
 
 def test_an_unknown_ce_law_is_refused_naming_the_option(cat_params):
     with pytest.raises(ValueError, match="options.wfm_ce_law: 'spring'"):
-        make_model("wfm-exp", with_options(cat_params, wfm_ce_law="spring"))
+        make_model("wfm-exp", cat_params.with_options(wfm_ce_law="spring"))
 
 
 def test_the_force_velocity_law_adds_its_parameters(cat_params):
-    damper = make_model("wfm-exp", with_options(cat_params, wfm_ce_law="damper"))
-    hill_like = make_model("wfm-exp", with_options(cat_params, wfm_ce_law="force_velocity"))
+    damper = make_model("wfm-exp", cat_params.with_options(wfm_ce_law="damper"))
+    hill_like = make_model("wfm-exp", cat_params.with_options(wfm_ce_law="force_velocity"))
     added = set(hill_like.required_parameters) - set(damper.required_parameters)
     assert added == {"max_contraction_velocity", "fv_curvature", "fv_eccentric_slope", "fv_eccentric_max"}
 
@@ -63,7 +56,7 @@ def test_lengthening_force_of_the_force_velocity_ce_is_bounded(cat_params, topol
     part (beside the damper's C_pd v) never exceeds (f_ecc - 1) of the active force,
     however fast the stretch: the lengthening force levels off where a damper's grows
     with speed without limit."""
-    model = make_model("wfm-exp", with_options(cat_params, wfm_ce_law="force_velocity"), topology=topology)
+    model = make_model("wfm-exp", cat_params.with_options(wfm_ce_law="force_velocity"), topology=topology)
     t = np.arange(0.0, 2.0, 1e-3)
     ref = model.p["reference_length"]
     run = simulate(model, t, np.ones_like(t), ref + speed * np.clip(t - 1.0, 0.0, 0.3))

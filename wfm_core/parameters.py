@@ -169,6 +169,10 @@ class ParameterSet:
             params[key] = replace(params[key], value=float(value))
         return replace(self, parameters=MappingProxyType(params))
 
+    def with_options(self, **options: str) -> ParameterSet:
+        """A copy with these options set (the others kept); a model checks their values."""
+        return replace(self, options=MappingProxyType({**self.options, **options}))
+
     def to_document(self) -> dict[str, Any]:
         """The YAML document (file units) that `load_parameter_set` reads back."""
         doc: dict[str, Any] = {"name": self.name, "description": self.description}
