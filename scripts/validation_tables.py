@@ -15,8 +15,14 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-from wfm_core.evaluation import load_experiments  # noqa: E402
-from wfm_core.metrics import force_before_deactivation, in_window, r_squared, trial_windows  # noqa: E402
+from wfm_core.evaluation import load_experiments, partner  # noqa: E402
+from wfm_core.metrics import (  # noqa: E402
+    force_before_deactivation,
+    in_window,
+    mean_force_from,
+    r_squared,
+    trial_windows,
+)
 
 OUT = ROOT / "docs" / "validation"
 DATA = Path(os.environ.get("WFM_SHARED_DATA", ROOT.parent / "shared" / "data")) / "herzog_leonard_2002"
@@ -120,6 +126,45 @@ def reproducibility() -> None:
         scores.append(r_squared(hold, hold + worst))
         print(f"| {e.trial.id} | {np.std(hold):.2f} | {scores[-1]:.2f} |")
     print(f"| mean | | {np.mean(scores):.2f} |")
+    print()
+    what_the_stretches_show(experiments)
+
+
+RELAXATION_READ_S = 5.0  # how long after a passive ramp its relaxed force is read [s]
+
+
+def what_the_stretches_show(experiments) -> None:
+    """Two facts the model choices rest on, from the records alone: how much force a
+    passive stretch loses while held (the force just after the ramp, 0.1 s mean, against
+    RELAXATION_READ_S later), and how much an active stretch's force at its end exceeds
+    the isometric force at the final length, per speed."""
+    print(f"| passive trial | speed [mm/s] | force after the ramp [N] | {RELAXATION_READ_S:g} s later [N] | lost |")
+    print("|---|---|---|---|---|")
+    for e in experiments:
+        if e.trial.kind != "passive_stretch":
+            continue
+        t = e.measured.time - e.measured.time[0]
+        end = e.trial.ramp_intervals()[-1][1]
+        peak, later = mean_force_from(t, e.measured.force, end), mean_force_from(t, e.measured.force,
+                                                                                  end + RELAXATION_READ_S)
+        print(f"| {e.trial.id} | {e.trial.stretch_speed * 1e3:.1f} | {peak:.2f} | {later:.2f} | "
+              f"{1 - later / peak:.0%} |")
+    print()
+    print("| active stretch | speed [mm/s] | stretch [mm] | force at the ramp's end minus isometric [N] |")
+    print("|---|---|---|---|")
+    for e in experiments:
+        if e.trial.kind != "active_stretch":
+            continue
+        j = partner(e, experiments, "isometric")
+        if j is None:
+            continue
+        iso = experiments[j]
+        t, t_iso = e.measured.time - e.measured.time[0], iso.measured.time - iso.measured.time[0]
+        end = e.trial.ramp_intervals()[-1][1]
+        at_end = mean_force_from(t, e.measured.force, end - 0.1) - mean_force_from(t_iso, iso.measured.force,
+                                                                                    end - 0.1)
+        stretch_mm = (e.trial.final_length_change - e.trial.start_length_change) * 1e3
+        print(f"| {e.trial.id} | {e.trial.stretch_speed * 1e3:.1f} | {stretch_mm:.1f} | {at_end:.2f} |")
 
 
 if __name__ == "__main__":

@@ -92,7 +92,9 @@ def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: 
     return run_inputs(model, [experiment_inputs(e, ref, dt) for e in experiments])
 
 
-def _partner(exp: Experiment, experiments: list[Experiment], kind: str) -> int | None:
+def partner(exp: Experiment, experiments: list[Experiment], kind: str) -> int | None:
+    """Index of the trial of `kind` in the same file that ends within SAME_LENGTH_M of
+    `exp`'s final length (its isometric or passive reference), or None."""
     for i, other in enumerate(experiments):
         if other.file != exp.file or other.trial.kind != kind:
             continue
@@ -120,13 +122,13 @@ def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun
         row.update({k: _none_if_nan(v) for k, v in windowed_r_squared(t, measured, simulated[i], exp.trial).items()})
         row.update({"fe_measured_N": None, "fe_simulated_N": None, "pfe_measured_N": None, "pfe_simulated_N": None})
         if exp.trial.kind == "active_stretch":
-            j = _partner(exp, experiments, "isometric")
+            j = partner(exp, experiments, "isometric")
             if j is not None:
                 tj, ref_trial = experiments[j].measured.time - experiments[j].measured.time[0], experiments[j].trial
                 row["fe_measured_N"] = force_enhancement(t, measured, exp.trial, tj, experiments[j].measured.force,
                                                          ref_trial)
                 row["fe_simulated_N"] = force_enhancement(t, simulated[i], exp.trial, tj, simulated[j], ref_trial)
-            k = _partner(exp, experiments, "passive_stretch")
+            k = partner(exp, experiments, "passive_stretch")
             if k is not None:
                 # Passive force enhancement: after deactivation, above the passive stretch
                 # read at the same moment.

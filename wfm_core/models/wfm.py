@@ -48,8 +48,8 @@ force_velocity  a F_max f_L f_V(v), v = dX_ce/dt / (v_max l_opt), f_V Hill's hyp
 
 F_pe is a passive parallel element on the fibre length L - l_ss (the paper has none;
 passive muscle bears force, so every model here has one). Passive muscle relaxes under a
-held stretch (Herzog & Leonard 2002's passive trials lose about a sixth of their force
-within seconds), so F_pe is quasi-linear viscoelastic with one relaxation term: force
+held stretch (Herzog & Leonard 2002's passive trials lose 12-14 % of their force within
+5 s, scripts/validation_tables.py), so F_pe is quasi-linear viscoelastic with one relaxation term: force
 F_pe(L) - g w, dw/dt = (F_pe(L) - w) / tau_r, g = passive_relaxation_fraction (0 makes
 it elastic), tau_r = passive_relaxation_time_constant; at constant length it relaxes to
 (1 - g) F_pe(L). F_ce,max is chosen so that
