@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The validation study (README "Validation"), every number from the project's own code:
 #  1. in-sample fits of every model on both Herzog & Leonard files -> config/parameter_sets/fitted/
-#  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse -> docs/validation/loso/
+#  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse, also with the
+#     strength calibrated to the scored file's isometric trials; and each of those fits
+#     scored on its own file (one session in-sample) -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
 # Takes about 3 min on 2 cores for the seven models below, three fits each
 # (measured 2026-12-15; about half an hour on the numpy path before the compiled
@@ -47,6 +49,12 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
     .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$fit_file" --out "$set_file"
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json \
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${score_speed}mm_s.json"
+    # The same, with the muscle's strength first refitted to the scored file's isometric
+    # trials (its session); and the fitted set scored on the file it was fitted to.
+    .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json --calibrate-strength \
+      > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${score_speed}mm_s_calibrated.json"
+    .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$fit_file" --json \
+      > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${fit_speed}mm_s.json"
   done
 done
 echo "[validate] done: config/parameter_sets/fitted/, $out/"

@@ -39,13 +39,21 @@ def _f(x, spec=".3f") -> str:
     return "-" if x is None else format(x, spec)
 
 
+# Held out: the scored speed (file) was not fitted; "strength calibrated": the muscle's
+# max_isometric_force alone refitted to the scored file's isometric trials first.
 LOSO = {"fit 3 mm/s, score 27 mm/s": "{name}_fit-3mm_s_on-27mm_s.json",
-        "fit 27 mm/s, score 3 mm/s": "{name}_fit-27mm_s_on-3mm_s.json"}
+        "fit 27 mm/s, score 3 mm/s": "{name}_fit-27mm_s_on-3mm_s.json",
+        "fit 3 mm/s, score 27 mm/s, strength calibrated": "{name}_fit-3mm_s_on-27mm_s_calibrated.json",
+        "fit 27 mm/s, score 3 mm/s, strength calibrated": "{name}_fit-27mm_s_on-3mm_s_calibrated.json"}
+# In-sample on one file (session): what one parameter set reaches on the session it was fitted to.
+SAME_SESSION = {"fit 3 mm/s, score 3 mm/s": "{name}_fit-3mm_s_on-3mm_s.json",
+                "fit 27 mm/s, score 27 mm/s": "{name}_fit-27mm_s_on-27mm_s.json"}
 
 
 def _runs(name: str) -> dict[str, dict]:
     runs = {"in-sample (both speeds)": _load(OUT / f"in-sample_{name}.json")}
-    runs.update({label: _load(OUT / "loso" / pattern.format(name=name)) for label, pattern in LOSO.items()})
+    for labels in (SAME_SESSION, LOSO):
+        runs.update({label: _load(OUT / "loso" / pattern.format(name=name)) for label, pattern in labels.items()})
     return {label: r for label, r in runs.items() if r is not None}
 
 
@@ -113,9 +121,12 @@ def reproducibility() -> None:
     for mm, d in offsets.items():
         print(f"| {mm} | {slow[mm]:.2f} | {fast[mm]:.2f} | {d:+.2f} |")
     print()
-    worst = max(abs(d) for d in offsets.values())
-    print(f"| trial | hold force s.d. [N] | hold R^2 of the record offset by {worst:.2f} N |")
-    print("|---|---|---|")
+    repeats = within_session_repeats(experiments)
+    between = max(abs(d) for d in offsets.values())
+    within = max(abs(d) for d in repeats)
+    print(f"| trial | hold force s.d. [N] | hold R^2 of the record offset by {between:.2f} N (between sessions) "
+          f"| offset by {within:.2f} N (within a session) |")
+    print("|---|---|---|---|")
     scores = []
     for e in experiments:
         window = trial_windows(e.trial)["hold"]
@@ -123,11 +134,45 @@ def reproducibility() -> None:
             continue
         t = e.measured.time - e.measured.time[0]
         hold = e.measured.force[in_window(t, window)]
-        scores.append(r_squared(hold, hold + worst))
-        print(f"| {e.trial.id} | {np.std(hold):.2f} | {scores[-1]:.2f} |")
-    print(f"| mean | | {np.mean(scores):.2f} |")
+        scores.append((r_squared(hold, hold + between), r_squared(hold, hold + within)))
+        print(f"| {e.trial.id} | {np.std(hold):.2f} | {scores[-1][0]:.2f} | {scores[-1][1]:.2f} |")
+    mean = np.mean(scores, axis=0)
+    print(f"| mean | | {mean[0]:.2f} | {mean[1]:.2f} |")
     print()
     what_the_stretches_show(experiments)
+
+
+REPEAT_SPAN_S = 0.2  # the span before a ramp over which a repeat's isometric force is compared [s]
+
+
+def within_session_repeats(experiments) -> list[float]:
+    """The same condition twice in one file: an active stretch, before its ramp, is an
+    isometric contraction at its start length; where the file holds an isometric trial at
+    that length, compare the two over the REPEAT_SPAN_S before the ramp, at the same time
+    after stimulation onset. Prints the table; returns the differences [N]."""
+    print("| file | stretch trial | isometric trial | length [mm] | time after stimulation onset [s] | "
+          "stretch trial [N] | isometric trial [N] | difference [N] |")
+    print("|---|---|---|---|---|---|---|---|")
+    differences = []
+    for e in experiments:
+        if e.trial.kind != "active_stretch" or e.trial.stimulation is None:
+            continue
+        j = partner(e, experiments, "isometric", e.trial.start_length_change)
+        if j is None or experiments[j].trial.stimulation is None:
+            continue
+        iso = experiments[j]
+        after_onset = e.trial.ramp_intervals()[0][0] - REPEAT_SPAN_S - e.trial.stimulation.on
+        forces = []
+        for x in (e, iso):
+            t = x.measured.time - x.measured.time[0]
+            start = x.trial.stimulation.on + after_onset
+            forces.append(float(np.mean(x.measured.force[in_window(t, (start, start + REPEAT_SPAN_S))])))
+        differences.append(forces[0] - forces[1])
+        length_mm = round(e.trial.start_length_change * 1e3, 1) + 0.0  # + 0.0: no "-0.0"
+        print(f"| {Path(e.file).stem[-2:]} | {e.trial.id} | {iso.trial.id} | {length_mm:.1f} | "
+              f"{after_onset:.2f} | {forces[0]:.2f} | {forces[1]:.2f} | {differences[-1]:+.2f} |")
+    print()
+    return differences
 
 
 RELAXATION_READ_S = 5.0  # how long after a passive ramp its relaxed force is read [s]

@@ -11,7 +11,7 @@ import pytest
 from tests.conftest import CAT
 from wfm_core.cli import main
 from wfm_core.driver import run_protocol
-from wfm_core.evaluation import evaluate, load_experiments, simulate_experiments
+from wfm_core.evaluation import evaluate, load_experiments, partner, simulate_experiments
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import protocol_from_document
@@ -109,3 +109,15 @@ def test_evaluate_json_on_the_real_files(hl_files, capsys):
             assert row["fe_measured_N"] > 1.0
     assert set(result["mean"]) == {"r2_stretch", "r2_hold", "r2_stimulated"}
     assert all(np.isfinite(v) for v in result["mean"].values())
+
+
+def test_partner_finds_the_reference_at_the_final_or_a_given_length(hl_files):
+    experiments = load_experiments([str(hl_files[0])])
+    ids = [e.trial.id for e in experiments]
+    stretch = experiments[ids.index("7A/50")]  # 0 -> 9 mm
+    assert ids[partner(stretch, experiments, "isometric")] == "7A/44"  # at 9 mm
+    assert ids[partner(stretch, experiments, "isometric", stretch.trial.start_length_change)] == "7A/43"  # at 0 mm
+    assert ids[partner(stretch, experiments, "passive_stretch")] == "7A/49"
+    assert partner(stretch, experiments, "isometric", 20e-3) is None
+    # A trial is not its own partner.
+    assert partner(experiments[ids.index("7A/43")], experiments, "isometric") is None

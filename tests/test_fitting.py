@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 import yaml
 
 from tests.conftest import CAT
 from tests.test_evaluation import _self_recorded_file
+from wfm_core.cli import main
 from wfm_core.evaluation import load_experiments
-from wfm_core.fitting import Coordinate, fit
+from wfm_core.fitting import STRENGTH, Coordinate, calibrate_strength, fit
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set, parameter_set_from_document
 
@@ -57,3 +60,50 @@ def test_fit_refuses_a_set_with_nothing_free(tmp_path):
 
 def test_cat_set_loads(cat_params):
     assert load_parameter_set(CAT).name == cat_params.name
+
+
+def _weaker_muscle_file(tmp_path, scale):
+    """A self-recorded file of the cat starting set with its strength scaled by `scale`,
+    and that set."""
+    start = load_parameter_set(CAT)
+    weaker = start.with_values(max_isometric_force=scale * start.si(STRENGTH))
+    return start, _self_recorded_file(tmp_path, make_model("wfm-exp", weaker, topology="parallel"))
+
+
+def test_strength_calibration_recovers_a_planted_strength_from_the_isometric_trials(tmp_path):
+    start, data = _weaker_muscle_file(tmp_path, 0.93)
+    experiments = load_experiments([str(data)], stim_on=1.0, stim_off=6.0)
+    (file, result), = calibrate_strength("wfm-exp", start, experiments, topology="parallel", dt=1e-3,
+                                         progress=None).items()
+    assert file == str(data)
+    assert result.params.si(STRENGTH) == pytest.approx(0.93 * start.si(STRENGTH), rel=1e-3)
+    assert result.params.free_parameters(result.params.parameters) == [STRENGTH]
+    for name in ("titin_exp_rate", "series_stiffness", "activation_time_constant"):
+        assert result.params.si(name) == start.si(name), name
+
+
+def test_strength_calibration_needs_an_isometric_trial_in_every_file(tmp_path):
+    start, data = _weaker_muscle_file(tmp_path, 0.93)
+    experiments = [e for e in load_experiments([str(data)], stim_on=1.0, stim_off=6.0) if e.trial.kind != "isometric"]
+    with pytest.raises(ValueError, match=f"{data}: no isometric trial to calibrate max_isometric_force to"):
+        calibrate_strength("wfm-exp", start, experiments, topology="parallel", progress=None)
+
+
+def test_evaluate_calibrate_strength_scores_a_weaker_session_as_itself(tmp_path, capsys):
+    """The stretch of a muscle 7 % weaker than the set scores below R^2 = 1 as given, and
+    R^2 = 1 once its strength is calibrated to the file's isometric trial."""
+    _, data = _weaker_muscle_file(tmp_path, 0.93)
+    args = ["evaluate", "--model", "wfm-exp", "--topology", "parallel", "--params", str(CAT), "--data", str(data),
+            "--stim-on", "1", "--stim-off", "6", "--json"]
+    assert main(args) == 0
+    plain = json.loads(capsys.readouterr().out)
+    assert main(args + ["--calibrate-strength"]) == 0
+    calibrated = json.loads(capsys.readouterr().out)
+    assert "calibration" not in plain
+    (entry,) = calibrated["calibration"]
+    assert entry["file"] == str(data) and entry["trials"] == ["self_recorded/2"]
+    assert entry["scale"] == pytest.approx(0.93, rel=1e-3)
+    stretch_plain, stretch_calibrated = plain["trials"][0], calibrated["trials"][0]
+    assert stretch_plain["r2_hold"] < 0.9
+    for key in ("r2_stretch", "r2_hold", "r2_stimulated"):
+        assert stretch_calibrated[key] > 0.9999, key

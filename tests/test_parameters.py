@@ -142,3 +142,11 @@ def test_fitted_sets_load_and_build_their_model():
         assert getattr(model, "topology", None) == record["topology"]
         for p in pset.parameters.values():
             assert p.lower <= p.value <= p.upper
+
+
+def test_with_free_frees_exactly_the_named_parameters(cat_params):
+    one = cat_params.with_free("max_isometric_force")
+    assert one.free_parameters(one.parameters) == ["max_isometric_force"]
+    assert {k: p.value for k, p in one.parameters.items()} == {k: p.value for k, p in cat_params.parameters.items()}
+    with pytest.raises(ParameterFileError, match="parameters.no_such_thing: missing"):
+        cat_params.with_free("no_such_thing")

@@ -63,10 +63,34 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     model = make_model(args.model, params, topology=args.topology)
     experiments = load_experiments(args.data, args.stim_on, args.stim_off)
     protocol = load_protocol(args.protocol) if args.protocol else None
-    runs = simulate_experiments(model, experiments, dt=args.dt, protocol=protocol)
+    calibration = None
+    if args.calibrate_strength:
+        from wfm_core.fitting import STRENGTH, calibrate_strength
+
+        fits = calibrate_strength(args.model, params, experiments, topology=args.topology, dt=args.dt,
+                                  progress=None)
+        runs = [None] * len(experiments)
+        for file, result in fits.items():
+            mine = [i for i, e in enumerate(experiments) if e.file == file]
+            own = make_model(args.model, result.params, topology=args.topology)
+            for i, run in zip(mine, simulate_experiments(own, [experiments[i] for i in mine], dt=args.dt,
+                                                         protocol=protocol)):
+                runs[i] = run
+        calibration = [{"file": file, "parameter": STRENGTH, "value_N": result.params.si(STRENGTH),
+                        "scale": result.params.si(STRENGTH) / params.si(STRENGTH),
+                        "trials": [e.trial.id for e in experiments if e.file == file and e.trial.kind == "isometric"],
+                        "rms_residual_N": result.rms_N} for file, result in fits.items()]
+    else:
+        runs = simulate_experiments(model, experiments, dt=args.dt, protocol=protocol)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     result = evaluate(name, experiments, runs)
     result["params"] = str(args.params)
+    if calibration is not None:
+        result["calibration"] = calibration
+        if not args.json:
+            for c in calibration:
+                print(f"calibrated {c['parameter']} to {c['value_N']:.3f} N ({c['scale']:.4f} x the set's) "
+                      f"on {', '.join(c['trials'])} of {c['file']} (rms {c['rms_residual_N']:.3f} N)")
     return _report_evaluation(args, result, experiments, runs, f"{name} | {params.name}")
 
 
@@ -325,6 +349,9 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--plot", metavar="DIR", help="write measured vs simulated plots to DIR")
     ev.add_argument("--protocol", help="drive the model with this protocol's trials (same ids as the data's) "
                     "instead of the measured length records: what a ROS replay of the protocol does")
+    ev.add_argument("--calibrate-strength", action="store_true",
+                    help="first refit max_isometric_force alone, per file, to that file's isometric trials "
+                    "(the session's strength), then score every trial with its file's value")
     _step_option(ev)
     ev.set_defaults(func=cmd_evaluate)
 

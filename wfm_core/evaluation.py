@@ -92,13 +92,16 @@ def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: 
     return run_inputs(model, [experiment_inputs(e, ref, dt) for e in experiments])
 
 
-def partner(exp: Experiment, experiments: list[Experiment], kind: str) -> int | None:
+def partner(exp: Experiment, experiments: list[Experiment], kind: str, length_change: float | None = None
+            ) -> int | None:
     """Index of the trial of `kind` in the same file that ends within SAME_LENGTH_M of
-    `exp`'s final length (its isometric or passive reference), or None."""
+    `length_change` [m] (default: `exp`'s final length, so its isometric or passive
+    reference), or None."""
+    at = exp.trial.final_length_change if length_change is None else length_change
     for i, other in enumerate(experiments):
-        if other.file != exp.file or other.trial.kind != kind:
+        if other is exp or other.file != exp.file or other.trial.kind != kind:
             continue
-        if abs(other.trial.final_length_change - exp.trial.final_length_change) <= SAME_LENGTH_M:
+        if abs(other.trial.final_length_change - at) <= SAME_LENGTH_M:
             return i
     return None
 

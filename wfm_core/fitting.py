@@ -170,6 +170,29 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(r**2))), evaluations, str(result.message))
 
 
+# The one parameter a session calibration refits: the preparation's force capacity.
+STRENGTH = "max_isometric_force"
+
+
+def calibrate_strength(kind: str, params: ParameterSet, experiments: list[Experiment], *,
+                       topology: str | None = None, dt: float = REALTIME_DT,
+                       progress: TextIO | None = sys.stderr) -> dict[str, FitResult]:
+    """Per data file, `params` with only STRENGTH refitted to that file's isometric
+    trials. A file is one session of one preparation, and a preparation's force capacity
+    drifts between sessions (Herzog & Leonard 2002: the 9 mm isometric force differs by
+    0.54 N between the two files): the isometric references fix it without touching the
+    stretches, which test history dependence. Returns file -> fit, in the files' order;
+    a file without an isometric trial is an error naming it."""
+    free = params.with_free(STRENGTH)
+    calibrated = {}
+    for file in dict.fromkeys(e.file for e in experiments):
+        isometric = [e for e in experiments if e.file == file and e.trial.kind == "isometric"]
+        if not isometric:
+            raise ValueError(f"{file}: no isometric trial to calibrate {STRENGTH} to")
+        calibrated[file] = fit(kind, free, isometric, topology=topology, dt=dt, progress=progress)
+    return calibrated
+
+
 def record_fit(result: FitResult, kind: str, topology: str | None, data: list[str], scores: dict,
                command: str) -> ParameterSet:
     """The fitted set with its provenance: data files, scores and the command, and each

@@ -169,6 +169,15 @@ class ParameterSet:
             params[key] = replace(params[key], value=float(value))
         return replace(self, parameters=MappingProxyType(params))
 
+    def with_free(self, *names: str) -> ParameterSet:
+        """A copy in which exactly `names` are free (`fit: true`) and every other parameter
+        is held."""
+        missing = [n for n in names if n not in self.parameters]
+        if missing:
+            raise ParameterFileError(f"{self.source_path}: parameters.{', parameters.'.join(missing)}: missing")
+        params = {k: replace(p, fit=k in names) for k, p in self.parameters.items()}
+        return replace(self, parameters=MappingProxyType(params))
+
     def with_options(self, **options: str) -> ParameterSet:
         """A copy with these options set (the others kept); a model checks their values."""
         return replace(self, options=MappingProxyType({**self.options, **options}))
