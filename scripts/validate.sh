@@ -5,10 +5,10 @@
 #     strength calibrated to the scored file's isometric trials; and each of those fits
 #     scored on its own file (one session in-sample) -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-# Takes about 3 min on 2 cores for the seven models below, three fits each
-# (measured 2026-12-15; about half an hour on the numpy path before the compiled
-# kernels), and a second run reproduced the committed scores to the digits the README
-# shows.
+# Takes about 4 min on 2 cores for the seven models below, three fits and seven
+# scorings each (measured 2026-12-15: 3 min 57 s; about half an hour on the numpy path
+# before the compiled kernels), and a second run reproduced the committed fitted sets
+# and scores exactly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

@@ -39,22 +39,38 @@ def _f(x, spec=".3f") -> str:
     return "-" if x is None else format(x, spec)
 
 
-# Held out: the scored speed (file) was not fitted; "strength calibrated": the muscle's
-# max_isometric_force alone refitted to the scored file's isometric trials first.
+# Held out: the scored speed (file) was not fitted.
 LOSO = {"fit 3 mm/s, score 27 mm/s": "{name}_fit-3mm_s_on-27mm_s.json",
-        "fit 27 mm/s, score 3 mm/s": "{name}_fit-27mm_s_on-3mm_s.json",
-        "fit 3 mm/s, score 27 mm/s, strength calibrated": "{name}_fit-3mm_s_on-27mm_s_calibrated.json",
-        "fit 27 mm/s, score 3 mm/s, strength calibrated": "{name}_fit-27mm_s_on-3mm_s_calibrated.json"}
-# In-sample on one file (session): what one parameter set reaches on the session it was fitted to.
-SAME_SESSION = {"fit 3 mm/s, score 3 mm/s": "{name}_fit-3mm_s_on-3mm_s.json",
-                "fit 27 mm/s, score 27 mm/s": "{name}_fit-27mm_s_on-27mm_s.json"}
+        "fit 27 mm/s, score 3 mm/s": "{name}_fit-27mm_s_on-3mm_s.json"}
+# The same held-out fits, with max_isometric_force alone first refitted to the scored
+# file's isometric trials (`wfm evaluate --calibrate-strength`); and scored on the very
+# file (session) they were fitted to.
+CALIBRATED = {label: pattern.replace(".json", "_calibrated.json") for label, pattern in LOSO.items()}
+SAME_SESSION = {"fit 3 mm/s, score 27 mm/s": "{name}_fit-3mm_s_on-3mm_s.json",
+                "fit 27 mm/s, score 3 mm/s": "{name}_fit-27mm_s_on-27mm_s.json"}
 
 
-def _runs(name: str) -> dict[str, dict]:
-    runs = {"in-sample (both speeds)": _load(OUT / f"in-sample_{name}.json")}
-    for labels in (SAME_SESSION, LOSO):
-        runs.update({label: _load(OUT / "loso" / pattern.format(name=name)) for label, pattern in labels.items()})
+def _runs(name: str, patterns: dict[str, str] = LOSO, in_sample: bool = True) -> dict[str, dict]:
+    runs = {"in-sample (both speeds)": _load(OUT / f"in-sample_{name}.json")} if in_sample else {}
+    runs.update({label: _load(OUT / "loso" / pattern.format(name=name)) for label, pattern in patterns.items()})
     return {label: r for label, r in runs.items() if r is not None}
+
+
+def session_table() -> None:
+    """Per held-out direction: the held-out score as fitted, with the strength calibrated
+    to the scored session, and the same fit on its own session (what one parameter set
+    reaches on the session it was fitted to)."""
+    print("| model | fit / score | stimulated: held out | calibrated | fit's own session | "
+          "hold: held out | calibrated | fit's own session |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name in MODELS:
+        runs = [_runs(name, patterns, in_sample=False) for patterns in (LOSO, CALIBRATED, SAME_SESSION)]
+        for label in LOSO:
+            if not all(label in r for r in runs):
+                continue
+            cells = [_f(r[label]["mean"][key]) for key in ("r2_stimulated", "r2_hold") for r in runs]
+            print(f"| {name} | {label} | " + " | ".join(cells) + " |")
+    print()
 
 
 def main() -> int:
@@ -94,6 +110,7 @@ def main() -> int:
             if errors:
                 print(f"| {name} | {label} | {max(errors):.2f} | {sum(errors) / len(errors):.2f} |")
     print()
+    session_table()
     reproducibility()
     return 0
 
