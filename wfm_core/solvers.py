@@ -23,6 +23,15 @@ Residual = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 MAX_ITERATIONS = 120
 
 
+# The per-step solves' tolerance, relative to the model's length scale (l_opt). The solver
+# returns the iterate with its last Newton correction applied, so where Newton converges
+# (quadratically) the returned root is far closer than this; at f_V's kink at zero
+# velocity, where Newton may fall back on bisection, the error is at most this: 1e-9
+# l_opt is 4e-11 m on the cat soleus, 4e-7 N through its series spring. A tighter
+# tolerance costs an evaluation per step and buys nothing measurable.
+STEP_XTOL = 1e-9
+
+
 class SolverError(RuntimeError):
     """The bracket could not be found (the residual was not increasing and unbounded)."""
 
@@ -41,7 +50,8 @@ def solve_increasing(
     guess:    starting point, shape (N,) (the previous step's solution is a good one).
     step:     initial width of the bracket search (same unit as x).
     xtol:     absolute tolerance on x; iteration stops when the bracket is this narrow
-              or the Newton update is smaller than it.
+              or the Newton update is smaller than it (and that last update, if it
+              stays inside the bracket, is applied).
 
     Newton's method from the guess, with every evaluated point narrowing a bracket
     [lo, hi] (g(lo) <= 0 <= g(hi)). A Newton step that is not finite or leaves the
@@ -61,11 +71,14 @@ def solve_increasing(
             lo = np.where(g <= 0.0, x, lo)
             hi = np.where(g >= 0.0, x, hi)
             newton = x - g / dg
-            # Converged: the Newton correction is below tolerance, or the bracket is.
-            done |= (np.abs(newton - x) <= xtol) | (hi - lo <= xtol) | (g == 0.0)
+            bad = ~np.isfinite(newton) | (newton <= lo) | (newton >= hi) | (dg <= 0.0)
+            # Converged: the Newton correction is below tolerance (then it is applied, where
+            # it is safe), or the bracket is.
+            small = ~done & (np.abs(newton - x) <= xtol)
+            x = np.where(small & ~bad, newton, x)
+            done |= small | (hi - lo <= xtol) | (g == 0.0)
             if done.all():
                 return x
-            bad = ~np.isfinite(newton) | (newton <= lo) | (newton >= hi) | (dg <= 0.0)
             bracketed = np.isfinite(lo) & np.isfinite(hi)
             fallback = np.where(bracketed, 0.5 * (lo + hi), np.where(np.isfinite(lo), lo + width, hi - width))
             width = np.where(bad & ~bracketed, 4.0 * width, width)

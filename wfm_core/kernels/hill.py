@@ -29,6 +29,7 @@ from wfm_core.kernels.musculotendon import (
     total_force,
 )
 from wfm_core.kernels.solver import monotone_solver
+from wfm_core.solvers import STEP_XTOL
 
 PARAMETERS = MUSCULOTENDON_PARAMETERS + (
     "activation_time_constant", "deactivation_time_constant",
@@ -76,7 +77,7 @@ def step(state, activation, length, dt, p, fl, decay, out):
         args = (l_old, dt, fl_old, dfl_old, l_opt, a * f_max, f_max, v_scale, 1.0 / (dt * v_scale), cos_a,
                 p[c, FV_CURV], p[c, FV_ECC], p[c, PE_STRAIN], p[c, PE_SHAPE], p[c, PE_DENOM], p[c, BETA], length_i,
                 p[c, THICK], p[c, MIN_FIBRE], p[c, T_SLACK], p[c, T_STRAIN])
-        fibre = _solve(args, l_old, v_scale * dt, 1e-12 * l_opt)
+        fibre = _solve(args, l_old, v_scale * dt, STEP_XTOL * l_opt)
         out[0, i] = a
         out[1, i] = fibre
         out[2, i] = (fibre - l_old) / dt

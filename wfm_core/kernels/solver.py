@@ -27,9 +27,12 @@ def monotone_solver(residual):
             if g >= 0.0:
                 hi = x
             newton = x - g / dg
-            if abs(newton - x) <= xtol or hi - lo <= xtol or g == 0.0:
+            safe = math.isfinite(newton) and lo < newton < hi and dg > 0.0
+            if abs(newton - x) <= xtol:
+                return newton if safe else x
+            if hi - lo <= xtol or g == 0.0:
                 return x
-            if math.isfinite(newton) and lo < newton < hi and dg > 0.0:
+            if safe:
                 x = newton
             elif math.isfinite(lo) and math.isfinite(hi):
                 x = 0.5 * (lo + hi)

@@ -22,6 +22,7 @@ from wfm_core.kernels.curves import (
 )
 from wfm_core.kernels.jit import jit
 from wfm_core.kernels.solver import monotone_solver
+from wfm_core.solvers import STEP_XTOL
 
 PARAMETERS = (
     "reference_length", "length_min", "length_max",
@@ -134,7 +135,7 @@ def step(state, activation, length, dt, p, fl, decay, spring, literal, fv_law, o
                     fv_args)
             f_old = titin_force(bound_old, stretch_old, spring, sa, sb)[0]  # models.wfm._literal_guess
             guess = (1.0 + rho) * (length_i - l_ss - (1.0 + rho) * f_old / k_ss) - rho * (ce_old + velocity_old * dt)
-            u = _solve_literal(args, guess, 1e-3 * l_opt, 1e-12 * l_opt)
+            u = _solve_literal(args, guess, 1e-3 * l_opt, STEP_XTOL * l_opt)
             f = titin_force(bound, u - rest, spring, sa, sb)[0]
             out[1, i] = ((1.0 + rho) * (length_i - l_ss - (1.0 + rho) * f / k_ss) - u) / rho
             out[3, i] = u - rest
@@ -142,7 +143,7 @@ def step(state, activation, length, dt, p, fl, decay, spring, literal, fv_law, o
             rest = rest_old + (ce_old - rest_old) * uptake
             args = (bound, rest, rho, spring, sa, sb, fl_old, dfl_old, ce_old, l_opt, c_dt, a_f, k_ss, length_i, l_ss,
                     fv_args)
-            x = _solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, 1e-12 * l_opt)
+            x = _solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt)
             out[1, i] = x
             out[3, i] = rho * (x - rest)
         out[6, i] = (out[1, i] - ce_old) / dt

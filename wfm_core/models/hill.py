@@ -28,7 +28,7 @@ from wfm_core.models.common import (
     passive_force_length_from,
 )
 from wfm_core.models.musculotendon import Musculotendon
-from wfm_core.solvers import solve_increasing
+from wfm_core.solvers import STEP_XTOL, solve_increasing
 
 
 class HillModel(MuscleModel):
@@ -94,7 +94,7 @@ class HillModel(MuscleModel):
             dg = (d_active + dfpe + f_max * p["fiber_damping"] * inv) * cos_a - dft
             return g, dg
 
-        fibre = solve_increasing(residual, l_old, self.v_scale * dt, xtol=1e-12 * l_opt)
+        fibre = solve_increasing(residual, l_old, self.v_scale * dt, xtol=STEP_XTOL * l_opt)
         return np.stack([a, fibre, (fibre - l_old) / dt])
 
     algebraic_states = ("fiber_velocity",)

@@ -73,7 +73,7 @@ import numpy as np
 from wfm_core.curves import ExponentialTitinSpring, LinearTitinSpring, SaturatingForceVelocity, rising_part_implicit
 from wfm_core.models.base import MuscleModel
 from wfm_core.models.common import MUSCLE_PARAMETERS, active_force_length_from, passive_force_length_from
-from wfm_core.solvers import solve_increasing
+from wfm_core.solvers import STEP_XTOL, solve_increasing
 
 TOPOLOGIES = ("literal", "parallel")
 CE_LAWS = ("damper", "force_velocity")
@@ -252,7 +252,7 @@ class WindingFilamentModel(MuscleModel):
             # First guess: the CE keeps its velocity and titin its force, and the pin's force
             # balance at the new length gives the titin length (`_literal_guess`).
             u = solve_increasing(residual, self._literal_guess(bound_old, stretch_old, ce_old + velocity_old * dt,
-                                                               length), 1e-3 * l_opt, xtol=1e-12 * l_opt)
+                                                               length), 1e-3 * l_opt, xtol=STEP_XTOL * l_opt)
             f = self._titin_force(bound, u - rest)[0]
             ce = ((1.0 + rho) * (length - l_ss - (1.0 + rho) * f / K) - u) / rho
             return np.stack([a, ce, rest, u - rest, bound, relaxation, (ce - ce_old) / dt])
@@ -267,7 +267,7 @@ class WindingFilamentModel(MuscleModel):
 
         # The CE keeps its last velocity to first order: the guess that saves Newton the
         # walk along f_V's steep lengthening branch (half the residual evaluations).
-        x = solve_increasing(residual, ce_old + velocity_old * dt, 1e-3 * l_opt, xtol=1e-12 * l_opt)
+        x = solve_increasing(residual, ce_old + velocity_old * dt, 1e-3 * l_opt, xtol=STEP_XTOL * l_opt)
         return np.stack([a, x, rest, rho * (x - rest), bound, relaxation, (x - ce_old) / dt])
 
     # The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form

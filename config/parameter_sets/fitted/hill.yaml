@@ -34,7 +34,7 @@ fitted:
     r2_stimulated: 0.504105
 parameters:
   max_isometric_force:
-    value: 23.1862901807
+    value: 23.1862900445
     unit: N
     bounds:
     - 5.0
@@ -50,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 69.4714645112
+    value: 69.4714646206
     unit: mm
     bounds:
     - 55.0
@@ -58,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.25514248918
+    value: 0.255142488567
     unit: s
     bounds:
     - 0.005
@@ -66,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.335942174508
+    value: 0.335942175234
     unit: s
     bounds:
     - 0.005
@@ -122,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.248878778478
+    value: 0.248878827498
     unit: '1'
     bounds:
     - 0.2
@@ -130,7 +130,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 1.17099635227
+    value: 1.17099570076
     unit: '1'
     bounds:
     - 0.5
@@ -170,7 +170,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 3.83858397008
+    value: 3.83858386579
     unit: '1'
     bounds:
     - 0.1
@@ -210,7 +210,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 0.457594356504
+    value: 0.457594443268
     unit: '1'
     bounds:
     - 0.001

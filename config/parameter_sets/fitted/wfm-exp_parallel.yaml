@@ -34,7 +34,7 @@ fitted:
     r2_stimulated: 0.94644
 parameters:
   max_isometric_force:
-    value: 22.0188060149
+    value: 22.0188060331
     unit: N
     bounds:
     - 5.0
@@ -50,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.1829858158
+    value: 72.1829855661
     unit: mm
     bounds:
     - 55.0
@@ -58,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.185803115123
+    value: 0.18580313662
     unit: s
     bounds:
     - 0.005
@@ -66,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.248849063195
+    value: 0.248849067932
     unit: s
     bounds:
     - 0.005
@@ -122,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.242879279929
+    value: 0.242879276805
     unit: '1'
     bounds:
     - 0.2
@@ -130,7 +130,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.08947963179
+    value: 4.08947932882
     unit: '1'
     bounds:
     - 0.5
@@ -138,7 +138,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.310686885705
+    value: 0.310686885614
     unit: '1'
     bounds:
     - 0.0
@@ -146,7 +146,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 7.88536137622
+    value: 7.88536075741
     unit: s
     bounds:
     - 0.05
@@ -178,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.40641684581
+    value: 1.40641684239
     unit: '1'
     bounds:
     - 1.1
@@ -218,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.02905634959
+    value: 9.02905762945
     unit: N/mm
     bounds:
     - 0.5
@@ -234,7 +234,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0193659160304
+    value: 0.0193659082548
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -250,7 +250,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.215680176536
+    value: 0.215680171212
     unit: 1/mm
     bounds:
     - 0.005
@@ -274,7 +274,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.51954179109
+    value: 5.51954242683
     unit: s
     bounds:
     - 0.01

@@ -33,7 +33,7 @@ fitted:
     r2_stimulated: 0.909761
 parameters:
   max_isometric_force:
-    value: 22.311257176
+    value: 22.3112571759
     unit: N
     bounds:
     - 5.0
@@ -57,7 +57,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.237002857908
+    value: 0.237002857907
     unit: s
     bounds:
     - 0.005
@@ -65,7 +65,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.315667534642
+    value: 0.315667534647
     unit: s
     bounds:
     - 0.005
@@ -121,7 +121,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.273494502659
+    value: 0.273494502657
     unit: '1'
     bounds:
     - 0.2
@@ -137,7 +137,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.361773535257
+    value: 0.361773535256
     unit: '1'
     bounds:
     - 0.0
@@ -145,7 +145,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 4.85979398308
+    value: 4.85979398264
     unit: s
     bounds:
     - 0.05
@@ -233,7 +233,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.206582874366
+    value: 0.206582874412
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -249,7 +249,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.183384681622
+    value: 0.183384681623
     unit: 1/mm
     bounds:
     - 0.005
@@ -273,7 +273,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 25.6259699538
+    value: 25.6259699548
     unit: s
     bounds:
     - 0.01

@@ -34,7 +34,7 @@ fitted:
     r2_stimulated: 0.951925
 parameters:
   max_isometric_force:
-    value: 21.7560385149
+    value: 21.7560385229
     unit: N
     bounds:
     - 5.0
@@ -50,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.7188906836
+    value: 71.7188906839
     unit: mm
     bounds:
     - 55.0
@@ -58,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.198796590544
+    value: 0.198796589194
     unit: s
     bounds:
     - 0.005
@@ -66,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.25579975572
+    value: 0.255799755321
     unit: s
     bounds:
     - 0.005
@@ -122,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.239638638842
+    value: 0.23963863859
     unit: '1'
     bounds:
     - 0.2
@@ -130,7 +130,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 3.23493042236
+    value: 3.23493045646
     unit: '1'
     bounds:
     - 0.5
@@ -138,7 +138,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.296557683103
+    value: 0.296557680489
     unit: '1'
     bounds:
     - 0.0
@@ -146,7 +146,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 2.24628301156
+    value: 2.24628306791
     unit: s
     bounds:
     - 0.05
@@ -178,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.34526522147
+    value: 1.34526520717
     unit: '1'
     bounds:
     - 1.1
@@ -218,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 16.5719538603
+    value: 16.5719537144
     unit: N/mm
     bounds:
     - 0.5
@@ -234,7 +234,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0310669769839
+    value: 0.0310669950429
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -258,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   titin_linear_stiffness:
-    value: 0.615669975643
+    value: 0.615669975417
     unit: N/mm
     bounds:
     - 0.001
@@ -274,7 +274,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.10823114936
+    value: 6.10823118644
     unit: s
     bounds:
     - 0.01

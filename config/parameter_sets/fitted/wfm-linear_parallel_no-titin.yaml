@@ -33,7 +33,7 @@ fitted:
     r2_stimulated: 0.93707
 parameters:
   max_isometric_force:
-    value: 22.1386129417
+    value: 22.1386127497
     unit: N
     bounds:
     - 5.0
@@ -49,7 +49,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.4923315417
+    value: 71.4923299368
     unit: mm
     bounds:
     - 55.0
@@ -57,7 +57,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.191774295037
+    value: 0.191774298597
     unit: s
     bounds:
     - 0.005
@@ -65,7 +65,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.299210466989
+    value: 0.299210489627
     unit: s
     bounds:
     - 0.005
@@ -121,7 +121,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.233231521347
+    value: 0.233231508581
     unit: '1'
     bounds:
     - 0.2
@@ -129,7 +129,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 3.019286727
+    value: 3.01928488693
     unit: '1'
     bounds:
     - 0.5
@@ -137,7 +137,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.450982476213
+    value: 0.450982518677
     unit: '1'
     bounds:
     - 0.0
@@ -177,7 +177,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.36571100411
+    value: 1.36571101354
     unit: '1'
     bounds:
     - 1.1
@@ -217,7 +217,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.34813208861
+    value: 9.34813725447
     unit: N/mm
     bounds:
     - 0.5
@@ -233,7 +233,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0126426163929
+    value: 0.0126425554545
     unit: N/(mm/s)
     bounds:
     - 0.0005

@@ -28,11 +28,11 @@ fitted:
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.62004
-    r2_hold: -1.270255
+    r2_hold: -1.270256
     r2_stimulated: 0.603812
 parameters:
   max_isometric_force:
-    value: 22.7791311794
+    value: 22.7791314176
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 68.84373392
+    value: 68.8437345062
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.242473580625
+    value: 0.242473578966
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.367955906323
+    value: 0.367955900216
     unit: s
     bounds:
     - 0.005
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 1.5750445518
+    value: 1.57504513373
     unit: '1'
     bounds:
     - 0.5
@@ -168,7 +168,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 2.86563724184
+    value: 2.86563580735
     unit: '1'
     bounds:
     - 0.1
@@ -208,7 +208,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 0.426625745601
+    value: 0.426627432935
     unit: '1'
     bounds:
     - 0.001

@@ -32,7 +32,7 @@ fitted:
     r2_stimulated: 0.527555
 parameters:
   max_isometric_force:
-    value: 22.7436223752
+    value: 22.7436224166
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 68.999646289
+    value: 68.9996461786
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.205021622924
+    value: 0.205021566839
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.283765643572
+    value: 0.283765623849
     unit: s
     bounds:
     - 0.005
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 1.40467239911
+    value: 1.40467233316
     unit: '1'
     bounds:
     - 0.5
@@ -168,7 +168,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 15.0583834236
+    value: 15.0583756684
     unit: '1'
     bounds:
     - 0.1
@@ -208,7 +208,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 1.73449149332
+    value: 1.73449868584
     unit: '1'
     bounds:
     - 0.001

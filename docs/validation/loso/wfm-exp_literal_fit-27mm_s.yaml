@@ -23,16 +23,16 @@ fitted:
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
     --max-evals 40
-  rms_residual_N: 1.875144
-  evaluations: 53
+  rms_residual_N: 1.874528
+  evaluations: 61
   optimizer: '`xtol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -0.420055
-    r2_hold: 0.046714
-    r2_stimulated: 0.658611
+    r2_stretch: -0.415987
+    r2_hold: 0.041115
+    r2_stimulated: 0.65771
 parameters:
   max_isometric_force:
-    value: 21.4904522269
+    value: 21.5000627374
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 78.1986476001
+    value: 78.1463796562
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.00500000000049
+    value: 0.005
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.293422508705
+    value: 0.292218252097
     unit: s
     bounds:
     - 0.005
@@ -120,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.622593949377
+    value: 0.622565300478
     unit: '1'
     bounds:
     - 0.2
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 0.500103647102
+    value: 0.500041250474
     unit: '1'
     bounds:
     - 0.5
@@ -136,7 +136,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.526091140409
+    value: 0.524083212608
     unit: '1'
     bounds:
     - 0.0
@@ -144,7 +144,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 29.99999955
+    value: 29.9999999802
     unit: s
     bounds:
     - 0.05
@@ -168,7 +168,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 2.65224280467
+    value: 2.65894218149
     unit: '1'
     bounds:
     - 0.1
@@ -176,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.99999999998
+    value: 2.0
     unit: '1'
     bounds:
     - 1.1
@@ -216,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 3.06621064319
+    value: 3.03484553275
     unit: N/mm
     bounds:
     - 0.5
@@ -232,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.017313500434
+    value: 0.01776453581
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -248,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.411273517368
+    value: 0.424340970183
     unit: 1/mm
     bounds:
     - 0.005
@@ -272,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 100.0
+    value: 99.9999999999
     unit: s
     bounds:
     - 0.01

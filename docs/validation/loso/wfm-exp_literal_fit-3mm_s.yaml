@@ -29,10 +29,10 @@ fitted:
   mean_r2:
     r2_stretch: 0.35145
     r2_hold: -0.125265
-    r2_stimulated: 0.62609
+    r2_stimulated: 0.626089
 parameters:
   max_isometric_force:
-    value: 21.9724962096
+    value: 21.9724961796
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 79.5217527083
+    value: 79.5217525791
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.00500008600253
+    value: 0.00500008627629
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.213929961945
+    value: 0.213929962609
     unit: s
     bounds:
     - 0.005
@@ -120,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.613684957378
+    value: 0.613684956285
     unit: '1'
     bounds:
     - 0.2
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 0.501443778483
+    value: 0.501443697935
     unit: '1'
     bounds:
     - 0.5
@@ -136,7 +136,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.570910670067
+    value: 0.570910683814
     unit: '1'
     bounds:
     - 0.0
@@ -168,7 +168,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 7.32154661812
+    value: 7.32154795606
     unit: '1'
     bounds:
     - 0.1
@@ -176,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.9999787986
+    value: 1.99997879889
     unit: '1'
     bounds:
     - 1.1
@@ -216,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 4.09418434739
+    value: 4.094185424
     unit: N/mm
     bounds:
     - 0.5
@@ -232,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0104808873125
+    value: 0.0104808876173
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -248,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.250404378263
+    value: 0.250404317573
     unit: 1/mm
     bounds:
     - 0.005
@@ -272,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 0.939820935198
+    value: 0.939831198346
     unit: s
     bounds:
     - 0.01

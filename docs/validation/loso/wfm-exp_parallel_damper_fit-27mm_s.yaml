@@ -31,7 +31,7 @@ fitted:
     r2_stimulated: 0.958205
 parameters:
   max_isometric_force:
-    value: 21.9243454652
+    value: 21.9243454651
     unit: N
     bounds:
     - 5.0
@@ -47,7 +47,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.1124733257
+    value: 71.1124733253
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +55,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.212431038691
+    value: 0.212431038697
     unit: s
     bounds:
     - 0.005
@@ -63,7 +63,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.325433748954
+    value: 0.325433748958
     unit: s
     bounds:
     - 0.005
@@ -119,7 +119,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.20794203354
+    value: 0.207942033538
     unit: '1'
     bounds:
     - 0.2
@@ -127,7 +127,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.30722836489
+    value: 4.30722836437
     unit: '1'
     bounds:
     - 0.5
@@ -135,7 +135,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.34753243058
+    value: 0.347532430556
     unit: '1'
     bounds:
     - 0.0
@@ -143,7 +143,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 6.77146345883
+    value: 6.77146345927
     unit: s
     bounds:
     - 0.05
@@ -215,7 +215,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 17.1739883955
+    value: 17.173988402
     unit: N/mm
     bounds:
     - 0.5
@@ -231,7 +231,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.222855456719
+    value: 0.222855456707
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -247,7 +247,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.187257207801
+    value: 0.1872572078
     unit: 1/mm
     bounds:
     - 0.005
@@ -271,7 +271,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 11.0990509495
+    value: 11.0990509484
     unit: s
     bounds:
     - 0.01

@@ -127,7 +127,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 3.10592143632
+    value: 3.10592143633
     unit: '1'
     bounds:
     - 0.5
@@ -135,7 +135,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.362941541925
+    value: 0.362941541926
     unit: '1'
     bounds:
     - 0.0
@@ -143,7 +143,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 3.77772140071
+    value: 3.77772140065
     unit: s
     bounds:
     - 0.05
@@ -215,7 +215,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 21.4202050694
+    value: 21.4202050692
     unit: N/mm
     bounds:
     - 0.5
@@ -231,7 +231,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.8543579837
+    value: 0.854357983698
     unit: N/(mm/s)
     bounds:
     - 0.0005

@@ -32,7 +32,7 @@ fitted:
     r2_stimulated: 0.964696
 parameters:
   max_isometric_force:
-    value: 21.7935077301
+    value: 21.793507732
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.9814209942
+    value: 71.9814209874
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.184889657816
+    value: 0.184889658097
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.275451618781
+    value: 0.275451618857
     unit: s
     bounds:
     - 0.005
@@ -120,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.228423584186
+    value: 0.228423583993
     unit: '1'
     bounds:
     - 0.2
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.99513444157
+    value: 4.99513444048
     unit: '1'
     bounds:
     - 0.5
@@ -136,7 +136,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.310181700344
+    value: 0.310181700502
     unit: '1'
     bounds:
     - 0.0
@@ -144,7 +144,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 10.1947026068
+    value: 10.194702599
     unit: s
     bounds:
     - 0.05
@@ -176,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.38213630211
+    value: 1.38213630405
     unit: '1'
     bounds:
     - 1.1
@@ -216,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.31801734104
+    value: 9.31801737838
     unit: N/mm
     bounds:
     - 0.5
@@ -232,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0452015557659
+    value: 0.0452015548847
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -248,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.202231407427
+    value: 0.20223140727
     unit: 1/mm
     bounds:
     - 0.005
@@ -272,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.82543880151
+    value: 5.82543881846
     unit: s
     bounds:
     - 0.01

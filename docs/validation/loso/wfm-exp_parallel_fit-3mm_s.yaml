@@ -32,7 +32,7 @@ fitted:
     r2_stimulated: 0.963435
 parameters:
   max_isometric_force:
-    value: 22.1014189878
+    value: 22.1014189865
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.3460782719
+    value: 72.3460773355
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.161507417629
+    value: 0.161507475356
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.217657410866
+    value: 0.217657431455
     unit: s
     bounds:
     - 0.005
@@ -120,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.239001097675
+    value: 0.239001080555
     unit: '1'
     bounds:
     - 0.2
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 4.13504388747
+    value: 4.13504295068
     unit: '1'
     bounds:
     - 0.5
@@ -136,7 +136,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.343248242744
+    value: 0.34324825018
     unit: '1'
     bounds:
     - 0.0
@@ -144,7 +144,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 5.12423204142
+    value: 5.12423059913
     unit: s
     bounds:
     - 0.05
@@ -176,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.35175266738
+    value: 1.35175261428
     unit: '1'
     bounds:
     - 1.1
@@ -216,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 9.04317558423
+    value: 9.04318028985
     unit: N/mm
     bounds:
     - 0.5
@@ -232,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.11744451416
+    value: 0.117444528783
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -248,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.230890073573
+    value: 0.230890051723
     unit: 1/mm
     bounds:
     - 0.005
@@ -272,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.73468457181
+    value: 5.73468701849
     unit: s
     bounds:
     - 0.01

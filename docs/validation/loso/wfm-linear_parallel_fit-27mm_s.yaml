@@ -32,7 +32,7 @@ fitted:
     r2_stimulated: 0.969588
 parameters:
   max_isometric_force:
-    value: 21.5767093195
+    value: 21.5767093275
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.6908825193
+    value: 71.6908825738
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.197674359222
+    value: 0.197674359382
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.279181782126
+    value: 0.279181780789
     unit: s
     bounds:
     - 0.005
@@ -120,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.232875653497
+    value: 0.232875656115
     unit: '1'
     bounds:
     - 0.2
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 3.96647089157
+    value: 3.96647084938
     unit: '1'
     bounds:
     - 0.5
@@ -136,7 +136,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.274817517867
+    value: 0.274817516787
     unit: '1'
     bounds:
     - 0.0
@@ -144,7 +144,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 4.10159021608
+    value: 4.10159028359
     unit: s
     bounds:
     - 0.05
@@ -176,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.36989068053
+    value: 1.36989068554
     unit: '1'
     bounds:
     - 1.1
@@ -216,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 14.6280328967
+    value: 14.6280322495
     unit: N/mm
     bounds:
     - 0.5
@@ -232,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0403931528226
+    value: 0.0403931468003
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -256,7 +256,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   titin_linear_stiffness:
-    value: 0.551592844522
+    value: 0.551592849144
     unit: N/mm
     bounds:
     - 0.001
@@ -272,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.97534639869
+    value: 6.97534625762
     unit: s
     bounds:
     - 0.01

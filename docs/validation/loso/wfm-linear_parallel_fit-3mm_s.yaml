@@ -32,7 +32,7 @@ fitted:
     r2_stimulated: 0.970862
 parameters:
   max_isometric_force:
-    value: 21.9121748169
+    value: 21.9121748564
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.8790067329
+    value: 71.8790071084
     unit: mm
     bounds:
     - 55.0
@@ -56,7 +56,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.180824311867
+    value: 0.180824325025
     unit: s
     bounds:
     - 0.005
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.230021898847
+    value: 0.230021904724
     unit: s
     bounds:
     - 0.005
@@ -120,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.230290380492
+    value: 0.230290391569
     unit: '1'
     bounds:
     - 0.2
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 3.32104937458
+    value: 3.3210493508
     unit: '1'
     bounds:
     - 0.5
@@ -136,7 +136,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.366573475715
+    value: 0.366573483143
     unit: '1'
     bounds:
     - 0.0
@@ -144,7 +144,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 1.7270646568
+    value: 1.72706496978
     unit: s
     bounds:
     - 0.05
@@ -176,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.26073688744
+    value: 1.26073698651
     unit: '1'
     bounds:
     - 1.1
@@ -216,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 15.6966688436
+    value: 15.6966644387
     unit: N/mm
     bounds:
     - 0.5
@@ -232,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.131493864259
+    value: 0.131493600282
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -256,7 +256,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   titin_linear_stiffness:
-    value: 0.660987910857
+    value: 0.660987909081
     unit: N/mm
     bounds:
     - 0.001
@@ -272,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.15794336401
+    value: 6.15794335115
     unit: s
     bounds:
     - 0.01

@@ -31,7 +31,7 @@ fitted:
     r2_stimulated: 0.946919
 parameters:
   max_isometric_force:
-    value: 21.8646171829
+    value: 21.8646171883
     unit: N
     bounds:
     - 5.0
@@ -47,7 +47,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 70.3752623385
+    value: 70.375262236
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +55,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.210806322821
+    value: 0.210806321139
     unit: s
     bounds:
     - 0.005
@@ -63,7 +63,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.337007975161
+    value: 0.337007978903
     unit: s
     bounds:
     - 0.005
@@ -119,7 +119,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.227547317923
+    value: 0.227547320831
     unit: '1'
     bounds:
     - 0.2
@@ -127,7 +127,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 2.03284365644
+    value: 2.0328434831
     unit: '1'
     bounds:
     - 0.5
@@ -135,7 +135,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.462835090745
+    value: 0.462835091376
     unit: '1'
     bounds:
     - 0.0
@@ -175,7 +175,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.38189214197
+    value: 1.3818920889
     unit: '1'
     bounds:
     - 1.1
@@ -215,7 +215,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 15.7442892103
+    value: 15.7442905524
     unit: N/mm
     bounds:
     - 0.5
@@ -231,7 +231,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0132575963234
+    value: 0.0132576339874
     unit: N/(mm/s)
     bounds:
     - 0.0005

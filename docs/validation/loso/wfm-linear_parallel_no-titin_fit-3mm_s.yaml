@@ -27,11 +27,11 @@ fitted:
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.807522
-    r2_hold: 0.597491
+    r2_hold: 0.59749
     r2_stimulated: 0.956394
 parameters:
   max_isometric_force:
-    value: 22.2908582233
+    value: 22.290857506
     unit: N
     bounds:
     - 5.0
@@ -47,7 +47,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 74.2098328687
+    value: 74.2098560206
     unit: mm
     bounds:
     - 55.0
@@ -55,7 +55,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.130996275997
+    value: 0.130994878028
     unit: s
     bounds:
     - 0.005
@@ -63,7 +63,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.265235948745
+    value: 0.265235368429
     unit: s
     bounds:
     - 0.005
@@ -119,7 +119,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.285863389215
+    value: 0.28586390489
     unit: '1'
     bounds:
     - 0.2
@@ -127,7 +127,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 4.49694997175
+    value: 4.49696124532
     unit: '1'
     bounds:
     - 0.5
@@ -135,7 +135,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.429643609606
+    value: 0.429643281669
     unit: '1'
     bounds:
     - 0.0
@@ -175,7 +175,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.31309351167
+    value: 1.31309216864
     unit: '1'
     bounds:
     - 1.1
@@ -215,7 +215,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 4.35337742425
+    value: 4.35335658097
     unit: N/mm
     bounds:
     - 0.5
@@ -231,7 +231,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0424776359112
+    value: 0.0424803150099
     unit: N/(mm/s)
     bounds:
     - 0.0005
