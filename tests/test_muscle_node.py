@@ -135,7 +135,11 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
                 ctl.send(length=ref + 5e-5 * (k + 1))
                 n = len(ctl.records)
                 wait_until(lambda n=n: len(ctl.records) > n, what="a step")
-            wait_until(lambda: len(ctl.records) > 700, what="the hold")
+            # A hold of 200 steps after the last message, counted from there: an absolute
+            # count can already be passed when the ramp's loop ran slowly, and then the
+            # pause came before the node had read the last length.
+            n = len(ctl.records)
+            wait_until(lambda: len(ctl.records) > n + 200, what="the hold")
             node._paused = True  # stop stepping; then every step's record must arrive
             wait_until(lambda: len(ctl.records) == node._stats.total_steps == len(ctl.forces), 5.0,
                        "the last records")
