@@ -65,21 +65,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     protocol = load_protocol(args.protocol) if args.protocol else None
     calibration = None
     if args.calibrate_strength:
-        from wfm_core.fitting import STRENGTH, calibrate_strength
-
-        fits = calibrate_strength(args.model, params, experiments, topology=args.topology, dt=args.dt,
-                                  progress=None)
-        runs = [None] * len(experiments)
-        for file, result in fits.items():
-            mine = [i for i, e in enumerate(experiments) if e.file == file]
-            own = make_model(args.model, result.params, topology=args.topology)
-            for i, run in zip(mine, simulate_experiments(own, [experiments[i] for i in mine], dt=args.dt,
-                                                         protocol=protocol)):
-                runs[i] = run
-        calibration = [{"file": file, "parameter": STRENGTH, "value_N": result.params.si(STRENGTH),
-                        "scale": result.params.si(STRENGTH) / params.si(STRENGTH),
-                        "trials": [e.trial.id for e in experiments if e.file == file and e.trial.kind == "isometric"],
-                        "rms_residual_N": result.rms_N} for file, result in fits.items()]
+        runs, calibration = _strength_calibrated_runs(args, params, experiments, protocol)
     else:
         runs = simulate_experiments(model, experiments, dt=args.dt, protocol=protocol)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
@@ -92,6 +78,29 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                 print(f"calibrated {c['parameter']} to {c['value_N']:.3f} N ({c['scale']:.4f} x the set's) "
                       f"on {', '.join(c['trials'])} of {c['file']} (rms {c['rms_residual_N']:.3f} N)")
     return _report_evaluation(args, result, experiments, runs, f"{name} | {params.name}")
+
+
+def _strength_calibrated_runs(args: argparse.Namespace, params, experiments, protocol):
+    """`evaluate --calibrate-strength`: each file's trials simulated with the set whose
+    strength was refitted to that file's isometric trials; and what was calibrated."""
+    from wfm_core.evaluation import simulate_experiments
+    from wfm_core.fitting import STRENGTH, calibrate_strength
+
+    fits = calibrate_strength(args.model, params, experiments, topology=args.topology, dt=args.dt, progress=None)
+    runs = [None] * len(experiments)
+    calibration = []
+    for file, result in fits.items():
+        mine = [i for i, e in enumerate(experiments) if e.file == file]
+        own = make_model(args.model, result.params, topology=args.topology)
+        for i, run in zip(mine, simulate_experiments(own, [experiments[i] for i in mine], dt=args.dt,
+                                                     protocol=protocol)):
+            runs[i] = run
+        calibration.append({"file": file, "parameter": STRENGTH, "value_N": result.params.si(STRENGTH),
+                            "scale": result.params.si(STRENGTH) / params.si(STRENGTH),
+                            "trials": [experiments[i].trial.id for i in mine
+                                       if experiments[i].trial.kind == "isometric"],
+                            "rms_residual_N": result.rms_N})
+    return runs, calibration
 
 
 def _report_evaluation(args: argparse.Namespace, result: dict, experiments, runs, title: str) -> int:
