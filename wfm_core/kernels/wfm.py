@@ -133,8 +133,12 @@ def step(state, activation, length, dt, p, fl, decay, spring, literal, fv_law, o
             rest = rest_old + stretch_old * uptake
             args = (bound, rest, rho, spring, sa, sb, fl_old, dfl_old, ce_old, l_opt, c_dt, a_f, k_ss, length_i, l_ss,
                     fv_args)
-            f_old = titin_force(bound_old, stretch_old, spring, sa, sb)[0]  # models.wfm._literal_guess
-            guess = (1.0 + rho) * (length_i - l_ss - (1.0 + rho) * f_old / k_ss) - rho * (ce_old + velocity_old * dt)
+            # models.wfm._literal_guess: one Newton step on the pin's balance from the last titin length
+            u_old = rest_old + stretch_old
+            f_old, df_old = titin_force(bound, u_old - rest, spring, sa, sb)
+            imbalance = k_ss * (length_i - l_ss - (u_old + rho * (ce_old + velocity_old * dt)) / (1.0 + rho)) \
+                - (1.0 + rho) * f_old
+            guess = u_old + imbalance / ((1.0 + rho) * df_old + k_ss / (1.0 + rho))
             u = _solve_literal(args, guess, 1e-3 * l_opt, STEP_XTOL * l_opt)
             f = titin_force(bound, u - rest, spring, sa, sb)[0]
             out[1, i] = ((1.0 + rho) * (length_i - l_ss - (1.0 + rho) * f / k_ss) - u) / rho

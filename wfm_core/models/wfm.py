@@ -249,10 +249,12 @@ class WindingFilamentModel(MuscleModel):
                 dg = rho * df - (d_active + c_dt) * d_ce
                 return g, dg
 
-            # First guess: the CE keeps its velocity and titin its force, and the pin's force
-            # balance at the new length gives the titin length (`_literal_guess`).
-            u = solve_increasing(residual, self._literal_guess(bound_old, stretch_old, ce_old + velocity_old * dt,
-                                                               length), 1e-3 * l_opt, xtol=STEP_XTOL * l_opt)
+            # First guess: the CE keeps its velocity, and the pin's force balance at the new
+            # length, with titin's force linearised about its last length, gives the titin
+            # length (`_literal_guess`).
+            u = solve_increasing(residual, self._literal_guess(bound, rest, rest_old + stretch_old,
+                                                               ce_old + velocity_old * dt, length),
+                                 1e-3 * l_opt, xtol=STEP_XTOL * l_opt)
             f = self._titin_force(bound, u - rest)[0]
             ce = ((1.0 + rho) * (length - l_ss - (1.0 + rho) * f / K) - u) / rho
             return np.stack([a, ce, rest, u - rest, bound, relaxation, (ce - ce_old) / dt])
@@ -279,13 +281,18 @@ class WindingFilamentModel(MuscleModel):
         f, df = self.titin.value_and_derivative(stretch)
         return bound * f, bound * df
 
-    def _literal_guess(self, bound_old, stretch_old, ce, length):
-        """Titin length u [m] (literal) at CE length ce and musculotendon length L, were the
-        titin force still b_old F_ts(stretch_old): from (F) and (K), u = (1 + rho) X_p -
-        rho X_ce with X_p = L - l_ss - (1 + rho) F_ts / K_ss."""
-        p, rho = self.p, self.rho
-        f = self._titin_force(bound_old, stretch_old)[0]
-        return (1.0 + rho) * (length - p["series_slack_length"] - (1.0 + rho) * f / p["series_stiffness"]) - rho * ce
+    def _literal_guess(self, bound, rest, u_old, ce, length):
+        """Titin length u [m] (literal) at CE length ce and musculotendon length L: one
+        Newton step from the last titin length u_old on the pin's force balance (K),
+        K_ss (L - X_p - l_ss) = (1 + rho) F(u) with X_p = (u + rho X_ce) / (1 + rho), F the
+        step's titin force b F_ts(u - rest). Its slope comes with the same exponential as
+        its value, so the guess costs no more than one at constant titin force (what it
+        reduces to where titin is slack)."""
+        p, r1 = self.p, 1.0 + self.rho
+        K, l_ss = p["series_stiffness"], p["series_slack_length"]
+        f, df = self._titin_force(bound, u_old - rest)
+        imbalance = K * (length - l_ss - (u_old + self.rho * ce) / r1) - r1 * f
+        return u_old + imbalance / (r1 * df + K / r1)
 
     def _literal_titin_stretch(self, ce, rest, bound, length):
         """Titin stretch from the pin's force balance at given CE length (literal)."""

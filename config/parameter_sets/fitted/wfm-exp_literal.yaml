@@ -25,16 +25,16 @@ fitted:
     --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
     /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
     40
-  rms_residual_N: 1.965595
-  evaluations: 48
-  optimizer: '`xtol` termination condition is satisfied.'
+  rms_residual_N: 1.964666
+  evaluations: 77
+  optimizer: The maximum number of function evaluations is exceeded.
   mean_r2:
-    r2_stretch: 0.25674
-    r2_hold: -0.648274
-    r2_stimulated: 0.601085
+    r2_stretch: 0.269602
+    r2_hold: -0.668824
+    r2_stimulated: 0.599392
 parameters:
   max_isometric_force:
-    value: 21.7233539285
+    value: 21.7343910542
     unit: N
     bounds:
     - 5.0
@@ -50,7 +50,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 78.9310311667
+    value: 78.9996589908
     unit: mm
     bounds:
     - 55.0
@@ -58,7 +58,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.00931579700076
+    value: 0.00500019258482
     unit: s
     bounds:
     - 0.005
@@ -66,7 +66,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.29776245028
+    value: 0.297685103737
     unit: s
     bounds:
     - 0.005
@@ -122,7 +122,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.601158452755
+    value: 0.600047182287
     unit: '1'
     bounds:
     - 0.2
@@ -130,7 +130,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 0.604831747776
+    value: 0.620240277621
     unit: '1'
     bounds:
     - 0.5
@@ -138,7 +138,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.568491234871
+    value: 0.572534906376
     unit: '1'
     bounds:
     - 0.0
@@ -146,7 +146,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 29.9918849433
+    value: 29.9923236271
     unit: s
     bounds:
     - 0.05
@@ -170,7 +170,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 12.3879331504
+    value: 12.4621846542
     unit: '1'
     bounds:
     - 0.1
@@ -178,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.30309930279
+    value: 1.29983096936
     unit: '1'
     bounds:
     - 1.1
@@ -218,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 6.51240069628
+    value: 7.05133577905
     unit: N/mm
     bounds:
     - 0.5
@@ -234,7 +234,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.00898160578871
+    value: 0.00947302553463
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -250,7 +250,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.192108057415
+    value: 0.185811600892
     unit: 1/mm
     bounds:
     - 0.005
@@ -274,7 +274,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 0.32690737011
+    value: 0.769015450631
     unit: s
     bounds:
     - 0.01

@@ -23,16 +23,16 @@ fitted:
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
     --max-evals 40
-  rms_residual_N: 1.874528
+  rms_residual_N: 1.875217
   evaluations: 61
-  optimizer: '`xtol` termination condition is satisfied.'
+  optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
-    r2_stretch: -0.415987
-    r2_hold: 0.041115
-    r2_stimulated: 0.65771
+    r2_stretch: -0.445834
+    r2_hold: 0.0429
+    r2_stimulated: 0.65712
 parameters:
   max_isometric_force:
-    value: 21.5000627374
+    value: 21.4957679531
     unit: N
     bounds:
     - 5.0
@@ -48,7 +48,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 78.1463796562
+    value: 78.1510039132
     unit: mm
     bounds:
     - 55.0
@@ -64,7 +64,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.292218252097
+    value: 0.290790175515
     unit: s
     bounds:
     - 0.005
@@ -120,7 +120,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.622565300478
+    value: 0.622685750164
     unit: '1'
     bounds:
     - 0.2
@@ -128,7 +128,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 0.500041250474
+    value: 0.50000000024
     unit: '1'
     bounds:
     - 0.5
@@ -136,7 +136,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.524083212608
+    value: 0.522920330047
     unit: '1'
     bounds:
     - 0.0
@@ -144,7 +144,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 29.9999999802
+    value: 30.0
     unit: s
     bounds:
     - 0.05
@@ -168,7 +168,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 2.65894218149
+    value: 2.61830520364
     unit: '1'
     bounds:
     - 0.1
@@ -216,7 +216,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 3.03484553275
+    value: 2.997283586
     unit: N/mm
     bounds:
     - 0.5
@@ -232,7 +232,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.01776453581
+    value: 0.0183596460113
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -248,7 +248,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.424340970183
+    value: 0.435039172717
     unit: 1/mm
     bounds:
     - 0.005
@@ -272,7 +272,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 99.9999999999
+    value: 100.0
     unit: s
     bounds:
     - 0.01
