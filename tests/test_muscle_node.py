@@ -393,10 +393,12 @@ def test_two_muscles_in_one_node_step_independently():
             left.send(1.0, ref + 0.003)
             wait_until(lambda: left.forces and left.forces[-1] > 10.0, what="left active")
             assert right.forces[-1] < 1.0
-            wait_until(lambda: aggregate, what="aggregate record")
-            row = aggregate[-1]
-            assert row["activation"].tolist() == [1.0, 0.0]
-            assert row["length"].tolist() == [ref + 0.003, ref]
+            # The listener's queue may still hold records from before the input (its
+            # callbacks share the executor with two 1 kHz controllers): wait for the
+            # record that carries it, then check that it carries nothing else.
+            wait_until(lambda: aggregate and aggregate[-1]["activation"].tolist() == [1.0, 0.0],
+                       what="aggregate record of the left input")
+            assert aggregate[-1]["length"].tolist() == [ref + 0.003, ref]
             # One aggregate message sets both muscles.
             inputs.publish(Float64MultiArray(data=[0.0, 1.0, ref, ref + 0.002]))
             wait_until(lambda: aggregate[-1]["activation"].tolist() == [0.0, 1.0], what="aggregate input")
