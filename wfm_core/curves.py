@@ -7,7 +7,7 @@ Normalised curves take normalised arguments and return normalised force.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -188,14 +188,16 @@ class SaturatingForceVelocity:
     curvature: float
     eccentric_slope: float
     eccentric_max: float
+    _shortening: ForceVelocity = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        ForceVelocity(self.curvature, self.eccentric_slope)  # the shared checks
+        # The shortening side, built once (it also checks curvature and slope).
+        object.__setattr__(self, "_shortening", ForceVelocity(self.curvature, self.eccentric_slope))
         if not np.all(np.asarray(self.eccentric_max) > 1.0):
             raise ValueError("the eccentric force maximum must exceed the isometric force (1)")
 
     def value_and_derivative(self, v_norm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        value, slope = ForceVelocity(self.curvature, self.eccentric_slope).value_and_derivative(v_norm)
+        value, slope = self._shortening.value_and_derivative(v_norm)
         rise = self.eccentric_max - 1.0
         v_half = rise / self.eccentric_slope
         v = np.maximum(v_norm, 0.0)

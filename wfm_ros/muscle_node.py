@@ -152,9 +152,14 @@ class MuscleNode(Node):
         super().__init__(node_name, **kwargs)
         self._declare_settings()
         self._pset = self._load_parameter_set()
-        self._physical = self._declare_physical_parameters(self._pset)
-        self._pset = self._pset.with_values(**{k: self.get_parameter(k).value for k in self._physical})
+        # The model's parameter list depends on the set's options (the WFM's CE law), so
+        # the model is built first; only values given as node parameters rebuild it.
         self._model = self._build_model(self._pset)
+        self._physical = self._declare_physical_parameters(self._pset, self._model.required_parameters)
+        given = {k: self.get_parameter(k).value for k in self._physical}
+        if any(value != self._pset.si(k) for k, value in given.items()):
+            self._pset = self._pset.with_values(**given)
+            self._model = self._build_model(self._pset)
         self._n = len(self._muscle_names)
         self._dt = 1.0 / self.get_parameter("rate_hz").value
         self._paused = False
@@ -228,10 +233,9 @@ class MuscleNode(Node):
             raise ParameterFileError(f"model: {kind!r} is not one of {', '.join(MODEL_KINDS)}")
         return load_parameter_set(resolve_config(self.get_parameter("parameter_set").value))
 
-    def _declare_physical_parameters(self, pset: ParameterSet) -> list[str]:
-        """Every parameter the model uses, in SI, with the set's bounds as its range."""
-        # The model's own list: it depends on the set's options (the WFM's CE law).
-        names = list(self._build_model(pset).required_parameters)
+    def _declare_physical_parameters(self, pset: ParameterSet, names) -> list[str]:
+        """Every parameter the model uses (`names`), in SI, with the set's bounds as its range."""
+        names = list(names)
         for name in names:
             p = pset[name]
             self.declare_parameter(name, float(p.value), _descriptor(

@@ -103,7 +103,7 @@ def binding_target(a, binding_activation):
 def newly_bound_share(bound_old, bound):
     """models.wfm.newly_bound_share."""
     if bound > UNBOUND_FRACTION:
-        return max(bound - bound_old, 0.0) / max(bound, UNBOUND_FRACTION)
+        return max(bound - bound_old, 0.0) / bound
     return 1.0
 
 
