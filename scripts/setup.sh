@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # Create .venv and install everything pinned in requirements.lock, then this project
-# (editable). Idempotent: a second run with an unchanged lock file installs nothing.
+# (editable); then compile the models' kernels into numba's on-disk cache. Idempotent: a
+# second run with an unchanged lock file installs nothing and only loads the kernels.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
 VENV=.venv
 stamp="$VENV/.installed-$(sha256sum requirements.lock pyproject.toml | sha256sum | cut -c1-16)"
-if [ -f "$stamp" ]; then
-  exit 0
+if [ ! -f "$stamp" ]; then
+  echo "[setup] creating $VENV and installing pinned dependencies (first run takes a minute or two)"
+  "$PYTHON" -m venv "$VENV"
+  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade "pip==26.3"
+  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements.lock
+  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+  rm -f "$VENV"/.installed-*
+  touch "$stamp"
+  echo "[setup] done: $("$VENV/bin/python" --version)"
 fi
-echo "[setup] creating $VENV and installing pinned dependencies (first run takes a minute or two)"
-"$PYTHON" -m venv "$VENV"
-"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade "pip==26.3"
-"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements.lock
-"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
-rm -f "$VENV"/.installed-*
-touch "$stamp"
-echo "[setup] done: $("$VENV/bin/python" --version), $("$VENV/bin/wfm" --help >/dev/null && echo 'wfm ok')"
+# Compiled once here (several seconds when the kernel sources are new, well under a
+# second once cached), so that no node start or fit waits for the compiler.
+"$VENV/bin/wfm" compile | sed 's/^/[setup] /'

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from numba import njit
 
-from wfm_core.kernels.solver import monotone_solver
+from wfm_core.kernels.solver import MAX_ITERATIONS, newton_iteration, unbracketed
 from wfm_core.solvers import solve_increasing
 
 ROOT = 1.0
@@ -26,6 +26,18 @@ def cubic_residual(x, args):
     return x**3 + x - args[0], 3.0 * x**2 + 1.0
 
 
+@njit
+def solve_cubic(args, guess, step, xtol):
+    """The solve loop every kernel writes out for its residual (kernels.solver)."""
+    x, lo, hi, width = guess, -np.inf, np.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = cubic_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
 def test_numpy_solver_returns_the_corrected_iterate_from_any_start():
     x = solve_increasing(cubic, np.array(GUESSES), 0.1, xtol=XTOL)
     # Quadratic convergence: the last correction was below XTOL, so the root it leads to
@@ -34,15 +46,13 @@ def test_numpy_solver_returns_the_corrected_iterate_from_any_start():
 
 
 def test_compiled_solver_returns_the_corrected_iterate_from_any_start():
-    solve = monotone_solver(cubic_residual)
     for guess in GUESSES:
-        assert solve((2.0,), guess, 0.1, XTOL) == pytest.approx(ROOT, abs=1e-13), guess
+        assert solve_cubic((2.0,), guess, 0.1, XTOL) == pytest.approx(ROOT, abs=1e-13), guess
 
 
 def test_the_two_solvers_agree():
-    solve = monotone_solver(cubic_residual)
     numpy_roots = solve_increasing(cubic, np.array(GUESSES), 0.1, xtol=XTOL)
-    compiled = np.array([solve((2.0,), g, 0.1, XTOL) for g in GUESSES])
+    compiled = np.array([solve_cubic((2.0,), g, 0.1, XTOL) for g in GUESSES])
     np.testing.assert_array_equal(compiled, numpy_roots)
 
 

@@ -317,6 +317,19 @@ def cmd_bag_recover(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_compile(args: argparse.Namespace) -> int:
+    import time
+
+    from wfm_core.kernels.jit import SOURCE_DIGEST, cache_root
+    from wfm_core.kernels.warm import compile_all
+
+    start = time.perf_counter()
+    labels = compile_all()
+    print(f"compiled or loaded {len(labels)} model variants in {time.perf_counter() - start:.1f} s "
+          f"(cache {cache_root() / SOURCE_DIGEST})")
+    return 0
+
+
 def _model_options(p: argparse.ArgumentParser, *, params_default: Path | None = None) -> None:
     p.add_argument("--model", required=True, choices=MODEL_KINDS)
     if params_default is None:
@@ -433,6 +446,8 @@ def build_parser() -> argparse.ArgumentParser:
     br = sub.add_parser("bag-recover", help="make a bag whole after its recorder was killed")
     br.add_argument("bag", help="bag folder without metadata.yaml")
     br.set_defaults(func=cmd_bag_recover)
+    co = sub.add_parser("compile", help="compile every model's kernels into the on-disk cache (setup runs it)")
+    co.set_defaults(func=cmd_compile)
     return parser
 
 

@@ -15,7 +15,7 @@ environment makes every model use the reference path.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -58,33 +58,6 @@ def active_fl_coefficients(fl: ActiveForceLength) -> np.ndarray:
     return np.array([fl.half_width, *fl.corners, *fl.slope_changes], dtype=float)
 
 
-def make_series_runner(step_kernel: Callable, total_force_kernel: Callable, decay_rows: tuple[int, ...]
-                       ) -> Callable:
-    """A compiled loop over time for one model: T - 1 steps from `state`, writing the
-    total force of every step into `force` (T, N). One call per series instead of one
-    per step saves the per-call overhead (microseconds) T times; and the model's
-    `total_force` kernel computes that one output, not all of them.
-
-    Call it only from a module-level compiled function: numba keys its on-disk cache of
-    a closure by the closure's contents, and a dispatcher's pickle differs per process,
-    so a closure called directly from Python would be compiled anew in every process."""
-    from wfm_core.kernels.curves import decay_factors
-    from wfm_core.kernels.jit import jit
-
-    @jit
-    def run(state, activation, length, dt, params, curve, flags, force):
-        current = state.copy()
-        following = np.empty_like(state)
-        decay = decay_factors(params, decay_rows, dt)
-        total_force_kernel(current, length[0], params, curve, *flags, force[0])
-        for k in range(1, activation.shape[0]):
-            step_kernel(current, activation[k], length[k], dt, params, curve, decay, *flags, following)
-            current, following = following, current
-            total_force_kernel(current, length[k], params, curve, *flags, force[k])
-
-    return run
-
-
 def _threads() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
@@ -105,7 +78,8 @@ class CompiledPath:
 
     `kernel` is the model's kernel module: step(state, activation, length, dt, params,
     curve, decay, *flags, out), outputs(state, length, params, curve, *flags, out) and
-    run(...) (`make_series_runner`), filling `out` in place; params is
+    run(state, activation, length, dt, params, curve, flags, force) (the total force of
+    a whole series), filling `out` in place; params is
     `pack_parameters`' array for kernel.PARAMETERS, curve `active_fl_coefficients`',
     decay the exp(-dt / tau) of kernel.DECAY_ROWS, cached per dt.
     """

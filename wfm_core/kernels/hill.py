@@ -3,10 +3,14 @@
 
 from __future__ import annotations
 
-from wfm_core.kernels import make_series_runner
+import math
+
+import numpy as np
+
 from wfm_core.kernels.curves import (
     active_force_length,
     clip,
+    decay_factors,
     exponential_force_length,
     first_order_step,
     force_velocity,
@@ -28,7 +32,7 @@ from wfm_core.kernels.musculotendon import (
     tendon_force_of,
     total_force,
 )
-from wfm_core.kernels.solver import monotone_solver
+from wfm_core.kernels.solver import MAX_ITERATIONS, newton_iteration, unbracketed
 from wfm_core.solvers import STEP_XTOL
 
 PARAMETERS = MUSCULOTENDON_PARAMETERS + (
@@ -58,7 +62,17 @@ def _residual(fibre, args):
     return g, (d_active + f_max * dfpe / l_opt + f_max * beta * inv) * cos_a - dft
 
 
-_solve = monotone_solver(_residual)
+
+@jit
+def _solve(args, guess, step, xtol):
+    """The root of _residual (kernels.solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
 
 
 @jit
@@ -108,11 +122,15 @@ def outputs(state, length, p, fl, out):
         out[6, i] = tendon
 
 
-_run = make_series_runner(step, total_force, DECAY_ROWS)
-
-
 @jit
 def run(state, activation, length, dt, p, fl, flags, force):
-    """The series runner, called through a module-level function so that numba can
-    cache it (see make_series_runner)."""
-    _run(state, activation, length, dt, p, fl, flags, force)
+    """Total force [N] into force (T, N) of T - 1 steps from `state` through activation
+    and length (T, N); flags = () (CompiledPath.total_force_series)."""
+    current = state.copy()
+    following = np.empty_like(state)
+    decay = decay_factors(p, DECAY_ROWS, dt)
+    total_force(current, length[0], p, fl, force[0])
+    for k in range(1, activation.shape[0]):
+        step(current, activation[k], length[k], dt, p, fl, decay, following)
+        current, following = following, current
+        total_force(current, length[k], p, fl, force[k])

@@ -13,10 +13,12 @@ from __future__ import annotations
 
 import math
 
-from wfm_core.kernels import make_series_runner
+import numpy as np
+
 from wfm_core.kernels.curves import (
     active_force_length,
     clip,
+    decay_factors,
     exponential_force_length,
     first_order_step,
     force_velocity,
@@ -36,7 +38,7 @@ from wfm_core.kernels.musculotendon import (
     tendon_force_of,
     total_force,
 )
-from wfm_core.kernels.solver import monotone_solver
+from wfm_core.kernels.solver import MAX_ITERATIONS, newton_iteration, unbracketed
 
 PARAMETERS = MUSCULOTENDON_PARAMETERS + (
     "activation_time_constant", "deactivation_time_constant",
@@ -106,7 +108,17 @@ def _titin_residual(v_n, args):
     return g, dg
 
 
-_solve_titin = monotone_solver(_titin_residual)
+
+@jit
+def _solve_titin(args, guess, step, xtol):
+    """The root of _titin_residual (kernels.solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _titin_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
 
 
 @jit
@@ -128,7 +140,17 @@ def _myosin_residual(v_m, args):
     return g, m_m_dt - dt * d_tendon * cos_a + c_ce + dt * d_par - c_ce * c_ce / g2_dvn
 
 
-_solve_myosin = monotone_solver(_myosin_residual)
+
+@jit
+def _solve_myosin(args, guess, step, xtol):
+    """The root of _myosin_residual (kernels.solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _myosin_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
 
 NEWTON_2D_ITERATIONS = 12
 
@@ -212,11 +234,15 @@ def outputs(state, length, p, fl, out):
         out[8, i] = tendon
 
 
-_run = make_series_runner(step, total_force, DECAY_ROWS)
-
-
 @jit
 def run(state, activation, length, dt, p, fl, flags, force):
-    """The series runner, called through a module-level function so that numba can
-    cache it (see make_series_runner)."""
-    _run(state, activation, length, dt, p, fl, flags, force)
+    """Total force [N] into force (T, N) of T - 1 steps from `state` through activation
+    and length (T, N); flags = () (CompiledPath.total_force_series)."""
+    current = state.copy()
+    following = np.empty_like(state)
+    decay = decay_factors(p, DECAY_ROWS, dt)
+    total_force(current, length[0], p, fl, force[0])
+    for k in range(1, activation.shape[0]):
+        step(current, activation[k], length[k], dt, p, fl, decay, following)
+        current, following = following, current
+        total_force(current, length[k], p, fl, force[k])

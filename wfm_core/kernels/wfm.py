@@ -8,10 +8,14 @@ force_velocity, 0: damper).
 
 from __future__ import annotations
 
-from wfm_core.kernels import make_series_runner
+import math
+
+import numpy as np
+
 from wfm_core.kernels.curves import (
     active_force_length,
     clip,
+    decay_factors,
     exponential_force_length,
     exponential_titin,
     first_order_step,
@@ -21,7 +25,7 @@ from wfm_core.kernels.curves import (
     saturating_force_velocity,
 )
 from wfm_core.kernels.jit import jit
-from wfm_core.kernels.solver import monotone_solver
+from wfm_core.kernels.solver import MAX_ITERATIONS, newton_iteration, unbracketed
 from wfm_core.solvers import STEP_XTOL
 
 PARAMETERS = (
@@ -89,8 +93,28 @@ def _literal_residual(u, args):
     return g, rho * df - (d_active + c_dt) * d_ce
 
 
-_solve_parallel = monotone_solver(_parallel_residual)
-_solve_literal = monotone_solver(_literal_residual)
+
+@jit
+def _solve_parallel(args, guess, step, xtol):
+    """The root of _parallel_residual (kernels.solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _parallel_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+@jit
+def _solve_literal(args, guess, step, xtol):
+    """The root of _literal_residual (kernels.solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _literal_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
 
 
 @jit
@@ -208,11 +232,16 @@ def total_force(state, length, p, fl, spring, literal, fv_law, out):
         out[i] = series + _passive(length_i, p, c) - p[c, RELAX_FRACTION] * state[5, i]
 
 
-_run = make_series_runner(step, total_force, DECAY_ROWS)
-
-
 @jit
 def run(state, activation, length, dt, p, fl, flags, force):
-    """The series runner, called through a module-level function so that numba can
-    cache it (see make_series_runner)."""
-    _run(state, activation, length, dt, p, fl, flags, force)
+    """Total force [N] into force (T, N) of T - 1 steps from `state` through activation
+    and length (T, N); flags = (spring, literal, fv_law) (CompiledPath.total_force_series)."""
+    spring, literal, fv_law = flags
+    current = state.copy()
+    following = np.empty_like(state)
+    decay = decay_factors(p, DECAY_ROWS, dt)
+    total_force(current, length[0], p, fl, spring, literal, fv_law, force[0])
+    for k in range(1, activation.shape[0]):
+        step(current, activation[k], length[k], dt, p, fl, decay, spring, literal, fv_law, following)
+        current, following = following, current
+        total_force(current, length[k], p, fl, spring, literal, fv_law, force[k])

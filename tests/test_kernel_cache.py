@@ -1,0 +1,139 @@
+"""The on-disk cache of compiled kernels never serves one model's code for another's.
+
+numba names a compiled function in machine code by its qualified name, its argument
+types and a per-process counter. Two functions made by one factory (closures) share
+the qualified name; compiled in different processes, cached, and then loaded into one
+process, their counters could coincide and every call went to whichever was loaded
+first: on cc84b2e, series-titin ran Hill's time loop (18.231 N where 20.614 N is right)
+and Hill's raised SolverError. So no compiled function may be a closure, and every
+model variant must give the same forces whatever ran before it in the process, cold
+cache or warm, by `step` or by `total_force_series`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import os
+import pkgutil
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numba.core.caching import NullCache
+from numba.core.registry import CPUDispatcher
+
+import wfm_core.kernels
+from wfm_core.kernels.warm import VARIANTS, variant_label
+
+WORKER = Path(__file__).with_name("cache_worker.py")
+LABELS = [variant_label(kind, options) for kind, options in VARIANTS]
+AGREEMENT_N = 1e-9
+
+
+def kernel_dispatchers():
+    """(where found, dispatcher) of every compiled function the kernel modules hold."""
+    seen = set()
+    for info in pkgutil.iter_modules(wfm_core.kernels.__path__, "wfm_core.kernels."):
+        module = importlib.import_module(info.name)
+        for attribute, value in vars(module).items():
+            if isinstance(value, CPUDispatcher) and id(value) not in seen:
+                seen.add(id(value))
+                yield f"{module.__name__}.{attribute}", value
+
+
+def test_no_compiled_kernel_is_made_by_a_factory():
+    found = list(kernel_dispatchers())
+    assert len(found) > 30  # every kernel module was searched
+    for where, dispatcher in found:
+        func = dispatcher.py_func
+        assert func.__closure__ is None, f"{where} is a closure"
+        assert "<locals>" not in func.__qualname__, f"{where} was defined inside {func.__qualname__}"
+        # Defined at the top of its own module, under its own name: one machine-code name each.
+        assert getattr(importlib.import_module(func.__module__), func.__qualname__, None) is dispatcher, where
+        assert not isinstance(dispatcher._cache, NullCache), f"{where} is not cached on disk"
+
+
+def run_worker(cache: Path, labels: list[str], out: Path) -> dict[str, dict[str, np.ndarray]]:
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache)}
+    subprocess.run([sys.executable, str(WORKER), str(out), *labels], env=env, check=True, timeout=600)
+    with open(out, encoding="utf-8") as fh:
+        return {label: {k: np.asarray(v) for k, v in runs.items()} for label, runs in json.load(fh).items()}
+
+
+def assert_all_agree(reference: dict, *others: dict) -> None:
+    for label, ref in reference.items():
+        assert np.isfinite(ref["series"]).all(), label
+        np.testing.assert_allclose(ref["step"], ref["series"], rtol=0, atol=AGREEMENT_N, err_msg=label)
+        for other in others:
+            for path in ("series", "step"):
+                np.testing.assert_allclose(other[label][path], ref["series"], rtol=0, atol=AGREEMENT_N,
+                                           err_msg=f"{label} ({path})")
+
+
+def compiled_symbols(cache: Path) -> set[str]:
+    """The project's function names in the cached machine code (Itanium-mangled)."""
+    names = set()
+    for path in cache.rglob("*.nbc"):
+        data = path.read_bytes()
+        start = data.find(b"_ZN8wfm_core")
+        while start >= 0:
+            end = start
+            while end < len(data) and 32 < data[end] < 127:
+                end += 1
+            names.add(data[start:end].decode())
+            start = data.find(b"_ZN8wfm_core", end)
+    return names
+
+
+def test_every_variant_agrees_in_any_order_cold_and_warm(tmp_path):
+    cache = tmp_path / "cache"
+    cold = run_worker(cache, LABELS, tmp_path / "cold.json")  # compiles everything
+    warm_reversed = run_worker(cache, LABELS[::-1], tmp_path / "reversed.json")
+    interleaved = LABELS[1::2] + LABELS[::2]
+    warm_interleaved = run_worker(cache, interleaved, tmp_path / "interleaved.json")
+    alone = {}
+    for i, label in enumerate(LABELS):  # each in a fresh process of its own, warm cache
+        alone.update(run_worker(cache, [label], tmp_path / f"alone{i}.json"))
+    assert_all_agree(cold, warm_reversed, warm_interleaved, alone)
+    assert not [s for s in compiled_symbols(cache) if "_3clocals_3e" in s]  # no "<locals>" in the cache
+
+
+def test_caches_filled_by_separate_processes_and_merged(tmp_path):
+    """The cache state that reproduced the fault on cc84b2e: one cache filled by a
+    wfm-exp process and then a series-titin process, Hill's kernels compiled in a
+    process of its own elsewhere and copied in. Then both orders in one process."""
+    merged, apart = tmp_path / "merged", tmp_path / "apart"
+    wfm, series, hill = "wfm-exp force_velocity parallel", "series-titin", "hill"
+    run_worker(merged, [wfm], tmp_path / "a.json")
+    run_worker(merged, [series], tmp_path / "b.json")
+    alone = run_worker(apart, [hill], tmp_path / "c.json")
+    for source in apart.rglob("*"):
+        target = merged / source.relative_to(apart)
+        if source.is_dir():
+            target.mkdir(exist_ok=True)
+        elif not target.exists():
+            shutil.copy2(source, target)
+    forward = run_worker(merged, [hill, series, wfm], tmp_path / "forward.json")
+    backward = run_worker(merged, [series, hill, wfm], tmp_path / "backward.json")
+    reference = {**run_worker(tmp_path / "fresh", [series], tmp_path / "d.json"),
+                 **run_worker(tmp_path / "fresh", [wfm], tmp_path / "e.json"), **alone}
+    assert_all_agree(reference, forward, backward)
+
+
+@pytest.mark.parametrize("label", [LABELS[0], "hill"])
+def test_this_process_agrees_with_a_fresh_one(label, tmp_path):
+    """Whatever the test session ran before, this process's forces are a fresh one's."""
+    sys.path.insert(0, str(WORKER.parent))
+    try:
+        from cache_worker import forces
+    finally:
+        sys.path.pop(0)
+    from wfm_core.kernels.warm import variant_models
+
+    here = forces(dict(variant_models())[label])
+    fresh = run_worker(tmp_path / "cache", [label], tmp_path / "fresh.json")
+    assert_all_agree(fresh, {label: {k: np.asarray(v) for k, v in here.items()}})
