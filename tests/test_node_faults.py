@@ -126,7 +126,7 @@ def test_out_of_order_stamped_inputs_are_dropped_and_counted():
             send(1.0, 0.2)  # older: dropped
             send(2.5, 0.8)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.8, what="newer stamped input")
-            assert node._out_of_order == 1
+            assert node._stamps.counts.out_of_order_inputs == 1
 
 
 def test_a_killed_controller_shows_as_stale_input(tmp_path):

@@ -47,7 +47,6 @@ from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSCompatibility, QoSProfile, ReliabilityPolicy, qos_check_compatible
-from rclpy.time import Time
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import Float64, Float64MultiArray
@@ -67,6 +66,7 @@ from wfm_core.records import (
 from wfm_ros.inputs import InputGuard
 from wfm_ros.lifecycle import run_node
 from wfm_ros.paths import resolve_config
+from wfm_ros.stamps import ACCEPT, RESTART, StampGate, stamp_ns
 
 DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
@@ -78,7 +78,7 @@ STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
 NO_EVENT_HANDLERS = PublisherEventCallbacks(use_default_callbacks=False)
 QOS_CHECKS_PER_PERIOD = 16  # published topics whose subscribers one diagnostics period checks
 STEP_MODES = ("timer", "input")
-MAX_CATCH_UP_S = 10.0  # a /clock jump longer than this re-bases model time instead of stepping through it
+MAX_CATCH_UP_S = 10.0  # sim time: the most model time one /clock or stamped input may step through [s]
 
 
 def fill_state_record(msg: PointCloud2, stamp, columns: dict[str, np.ndarray],
@@ -147,9 +147,27 @@ def _descriptor(description: str, *, read_only: bool = False, lower: float | Non
     return d
 
 
+def guard_time_source(node: Node) -> None:
+    """rclpy's own /clock subscription (use_sim_time) converts each message with
+    Time.from_msg, which raises on negative seconds: one such /clock would end the
+    process from inside rclpy. What is not a time is dropped before it gets there (the
+    node's own /clock handler counts it)."""
+    sub = getattr(node._time_source, "_clock_sub", None)
+    if sub is None:
+        return
+    deliver = sub.callback
+
+    def callback(msg: ClockMsg) -> None:
+        if stamp_ns(msg.clock.sec, msg.clock.nanosec) is not None:
+            deliver(msg)
+
+    sub.callback = callback
+
+
 class MuscleNode(Node):
     def __init__(self, node_name: str = "muscle_node", **kwargs):
         super().__init__(node_name, **kwargs)
+        guard_time_source(self)
         self._declare_settings()
         self._pset = self._load_parameter_set()
         # The model's parameter list depends on the set's options (the WFM's CE law), so
@@ -170,8 +188,8 @@ class MuscleNode(Node):
         self._clock_rebases = 0
         self._bad_messages = 0  # aggregate messages of the wrong size
         self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
-        self._last_input_stamp_ns = -1
-        self._out_of_order = 0  # stamped inputs older than the last one applied
+        # Stamped inputs: which stamps may step the model or become the next reference.
+        self._stamps = StampGate(MAX_CATCH_UP_S if self._sim_time else self.get_parameter("max_stamp_lead_s").value)
         self._input_messages = 0
         self._qos_cursor = 0  # next published topic whose subscribers' QoS to check
         self._incompatible: dict[str, int] = {}  # topic -> incompatible subscribers, last check
@@ -209,6 +227,9 @@ class MuscleNode(Node):
             "subscribe `inputs` and publish `states` (all muscles in one message per step)", **ro))
         self.declare_parameter("input_timeout_s", 0.5, _descriptor(
             "an input older than this [s] is reported stale (its last value is kept)", lower=1e-3, upper=3600.0))
+        self.declare_parameter("max_stamp_lead_s", 1.0, _descriptor(
+            "real time: a stamped input more than this [s] ahead of the node's clock is refused",
+            lower=1e-3, upper=3600.0, **ro))
         self.declare_parameter("diagnostics_period_s", 1.0, _descriptor(
             "period of /diagnostics messages [s] (wall time)", lower=0.01, upper=3600.0, **ro))
         step_on = self.get_parameter("step_on").value
@@ -322,24 +343,21 @@ class MuscleNode(Node):
             self._bad_messages += 1
             self.get_logger().warning(f"inputs_stamped: {exc}; message dropped", throttle_duration_sec=1.0)
             return
-        stamp_ns = Time.from_msg(msg.header.stamp).nanoseconds
-        if stamp_ns < self._last_input_stamp_ns:
-            if not self._sim_time:
-                # Older than a sample already applied: a late message, not the current input.
-                self._out_of_order += 1
-                self.get_logger().warning("inputs_stamped: stamp older than the last one; message dropped",
-                                          throttle_duration_sec=1.0)
-                return
-            # In sim time, time running backwards is a new timeline (a replay restarted):
-            # model time starts again from this stamp.
-            self._clock_rebases += 1
+        ns = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
+        now_ns = self.get_clock().now().nanoseconds
+        verdict = (self._stamps.sim_time if self._sim_time else self._stamps.real_time)(ns, now_ns)
+        if verdict not in (ACCEPT, RESTART):
+            self.get_logger().warning(f"inputs_stamped: {verdict}; message dropped", throttle_duration_sec=1.0)
+            return
+        if verdict == RESTART:
+            # Sim time running backwards is a new timeline (a replay restarted): model
+            # time starts again from this stamp.
             self._model_time = None
-        self._last_input_stamp_ns = stamp_ns
         self._offer("activation", cols["activation"], slice(None))
         self._offer("length", cols["length"], slice(None))
         if self._sim_time:
             self._stepped_by_inputs = True
-            self._step_to(msg.header.stamp)
+            self._step_to(msg.header.stamp, ns)
 
     def _offer(self, quantity: str, values, index) -> None:
         self._input_messages += 1
@@ -381,12 +399,19 @@ class MuscleNode(Node):
         self._stats.record(t0, time.perf_counter() - t0)
 
     def _on_clock(self, msg: ClockMsg) -> None:
+        ns = stamp_ns(msg.clock.sec, msg.clock.nanosec)
+        if ns is None:
+            self._stamps.counts.invalid_stamps += 1
+            self.get_logger().warning("/clock: not a time (negative seconds or nanoseconds >= 1e9); ignored",
+                                      throttle_duration_sec=1.0)
+            return
         if not self._stepped_by_inputs:
-            self._step_to(msg.clock)
+            self._step_to(msg.clock, ns)
 
-    def _step_to(self, stamp) -> None:
-        """Sim-time mode: step from the model's time to `stamp` and publish there."""
-        t = Time.from_msg(stamp).nanoseconds * 1e-9
+    def _step_to(self, stamp, ns: int) -> None:
+        """Sim-time mode: step from the model's time to `stamp` (`ns`, validated) and
+        publish there."""
+        t = ns * 1e-9
         if self._paused:
             self._model_time = None
             return
@@ -427,6 +452,14 @@ class MuscleNode(Node):
 
     # ---- parameters and services ---------------------------------------------------------
     def _on_set_parameters(self, params: Sequence[Parameter]) -> SetParametersResult:
+        for p in params:
+            if p.name == "use_sim_time" and p.value != self._sim_time:
+                # The stepping source (timer, inputs, /clock) and every stamp follow from
+                # it at start; switching mid-run would leave them inconsistent.
+                reason = (f"use_sim_time is fixed at start ({str(self._sim_time).lower()}): "
+                          "restart the node with the value wanted")
+                self.get_logger().warning(f"rejected: {reason}")
+                return SetParametersResult(successful=False, reason=reason)
         changes = {p.name: p.value for p in params if p.name in self._physical}
         if not changes:
             for p in params:
@@ -453,6 +486,7 @@ class MuscleNode(Node):
 
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         self._reset_state()
+        self._stamps.reset()  # whatever stamp comes next starts afresh
         # The reset state is published at once, stamped with the current model time (a
         # replay's trial then starts from it; a record re-stamped later supersedes).
         if self._sim_time and self._last_stamp is not None:
@@ -518,8 +552,9 @@ class MuscleNode(Node):
         ages = self._guard.ages(now)
         figures = self._stats.summary()
         counts = self._guard.counts.as_dict()
+        counts.update(self._stamps.counts.as_dict())
         counts.update({"nonfinite_outputs": self._nonfinite_outputs, "malformed_messages": self._bad_messages,
-                       "out_of_order_inputs": self._out_of_order, "clock_rebases": self._clock_rebases,
+                       "clock_rebases": self._clock_rebases,
                        "input_values_offered": self._input_messages,
                        "incompatible_subscribers": self._check_subscriber_qos()})
         status = DiagnosticStatus(name=f"{self.get_fully_qualified_name()}: muscle model",
