@@ -1,9 +1,12 @@
 # Sourced by every script that may start ROS: DDS discovery stays on this machine, in a
-# domain of our own, and ament finds the packages installed in .venv.
-# Scripts may set WFM_ROS_DOMAIN_ID beforehand to pick another domain.
+# domain of our own, DDS receives on loopback and shared memory only (the Fast DDS
+# profile config/dds/loopback_only.xml), and ament finds the packages installed in .venv.
+# Scripts may set WFM_ROS_DOMAIN_ID beforehand to pick another domain, and
+# WFM_DDS_PROFILE to another Fast DDS profile (docs/ros.md, "Network").
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export ROS_DOMAIN_ID=${WFM_ROS_DOMAIN_ID:-61}
 WFM_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+export FASTRTPS_DEFAULT_PROFILES_FILE=${WFM_DDS_PROFILE:-$WFM_ROOT/config/dds/loopback_only.xml}
 export AMENT_PREFIX_PATH="$WFM_ROOT/.venv${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 export MPLBACKEND=Agg
 

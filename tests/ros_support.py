@@ -28,6 +28,8 @@ def require_local_discovery() -> None:
         pytest.fail("ROS_AUTOMATIC_DISCOVERY_RANGE must be LOCALHOST for ROS tests (source scripts/env.sh)")
     if not os.environ.get("ROS_DOMAIN_ID", "").isdigit():
         pytest.fail("ROS_DOMAIN_ID must be set to this project's own domain for ROS tests")
+    if not os.environ.get("FASTRTPS_DEFAULT_PROFILES_FILE"):
+        pytest.fail("FASTRTPS_DEFAULT_PROFILES_FILE must name the loopback-only DDS profile (source scripts/env.sh)")
 
 
 def wait_until(predicate: Callable[[], bool], timeout: float = DISCOVERY_TIMEOUT_S, what: str = "condition") -> None:

@@ -1,4 +1,5 @@
-"""One way to run a node as a process: init, spin, and stop cleanly on SIGINT or SIGTERM.
+"""One way to run a node as a process: check the network rule, init, spin, and stop
+cleanly on SIGINT or SIGTERM.
 
 rclpy's signal handler shuts the context down from under the executor; depending on
 where the executor is at that moment, spin ends with ExternalShutdownException,
@@ -16,6 +17,8 @@ import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
+from wfm_ros.network import network_problems, refusal
+
 CONFIG_ERRORS: tuple[type[BaseException], ...] = (
     ValueError, rclpy.exceptions.ParameterException, rclpy.exceptions.InvalidParameterValueException,
     OSError,
@@ -25,7 +28,12 @@ CONFIG_ERRORS: tuple[type[BaseException], ...] = (
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None,
              on_stop: Callable[[Node], None] | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
-    executor has stopped and before the node is destroyed (e.g. to close files)."""
+    executor has stopped and before the node is destroyed (e.g. to close files).
+    Exits 2 without starting DDS when the network rule does not hold (wfm_ros.network)."""
+    problems = network_problems()
+    if problems:
+        print(refusal(name, problems), file=sys.stderr)
+        return 2
     rclpy.init(args=args)
     executor = SingleThreadedExecutor()
     node = None

@@ -1,0 +1,34 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Fast DDS profile for every wfm process: DDS traffic stays on this machine.
+     Shared memory between processes, and UDP on the loopback interface only; the
+     builtin transports (UDP on every interface) are switched off, so no socket is bound
+     to a non-loopback address and a host on the LAN cannot reach the nodes even when
+     it names this machine as a static peer. Loaded by scripts/env.sh through
+     FASTRTPS_DEFAULT_PROFILES_FILE. To open the nodes to a robot's network on purpose,
+     see docs/ros.md ("Opening the nodes to a network"). -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>wfm_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>wfm_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="wfm_loopback_only" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>wfm_shm</transport_id>
+          <transport_id>wfm_udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
