@@ -2,7 +2,7 @@
 
 1. the 50-point sensitivity sweep (`wfm sweep`: titin k of the fitted wfm-exp parallel
    set, 0.01..2 1/mm, mean R^2 during the stretch, with its validity checks) over all
-   twelve Herzog & Leonard trials in ../shared/data;
+   twelve Herzog & Leonard trials in data/herzog_leonard_2002;
 2. a full fit (`wfm fit`, wfm-exp parallel, every free parameter, from the cat soleus
    starting values as scripts/validate.sh fits) over the same trials.
 
@@ -44,7 +44,7 @@ from wfm_core.sweep import sweep
 from wfm_core.units import to_si
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA = Path(os.environ.get("WFM_SHARED_DATA", ROOT.parent / "shared" / "data")) / "herzog_leonard_2002"
+DATA = ROOT / "data" / "herzog_leonard_2002"
 PARAMS = ROOT / "config" / "parameter_sets" / "fitted" / "wfm-exp_parallel.yaml"
 # The fit starts where scripts/validate.sh's fits start: the cat soleus starting values.
 FIT_START = ROOT / "config" / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"

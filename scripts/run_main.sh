@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 source scripts/env.sh
-data_dir=${WFM_SHARED_DATA:-../shared/data}/herzog_leonard_2002
+data_dir=data/herzog_leonard_2002
 data=("$data_dir/dataHerzogLeonard2002Figure7A.csv" "$data_dir/dataHerzogLeonard2002Figure7C.csv")
 stamp=$(date +%Y%m%d-%H%M%S)
 out=runs/main/$stamp

@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 source scripts/env.sh
-data_dir=${WFM_SHARED_DATA:-../shared/data}/herzog_leonard_2002
+data_dir=data/herzog_leonard_2002
 slow=$data_dir/dataHerzogLeonard2002Figure7A.csv   # 3 mm/s
 fast=$data_dir/dataHerzogLeonard2002Figure7C.csv   # 27 mm/s
 default_start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml

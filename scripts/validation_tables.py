@@ -7,7 +7,6 @@ Run: .venv/bin/python scripts/validation_tables.py"""
 from __future__ import annotations
 
 import json
-import os
 import sys
 from pathlib import Path
 
@@ -25,7 +24,7 @@ from wfm_core.metrics import (  # noqa: E402
 )
 
 OUT = ROOT / "docs" / "validation"
-DATA = Path(os.environ.get("WFM_SHARED_DATA", ROOT.parent / "shared" / "data")) / "herzog_leonard_2002"
+DATA = ROOT / "data" / "herzog_leonard_2002"
 MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-linear_parallel_no-titin",
           "wfm-exp_literal", "series-titin", "hill"]
 WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")

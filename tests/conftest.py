@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
@@ -10,12 +9,12 @@ import pytest
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import load_protocol
+from wfm_core.resources import HERZOG_LEONARD_FILES
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "config"
-# The measured data live beside the project (../shared/data), read-only.
-SHARED_DATA = Path(os.environ.get("WFM_SHARED_DATA", ROOT.parent / "shared" / "data"))
-HL_FILES = sorted((SHARED_DATA / "herzog_leonard_2002").glob("dataHerzogLeonard2002Figure7*.csv"))
+# The recordings the project carries (data/README.md).
+HL_FILES = list(HERZOG_LEONARD_FILES)
 
 CAT = CONFIG / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
 MOUSE = CONFIG / "parameter_sets" / "lemoyne2014_mouse_soleus.yaml"
@@ -58,6 +57,7 @@ def hl_protocol():
 
 @pytest.fixture(scope="session")
 def hl_files():
-    if len(HL_FILES) != 2:
-        pytest.fail(f"expected the two Herzog & Leonard files under {SHARED_DATA}; set WFM_SHARED_DATA")
+    missing = [p for p in HL_FILES if not p.is_file()]
+    if missing:
+        pytest.fail(f"the repository's recordings are missing: {missing}")
     return HL_FILES

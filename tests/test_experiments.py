@@ -20,7 +20,7 @@ def _described(hl_files):
 
 def test_kinds_speeds_and_lengths_match_the_data_readme(hl_files):
     trials = _described(hl_files)
-    # From ../shared/data/README.md: trial, kind, start and end length [mm], speed [mm/s].
+    # From data/README.md: trial, kind, start and end length [mm], speed [mm/s].
     expected = {
         "7A/43": ("isometric", 0, 0, 0), "7A/44": ("isometric", 9, 9, 0),
         "7A/45": ("active_stretch", 6, 9, 3), "7A/47": ("active_stretch", 3, 9, 3),

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.conftest import SHARED_DATA
 from wfm_core.impedance import identify_spring_damper, impedance, perturbation, read_kirsch_curves
 from wfm_core.models import make_model
+from wfm_core.resources import KIRSCH_DIR
 
 
 def test_spring_damper_is_recovered_exactly():
@@ -35,7 +35,7 @@ def test_perturbation_shape():
 
 
 def test_kirsch_files_read():
-    curves = read_kirsch_curves(SHARED_DATA / "kirsch_1994" / "fig_KirschBoskovRymer1994_Fig12_K.csv")
+    curves = read_kirsch_curves(KIRSCH_DIR / "fig_KirschBoskovRymer1994_Fig12_K.csv")
     assert set(curves) == {"Curve1", "Curve2"}
     assert curves["Curve1"].shape[1] == 2 and curves["Curve1"][:, 0].max() > 10
 

@@ -2,7 +2,7 @@
 1994): the stiffness K and damping B of the spring-damper that best explains the force
 response, and the variance it accounts for.
 
-Protocol (their Methods, as summarised in ../shared/data/README.md): Gaussian white
+Protocol (their Methods, as summarised in data/README.md): Gaussian white
 noise sampled at 333 Hz, low-passed by a 2nd-order Butterworth filter to the bandwidth,
 scaled to the amplitude (here: the peak |length change|), applied about a constant mean
 force at optimal length. The activation that holds the mean force is found first; the

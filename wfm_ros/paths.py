@@ -1,12 +1,15 @@
-"""Where the installed configuration lives: `share/wfm_ros/config` in an ament install,
-else the repository's `config/` (editable install, tests)."""
+"""Where the configuration lives: `share/wfm_ros/config` of the package the ament index
+finds, else the one beside the packages (wfm_core.resources: a checkout or an editable
+install)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+from wfm_core.resources import CONFIG_DIR
+
 PACKAGE = "wfm_ros"
-REPO_CONFIG = Path(__file__).resolve().parents[1] / "config"
+REPO_CONFIG = CONFIG_DIR
 
 
 def config_dir() -> Path:

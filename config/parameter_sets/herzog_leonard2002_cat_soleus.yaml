@@ -1,5 +1,5 @@
 # Cat soleus, for the ramp-stretch experiments of Herzog & Leonard (2002, J Exp Biol
-# 205:1275) in ../shared/data/herzog_leonard_2002. Serves all four models.
+# 205:1275) in data/herzog_leonard_2002. Serves all four models.
 # `fit: true` marks the free parameters of `wfm fit`; their values here are starting
 # points from the literature (or derived from it, as the source says), never values
 # tuned by hand to the recordings. Bounds are physical limits, in the value's unit.

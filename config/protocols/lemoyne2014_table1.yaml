@@ -3,7 +3,7 @@ name: lemoyne2014_table1
 description: The six isovelocity stretches of active mouse soleus of LeMoyne et al. 2014, Table I (27,
   24, 20, 14, 10, 5 mm/s). The paper gives the speeds only; the stretch amplitude (1 mm), the timing (activation
   from 0.2 s, ramp at 1.0 s, deactivation at 2.5 s) and the isometric reference at the final length are
-  assumptions. No measured data exist for this protocol in ../shared/data.
+  assumptions. No measured data exist for this protocol in data/.
 source: LeMoyne R, Petak J, Tester J, Nishikawa K (2014), Table I
 sample_rate:
   value: 1000

@@ -19,14 +19,14 @@ fitted:
   model: hill
   topology: null
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 40
   rms_residual_N: 1.934015
-  evaluations: 30
+  evaluations: 15
+  jacobians: 15
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: -0.664062

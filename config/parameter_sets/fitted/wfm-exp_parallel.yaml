@@ -19,14 +19,14 @@ fitted:
   model: wfm-exp
   topology: parallel
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 40
   rms_residual_N: 0.916923
-  evaluations: 43
+  evaluations: 22
+  jacobians: 21
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.815624

@@ -18,14 +18,14 @@ fitted:
   model: wfm-exp
   topology: parallel
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_damper.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 40
   rms_residual_N: 1.152979
-  evaluations: 47
+  evaluations: 25
+  jacobians: 22
   optimizer: '`xtol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: -0.887797

@@ -19,12 +19,13 @@ fitted:
   model: hill
   topology: null
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    40
   rms_residual_N: 1.757478
-  evaluations: 26
+  evaluations: 13
+  jacobians: 13
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.62004

@@ -19,12 +19,13 @@ fitted:
   model: series-titin
   topology: null
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model series-titin --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
+    40
   rms_residual_N: 1.542299
-  evaluations: 42
+  evaluations: 24
+  jacobians: 18
   optimizer: '`xtol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.501745

@@ -19,12 +19,13 @@ fitted:
   model: wfm-exp
   topology: literal
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
+    40
   rms_residual_N: 1.938213
-  evaluations: 45
+  evaluations: 28
+  jacobians: 17
   optimizer: '`xtol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.35145

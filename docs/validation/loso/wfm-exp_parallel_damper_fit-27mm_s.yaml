@@ -18,12 +18,13 @@ fitted:
   model: wfm-exp
   topology: parallel
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_damper.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    40
   rms_residual_N: 1.009185
-  evaluations: 67
+  evaluations: 34
+  jacobians: 33
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: -1.255638

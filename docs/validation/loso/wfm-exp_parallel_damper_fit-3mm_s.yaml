@@ -18,12 +18,13 @@ fitted:
   model: wfm-exp
   topology: parallel
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_damper.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
+    40
   rms_residual_N: 0.971494
-  evaluations: 61
+  evaluations: 31
+  jacobians: 30
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.500947

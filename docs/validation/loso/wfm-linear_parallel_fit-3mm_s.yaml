@@ -19,12 +19,13 @@ fitted:
   model: wfm-linear
   topology: parallel
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
+    40
   rms_residual_N: 0.739311
-  evaluations: 38
+  evaluations: 21
+  jacobians: 17
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.951793

@@ -18,12 +18,13 @@ fitted:
   model: wfm-linear
   topology: parallel
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
   command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_no-titin.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    40
   rms_residual_N: 1.268959
-  evaluations: 55
+  evaluations: 28
+  jacobians: 27
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.533217

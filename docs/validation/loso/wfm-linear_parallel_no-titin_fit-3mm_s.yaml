@@ -18,12 +18,13 @@ fitted:
   model: wfm-linear
   topology: parallel
   data:
-  - /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_no-titin.yaml
-    --data /work/shared/data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
-    --max-evals 40
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
+    40
   rms_residual_N: 1.299898
-  evaluations: 59
+  evaluations: 30
+  jacobians: 29
   optimizer: '`ftol` termination condition is satisfied.'
   mean_r2:
     r2_stretch: 0.807522
