@@ -47,7 +47,7 @@ from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 
 from wfm_core.records import decode_record  # noqa: E402
-from wfm_ros.muscle_node import QOS  # noqa: E402
+from wfm_ros.qos import QOS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

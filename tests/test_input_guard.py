@@ -89,15 +89,38 @@ def test_state_record_round_trip_and_layout_checks():
     offsets = [8 * i for i in range(len(STATE_COLUMNS))]
     back = unpack_rows(STATE_COLUMNS, offsets, [8] * 5, 4, 40, data)
     for name in STATE_COLUMNS:
-        np.testing.assert_array_equal(back[name], cols[name])
+        np.testing.assert_array_equal(back[name], cols[name][None, :])
     # A reordered layout still decodes by name.
     order = list(reversed(STATE_COLUMNS))
     table = np.column_stack([cols[n] for n in order]).astype("<f8").tobytes()
     back = unpack_rows(order, offsets, [8] * 5, 4, 40, table)
-    np.testing.assert_array_equal(back["force"], cols["force"])
+    np.testing.assert_array_equal(back["force"], cols["force"][None, :])
     with pytest.raises(RecordError, match="lacks field"):
         unpack_rows(STATE_COLUMNS[:-1], offsets[:-1], [8] * 4, 4, 32, data)
     with pytest.raises(RecordError, match="bytes"):
         unpack_rows(STATE_COLUMNS, offsets, [8] * 5, 5, 40, data)
     with pytest.raises(RecordError, match="float64"):
         unpack_rows(STATE_COLUMNS, offsets, [7] * 5, 4, 40, data)
+
+
+def test_a_batch_record_round_trips_with_its_sample_times():
+    """Three samples of two muscles, as a replay sends them: rows are samples."""
+    from types import SimpleNamespace
+
+    from wfm_core.records import INPUT_COLUMNS, TIME_OFFSET, decode_samples
+
+    activation = np.array([[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]])
+    length = activation + 1.0
+    offsets = np.array([-0.002, -0.001, 0.0])
+    names = (*INPUT_COLUMNS, TIME_OFFSET)
+    data = pack_rows({"activation": activation, "length": length, TIME_OFFSET: offsets[:, None]}, names)
+    fields = [SimpleNamespace(name=n, offset=8 * i, datatype=8) for i, n in enumerate(names)]
+    msg = SimpleNamespace(fields=fields, height=3, width=2, point_step=24, data=data, is_bigendian=False)
+    per_sample, cols = decode_samples(msg, INPUT_COLUMNS, optional=(TIME_OFFSET, "reset"))
+    np.testing.assert_array_equal(per_sample[TIME_OFFSET], offsets)
+    np.testing.assert_array_equal(per_sample["reset"], np.zeros(3))  # absent: 0
+    np.testing.assert_array_equal(cols["activation"], activation)
+    np.testing.assert_array_equal(cols["length"], length)
+    msg.height = 2  # three samples' bytes, two declared
+    with pytest.raises(RecordError, match="bytes"):
+        decode_samples(msg, INPUT_COLUMNS)

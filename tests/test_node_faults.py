@@ -191,7 +191,7 @@ def test_muscle_node_killed_and_restarted_mid_replay(tmp_path):
                                      "--params-file", str(params)], stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, text=True)
             try:
-                wait_until(lambda: len(records) > 1000, 60.0, "the replay to run")
+                wait_until(lambda: len(records) > 20, 60.0, "the replay to run")  # 20 batches: 2 s of 15
                 muscle.send_signal(signal.SIGKILL)
                 muscle.wait(timeout=10)
                 killed_at = records[-1]

@@ -104,7 +104,7 @@ def test_two_independent_readers_agree(replay_bag):
     assert set(by_mcap) == set(by_rosbags)
     for topic in by_mcap:
         assert sorted(by_mcap[topic], key=lambda x: x[0]) == sorted(by_rosbags[topic], key=lambda x: x[0]), topic
-    assert len(by_mcap["/states"]) > 1000
+    assert len(by_mcap["/states"]) >= 1202 // 100  # batch records of 100 samples (two 601-sample trials)
 
 
 def _content(topic: str, msg):

@@ -141,6 +141,13 @@ def write_metadata(bag: Path, topics: list[TopicInfo], start_ns: int, end_ns: in
 def bag_file(bag: str | Path) -> Path:
     """The bag's .mcap, with errors that say what is wrong with the folder."""
     bag = Path(bag)
+    if bag.is_file() and bag.suffix == ".mcap":
+        # The bag's .mcap itself: its folder is the bag, if the folder's metadata names it.
+        folder = bag.parent
+        if (folder / METADATA_FILE).is_file() and bag_file(folder).resolve() == bag.resolve():
+            return bag_file(folder)
+        raise BagError(f"{bag}: pass the bag folder (metadata.yaml and the .mcap), not the .mcap; "
+                       f"{folder} has no {METADATA_FILE} naming it")
     if not bag.is_dir():
         raise BagError(f"{bag}: not a bag folder")
     meta = bag / METADATA_FILE
@@ -236,25 +243,26 @@ def trial_markers(bag: str | Path) -> list[dict[str, Any]]:
 
 
 def state_series(bag: str | Path, topic: str, muscle: int = 0) -> dict[str, np.ndarray]:
-    """Every state record on `topic` for one muscle: `time` [s] from the header stamps and
-    the record's columns (wfm_core.records)."""
-    from wfm_core.records import STATE_COLUMNS, RecordError, decode_record, stamp_seconds
+    """Every sample of the state records on `topic` for one muscle: `time` [s] (header
+    stamp plus each sample's time offset, for batch records) and the record's columns
+    (wfm_core.records)."""
+    from wfm_core.records import STATE_COLUMNS, RecordError, decode_samples, stamp_seconds
 
-    stamps, rows = [], []
+    times, tables = [], []
     for _topic, _t, msg in read_messages(bag, [topic]):
         try:
-            cols = decode_record(msg)
+            per_sample, cols = decode_samples(msg)
         except RecordError as exc:
             raise BagError(f"{bag}: {topic}: {exc}") from None
         if muscle >= msg.width:
             raise BagError(f"{bag}: {topic}: muscle index {muscle} but records have {msg.width} muscle(s)")
-        stamps.append(stamp_seconds(msg.header.stamp))
-        rows.append([cols[c][muscle] for c in STATE_COLUMNS])
-    if not rows:
+        times.append(stamp_seconds(msg.header.stamp) + per_sample["time_offset"])
+        tables.append(np.column_stack([cols[c][:, muscle] for c in STATE_COLUMNS]))
+    if not tables:
         raise BagError(f"{bag}: no messages on {topic}")
-    # Records re-stamped with the same instant (a reset publishes the reset state at the
-    # current time) supersede the earlier one: keep the last record of each stamp.
-    time, table = np.asarray(stamps), np.asarray(rows)
+    # Records re-stamped with the same instant supersede the earlier one: keep the last
+    # record of each stamp.
+    time, table = np.concatenate(times), np.concatenate(tables)
     order = np.argsort(time, kind="stable")
     time, table = time[order], table[order]
     keep = np.append(time[1:] != time[:-1], True)

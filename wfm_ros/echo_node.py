@@ -9,7 +9,7 @@ from rclpy.node import Node
 from std_msgs.msg import Float64
 
 from wfm_ros.lifecycle import run_node
-from wfm_ros.muscle_node import QOS
+from wfm_ros.qos import QOS
 
 
 class EchoNode(Node):

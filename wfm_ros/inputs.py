@@ -114,6 +114,22 @@ class InputGuard:
         self._stale[quantity][target] = False
         return verdict
 
+    def accept_samples(self, activation: np.ndarray, length: np.ndarray, now_s: float) -> bool:
+        """Several samples of every muscle at once, (K, N) each (a replay's batch): if
+        every value is in range, the last sample's become the inputs and True is
+        returned; otherwise nothing changes and False (offer them one by one, so that
+        each value is checked and counted)."""
+        limits = self.length_limits
+        if not (activation.ndim == 2 and activation.shape[1] == self.n and length.shape == activation.shape
+                and activation.min() >= 0.0 and activation.max() <= 1.0
+                and (length >= limits[0]).all() and (length <= limits[1]).all()):
+            return False
+        for quantity, values in (("activation", activation), ("length", length)):
+            self.values[quantity][:] = values[-1]
+            self.received_at[quantity][:] = now_s
+            self._stale[quantity][:] = False
+        return True
+
     def _all_good(self, quantity: str, values, index) -> bool:
         """True for a whole float64 array (index = all) or one float (an int index) whose
         values need neither rejecting nor clamping."""

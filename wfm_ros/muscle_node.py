@@ -39,6 +39,7 @@ from collections.abc import Sequence
 
 import numpy as np
 import rclpy
+from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
@@ -46,7 +47,7 @@ from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import QoSCompatibility, QoSProfile, ReliabilityPolicy, qos_check_compatible
+from rclpy.qos import QoSCompatibility, qos_check_compatible
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import Float64, Float64MultiArray
@@ -58,18 +59,20 @@ from wfm_core.records import (
     FLOAT64_DATATYPE,
     FORCE_OUTPUTS,
     INPUT_COLUMNS,
+    RESET,
     STATE_COLUMNS,
+    TIME_OFFSET,
     RecordError,
-    decode_record,
+    decode_samples,
     pack_rows,
 )
 from wfm_ros.inputs import InputGuard
 from wfm_ros.lifecycle import run_node
 from wfm_ros.paths import resolve_config
+from wfm_ros.qos import QOS, REPLAY_QOS
 from wfm_ros.stamps import ACCEPT, RESTART, StampGate, stamp_ns
 
 DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
-QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
 # The node's publishers carry no QoS event handlers: each handler is one more entity the
 # executor walks at every wake-up (about 10 us each here, measured), and the latency of
@@ -78,14 +81,20 @@ STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
 NO_EVENT_HANDLERS = PublisherEventCallbacks(use_default_callbacks=False)
 QOS_CHECKS_PER_PERIOD = 16  # published topics whose subscribers one diagnostics period checks
 STEP_MODES = ("timer", "input")
+# Batch records of the node's output: the state columns and each sample's time.
+BATCH_COLUMNS = (*STATE_COLUMNS, TIME_OFFSET)
+MAX_SAMPLES_PER_MESSAGE = 10_000  # samples one inputs_stamped message may carry (sim time)
 MAX_CATCH_UP_S = 10.0  # sim time: the most model time one /clock or stamped input may step through [s]
 
 
 def fill_state_record(msg: PointCloud2, stamp, columns: dict[str, np.ndarray],
                       names: tuple[str, ...] = STATE_COLUMNS) -> PointCloud2:
-    n = int(np.asarray(columns[names[0]]).size)
+    """Fill `msg` (from new_state_record with the same names) with columns of shape (N,)
+    (one sample of N muscles) or (H, N) (H samples; wfm_core.records)."""
+    shape = np.broadcast_shapes(*(np.shape(columns[name]) for name in names))
+    height, n = (1, shape[0]) if len(shape) == 1 else shape
     msg.header.stamp = stamp
-    msg.height, msg.width = 1, n
+    msg.height, msg.width = height, n
     msg.point_step = 8 * len(names)
     msg.row_step = msg.point_step * n
     msg.data = array.array("B", pack_rows(columns, names))
@@ -183,7 +192,6 @@ class MuscleNode(Node):
         self._paused = False
         self._sim_time = bool(self.get_parameter("use_sim_time").value)
         self._model_time: float | None = None  # sim-time mode: clock time the state belongs to [s]
-        self._last_stamp = None  # sim-time mode: stamp of the last record published
         self._nonfinite_outputs = 0
         self._clock_rebases = 0
         self._bad_messages = 0  # aggregate messages of the wrong size
@@ -295,10 +303,13 @@ class MuscleNode(Node):
                         Float64, prefix + q, self._scalar_callback(q, i), QOS))
         self._aggregate_pub = None
         if self.get_parameter("aggregate_topics").value:
-            self._aggregate_pub = self._publisher(PointCloud2, "states")
+            # In sim time `states` is a replay's record: every message for the recorder.
+            self._aggregate_pub = self._publisher(PointCloud2, "states", REPLAY_QOS if self._sim_time else QOS)
             self._aggregate_msg = new_state_record(frame)
+            self._batch_msg = new_state_record(frame, BATCH_COLUMNS)
             self._subs.append(self.create_subscription(Float64MultiArray, "inputs", self._on_inputs, QOS))
-            self._subs.append(self.create_subscription(PointCloud2, "inputs_stamped", self._on_stamped_inputs, QOS))
+            self._subs.append(self.create_subscription(PointCloud2, "inputs_stamped", self._on_stamped_inputs,
+                                                       REPLAY_QOS if self._sim_time else QOS))
         self._diag_pub = self._publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_service(Trigger, "~/reset", self._on_reset)
         self.create_service(SetBool, "~/pause", self._on_pause)
@@ -333,19 +344,34 @@ class MuscleNode(Node):
             self._on_tick()
 
     def _on_stamped_inputs(self, msg: PointCloud2) -> None:
-        """A replay's sample: the inputs from its stamp on. In sim-time mode this message,
-        not /clock, steps the model (to its stamp), so inputs and time cannot race."""
+        """A replay's samples: the inputs from each sample's time on. In sim-time mode
+        this message, not /clock, steps the model (to each sample's time in turn), so
+        inputs and time cannot race; a row with `reset` = 1 first resets the muscles to
+        the equilibrium under its inputs and starts model time at its sample. The
+        records of the samples go out in one message (wfm_core.records, batches)."""
         try:
-            cols = decode_record(msg, INPUT_COLUMNS)
+            per_sample, cols = decode_samples(msg, INPUT_COLUMNS, optional=(TIME_OFFSET, RESET))
+            offsets, resets = per_sample[TIME_OFFSET], per_sample[RESET]
+            samples = offsets.size
             if msg.width != self._n:
                 raise RecordError(f"{msg.width} rows for {self._n} muscles")
+            if not 1 <= samples <= MAX_SAMPLES_PER_MESSAGE:
+                raise RecordError(f"{samples} samples; 1 to {MAX_SAMPLES_PER_MESSAGE} are accepted")
+            if samples > 1 and not self._sim_time:
+                raise RecordError("several samples in one message are for sim time (use_sim_time)")
+            if not (np.isfinite(offsets).all() and offsets[-1] == 0.0 and (np.diff(offsets) > 0.0).all()):
+                raise RecordError("time_offset must rise strictly to 0 at the last sample")
         except RecordError as exc:
             self._bad_messages += 1
             self.get_logger().warning(f"inputs_stamped: {exc}; message dropped", throttle_duration_sec=1.0)
             return
         ns = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
+        # The first sample's time stands for the message: with the last's, a stamp at the
+        # far end of a long batch would pass where its first sample would not.
+        first_ns = None if ns is None else ns + int(round(offsets[0] * 1e9))
         now_ns = self.get_clock().now().nanoseconds
-        verdict = (self._stamps.sim_time if self._sim_time else self._stamps.real_time)(ns, now_ns)
+        verdict = (self._stamps.sim_time if self._sim_time else self._stamps.real_time)(
+            first_ns if first_ns is not None and first_ns >= 0 else None, now_ns)
         if verdict not in (ACCEPT, RESTART):
             self.get_logger().warning(f"inputs_stamped: {verdict}; message dropped", throttle_duration_sec=1.0)
             return
@@ -353,14 +379,79 @@ class MuscleNode(Node):
             # Sim time running backwards is a new timeline (a replay restarted): model
             # time starts again from this stamp.
             self._model_time = None
-        self._offer("activation", cols["activation"], slice(None))
-        self._offer("length", cols["length"], slice(None))
-        if self._sim_time:
-            self._stepped_by_inputs = True
-            self._step_to(msg.header.stamp, ns)
+        if not self._sim_time:
+            self._offer("activation", cols["activation"][0], slice(None))
+            self._offer("length", cols["length"][0], slice(None))
+            return
+        self._stepped_by_inputs = True
+        self._stamps.last_ns = ns  # the last sample's time is the reference for the next message
+        t0 = time.perf_counter()
+        times_ns = ns + np.round(offsets * 1e9).astype(np.int64)
+        steps = self._step_through(times_ns, cols["activation"], cols["length"]) if not resets.any() else None
+        if steps is None:  # a reset, a value to check one by one, a jump, or a non-finite state
+            steps = self._samples_one_by_one(times_ns, cols["activation"], cols["length"], resets)
+        self._input_messages += 2 * samples
+        self._stats.record(t0, time.perf_counter() - t0, steps)
 
-    def _offer(self, quantity: str, values, index) -> None:
-        self._input_messages += 1
+    def _step_through(self, times_ns: np.ndarray, activation: np.ndarray, length: np.ndarray) -> int | None:
+        """The replay's case, in one loop without per-sample bookkeeping: every sample
+        one step after the last, every value in range, every state finite. Publishes
+        the samples' record and returns the steps taken; or returns None having changed
+        nothing, for `_samples_one_by_one` to handle it."""
+        if self._paused or self._model_time is None:
+            return None
+        model_time = self._model_time
+        for t_ns in times_ns:  # the same arithmetic as _advance_to, sample by sample
+            if int(round((t_ns * 1e-9 - model_time) / self._dt)) != 1:
+                return None
+            model_time += self._dt
+        limits = self._guard.length_limits
+        if not (activation.min() >= 0.0 and activation.max() <= 1.0 and (length >= limits[0]).all()
+                and (length <= limits[1]).all()):
+            return None
+        model, state = self._model, self._state
+        forces = np.empty((len(times_ns), len(FORCE_OUTPUTS), self._n))
+        for k in range(len(times_ns)):
+            state = model.step(state, activation[k], length[k], self._dt)
+            outputs = model.outputs(state, length[k])
+            for j, name in enumerate(FORCE_OUTPUTS.values()):
+                forces[k, j] = outputs[name]
+            if not np.isfinite(state).all():
+                return None
+        if not np.isfinite(forces).all():
+            return None
+        self._guard.accept_samples(activation, length, time.monotonic())
+        self._state, self._outputs, self._model_time = state, outputs, model_time
+        columns = {"activation": activation, "length": length}
+        columns.update({col: forces[:, j] for j, col in enumerate(FORCE_OUTPUTS)})
+        self._publish_samples(times_ns, columns)
+        return len(times_ns)
+
+    def _samples_one_by_one(self, times_ns: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                            resets: np.ndarray) -> int:
+        """Each sample through the input gate and `_advance_to` in turn (a reset first
+        where the sample asks for one); publishes the record of those that produced a
+        state and returns the steps taken."""
+        produced_ns, produced, steps = [], [], 0
+        for k, t_ns in enumerate(times_ns):
+            self._offer("activation", activation[k], slice(None), count=False)
+            self._offer("length", length[k], slice(None), count=False)
+            if resets[k] == 1.0:
+                self._reset_state()
+                self._model_time = None
+            taken = self._advance_to(int(t_ns) * 1e-9)
+            if taken is not None:
+                steps += taken
+                produced_ns.append(int(t_ns))
+                # The guard's arrays change with the next sample: this sample's are copied.
+                produced.append({k_: v.copy() for k_, v in self._columns().items()})
+        if produced:
+            columns = {name: np.stack([c[name] for c in produced]) for name in STATE_COLUMNS}
+            self._publish_samples(np.asarray(produced_ns, dtype=np.int64), columns)
+        return steps
+
+    def _offer(self, quantity: str, values, index, count: bool = True) -> None:
+        self._input_messages += count
         verdict = self._guard.offer(quantity, values, time.monotonic(), index)
         if verdict.reasons:
             self.get_logger().warning("; ".join(verdict.reasons), throttle_duration_sec=1.0)
@@ -409,45 +500,67 @@ class MuscleNode(Node):
             self._step_to(msg.clock, ns)
 
     def _step_to(self, stamp, ns: int) -> None:
-        """Sim-time mode: step from the model's time to `stamp` (`ns`, validated) and
-        publish there."""
-        t = ns * 1e-9
+        """Sim-time mode (/clock): step from the model's time to `stamp` (`ns`,
+        validated) and publish there."""
+        t0 = time.perf_counter()
+        steps = self._advance_to(ns * 1e-9)
+        if steps is not None:
+            self._publish(stamp)
+            self._stats.record(t0, time.perf_counter() - t0, steps)
+
+    def _advance_to(self, t: float) -> int | None:
+        """Sim-time mode: step from the model's time to t [s] with the inputs held.
+        Returns the steps taken, or None when there is no new state to publish (paused,
+        or t is the model's time already). The first time of a timeline (after start,
+        a reset or a restart) sets model time without stepping, and publishes."""
         if self._paused:
             self._model_time = None
-            return
-        t0 = time.perf_counter()
+            return None
         if self._model_time is None:
-            steps = 0
             self._model_time = t
-        else:
-            steps = int(round((t - self._model_time) / self._dt))
-            if steps < 0 or steps * self._dt > MAX_CATCH_UP_S:
-                self._clock_rebases += 1
-                self.get_logger().warning(
-                    f"/clock jumped from {self._model_time:.6f} s to {t:.6f} s; model time re-based, not stepped",
-                    throttle_duration_sec=1.0)
-                steps = 0
-                self._model_time = t
-        if steps:
-            self._advance(steps)
-            self._model_time += steps * self._dt
-        self._publish(stamp)
-        self._last_stamp = stamp
-        self._stats.record(t0, time.perf_counter() - t0, steps)
+            return 0
+        steps = int(round((t - self._model_time) / self._dt))
+        if steps < 0 or steps * self._dt > MAX_CATCH_UP_S:
+            self._clock_rebases += 1
+            self.get_logger().warning(
+                f"model time jumped from {self._model_time:.6f} s to {t:.6f} s; re-based, not stepped",
+                throttle_duration_sec=1.0)
+            self._model_time = t
+            return 0
+        if steps == 0:
+            return None
+        self._advance(steps)
+        self._model_time += steps * self._dt
+        return steps
 
     def _columns(self) -> dict[str, np.ndarray]:
         cols = {"activation": self._guard.values["activation"], "length": self._guard.values["length"]}
         cols.update({col: self._outputs[out] for col, out in FORCE_OUTPUTS.items()})
         return cols
 
-    def _publish(self, stamp) -> None:
+    def _publish_samples(self, times_ns: np.ndarray, columns: dict[str, np.ndarray]) -> None:
+        """The records of several samples (times [ns], columns (K, N) each) in one
+        message: a batch record (wfm_core.records) on `states`; the last sample on the
+        scalar topics and `state`."""
+        last_ns = int(times_ns[-1])
+        stamp = TimeMsg(sec=last_ns // 1_000_000_000, nanosec=last_ns % 1_000_000_000)
+        if times_ns.size == 1:
+            self._publish(stamp)
+            return
+        if self._aggregate_pub is not None:
+            cols = dict(columns)
+            cols[TIME_OFFSET] = ((times_ns - last_ns) * 1e-9)[:, None]
+            self._aggregate_pub.publish(fill_state_record(self._batch_msg, stamp, cols, BATCH_COLUMNS))
+        self._publish(stamp, include_aggregate=False)
+
+    def _publish(self, stamp, include_aggregate: bool = True) -> None:
         cols = self._columns()
         for i, pubs in enumerate(self._scalar_pubs):
             for col, pub in pubs.items():  # `force` first: what a controller waits for
                 pub.publish(Float64(data=float(cols[col][i])))
             row = {k: v[i:i + 1] for k, v in cols.items()}
             self._state_pubs[i].publish(fill_state_record(self._state_msgs[i], stamp, row))
-        if self._aggregate_pub is not None:
+        if include_aggregate and self._aggregate_pub is not None:
             self._aggregate_pub.publish(fill_state_record(self._aggregate_msg, stamp, cols))
 
     # ---- parameters and services ---------------------------------------------------------
@@ -487,11 +600,11 @@ class MuscleNode(Node):
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         self._reset_state()
         self._stamps.reset()  # whatever stamp comes next starts afresh
-        # The reset state is published at once, stamped with the current model time (a
-        # replay's trial then starts from it; a record re-stamped later supersedes).
-        if self._sim_time and self._last_stamp is not None:
-            self._publish(self._last_stamp)
-        elif not self._sim_time and not self._paused:
+        if self._sim_time:
+            # A new timeline: the next stamped input or /clock sets model time and
+            # carries the reset state's record.
+            self._model_time = None
+        elif not self._paused:
             self._publish(self.get_clock().now().to_msg())
         response.success = True
         response.message = f"reset {self._n} muscle(s) to the equilibrium under their current inputs"

@@ -10,19 +10,24 @@ protocol's length changes added to `reference_length` of the parameter set.
 Modes:
   real time (default)   samples on the wall clock, the muscle node's timer steps.
   drive_clock:=true     the node publishes /clock itself (muscle node with
-                        use_sim_time:=true). Each sample goes out as one stamped
-                        `inputs_stamped` record (activation, length per muscle; the
-                        muscle node steps to its stamp), then the clock; with
-                        `lockstep_topic` (default `states`) it waits for the muscle's
-                        record of that instant before the next sample. Faster than real
-                        time, and the same numbers every run.
-Between trials it calls the muscle node's reset service (`reset_service`) after
-publishing the trial's first inputs, so each trial starts from the equilibrium at its
-own initial length, as each trial of the experiment started from rest (minutes apart).
-The protocol file is validated before anything is published. In lockstep, a muscle node
-that stops answering (`response_timeout_s`) is marked as a `gap` on /trial_marker and
-waited for (a restart) up to `start_timeout_s`. The node exits 0 when the protocol has
-been replayed, 1 if the muscle node did not come back, 2 on a bad protocol.
+                        use_sim_time:=true). The samples go out `samples_per_message`
+                        at a time (default 100, 0.1 s at 1 kHz) as one stamped
+                        `inputs_stamped` batch record (wfm_core.records: activation,
+                        length per muscle and sample, each sample's time; the muscle
+                        node steps through them in turn), then the clock at the batch's
+                        last sample. With `lockstep_topic` (default `states`) at most
+                        `messages_in_flight` batches (default 4) go out before the
+                        muscle's record of the oldest has come back. Many times faster
+                        than real time, and the same numbers every run.
+Each trial starts from the equilibrium at its own initial length, as each trial of the
+experiment started from rest (minutes apart): in sim time the trial's first sample
+carries `reset` = 1 (the muscle node resets under its inputs, atomically with them); in
+real time the node calls the muscle node's reset service (`reset_service`) after
+publishing the trial's first inputs. The protocol file is validated before anything is
+published. In lockstep, a muscle node that stops answering (`response_timeout_s`) is
+marked as a `gap` on /trial_marker and waited for (a restart) up to `start_timeout_s`.
+The node exits 0 when the protocol has been replayed, 1 if the muscle node did not come
+back, 2 on a bad protocol.
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ import json
 import sys
 import threading
 import time
+from collections import deque
 
 import numpy as np
 import rclpy
@@ -46,12 +52,14 @@ from std_srvs.srv import Trigger
 from wfm_core.driver import trial_inputs
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import Trial, load_protocol
-from wfm_core.records import INPUT_COLUMNS
+from wfm_core.records import INPUT_COLUMNS, RESET, TIME_OFFSET
 from wfm_ros.lifecycle import run_node
-from wfm_ros.muscle_node import DEFAULT_PARAMETER_SET, QOS, fill_state_record, new_state_record, string_list_parameter
+from wfm_ros.muscle_node import DEFAULT_PARAMETER_SET, fill_state_record, new_state_record, string_list_parameter
 from wfm_ros.paths import resolve_config
+from wfm_ros.qos import QOS, REPLAY_QOS
 
 MARKER_TOPIC = "/trial_marker"
+BATCH_INPUT_COLUMNS = (*INPUT_COLUMNS, TIME_OFFSET, RESET)
 RESPONSE_TIMEOUT_S = 10.0
 FINAL_ACK_TIMEOUT = Duration(seconds=5.0)
 
@@ -77,6 +85,8 @@ class RampProtocolNode(Node):
         self.declare_parameter("expected_subscribers", 1)
         self.declare_parameter("start_timeout_s", 30.0)
         self.declare_parameter("response_timeout_s", 5.0)  # lockstep: no record this long = a gap
+        self.declare_parameter("samples_per_message", 100)  # sim time: samples in one inputs_stamped batch
+        self.declare_parameter("messages_in_flight", 4)  # lockstep: batches sent before the oldest is answered
         # Everything is validated before a publisher exists.
         self.protocol = load_protocol(resolve_config(self.get_parameter("protocol").value))
         wanted = string_list_parameter(self, "trials")
@@ -92,21 +102,26 @@ class RampProtocolNode(Node):
         if self.drive_clock:
             # One stamped message per sample: the muscle node steps to its stamp, so the
             # inputs and the time they hold from travel together and cannot race.
-            self.input_pubs = [self.create_publisher(PointCloud2, "inputs_stamped", QOS)]
-            self._input_msg = new_state_record(self.get_fully_qualified_name(), INPUT_COLUMNS)
+            self.input_pubs = [self.create_publisher(PointCloud2, "inputs_stamped", REPLAY_QOS)]
+            self._input_msg = new_state_record(self.get_fully_qualified_name(), BATCH_INPUT_COLUMNS)
         elif self.aggregate:
             self.input_pubs = [self.create_publisher(Float64MultiArray, "inputs", QOS)]
         else:
             self.input_pubs = [self.create_publisher(Float64, p + q, QOS) for p in prefixes
                                for q in ("activation", "length")]
-        self.marker_pub = self.create_publisher(String, MARKER_TOPIC, QOS)
-        self.clock_pub = self.create_publisher(ClockMsg, "/clock", QOS) if self.drive_clock else None
+        self.batch = int(self.get_parameter("samples_per_message").value)
+        self.window = int(self.get_parameter("messages_in_flight").value)
+        if self.batch < 1 or self.window < 1:
+            raise ValueError("samples_per_message and messages_in_flight must be at least 1")
+        self._in_flight: deque[tuple[int, tuple]] = deque()  # (last stamp [ns], batch) not yet answered
+        self.marker_pub = self.create_publisher(String, MARKER_TOPIC, REPLAY_QOS)
+        self.clock_pub = self.create_publisher(ClockMsg, "/clock", REPLAY_QOS) if self.drive_clock else None
         self.reset_client = (self.create_client(Trigger, self.get_parameter("reset_service").value)
                              if self.get_parameter("reset_between_trials").value else None)
         lockstep = self.get_parameter("lockstep_topic").value if self.drive_clock else ""
         self._latest_stamp_ns = -1
         self._stamp_cv = threading.Condition()
-        self.lockstep_sub = (self.create_subscription(PointCloud2, lockstep, self._on_record, QOS)
+        self.lockstep_sub = (self.create_subscription(PointCloud2, lockstep, self._on_record, REPLAY_QOS)
                              if lockstep else None)
         self.exit_code = 0
         self._worker = threading.Thread(target=self._run, daemon=True)
@@ -117,7 +132,6 @@ class RampProtocolNode(Node):
         try:
             self._wait_for_peers()
             t_ns = 0
-            self._publish_clock(t_ns)
             for i, trial in enumerate(self.trials):
                 rest_s = self.protocol.rest_between_trials if i else 0.0
                 t_ns = self._replay(trial, t_ns + int(round(rest_s * 1e9)), rest_s)
@@ -162,11 +176,22 @@ class RampProtocolNode(Node):
         t, activation, length, _v = trial_inputs(trial, self.reference_length, self.dt_ns * 1e-9)
         self.get_logger().info(f"trial {trial.id} ({trial.kind}, {trial.stretch_speed * 1e3:g} mm/s, "
                                f"{trial.duration:g} s, {len(t)} samples)")
-        # The rest before the trial, at its first inputs: stepped through at once in sim
-        # time (the first sample's stamp is rest_s after the last), waited out in real time.
-        self._sample(trial, activation[0], length[0], t0_ns)
-        if not self.drive_clock:
-            time.sleep(rest_s)
+        end_ns = t0_ns + (len(t) - 1) * self.dt_ns
+        if self.drive_clock:
+            self._marker("start", trial, t0_ns)
+            reset = bool(self.get_parameter("reset_between_trials").value)
+            for first in range(0, len(t), self.batch):
+                rows = slice(first, min(first + self.batch, len(t)))
+                stamps = t0_ns + np.arange(rows.start, rows.stop, dtype=np.int64) * self.dt_ns
+                self._send_batch(trial, (activation[rows], length[rows], stamps, reset and first == 0))
+            while self._in_flight:
+                self._await_oldest(trial)
+            self._marker("end", trial, end_ns)
+            return end_ns
+        # Real time: the rest waited out at the trial's first inputs, then a reset to
+        # the equilibrium under them, then the samples on the wall clock.
+        self._publish_sample(activation[0], length[0])
+        time.sleep(rest_s)
         if self.reset_client is not None:
             response = self.reset_client.call(Trigger.Request(), timeout_sec=RESPONSE_TIMEOUT_S)
             if response is None or not response.success:
@@ -174,46 +199,60 @@ class RampProtocolNode(Node):
         self._marker("start", trial, t0_ns)
         start_wall = time.perf_counter()
         for k in range(1, len(t)):
-            stamp = t0_ns + k * self.dt_ns
-            self._sample(trial, activation[k], length[k], stamp)
-            if not self.drive_clock:
-                delay = start_wall + t[k] - time.perf_counter()
-                if delay > 0:
-                    time.sleep(delay)
-        end_ns = t0_ns + (len(t) - 1) * self.dt_ns
+            self._publish_sample(activation[k], length[k])
+            delay = start_wall + t[k] - time.perf_counter()
+            if delay > 0:
+                time.sleep(delay)
         self._marker("end", trial, end_ns)
         return end_ns
 
-    def _sample(self, trial: Trial, activation: float, length: float, stamp_ns: int) -> None:
-        """Publish one sample; in lockstep, wait for the muscle's record of it. A muscle
-        node that stops answering is a gap: marked on /trial_marker, then the replay
-        waits for the node to come back (a restart) and sends the sample again."""
-        self._publish_inputs(activation, length, stamp_ns)
-        if not self.drive_clock:
+    def _send_batch(self, trial: Trial, batch: tuple) -> None:
+        """Publish one batch of samples (activation, length, stamps [ns], reset first)
+        and the clock at its last sample, once fewer than `messages_in_flight` batches
+        await the muscle's answer."""
+        while len(self._in_flight) >= self.window:
+            self._await_oldest(trial)
+        self._publish_batch(*batch)
+        self._in_flight.append((int(batch[2][-1]), batch))
+
+    def _await_oldest(self, trial: Trial) -> None:
+        """Wait for the muscle's record of the oldest batch in flight. A muscle node that
+        stops answering is a gap: marked on /trial_marker, then the replay waits for the
+        node to come back (a restart) and sends every unanswered batch again."""
+        end_ns, _batch = self._in_flight[0]
+        if self._wait_for_record(end_ns, self.get_parameter("response_timeout_s").value):
+            self._in_flight.popleft()
             return
-        self._publish_clock(stamp_ns)
-        if self._wait_for_record(stamp_ns, self.get_parameter("response_timeout_s").value):
-            return
-        self._marker("gap", trial, stamp_ns)
-        self.get_logger().warning(f"trial {trial.id}: no muscle record for t = {stamp_ns * 1e-9:.3f} s; "
+        self._marker("gap", trial, end_ns)
+        self.get_logger().warning(f"trial {trial.id}: no muscle record for t = {end_ns * 1e-9:.3f} s; "
                                   "marked a gap, waiting for the muscle node to come back")
         deadline = time.monotonic() + self.get_parameter("start_timeout_s").value
         while time.monotonic() < deadline:
-            self._publish_inputs(activation, length, stamp_ns)
-            self._publish_clock(stamp_ns)
-            if self._wait_for_record(stamp_ns, 0.5):
-                self.get_logger().info(f"trial {trial.id}: muscle node back at t = {stamp_ns * 1e-9:.3f} s")
+            for _, batch in self._in_flight:
+                self._publish_batch(*batch)
+            if self._wait_for_record(end_ns, 0.5):
+                self.get_logger().info(f"trial {trial.id}: muscle node back at t = {end_ns * 1e-9:.3f} s")
+                self._in_flight.popleft()
                 return
         raise ReplayFailed(f"trial {trial.id}: muscle node did not come back within "
                            f"{self.get_parameter('start_timeout_s').value:g} s")
 
-    def _publish_inputs(self, activation: float, length: float, stamp_ns: int) -> None:
-        if self.drive_clock:
-            cols = {"activation": np.full(self.n_muscles, activation), "length": np.full(self.n_muscles, length)}
-            sec, nanosec = divmod(stamp_ns, 10**9)
-            stamp = Time(seconds=sec, nanoseconds=nanosec).to_msg()
-            self.input_pubs[0].publish(fill_state_record(self._input_msg, stamp, cols, INPUT_COLUMNS))
-        elif self.aggregate:
+    def _publish_batch(self, activation: np.ndarray, length: np.ndarray, stamps_ns: np.ndarray,
+                       reset_first: bool) -> None:
+        n = self.n_muscles
+        reset = np.zeros((stamps_ns.size, 1))
+        reset[0] = 1.0 if reset_first else 0.0
+        cols = {"activation": np.repeat(activation[:, None], n, axis=1),
+                "length": np.repeat(length[:, None], n, axis=1),
+                TIME_OFFSET: (stamps_ns - stamps_ns[-1])[:, None] * 1e-9, RESET: reset}
+        last = int(stamps_ns[-1])
+        stamp = Time(seconds=last // 10**9, nanoseconds=last % 10**9).to_msg()
+        self.input_pubs[0].publish(fill_state_record(self._input_msg, stamp, cols, BATCH_INPUT_COLUMNS))
+        self._publish_clock(last)
+
+    def _publish_sample(self, activation: float, length: float) -> None:
+        """Real time: one sample on the aggregate or the per-muscle topics."""
+        if self.aggregate:
             data = array.array("d", np.concatenate([np.full(self.n_muscles, activation),
                                                     np.full(self.n_muscles, length)]).tobytes())
             self.input_pubs[0].publish(Float64MultiArray(data=data))

@@ -22,7 +22,7 @@ from pathlib import Path
 from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from wfm_core.bags import BagWriter, TopicInfo
 from wfm_ros.lifecycle import run_node
@@ -102,7 +102,9 @@ class RecorderNode(Node):
             offered = [qos_dict(p.qos_profile) for p in publishers]
             reliable = all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in publishers)
             latched = all(p.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in publishers)
-            qos = QoSProfile(depth=1000,
+            # Reliable topics are kept whole: a recorder that falls behind holds their
+            # writers back rather than losing messages (keep all).
+            qos = QoSProfile(depth=1000, history=HistoryPolicy.KEEP_ALL if reliable else HistoryPolicy.KEEP_LAST,
                              reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
             msgdef, _ = self._typestore.generate_msgdef(type_name, ros_version=2)

@@ -14,12 +14,20 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
+from dataclasses import dataclass
 from pathlib import Path
+
+from wfm_core.progress import progress as progress_bar
+from wfm_core.protocols import load_protocol
+from wfm_ros.network import network_problems, refusal
+from wfm_ros.paths import resolve_config
 
 # The protocol's samples, the node's outputs (all three forces and the inputs used, per
 # muscle, in one record), the trial markers, time and the node's health. The muscle
@@ -40,7 +48,7 @@ def _params_file(params: dict[str, dict]) -> str:
 
 def _start(module: str, params_file: str, log) -> subprocess.Popen:
     return subprocess.Popen([sys.executable, "-m", module, "--ros-args", "--params-file", params_file],
-                            stdout=log, stderr=subprocess.STDOUT, text=True)
+                            stdout=log if log is not None else subprocess.DEVNULL, stderr=subprocess.STDOUT, text=True)
 
 
 def _stop(proc: subprocess.Popen, timeout: float = 20.0) -> int:
@@ -54,13 +62,56 @@ def _stop(proc: subprocess.Popen, timeout: float = 20.0) -> int:
     return proc.returncode
 
 
+@dataclass
+class ReplayResult:
+    bag: Path
+    trials: list[str]  # trial ids, in replay order
+    trial_seconds: float  # simulated time of the trials replayed [s]
+    replay_s: float  # wall time from the first trial's start to the protocol's end [s]
+    total_s: float  # wall time of the whole call: start-up, replay, shutdown [s]
+
+    @property
+    def speed(self) -> float:
+        """Simulated seconds per wall second while replaying."""
+        return self.trial_seconds / self.replay_s if self.replay_s > 0 else float("nan")
+
+
+TRIAL_LINE = re.compile(r"trial (\S+) \(.*?, ([0-9.eE+-]+) s, \d+ samples\)")
+
+
+def _follow(stream, log, progress, seen: list[tuple[float, str, float]], done: list[float]) -> None:
+    """Pass the protocol node's output to `log`, and note when each trial starts."""
+    for line in stream:
+        if log is not None:
+            log.write(line)
+            log.flush()
+        now = time.perf_counter()
+        match = TRIAL_LINE.search(line)
+        if match:
+            if progress is not None and seen:
+                progress.update(1)
+            seen.append((now, match.group(1), float(match.group(2))))
+            if progress is not None:
+                progress.set_postfix_str(f"trial {match.group(1)}")
+        elif "replayed" in line:
+            done.append(now)
+            if progress is not None and seen:
+                progress.update(1)
+
+
 def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] | None = None,
-           log_path: str | None = None, timeout_s: float = 1800.0, topics: list[str] | None = None) -> Path:
-    """Run the replay; returns the bag folder. Raises RuntimeError if a node failed."""
-    if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE") != "LOCALHOST" or not os.environ.get("ROS_DOMAIN_ID"):
-        raise RuntimeError("set ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID (source scripts/env.sh)")
+           log_path: str | None = None, timeout_s: float = 1800.0, topics: list[str] | None = None,
+           samples_per_message: int = 100, messages_in_flight: int = 4, progress: bool = False) -> ReplayResult:
+    """Run the replay; returns the bag folder and timings. Raises RuntimeError if a node
+    failed. `samples_per_message` and `messages_in_flight`: ramp_protocol_node's
+    batching (1 and 1 is the lockstep of one sample per round trip). `progress`: a bar
+    with an ETA on stderr, one step per trial."""
+    problems = network_problems()
+    if problems:
+        raise RuntimeError(refusal("replay", problems))
     ramp = {"protocol": protocol, "parameter_set": params, "drive_clock": True, "lockstep_topic": "states",
-            "expected_subscribers": 2}
+            "expected_subscribers": 2, "samples_per_message": samples_per_message,
+            "messages_in_flight": messages_in_flight}
     if trials:
         ramp["trials"] = trials
     params_file = _params_file({
@@ -68,14 +119,22 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
         "bag_recorder": {"output": str(bag), "topics": topics or RECORDED_TOPICS, "use_sim_time": True},
         "ramp_protocol_node": ramp,
     })
-    log = open(log_path, "w") if log_path else subprocess.DEVNULL  # noqa: SIM115
+    total = len(trials) if trials else len(load_protocol(resolve_config(protocol)).trials)
+    log = open(log_path, "w") if log_path else None  # noqa: SIM115
+    bar = progress_bar(total, "replay", "trial", enabled=progress)
     procs = {}
+    seen: list[tuple[float, str, float]] = []
+    done: list[float] = []
+    start = time.perf_counter()
     try:
         procs["muscle_node"] = _start("wfm_ros.muscle_node", params_file, log)
         procs["bag_recorder"] = _start("wfm_ros.recorder_node", params_file, log)
-        # The protocol node's own log is the progress report: pass it through.
         procs["ramp_protocol_node"] = subprocess.Popen(
-            [sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args", "--params-file", params_file])
+            [sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args", "--params-file", params_file],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        follower = threading.Thread(target=_follow, args=(procs["ramp_protocol_node"].stdout, log, bar, seen, done),
+                                    daemon=True)
+        follower.start()
         deadline = time.monotonic() + timeout_s
         while procs["ramp_protocol_node"].poll() is None:
             for name in ("muscle_node", "bag_recorder"):
@@ -84,18 +143,22 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
                                        + (f" (log: {log_path})" if log_path else ""))
             if time.monotonic() > deadline:
                 raise RuntimeError(f"replay did not finish within {timeout_s:g} s")
-            time.sleep(0.1)
+            time.sleep(0.05)
+        follower.join(timeout=10.0)
         ramp_code = procs["ramp_protocol_node"].returncode
     finally:
         codes = {name: _stop(p) for name, p in reversed(list(procs.items()))}
-        if log_path:
+        bar.close()
+        if log is not None:
             log.close()
         os.unlink(params_file)
     if ramp_code != 0:
-        raise RuntimeError(f"ramp_protocol_node exited with {ramp_code}")
+        raise RuntimeError(f"ramp_protocol_node exited with {ramp_code}" + (f" (log: {log_path})" if log_path else ""))
     if codes.get("bag_recorder") != 0:
         raise RuntimeError(f"bag_recorder exited with {codes.get('bag_recorder')}")
-    return Path(bag)
+    replay_s = (done[0] if done else time.perf_counter()) - (seen[0][0] if seen else start)
+    return ReplayResult(Path(bag), [tid for _, tid, _ in seen], sum(d for _, _, d in seen), replay_s,
+                        time.perf_counter() - start)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -108,13 +171,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--log", help="file for the muscle node's and recorder's output")
     parser.add_argument("--topics", nargs="+", help=f"topics to record (default: {' '.join(RECORDED_TOPICS)}); "
                         "/inputs_stamped, /states and /trial_marker are needed by the replay and bag-eval")
+    parser.add_argument("--samples-per-message", type=int, default=100,
+                        help="samples in one inputs_stamped batch (default 100: 0.1 s at 1 kHz)")
+    parser.add_argument("--in-flight", type=int, default=4,
+                        help="batches sent before the muscle's record of the oldest is back (default 4)")
     args = parser.parse_args(argv)
     try:
-        bag = replay(args.model, args.params, args.protocol, args.bag, args.trial, args.log, topics=args.topics)
-    except (RuntimeError, OSError) as exc:
+        result = replay(args.model, args.params, args.protocol, args.bag, args.trial, args.log, topics=args.topics,
+                        samples_per_message=args.samples_per_message, messages_in_flight=args.in_flight,
+                        progress=True)
+    except (RuntimeError, OSError, ValueError) as exc:
         print(f"replay: error: {exc}", file=sys.stderr)
         return 2
-    print(f"replay: recorded {bag}")
+    print(f"replay: recorded {result.bag}: {len(result.trials)} trials, {result.trial_seconds:.1f} s simulated in "
+          f"{result.replay_s:.1f} s ({result.speed:.1f}x real time; {result.total_s:.1f} s with start-up)")
     return 0
 
 

@@ -30,5 +30,16 @@
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>
     </participant>
+    <!-- Reliable writers announce what they sent every 100 ms instead of every 3 s, so
+         the last message of a rarely used topic (a replay's final trial marker) is
+         acknowledged in a tenth of a second, not after a 3 s heartbeat period. -->
+    <data_writer profile_name="wfm_writer" is_default_profile="true">
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+    </data_writer>
   </profiles>
 </dds>
