@@ -10,12 +10,19 @@ stamp="$VENV/.installed-$(sha256sum requirements.lock pyproject.toml | sha256sum
 if [ ! -f "$stamp" ]; then
   echo "[setup] creating $VENV and installing pinned dependencies (first run takes a minute or two)"
   "$PYTHON" -m venv "$VENV"
-  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade "pip==26.3"
-  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements.lock
-  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+  log="$VENV/setup.log"
+  # pip's and the build backend's chatter go to the log; it is shown if a step fails.
+  if ! { "$VENV/bin/python" -m pip install --disable-pip-version-check --upgrade "pip==26.3" &&
+         "$VENV/bin/python" -m pip install --disable-pip-version-check -r requirements.lock &&
+         "$VENV/bin/python" -m pip install --disable-pip-version-check --no-deps --no-build-isolation -e .
+       } > "$log" 2>&1; then
+    tail -n 40 "$log" >&2
+    echo "[setup] failed; the whole log is $log" >&2
+    exit 1
+  fi
   rm -f "$VENV"/.installed-*
   touch "$stamp"
-  echo "[setup] done: $("$VENV/bin/python" --version)"
+  echo "[setup] done: $("$VENV/bin/python" --version), log in $log"
 fi
 # Compiled once here (several seconds when the kernel sources are new, well under a
 # second once cached), so that no node start or fit waits for the compiler.

@@ -127,3 +127,17 @@ def test_bad_bags(tmp_path):
     result = _wfm("bag-recover", str(metadata_only))
     _check(result, metadata_only, "nothing to recover")
     assert (metadata_only / "metadata.yaml").read_text() == before
+
+
+def test_bag_info_takes_the_bag_folder_or_its_mcap(tmp_path):
+    from tests.conftest import ROOT
+
+    example = ROOT / "bags" / "example_hl2002_7A50"
+    mcap = next(example.glob("*.mcap"))
+    by_folder, by_file = _wfm("bag-info", str(example)), _wfm("bag-info", str(mcap))
+    assert by_folder.returncode == 0 and by_file.returncode == 0
+    assert by_file.stdout.splitlines()[1:] == by_folder.stdout.splitlines()[1:]  # all but the path line
+    stray = tmp_path / "stray.mcap"
+    stray.write_bytes(mcap.read_bytes())
+    result = _wfm("bag-info", str(stray))
+    assert result.returncode == 2 and "pass the bag folder" in result.stderr and result.stderr.count("\n") == 1

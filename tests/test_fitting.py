@@ -49,6 +49,22 @@ def test_fit_recovers_planted_parameters(tmp_path):
     assert result.params.si("series_stiffness") == start.si("series_stiffness")
 
 
+@pytest.mark.parametrize("budget", [2, 5])
+def test_the_residual_budget_holds_and_progress_counts_against_it(tmp_path, budget):
+    import io
+
+    start = _start_set(tmp_path)
+    data = _self_recorded_file(tmp_path, make_model("wfm-exp", start.with_values(titin_exp_rate=260.0),
+                                                    topology="parallel"))
+    experiments = load_experiments([str(data)], stim_on=1.0, stim_off=6.0)
+    log = io.StringIO()
+    result = fit("wfm-exp", start, experiments, topology="parallel", dt=1e-3, max_evaluations=budget, progress=log)
+    assert result.evaluations <= budget and result.jacobians >= 1
+    lines = log.getvalue().splitlines()
+    assert lines and all("\r" not in line for line in lines)  # a log gets whole lines, not redraws
+    assert f"{result.evaluations}/{budget}" in lines[-1] and "rms" in lines[-1]
+
+
 def test_fit_refuses_a_set_with_nothing_free(tmp_path):
     doc = yaml.safe_load(CAT.read_text())
     for entry in doc["parameters"].values():

@@ -69,3 +69,33 @@ def test_sweep_and_anova_commands(planted, tmp_path, capsys):
     assert main(["anova", str(out_a), str(out_b), "--plot", str(png)]) == 0
     assert "one-way ANOVA: F = " in capsys.readouterr().out
     assert png.stat().st_size > 10_000
+
+
+def test_the_fig3_plot_gives_each_spring_its_axis_and_shows_the_peak(tmp_path, monkeypatch):
+    """Two profiles in two panels, each x-axis in its own parameter's unit, and a y range
+    that keeps the peak visible when the far end of a sweep collapses (to -7 here)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    from wfm_core.plotting import SWEEP_Y_SPAN, plot_sweeps
+
+    docs = [{"model": "wfm-exp", "param": "titin_exp_rate", "unit": "1/mm", "window": "stretch",
+             "values": [0.1, 0.25, 1.0, 2.0], "mean_r2": [0.7, 0.82, -1.0, -7.0], "valid": [True] * 4,
+             "optimum": 0.25},
+            {"model": "wfm-linear", "param": "titin_linear_stiffness", "unit": "N/mm", "window": "stretch",
+             "values": [0.1, 0.6, 5.0], "mean_r2": [0.8, 0.825, 0.3], "valid": [True] * 3, "optimum": 0.6}]
+    axes = {}
+    original = Figure.savefig
+
+    def capture(fig, *args, **kwargs):
+        axes["all"] = [(ax.get_xlabel(), ax.get_ylim()) for ax in fig.axes]
+        return original(fig, *args, **kwargs)
+
+    monkeypatch.setattr(Figure, "savefig", capture)
+    plot_sweeps(docs, tmp_path / "fig3.png")
+    (x_exp, y_exp), (x_lin, y_lin) = axes["all"]
+    assert x_exp == "titin_exp_rate [1/mm]" and x_lin == "titin_linear_stiffness [N/mm]"
+    assert y_exp[0] >= 0.82 - SWEEP_Y_SPAN - 0.1 and y_exp[1] > 0.82
+    assert y_lin[0] <= 0.3 and y_lin[1] > 0.825

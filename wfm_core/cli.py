@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from wfm_core import __version__
 from wfm_core.atomic import atomic_write
 from wfm_core.driver import REALTIME_DT, run_protocol
 from wfm_core.experiments import ExperimentFileError, describe_trial, load_herzog_leonard
@@ -19,9 +20,10 @@ from wfm_core.io import write_runs_csv
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
 from wfm_core.parameters import ParameterFileError, load_parameter_set
 from wfm_core.protocols import ProtocolFileError, load_protocol, trial_document
+from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_FILES, KIRSCH_DIR
 
-DEFAULT_START = Path(__file__).resolve().parents[1] / "config" / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
-DEFAULT_KIRSCH = Path(__file__).resolve().parents[2] / "shared" / "data" / "kirsch_1994"
+DEFAULT_START = CAT_SOLEUS_SET
+DEFAULT_KIRSCH = KIRSCH_DIR
 USER_ERRORS = (ParameterFileError, ProtocolFileError, ExperimentFileError, ValueError, KeyError, OSError)
 
 
@@ -135,8 +137,8 @@ def cmd_fit(args: argparse.Namespace) -> int:
     save_parameter_set(fitted, args.out)
     load_parameter_set(args.out)  # what we write must read back
     print(format_table(scores))
-    print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N after {result.evaluations} evaluations: "
-          f"{result.message})")
+    print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N after {result.evaluations} residual evaluations "
+          f"of a budget of {args.max_evals}, and {result.jacobians} Jacobians: {result.message})")
     return 0
 
 
@@ -150,7 +152,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     experiments = load_experiments(args.data)
     values = np.linspace(args.start, args.stop, args.n)
     result = sweep(args.model, params, args.param, values, experiments, topology=args.topology,
-                   window=args.window, dt=args.dt)
+                   window=args.window, dt=args.dt, progress=sys.stderr)
     print(f"{args.param} [{result.unit}]   mean R^2 ({args.window})   note")
     for v, r2, why in zip(result.values, result.mean_r2, result.reasons):
         print(f"{v:14.6g}   {r2:10.4f}   {why}")
@@ -330,18 +332,23 @@ def cmd_compile(args: argparse.Namespace) -> int:
     return 0
 
 
-def _model_options(p: argparse.ArgumentParser, *, params_default: Path | None = None) -> None:
-    p.add_argument("--model", required=True, choices=MODEL_KINDS)
+def _model_options(p: argparse.ArgumentParser, *, params_default: Path | None = None,
+                   params_help: str = "parameter set YAML (config/parameter_sets/)") -> None:
+    p.add_argument("--model", required=True, choices=MODEL_KINDS,
+                   help="muscle model: the winding filament model with exponential or linear titin, the "
+                        "series-titin model, or the Hill-type baseline")
     if params_default is None:
-        p.add_argument("--params", required=True, help="parameter set YAML")
+        p.add_argument("--params", required=True, help=params_help)
     else:
         p.add_argument("--params", default=str(params_default),
-                       help="parameter set YAML (default: the cat soleus set); fit fits its fit: true entries")
+                       help=f"{params_help} (default: the cat soleus set, {os.path.relpath(params_default)})")
     p.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
 
 
 def _data_options(p: argparse.ArgumentParser, *, stimulation_override: bool = True) -> None:
-    p.add_argument("--data", nargs="+", required=True, help="files in the Herzog & Leonard CSV format")
+    p.add_argument("--data", nargs="+", default=[os.path.relpath(f) for f in HERZOG_LEONARD_FILES],
+                   help="files in the Herzog & Leonard CSV format (default: the two the repository carries, "
+                        "data/herzog_leonard_2002/)")
     if stimulation_override:
         p.add_argument("--stim-on", type=float, help="override the derived stimulation start [s]")
         p.add_argument("--stim-off", type=float, help="override the derived stimulation end [s]")
@@ -353,6 +360,7 @@ def _step_option(p: argparse.ArgumentParser) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="wfm", description="Titin-based muscle models: simulate, fit, evaluate.")
+    parser.add_argument("--version", action="version", version=f"wfm {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
     sim = sub.add_parser("simulate", help="run a protocol on a model and write a CSV (and a plot)")
@@ -378,7 +386,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev.set_defaults(func=cmd_evaluate)
 
     ft = sub.add_parser("fit", help="fit a model's free parameters to measured trials")
-    _model_options(ft, params_default=DEFAULT_START)
+    _model_options(ft, params_default=DEFAULT_START,
+                   params_help="starting parameter set YAML; its `fit: true` entries are fitted")
     _data_options(ft)
     ft.add_argument("--out", required=True, help="fitted parameter set to write")
     ft.add_argument("--max-evals", type=int, default=40,
@@ -387,20 +396,22 @@ def build_parser() -> argparse.ArgumentParser:
     ft.set_defaults(func=cmd_fit)
 
     sw = sub.add_parser("sweep", help="mean R^2 over trials as one parameter varies (sensitivity study)")
-    _model_options(sw, params_default=DEFAULT_START)
+    _model_options(sw, params_default=DEFAULT_START,
+                   params_help="parameter set YAML; every parameter but --param is held at its value")
     _data_options(sw, stimulation_override=False)
-    sw.add_argument("--param", required=True, help="parameter to vary")
+    sw.add_argument("--param", required=True, help="parameter to vary (a name the model uses, e.g. titin_exp_rate)")
     sw.add_argument("--from", dest="start", type=float, required=True, help="first value, in the file's unit")
     sw.add_argument("--to", dest="stop", type=float, required=True, help="last value, in the file's unit")
     sw.add_argument("--n", type=int, default=50, help="number of values (default 50)")
-    sw.add_argument("--window", choices=("stretch", "hold", "stimulated"), default="stretch")
+    sw.add_argument("--window", choices=("stretch", "hold", "stimulated"), default="stretch",
+                    help="the trial window R^2 is computed in (default: stretch, as LeMoyne et al. 2014)")
     sw.add_argument("--json", metavar="FILE", help="write the profile as JSON (input of 'wfm anova')")
-    sw.add_argument("--plot", metavar="PNG")
+    sw.add_argument("--plot", metavar="PNG", help="the profile as a PNG (like LeMoyne 2014 Fig. 3)")
     _step_option(sw)
     sw.set_defaults(func=cmd_sweep)
 
     an = sub.add_parser("anova", help="one-way ANOVA of sweep profiles written by 'wfm sweep --json'")
-    an.add_argument("sweeps", nargs="+")
+    an.add_argument("sweeps", nargs="+", help="profiles (JSON) written by 'wfm sweep --json'")
     an.add_argument("--plot", metavar="PNG", help="both profiles in one figure (like LeMoyne 2014 Fig. 3)")
     an.set_defaults(func=cmd_anova)
 
@@ -424,8 +435,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     pfd = sub.add_parser("protocol-from-data", help="derive a protocol file from measured files")
     _data_options(pfd, stimulation_override=False)
-    pfd.add_argument("--out", required=True)
-    pfd.add_argument("--name", required=True)
+    pfd.add_argument("--out", required=True, help="protocol YAML to write")
+    pfd.add_argument("--name", required=True, help="the protocol's name (its `name:` field)")
     pfd.add_argument("--sample-rate", type=_positive_float, default=1000.0, help="replay rate [Hz]")
     pfd.add_argument("--rest", type=_positive_float, default=2.0, help="rest between trials [s]")
     pfd.set_defaults(func=cmd_protocol_from_data)

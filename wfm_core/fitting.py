@@ -24,6 +24,7 @@ from wfm_core.driver import REALTIME_DT, simulate_total_force
 from wfm_core.evaluation import Experiment, measured_length_change
 from wfm_core.models import make_model
 from wfm_core.parameters import Parameter, ParameterSet
+from wfm_core.progress import progress as progress_bar
 
 JACOBIAN_STEP = 1e-3  # in the [0, 1] search coordinates
 LOG_SCALE_RATIO = 20.0
@@ -56,8 +57,9 @@ class FitResult:
     params: ParameterSet
     cost: float  # 0.5 * sum of squared residuals [N^2]
     rms_N: float
-    evaluations: int
+    evaluations: int  # residual evaluations (the budget `max_evaluations` counts these)
     message: str
+    jacobians: int = 0  # finite-difference Jacobians (one batched simulation each, not budgeted)
 
 
 class BatchedSimulator:
@@ -131,7 +133,12 @@ class BatchedSimulator:
 
 def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topology: str | None = None,
         dt: float = REALTIME_DT, max_evaluations: int = 40, progress: TextIO | None = sys.stderr) -> FitResult:
-    """Least-squares fit of `params`' free parameters for model `kind` to `experiments`."""
+    """Least-squares fit of `params`' free parameters for model `kind` to `experiments`,
+    within `max_evaluations` residual evaluations (scipy's max_nfev; the Jacobians, each
+    one batched simulation, are counted apart). `progress`: a stream for a bar with an
+    ETA over the budget, or None."""
+    if max_evaluations < 1:
+        raise ValueError(f"max_evaluations: need at least 1, got {max_evaluations}")
     model = make_model(kind, params, topology=topology)
     names = params.free_parameters(model.required_parameters)
     if not names:
@@ -139,35 +146,37 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     sim = BatchedSimulator(kind, params, names, experiments, topology, dt)
     x0 = np.array([c.to_unit(params.si(n)) for n, c in zip(names, sim.coords)])
     cache: dict[bytes, np.ndarray] = {}
-    evaluations = 0
-
-    def batch(xs: np.ndarray) -> np.ndarray:
-        nonlocal evaluations
-        evaluations += 1
-        return sim.residuals(xs)
+    counts = {"residuals": 0, "jacobians": 0}
+    bar = progress_bar(max_evaluations, f"fit {kind}", "eval", enabled=progress is not None, stream=progress)
 
     def fun(x):
         key = x.tobytes()
         if key not in cache:
-            cache[key] = batch(x[None, :])[0]
-            if progress:
-                rms = float(np.sqrt(np.mean(cache[key] ** 2)))
-                print(f"[fit {kind}] evaluation {evaluations}: rms residual {rms:.4f} N", file=progress, flush=True)
+            cache[key] = sim.residuals(x[None, :])[0]
+            counts["residuals"] += 1
+            bar.update(1)
+            bar.set_postfix_str(f"rms {float(np.sqrt(np.mean(cache[key] ** 2))):.4f} N, "
+                                f"{counts['jacobians']} Jacobians")
         return cache[key]
 
     def jac(x):
         steps = np.where(x + JACOBIAN_STEP <= 1.0, JACOBIAN_STEP, -JACOBIAN_STEP)
         xs = np.vstack([x] + [x + np.eye(x.size)[i] * steps[i] for i in range(x.size)])
-        r = batch(xs)
+        r = sim.residuals(xs)
+        counts["jacobians"] += 1
         cache[x.tobytes()] = r[0]
         return ((r[1:] - r[0]) / steps[:, None]).T
 
-    result = least_squares(fun, x0, jac=jac, bounds=(0.0, 1.0), method="trf", max_nfev=max_evaluations,
-                           x_scale=1.0, xtol=1e-6, ftol=1e-8)
+    try:
+        result = least_squares(fun, x0, jac=jac, bounds=(0.0, 1.0), method="trf", max_nfev=max_evaluations,
+                               x_scale=1.0, xtol=1e-6, ftol=1e-8)
+    finally:
+        bar.close()
     values = {n: float(v[0]) for n, v in sim.values(result.x[None, :]).items()}
     fitted = params.with_values(**values)
     r = fun(result.x)
-    return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(r**2))), evaluations, str(result.message))
+    return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(r**2))), counts["residuals"],
+                     str(result.message), counts["jacobians"])
 
 
 # The one parameter a session calibration refits: the preparation's force capacity.
@@ -208,7 +217,8 @@ def record_fit(result: FitResult, kind: str, topology: str | None, data: list[st
     extra = dict(fitted.extra)
     extra["fitted"] = {
         "model": kind, "topology": topology, "data": [str(d) for d in data], "command": command,
-        "rms_residual_N": round(result.rms_N, 6), "evaluations": result.evaluations, "optimizer": result.message,
+        "rms_residual_N": round(result.rms_N, 6), "evaluations": result.evaluations, "jacobians": result.jacobians,
+        "optimizer": result.message,
         "mean_r2": {k: (None if v is None else round(v, 6)) for k, v in scores["mean"].items()},
     }
     return replace(fitted, name=f"{fitted.name}_fitted_{kind}", parameters=MappingProxyType(params),

@@ -19,11 +19,11 @@ def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str) -> None:
     panels = [("length change [mm]", None), ("activation [1]", None), ("total force [N]", "total_force"),
               ("CE force [N]", "ce_force"), ("titin force [N]", "titin_force")]
     ref = min(float(r.length[0] - r.trial.start_length_change) for r in runs)
-    for run in runs:
-        axes[0].plot(run.time, (run.length - ref) * 1e3, lw=1, label=run.trial.id)
-        axes[1].plot(run.time, run.activation, lw=1)
+    for run, colour in zip(runs, trial_colours(len(runs))):
+        axes[0].plot(run.time, (run.length - ref) * 1e3, lw=1, color=colour, label=run.trial.id)
+        axes[1].plot(run.time, run.activation, lw=1, color=colour)
         for ax, (_, key) in zip(axes[2:], panels[2:]):
-            ax.plot(run.time, run.outputs[key], lw=1)
+            ax.plot(run.time, run.outputs[key], lw=1, color=colour)
     for ax, (label, _) in zip(axes, panels):
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
@@ -33,6 +33,18 @@ def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def trial_colours(n: int) -> list:
+    """n distinct colours: matplotlib's 10- or 20-colour qualitative palettes, or evenly
+    spaced hues beyond 20."""
+    import matplotlib
+
+    if n <= 10:
+        return [matplotlib.colormaps["tab10"](i) for i in range(n)]
+    if n <= 20:
+        return [matplotlib.colormaps["tab20"](i) for i in range(n)]
+    return [matplotlib.colormaps["hsv"](i / n) for i in range(n)]
 
 
 def plot_evaluation(experiments, runs, directory: str | Path, title: str) -> list[Path]:
@@ -68,24 +80,36 @@ def plot_evaluation(experiments, runs, directory: str | Path, title: str) -> lis
     return written
 
 
+# The sweep plot shows each profile from its best value down this far in mean R^2:
+# further down (a spring so stiff the fit collapses) would squash the peak.
+SWEEP_Y_SPAN = 1.0
+
+
 def plot_sweeps(docs: list[dict], path: str | Path) -> None:
-    """Mean R^2 against each swept parameter (normalised to its sweep range), valid
-    values only, like Fig. 3 of LeMoyne et al. 2014."""
+    """Mean R^2 against each swept parameter, one panel per sweep with the parameter's
+    own axis and unit, valid values only, like Fig. 3 of LeMoyne et al. 2014. The y
+    range shows each profile's peak: SWEEP_Y_SPAN below its best value (lower values
+    are off the panel, as its title says)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for d in docs:
+    fig, axes = plt.subplots(1, len(docs), figsize=(5.5 * len(docs), 4), squeeze=False)
+    for ax, d, colour in zip(axes[0], docs, trial_colours(len(docs))):
         values = [v for v, ok in zip(d["values"], d["valid"]) if ok]
         r2 = [r for r, ok in zip(d["mean_r2"], d["valid"]) if ok]
-        ax.plot(values, r2, marker="o", ms=3, lw=1, label=f"{d['model']}: {d['param']} [{d['unit']}]")
-        ax.axvline(d["optimum"], lw=0.6, ls=":", color=ax.lines[-1].get_color())
-    ax.set_xlabel("parameter value (unit in legend)")
-    ax.set_ylabel(f"mean R^2 ({docs[0]['window']})")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+        best = max(r2)
+        low = max(min(r2), best - SWEEP_Y_SPAN)
+        ax.plot(values, r2, marker="o", ms=3, lw=1, color=colour)
+        ax.axvline(d["optimum"], lw=0.8, ls=":", color=colour)
+        ax.set_ylim(low - 0.05 * (best - low + 1e-9), best + 0.1 * (best - low + 1e-9))
+        ax.set_xlabel(f"{d['param']} [{d['unit']}]")
+        ax.set_ylabel(f"mean R^2 ({d['window']})")
+        hidden = sum(r < low for r in r2)
+        ax.set_title(f"{d['model']}: optimum {d['optimum']:.3g} {d['unit']}, R^2 {best:.3f}"
+                     + (f"\n({hidden} values below {low:.2f} off the panel)" if hidden else ""), fontsize=9)
+        ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

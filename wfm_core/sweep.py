@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import TextIO
 
 import numpy as np
 
@@ -22,7 +23,9 @@ from wfm_core.driver import REALTIME_DT
 from wfm_core.evaluation import Experiment
 from wfm_core.fitting import BatchedSimulator, Coordinate
 from wfm_core.metrics import windowed_r_squared
+from wfm_core.models import make_model
 from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet
+from wfm_core.progress import progress as progress_bar
 from wfm_core.units import SI_UNIT, to_si
 
 UNRELIABLE_FRACTION = 0.05
@@ -62,11 +65,21 @@ class SweepResult:
         return float(self.values[lo]), float(self.values[hi])
 
 
+# The values are simulated this many at a time, for a progress bar with an ETA (each
+# value's muscles are independent of the others: the chunking changes no number).
+PROGRESS_STEPS = 10
+
+
 def sweep(kind: str, params: ParameterSet, name: str, values_in_unit: np.ndarray,
           experiments: list[Experiment], *, topology: str | None = None, window: str = "stretch",
-          dt: float = REALTIME_DT) -> SweepResult:
+          dt: float = REALTIME_DT, progress: TextIO | None = None) -> SweepResult:
     """Mean R^2 (in `window`: stretch, hold or stimulated) over the experiments that have
-    that window, for each value of parameter `name` (given in its file unit)."""
+    that window, for each value of parameter `name` (given in its file unit).
+    `progress`: a stream for a bar with an ETA over the values, or None."""
+    known = make_model(kind, params, topology=topology).required_parameters
+    if name not in known:
+        what = "unknown parameter" if name not in SCHEMA else f"model {kind!r} does not use parameter"
+        raise ValueError(f"--param: {what} {name!r}; known: {', '.join(sorted(known))}")
     if name not in params.parameters:
         raise ParameterFileError(f"{params.source_path}: parameters.{name}: missing")
     param = params[name]
@@ -81,8 +94,14 @@ def sweep(kind: str, params: ParameterSet, name: str, values_in_unit: np.ndarray
     sim = BatchedSimulator(kind, params, [name], experiments, topology, dt)
     sim.coords = [coord]
     x = np.array([[coord.to_unit(v)] for v in values_si])
-    forces = sim.forces(x)
-    doubled = sim.forces(x, dt=2 * dt)
+    chunks = np.array_split(np.arange(len(x)), min(PROGRESS_STEPS, len(x)))
+    parts = []
+    with progress_bar(len(x), f"sweep {name}", "value", enabled=progress is not None, stream=progress) as bar:
+        for rows in chunks:
+            parts.append((sim.forces(x[rows]), sim.forces(x[rows], dt=2 * dt)))
+            bar.update(rows.size)
+    forces = np.concatenate([f for f, _ in parts])
+    doubled = np.concatenate([d for _, d in parts])
     f_max = params.si("max_isometric_force")
     reasons = []
     scores = np.full(len(values_si), math.nan)
