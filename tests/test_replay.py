@@ -127,6 +127,8 @@ def test_metadata_is_rosbag2_jazzy_version_9(replay_bag):
     assert info["ros_distro"] == "jazzy"
     assert info["compression_format"] == "" and info["compression_mode"] == ""
     assert info["relative_file_paths"] == [f"{replay_bag.name}_0.mcap"]
+    assert info["custom_data"]["wfm.model"] == "wfm-exp"  # what made the bag
+    assert info["custom_data"]["wfm.parameter_set"] == FITTED
     assert [f["path"] for f in info["files"]] == info["relative_file_paths"]
     with open(replay_bag / info["relative_file_paths"][0], "rb") as fh:
         reader = make_reader(fh)
@@ -141,7 +143,7 @@ def test_metadata_is_rosbag2_jazzy_version_9(replay_bag):
     for entry in info["topics_with_message_count"]:
         meta = entry["topic_metadata"]
         assert set(meta) == {"name", "type", "serialization_format", "offered_qos_profiles", "type_description_hash"}
-        assert entry["message_count"] == counts[meta["name"]]
+        assert entry["message_count"] == counts.get(meta["name"], 0)
         assert meta["serialization_format"] == "cdr"
         assert meta["type"].count("/msg/") == 1
         assert meta["type_description_hash"].startswith("RIHS01_")

@@ -52,7 +52,7 @@ def _mcap_path(bag: Path) -> Path:
 class BagWriter:
     """Append serialised messages to a new bag folder (refuses to overwrite one)."""
 
-    def __init__(self, bag_dir: str | Path, *, recovering: bool = False):
+    def __init__(self, bag_dir: str | Path, *, recovering: bool = False, custom_data: dict[str, str] | None = None):
         from mcap.writer import CompressionType, Writer
 
         self.path = Path(bag_dir)
@@ -72,6 +72,8 @@ class BagWriter:
         self._start: int | None = None
         self._end = 0
         self._closed = False
+        # rosbag2's free-form provenance (metadata.yaml custom_data): what made the bag.
+        self.custom_data = dict(custom_data or {})
 
     def add_topic(self, info: TopicInfo) -> None:
         if info.name in self.topics:
@@ -106,10 +108,11 @@ class BagWriter:
         self._file.flush()
         os.fsync(self._file.fileno())
         self._file.close()
-        write_metadata(self.path, list(self.topics.values()), self._start or 0, self._end)
+        write_metadata(self.path, list(self.topics.values()), self._start or 0, self._end, self.custom_data)
 
 
-def write_metadata(bag: Path, topics: list[TopicInfo], start_ns: int, end_ns: int) -> None:
+def write_metadata(bag: Path, topics: list[TopicInfo], start_ns: int, end_ns: int,
+                   custom_data: dict[str, str] | None = None) -> None:
     """metadata.yaml as rosbag2 Jazzy writes it (version 9, one mcap file)."""
     total = sum(t.count for t in topics)
     duration = max(0, end_ns - start_ns)
@@ -130,7 +133,7 @@ def write_metadata(bag: Path, topics: list[TopicInfo], start_ns: int, end_ns: in
         "relative_file_paths": [_mcap_path(bag).name],
         "files": [{"path": _mcap_path(bag).name, "starting_time": {"nanoseconds_since_epoch": start_ns},
                    "duration": {"nanoseconds": duration}, "message_count": total}],
-        "custom_data": {},
+        "custom_data": {str(k): str(v) for k, v in (custom_data or {}).items()},
         "ros_distro": "jazzy",
     }}
     with atomic_write(bag / METADATA_FILE) as fh:
@@ -278,8 +281,21 @@ def within_trial(time: np.ndarray, marker: dict[str, Any]) -> np.ndarray:
     return (time >= marker["start_s"] - 1e-6) & (time <= marker["end_s"] + 1e-6)
 
 
+def custom_data(bag: str | Path) -> dict[str, str]:
+    """The bag's metadata.yaml custom_data (rosbag2's provenance map)."""
+    bag_file(bag)  # the folder's checks and errors
+    meta = Path(bag) if Path(bag).is_dir() else Path(bag).parent
+    info = yaml.safe_load((meta / METADATA_FILE).read_text())["rosbag2_bagfile_information"]
+    data = info.get("custom_data") or {}
+    return {str(k): str(v) for k, v in data.items()} if isinstance(data, dict) else {}
+
+
 def recorded_model(bag: str | Path) -> str | None:
-    """The model kind the muscle node reported on /diagnostics, if recorded."""
+    """The model kind the replay recorded in custom_data (`wfm.model`), else the one the
+    muscle node reported on /diagnostics, if recorded."""
+    model = custom_data(bag).get("wfm.model")
+    if model:
+        return model
     try:
         for _topic, _t, msg in read_messages(bag, ["/diagnostics"]):
             for status in msg.status:

@@ -19,6 +19,7 @@ import json
 import sys
 from pathlib import Path
 
+import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
@@ -26,6 +27,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from wfm_core.bags import BagWriter, TopicInfo
 from wfm_ros.lifecycle import run_node
+from wfm_ros.muscle_node import string_list_parameter
 
 INFINITE_DURATION = {"sec": 2147483647, "nsec": 4294967295}  # rosbag2's spelling of "infinite"
 
@@ -76,11 +78,16 @@ class RecorderNode(Node):
         self.declare_parameter("output", "")
         self.declare_parameter("topics", ["/activation", "/length"])
         self.declare_parameter("flush_period_s", 0.5)
+        # key=value pairs for metadata.yaml custom_data (what made the bag; the replay sets them).
+        self.declare_parameter("custom_data", rclpy.Parameter.Type.STRING_ARRAY)
         output = self.get_parameter("output").value
         if not output:
             raise ValueError("output: the bag folder to write is required (-p output:=bags/NAME)")
         self._wanted = [t if t.startswith("/") else "/" + t for t in self.get_parameter("topics").value]
-        self.writer = BagWriter(output)
+        pairs = [p.partition("=") for p in string_list_parameter(self, "custom_data")]
+        if any(not sep or not key for key, sep, _ in pairs):
+            raise ValueError("custom_data: expected key=value entries")
+        self.writer = BagWriter(output, custom_data={key: value for key, _, value in pairs})
         self._recording: dict[str, object] = {}
         from rosbags.typesys import Stores, get_typestore
 

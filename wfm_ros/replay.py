@@ -116,7 +116,9 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
         ramp["trials"] = trials
     params_file = _params_file({
         "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False},
-        "bag_recorder": {"output": str(bag), "topics": topics or RECORDED_TOPICS, "use_sim_time": True},
+        "bag_recorder": {"output": str(bag), "topics": topics or RECORDED_TOPICS, "use_sim_time": True,
+                         "custom_data": [f"wfm.model={model}", f"wfm.parameter_set={params}",
+                                         f"wfm.protocol={protocol}"]},
         "ramp_protocol_node": ramp,
     })
     total = len(trials) if trials else len(load_protocol(resolve_config(protocol)).trials)

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 31980000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 60030
+  message_count: 604
   topics_with_message_count:
   - topic_metadata:
       name: /inputs_stamped
@@ -28,7 +28,7 @@ rosbag2_bagfile_information:
           nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_9198cabf7da3796ae6fe19c4cb3bdd3525492988c70522628af5daa124bae2b5
-    message_count: 29982
+    message_count: 300
   - topic_metadata:
       name: /trial_marker
       type: std_msgs/msg/String
@@ -72,7 +72,7 @@ rosbag2_bagfile_information:
           nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_9198cabf7da3796ae6fe19c4cb3bdd3525492988c70522628af5daa124bae2b5
-    message_count: 29984
+    message_count: 300
   - topic_metadata:
       name: /diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
@@ -94,7 +94,7 @@ rosbag2_bagfile_information:
           nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 60
+    message_count: 0
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -105,6 +105,9 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 31980000000
-    message_count: 60030
-  custom_data: {}
+    message_count: 604
+  custom_data:
+    wfm.model: wfm-exp
+    wfm.parameter_set: parameter_sets/fitted/wfm-exp_parallel.yaml
+    wfm.protocol: protocols/herzog_leonard_2002_fig7.yaml
   ros_distro: jazzy
