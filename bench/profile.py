@@ -1,4 +1,4 @@
-"""Where the time goes: the profiling figures the README's Performance section quotes.
+"""Where the time goes: the profiling figures docs/performance.md points to.
 
   evaluations  residual evaluations per step of each model's solve (numpy reference
                path: the shared solver, counted), and Newton iterations per step of the

@@ -1,14 +1,12 @@
 #!/usr/bin/env bash
-# The validation study (README "Validation"), every number from the project's own code:
+# The validation study (docs/validation.md), every number from the project's own code:
 #  1. in-sample fits of every model on both Herzog & Leonard files -> config/parameter_sets/fitted/
 #  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse, also with the
 #     strength calibrated to the scored file's isometric trials; and each of those fits
 #     scored on its own file (one session in-sample) -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-# Takes about 4 min on 2 cores for the seven models below, three fits and seven
-# scorings each (measured 2026-12-15: 3 min 57 s; about half an hour on the numpy path
-# before the compiled kernels), and a second run reproduced the committed fitted sets
-# and scores exactly.
+# Takes about 3.5 min on 2 cores for the seven models below, three fits and seven
+# scorings each; a second run reproduces the committed fitted sets and scores exactly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

@@ -1,4 +1,4 @@
-"""Print the README's validation tables from what scripts/validate.sh wrote
+"""Print the validation tables of docs/validation.md from what scripts/validate.sh wrote
 (docs/validation/in-sample_*.json and docs/validation/loso/*_on-*.json, each the JSON
 of `wfm evaluate --json`), and the reproducibility of the recordings themselves, which
 bounds what any model can score in the hold window.

@@ -21,7 +21,7 @@ MOUSE = CONFIG / "parameter_sets" / "lemoyne2014_mouse_soleus.yaml"
 
 # Every model variant the product offers: (model kind, WFM topology or None). The
 # literal WFM runs on its own paper's (mouse) values: with the cat starting values its
-# titin is too compliant to balance the CE's torque near optimal length (README).
+# titin is too compliant to balance the CE's torque near optimal length (docs/validation.md).
 VARIANTS = [
     ("wfm-exp", "literal"), ("wfm-exp", "parallel"),
     ("wfm-linear", "literal"), ("wfm-linear", "parallel"),

@@ -1,4 +1,4 @@
-"""The benchmarks still run and print what the README quotes (one JSON line per figure,
+"""The benchmarks still run and print what docs/performance.md quotes (one JSON line per figure,
 ratios against wfm-exp). A smoke run with tiny sizes: it checks the output, never the
 timings (performance is measured by the benches themselves, not by tests)."""
 

@@ -1,7 +1,7 @@
 """The real-time stepper converges to a tight-tolerance scipy reference (first order).
 
 Measured errors (max |F_step - F_ref| over the ramp_stretch 'stretch' trial, cat soleus
-starting values; printed by `pytest -s tests/test_convergence.py`) are in the README.
+starting values; printed by `pytest -s tests/test_convergence.py`) are in docs/models.md.
 """
 
 from __future__ import annotations

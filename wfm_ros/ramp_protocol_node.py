@@ -114,6 +114,7 @@ class RampProtocolNode(Node):
         if self.batch < 1 or self.window < 1:
             raise ValueError("samples_per_message and messages_in_flight must be at least 1")
         self._in_flight: deque[tuple[int, tuple]] = deque()  # (last stamp [ns], batch) not yet answered
+        self._resent = 0  # batches in flight that were resent after a gap
         self.marker_pub = self.create_publisher(String, MARKER_TOPIC, REPLAY_QOS)
         self.clock_pub = self.create_publisher(ClockMsg, "/clock", REPLAY_QOS) if self.drive_clock else None
         self.reset_client = (self.create_client(Trigger, self.get_parameter("reset_service").value)
@@ -220,8 +221,12 @@ class RampProtocolNode(Node):
         stops answering is a gap: marked on /trial_marker, then the replay waits for the
         node to come back (a restart) and sends every unanswered batch again."""
         end_ns, _batch = self._in_flight[0]
-        if self._wait_for_record(end_ns, self.get_parameter("response_timeout_s").value):
+        # Batches resent together after a gap get the restarted node's start-up time,
+        # not the usual response time: one outage is one gap.
+        timeout = self.get_parameter("start_timeout_s" if self._resent else "response_timeout_s").value
+        if self._wait_for_record(end_ns, timeout):
             self._in_flight.popleft()
+            self._resent = max(0, self._resent - 1)
             return
         self._marker("gap", trial, end_ns)
         self.get_logger().warning(f"trial {trial.id}: no muscle record for t = {end_ns * 1e-9:.3f} s; "
@@ -233,6 +238,7 @@ class RampProtocolNode(Node):
             if self._wait_for_record(end_ns, 0.5):
                 self.get_logger().info(f"trial {trial.id}: muscle node back at t = {end_ns * 1e-9:.3f} s")
                 self._in_flight.popleft()
+                self._resent = len(self._in_flight)
                 return
         raise ReplayFailed(f"trial {trial.id}: muscle node did not come back within "
                            f"{self.get_parameter('start_timeout_s').value:g} s")
