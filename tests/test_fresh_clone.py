@@ -1,6 +1,7 @@
 """The repository carries everything it needs: cloned into an empty directory with
 nothing beside it, it evaluates a model on its own recordings and runs a ROS replay
-test from there, and no tracked file points outside the repository."""
+test from there, and no tracked file points at the folder beside the checkout that the
+recordings used to be read from."""
 
 from __future__ import annotations
 
@@ -39,7 +40,8 @@ def _env(clone) -> dict[str, str]:
 
 
 def test_no_tracked_file_points_outside_the_repository(clone):
-    hits = subprocess.run(["git", "grep", "-l", "-F", "../shared"], cwd=clone, capture_output=True, text=True)
+    outside = "../" + "shared"  # spelled in two parts, so that this file does not name it
+    hits = subprocess.run(["git", "grep", "-l", "-F", outside], cwd=clone, capture_output=True, text=True)
     assert hits.stdout.strip() == ""
     assert (clone / "data" / "herzog_leonard_2002" / "dataHerzogLeonard2002Figure7A.csv").is_file()
     assert (clone / "data" / "LICENSE-DigitizedMusculotendonData").is_file()
