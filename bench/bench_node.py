@@ -46,7 +46,7 @@ from rclpy.node import Node  # noqa: E402
 from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 
-from wfm_core.records import decode_record  # noqa: E402
+from wfm_core.bags.records import decode_record  # noqa: E402
 from wfm_ros.qos import QOS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -17,7 +17,7 @@ rclpy = pytest.importorskip("rclpy")
 from rclpy.context import Context  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
-from wfm_core.records import decode_record, stamp_seconds  # noqa: E402
+from wfm_core.bags.records import decode_record, stamp_seconds  # noqa: E402
 
 DISCOVERY_TIMEOUT_S = 10.0
 

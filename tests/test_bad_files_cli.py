@@ -116,7 +116,7 @@ def test_bad_bags(tmp_path):
         "  relative_file_paths: [garbage_mcap_0.mcap]\n")
     (garbage / "garbage_mcap_0.mcap").write_bytes(b"not an mcap file at all")
     for bag, message in ((empty, "no metadata.yaml"), (metadata_only, "is missing"),
-                         (bad_metadata, "not rosbag2 metadata"), (garbage, ""),
+                         (bad_metadata, "not valid YAML"), (garbage, "not an MCAP file"),
                          (tmp_path / "absent", "not a bag folder")):
         for command in (["bag-info", str(bag)], ["bag-eval", str(bag), "--data", "x.csv"]):
             result = _wfm(*command)
@@ -125,7 +125,7 @@ def test_bad_bags(tmp_path):
     _check(result, empty, "expected one .mcap")
     before = (metadata_only / "metadata.yaml").read_text()
     result = _wfm("bag-recover", str(metadata_only))
-    _check(result, metadata_only, "nothing to recover")
+    _check(result, metadata_only, "listed in metadata.yaml is missing")
     assert (metadata_only / "metadata.yaml").read_text() == before
 
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from wfm_core.records import STATE_COLUMNS, RecordError, pack_rows, unpack_rows
+from wfm_core.bags.records import STATE_COLUMNS, RecordError, pack_rows, unpack_rows
 from wfm_ros.inputs import InputGuard
 
 
@@ -107,7 +107,7 @@ def test_a_batch_record_round_trips_with_its_sample_times():
     """Three samples of two muscles, as a replay sends them: rows are samples."""
     from types import SimpleNamespace
 
-    from wfm_core.records import INPUT_COLUMNS, TIME_OFFSET, decode_samples
+    from wfm_core.bags.records import INPUT_COLUMNS, TIME_OFFSET, decode_samples
 
     activation = np.array([[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]])
     length = activation + 1.0

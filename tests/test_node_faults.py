@@ -25,7 +25,7 @@ from rosgraph_msgs.msg import Clock  # noqa: E402
 from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, String  # noqa: E402
 
-from wfm_core.records import INPUT_COLUMNS  # noqa: E402
+from wfm_core.bags.records import INPUT_COLUMNS  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode, fill_state_record, new_state_record  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -265,3 +266,76 @@ def test_the_shipped_protocol_node_configuration_loads():
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 1, result.stdout + result.stderr
     assert "timed out waiting for the muscle node" in result.stdout + result.stderr
+
+
+def _children(pattern: str) -> list[int]:
+    out = subprocess.run(["pgrep", "-P", str(os.getpid()), "-f", pattern], capture_output=True, text=True).stdout
+    return [int(p) for p in out.split()]
+
+
+def test_the_replay_restarts_a_dead_muscle_node_and_marks_the_gap(short_protocol, tmp_path):
+    """SIGKILL of the muscle node under the product's own replay: the replay starts it
+    again, the protocol node marks a gap and goes on; bag-info names the gap and leaves
+    what came after it out of the trial's peaks; bag-eval leaves that trial out."""
+    import threading
+
+    from wfm_core.bags.score import forces_table
+
+    require_local_discovery()
+    bag = tmp_path / "restarted"
+    result: dict = {}
+
+    def run() -> None:  # lockstep, one sample a round trip: slow enough to kill mid-trial
+        result["replay"] = replay("wfm-exp", FITTED, str(short_protocol), str(bag), timeout_s=300,
+                                  samples_per_message=1, messages_in_flight=1)
+
+    worker = threading.Thread(target=run)
+    worker.start()
+    deadline = time.monotonic() + 60
+    while not (bag.exists() and list(bag.glob("*.mcap")) and bags.mcap_path(bag).stat().st_size > 20_000):
+        assert time.monotonic() < deadline, "the replay did not start"
+        time.sleep(0.05)
+    (pid,) = _children("wfm_ros.muscle_node")
+    os.kill(pid, signal.SIGKILL)
+    worker.join(timeout=300)
+    assert "replay" in result, "the replay did not finish"
+    markers = {m["trial"]: m for m in bags.trial_markers(bag)}
+    gapped = [t for t, m in markers.items() if m.get("gaps_s")]
+    assert len(gapped) == 1
+    rows = {r["trial"]: r for r in forces_table(bag)}
+    assert any("gap at" in p for p in rows[gapped[0]]["problems"])
+    info = subprocess.run([sys.executable, "-m", "wfm_core.cli", "bag-info", str(bag), "--forces"],
+                          capture_output=True, text=True, check=True).stdout
+    assert "gap at" in info
+
+
+def test_a_full_disk_stops_the_recorder_cleanly_and_the_replay_says_what_is_whole(short_protocol, tmp_path):
+    """The bag on a 64 kB filesystem: the recorder stops writing when it is full and
+    exits 3, the replay names the trials recorded whole, and the bag, copied to a disk
+    with room, recovers everything up to the failed write."""
+    if os.geteuid() != 0:
+        pytest.skip("needs root to mount a small tmpfs")
+    require_local_discovery()
+    tiny = tmp_path / "tiny"
+    tiny.mkdir()
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(tiny)]).returncode != 0:
+        pytest.skip("cannot mount a tmpfs here")
+    try:
+        long_protocol = tmp_path / "long.yaml"
+        doc = yaml.safe_load(short_protocol.read_text())
+        doc["trials"] = [dict(t, id=f"{t['id']}{k}") for k in range(6) for t in doc["trials"]]
+        long_protocol.write_text(yaml.safe_dump(doc, sort_keys=False))
+        with pytest.raises(RuntimeError) as failed:
+            replay("wfm-exp", FITTED, str(long_protocol), str(tiny / "bag"), timeout_s=300)
+        report = str(failed.value)
+        assert "bag_recorder stopped (the disk filled" in report and "recorded whole:" in report
+        assert "Traceback" not in report
+        copy = tmp_path / "bag"
+        shutil.copytree(tiny / "bag", copy)
+    finally:
+        subprocess.run(["umount", str(tiny)])
+    recovered = bags.recover_bag(copy)
+    assert recovered.messages > 0
+    whole = report.split("recorded whole: ")[1].split(";")[0].split(", ")
+    markers = {m["trial"] for m in bags.trial_markers(copy)}
+    assert set(whole) <= markers

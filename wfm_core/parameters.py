@@ -325,6 +325,7 @@ def _yaml_problem(exc: yaml.YAMLError) -> str:
 def save_parameter_set(pset: ParameterSet, path: str | Path) -> None:
     """Write `pset` as YAML (file units), replacing `path` atomically."""
     from wfm_core.atomic import atomic_write
+    from wfm_core.safe_io import dump_yaml
 
     with atomic_write(path) as fh:
-        yaml.safe_dump(pset.to_document(), fh, sort_keys=False)
+        dump_yaml(pset.to_document(), fh)

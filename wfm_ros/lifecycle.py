@@ -59,11 +59,11 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
         # The context was shut down by a signal while the executor was between waits.
     finally:
         executor.shutdown()
-        if node is not None and code == 0:
-            code = int(getattr(node, "exit_code", 0))  # a node may report its own failure
         if node is not None:
             if on_stop is not None:
                 on_stop(node)
+            if code == 0:
+                code = int(getattr(node, "exit_code", 0))  # a node may report its own failure
             node.destroy_node()
         rclpy.try_shutdown()
     return code

@@ -5,7 +5,7 @@ Topics (relative names; with a `muscles` list each muscle's are under its name, 
   in   activation    std_msgs/Float64, commanded activation [1], 0..1
   in   length        std_msgs/Float64, musculotendon length [m], > 0
   out  titin_force, ce_force, force     std_msgs/Float64 [N]
-  out  state         sensor_msgs/PointCloud2, one-row muscle-state record (wfm_core.records):
+  out  state         sensor_msgs/PointCloud2, one-row muscle-state record (wfm_core.bags.records):
                      the inputs the step used and the three forces, stamped with the node clock
 Aggregate topics, one message per step for all muscles in `muscles` order (for hundreds
 or thousands of muscles, where scalar topics at 1 kHz do not scale):
@@ -53,9 +53,7 @@ from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import Float64, Float64MultiArray
 from std_srvs.srv import SetBool, Trigger
 
-from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
-from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet, load_parameter_set
-from wfm_core.records import (
+from wfm_core.bags.records import (
     FLOAT64_DATATYPE,
     FORCE_OUTPUTS,
     INPUT_COLUMNS,
@@ -66,6 +64,8 @@ from wfm_core.records import (
     decode_samples,
     pack_rows,
 )
+from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
+from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet, load_parameter_set
 from wfm_ros.inputs import InputGuard
 from wfm_ros.lifecycle import run_node
 from wfm_ros.paths import resolve_config
@@ -90,7 +90,7 @@ MAX_CATCH_UP_S = 10.0  # sim time: the most model time one /clock or stamped inp
 def fill_state_record(msg: PointCloud2, stamp, columns: dict[str, np.ndarray],
                       names: tuple[str, ...] = STATE_COLUMNS) -> PointCloud2:
     """Fill `msg` (from new_state_record with the same names) with columns of shape (N,)
-    (one sample of N muscles) or (H, N) (H samples; wfm_core.records)."""
+    (one sample of N muscles) or (H, N) (H samples; wfm_core.bags.records)."""
     shape = np.broadcast_shapes(*(np.shape(columns[name]) for name in names))
     height, n = (1, shape[0]) if len(shape) == 1 else shape
     msg.header.stamp = stamp
@@ -348,7 +348,7 @@ class MuscleNode(Node):
         this message, not /clock, steps the model (to each sample's time in turn), so
         inputs and time cannot race; a row with `reset` = 1 first resets the muscles to
         the equilibrium under its inputs and starts model time at its sample. The
-        records of the samples go out in one message (wfm_core.records, batches)."""
+        records of the samples go out in one message (wfm_core.bags.records, batches)."""
         try:
             per_sample, cols = decode_samples(msg, INPUT_COLUMNS, optional=(TIME_OFFSET, RESET))
             offsets, resets = per_sample[TIME_OFFSET], per_sample[RESET]
@@ -540,7 +540,7 @@ class MuscleNode(Node):
 
     def _publish_samples(self, times_ns: np.ndarray, columns: dict[str, np.ndarray]) -> None:
         """The records of several samples (times [ns], columns (K, N) each) in one
-        message: a batch record (wfm_core.records) on `states`; the last sample on the
+        message: a batch record (wfm_core.bags.records) on `states`; the last sample on the
         scalar topics and `state`."""
         last_ns = int(times_ns[-1])
         stamp = TimeMsg(sec=last_ns // 1_000_000_000, nanosec=last_ns % 1_000_000_000)

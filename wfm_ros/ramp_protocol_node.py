@@ -12,7 +12,7 @@ Modes:
   drive_clock:=true     the node publishes /clock itself (muscle node with
                         use_sim_time:=true). The samples go out `samples_per_message`
                         at a time (default 100, 0.1 s at 1 kHz) as one stamped
-                        `inputs_stamped` batch record (wfm_core.records: activation,
+                        `inputs_stamped` batch record (wfm_core.bags.records: activation,
                         length per muscle and sample, each sample's time; the muscle
                         node steps through them in turn), then the clock at the batch's
                         last sample. With `lockstep_topic` (default `states`) at most
@@ -49,10 +49,10 @@ from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64, Float64MultiArray, String
 from std_srvs.srv import Trigger
 
+from wfm_core.bags.records import INPUT_COLUMNS, RESET, TIME_OFFSET
 from wfm_core.driver import trial_inputs
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import Trial, load_protocol
-from wfm_core.records import INPUT_COLUMNS, RESET, TIME_OFFSET
 from wfm_ros.lifecycle import run_node
 from wfm_ros.muscle_node import DEFAULT_PARAMETER_SET, fill_state_record, new_state_record, string_list_parameter
 from wfm_ros.paths import resolve_config

@@ -9,7 +9,10 @@ RIHS01 type hash comes from the installed type description.
 
 Every `flush_period_s` (default 0.5 s) the bag's chunks are flushed to the file, so a
 SIGKILL loses at most that much; `wfm bag-recover BAG` makes such a bag whole again.
-SIGINT or SIGTERM finalise the bag (MCAP summary, then metadata.yaml).
+SIGINT or SIGTERM finalise the bag (MCAP summary, then metadata.yaml). When the disk
+fills (any write error), the recorder stops writing at once, says so and counts what it
+drops; the file keeps everything up to the failed write, for `wfm bag-recover`, and the
+process exits 3.
 """
 
 from __future__ import annotations
@@ -94,7 +97,10 @@ class RecorderNode(Node):
         self._typestore = get_typestore(Stores.ROS2_JAZZY)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._discovery_timer = self.create_timer(0.05, self._discover, clock=steady)
-        self.create_timer(self.get_parameter("flush_period_s").value, self.writer.flush, clock=steady)
+        self.create_timer(self.get_parameter("flush_period_s").value, self._flush, clock=steady)
+        self.failure: str | None = None  # the write error that stopped the recording
+        self.dropped = 0  # messages received after it
+        self.exit_code = 0
         self.get_logger().info(f"recording {', '.join(self._wanted)} to {output}")
 
     def _discover(self) -> None:
@@ -122,15 +128,43 @@ class RecorderNode(Node):
 
     def _writer_for(self, topic: str):
         def write(data: bytes) -> None:
-            self.writer.write(topic, data, self.get_clock().now().nanoseconds)
+            if self.failure is not None:
+                self.dropped += 1
+                return
+            try:
+                self.writer.write(topic, data, self.get_clock().now().nanoseconds)
+            except OSError as exc:
+                self._stop_writing(exc)
         return write
 
-    def subscribed(self) -> list[str]:
-        return list(self._recording)
+    def _flush(self) -> None:
+        if self.failure is None:
+            try:
+                self.writer.flush()
+            except OSError as exc:
+                self._stop_writing(exc)
+
+    def _stop_writing(self, exc: OSError) -> None:
+        self.failure = f"{exc.strerror or exc}"
+        self.writer.abandon()
+        self.exit_code = 3
+        self.get_logger().error(f"{self.writer.path}: cannot write ({self.failure}); recording stopped, the bag "
+                                f"holds what was written before: run `wfm bag-recover {self.writer.path}`")
+
+    def finish(self) -> None:
+        """On shutdown: the bag finalised, or, after a write error, left recoverable."""
+        if self.failure is None:
+            try:
+                self.writer.close()
+                return
+            except OSError as exc:
+                self._stop_writing(exc)
+        self.get_logger().error(f"{self.writer.path}: not finalised ({self.failure}); {self.dropped} message(s) "
+                                "dropped after the error")
 
 
 def main(args: list[str] | None = None) -> int:
-    return run_node("bag_recorder", RecorderNode, args, on_stop=lambda node: node.writer.close())
+    return run_node("bag_recorder", RecorderNode, args, on_stop=lambda node: node.finish())
 
 
 if __name__ == "__main__":

@@ -99,6 +99,39 @@ def _follow(stream, log, progress, seen: list[tuple[float, str, float]], done: l
                 progress.update(1)
 
 
+# A muscle node that dies during a replay is started again this many times at most.
+MAX_RESTARTS = 3
+
+
+class RecordingFailed(RuntimeError):
+    def __init__(self, code: int | None):
+        super().__init__(f"bag_recorder exited with {code}")
+        self.code = code
+
+
+def _stop_all(procs: dict[str, subprocess.Popen]) -> None:
+    for proc in reversed(list(procs.values())):
+        _stop(proc)
+
+
+def _recording_report(bag: str, code: int | None, log_path: str | None) -> str:
+    """Why the recording failed, and which trials the bag holds whole all the same."""
+    from wfm_core.bags import BagError
+    from wfm_core.bags.score import trial_report
+
+    why = "the disk filled or a write failed" if code == 3 else f"it exited with {code}"
+    try:
+        whole, incomplete = trial_report(bag)
+    except BagError as exc:
+        return f"bag_recorder stopped ({why}); the bag cannot be read: {exc}"
+    parts = [f"bag_recorder stopped ({why})" + (f", log: {log_path}" if log_path else ""),
+             f"recorded whole: {', '.join(whole) or 'none'}"]
+    if incomplete:
+        parts.append("incomplete: " + "; ".join(f"{t} ({', '.join(p)})" for t, p in incomplete))
+    parts.append(f"`wfm bag-recover {bag}` makes what was written readable")
+    return "; ".join(parts)
+
+
 def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] | None = None,
            log_path: str | None = None, timeout_s: float = 1800.0, topics: list[str] | None = None,
            samples_per_message: int = 100, messages_in_flight: int = 4, progress: bool = False) -> ReplayResult:
@@ -138,16 +171,27 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
                                     daemon=True)
         follower.start()
         deadline = time.monotonic() + timeout_s
+        restarts = 0
         while procs["ramp_protocol_node"].poll() is None:
-            for name in ("muscle_node", "bag_recorder"):
-                if procs[name].poll() is not None:
-                    raise RuntimeError(f"{name} exited with {procs[name].returncode} during the replay"
+            if procs["muscle_node"].poll() is not None:
+                # The protocol node marks the gap and resends what was not answered.
+                if restarts == MAX_RESTARTS:
+                    raise RuntimeError(f"muscle_node exited {restarts + 1} times during the replay"
                                        + (f" (log: {log_path})" if log_path else ""))
+                restarts += 1
+                bar.write(f"replay: muscle_node exited with {procs['muscle_node'].returncode}; restarting it "
+                          f"({restarts} of {MAX_RESTARTS}); the trial under way is marked with a gap")
+                procs["muscle_node"] = _start("wfm_ros.muscle_node", params_file, log)
+            if procs["bag_recorder"].poll() is not None:
+                raise RecordingFailed(procs["bag_recorder"].returncode)
             if time.monotonic() > deadline:
                 raise RuntimeError(f"replay did not finish within {timeout_s:g} s")
             time.sleep(0.05)
         follower.join(timeout=10.0)
         ramp_code = procs["ramp_protocol_node"].returncode
+    except RecordingFailed as exc:
+        _stop_all(procs)
+        raise RuntimeError(_recording_report(bag, exc.code, log_path)) from None
     finally:
         codes = {name: _stop(p) for name, p in reversed(list(procs.items()))}
         bar.close()
@@ -157,7 +201,7 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     if ramp_code != 0:
         raise RuntimeError(f"ramp_protocol_node exited with {ramp_code}" + (f" (log: {log_path})" if log_path else ""))
     if codes.get("bag_recorder") != 0:
-        raise RuntimeError(f"bag_recorder exited with {codes.get('bag_recorder')}")
+        raise RuntimeError(_recording_report(bag, codes.get("bag_recorder"), log_path))
     replay_s = (done[0] if done else time.perf_counter()) - (seen[0][0] if seen else start)
     return ReplayResult(Path(bag), [tid for _, tid, _ in seen], sum(d for _, _, d in seen), replay_s,
                         time.perf_counter() - start)
