@@ -43,7 +43,7 @@ def _protocol_cases(tmp: Path) -> dict[str, tuple[str, str]]:
     return {
         "truncated YAML": (_cut(good, 0.6), ""),
         "wrong unit": (good.replace("unit: s", "unit: mm", 1), ""),
-        "unknown field": (good.replace("trials:", "trails: []\ntrials:", 1), "trails"),
+        "unknown field": (good.replace("\ntrials:", "\ntrails: []\ntrials:", 1), "trails"),
         "empty file": ("", ""),
     }
 

@@ -256,3 +256,50 @@ def test_non_finite_forces_are_reported_not_scored(tmp_path):
             writer.write(channel.topic, data, message.log_time)
     with pytest.raises(bags.BagError, match="non-finite force"):
         score_bag(nan_bag, [str(HL_FILES[0])])
+
+
+def _wfm(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "wfm_core.cli", *args], capture_output=True, text=True, cwd=ROOT)
+
+
+@pytest.mark.parametrize("files, needle", [("{a: b}", "relative_file_paths: expected a list of file names"),
+                                           ("[123]", "relative_file_paths: expected a list of file names"),
+                                           ("[../../etc/passwd]", "is not a file name in the bag folder")])
+def test_malformed_metadata_gives_one_line(tmp_path, files, needle):
+    bag = tmp_path / "meta"
+    write_small_bag(bag, compress=True)
+    meta = bag / METADATA_FILE
+    text = meta.read_text()
+    start = text.index("relative_file_paths:")
+    end = text.index("files:", start)
+    meta.write_text(text[:start] + f"relative_file_paths: {files}\n  " + text[end:])
+    for command in ("bag-info", "bag-eval"):
+        result = _wfm(command, str(bag))
+        assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr
+        assert needle in result.stderr and "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("marker, needle", [
+    ({"event": "start", "trial": "t", "time_s": "0.5"}, "'time_s' is not a number"),
+    ({"event": "start", "trial": ["t"], "time_s": 0.5}, "'trial' is not a string"),
+    ({"event": "start", "trial": "t", "time_s": 0.5, "speed_mm_s": "fast"}, "'speed_mm_s' is not a number"),
+    ([1, 2], "not a JSON object"),
+])
+def test_malformed_markers_give_one_line(tmp_path, marker, needle):
+    bag = tmp_path / "markers"
+    with bags.BagWriter(bag) as writer:
+        writer.add_topic(_topic("/trial_marker"))
+        data = bytes(TYPESTORE.serialize_cdr(TYPESTORE.types[STRING](data=json.dumps(marker)), STRING))
+        writer.write("/trial_marker", data, 1_000_000_000)
+    result = _wfm("bag-info", str(bag))
+    assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr
+    assert needle in result.stderr and "Traceback" not in result.stderr
+
+
+def test_non_utf8_metadata_names_the_file(tmp_path):
+    bag = tmp_path / "latin"
+    write_small_bag(bag, compress=True)
+    meta = bag / METADATA_FILE
+    meta.write_bytes(meta.read_bytes().replace(b"jazzy", b"jazz\xff"))
+    result = _wfm("bag-info", str(bag))
+    assert result.returncode == 2 and f"{meta}: not UTF-8" in result.stderr

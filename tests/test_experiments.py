@@ -72,14 +72,17 @@ def test_loader_converts_to_si(hl_files):
 @pytest.mark.parametrize(("content", "message"), [
     ("Time (s),F1 (N)\n0,1\n0.01,2\n0.02,3\n", r"column 'L1 \(mm\)': missing"),
     ("t,F1 (N),L1 (mm)\n0,1,0\n0.01,2,0\n0.02,3,0\n", r"column 1: expected 'Time \(s\)'"),
-    ("Time (s),F1 (N),L1 (m)\n0,1,0\n0.01,2,0\n0.02,3,0\n", r"column 'L1 \(m\)': expected"),
-    ("Time (s),F1 (N),L1 (mm)\n0,1,0\n0.01,x,0\n0.02,3,0\n", r"non-numeric value"),
+    ("Time (s),F1 (N),L1 (m)\n0,1,0\n0.01,2,0\n0.02,3,0\n", r"column 3 'L1 \(m\)': expected"),
+    ("Time (s),F1 (N),L1 (mm)\n0,1,0\n0.01,x,0\n0.02,3,0\n", r"row 3: a value that is not a number"),
+    # Three rows make no trial: it cannot hold the windows the metrics score.
+    ("Time (s),F1 (N),L1 (mm)\n0,1,0\n0.01,2,0\n0.02,3,0\n", r"3 samples over 0.02 s; a trial needs"),
+    ("Time (s),F1 (N),L1 (mm)\n0,1,0\n0.01,\xff,0\n0.02,3,0\n", r"not UTF-8 text"),
     ("Time (s),F1 (N),L1 (mm)\n0,1,0\n", r"expected a header row and at least two data rows"),
     ("Time (s),F1 (N),L1 (mm)\n0,1,0\n0.01,2\n0.02,3,0\n", r"rows do not all have 3 columns"),
 ])
 def test_bad_files_are_refused(tmp_path, content, message):
     path = tmp_path / "bad.csv"
-    path.write_text(content)
+    path.write_bytes(content.encode("latin-1"))
     with pytest.raises(ExperimentFileError, match=message) as info:
         load_herzog_leonard(path)
     assert str(path) in str(info.value)

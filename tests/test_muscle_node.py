@@ -243,7 +243,9 @@ def test_the_shipped_node_configuration_loads():
                                                  str(CONFIG / "nodes" / "muscle_node.yaml")])
         try:
             assert node._muscle_names == ["soleus"] and node._model.kind == "wfm-exp"
-            topics = {name for name, _ in node.get_subscriber_names_and_types_by_node(node.get_name(), "/")}
+            # In real time the inputs belong to the node's intake node (wfm_ros.intake).
+            topics = {name for owner in (node.get_name(), f"{node.get_name()}_intake")
+                      for name, _ in node.get_subscriber_names_and_types_by_node(owner, "/")}
             assert {"/soleus/activation", "/soleus/length", "/inputs", "/inputs_stamped"} <= topics
         finally:
             node.destroy_node()
@@ -308,12 +310,17 @@ def test_bad_inputs_are_refused_counted_and_never_published():
             ctl.wait_connected()
             ctl.send(0.5, ref)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.5, what="a good input")
-            for bad_activation in (math.nan, math.inf, -math.inf):
-                ctl.send(activation=bad_activation)
-            for bad_length in (math.nan, math.inf, 0.0, -0.01):
-                ctl.send(length=bad_length)
             counts = node._guard.counts
-            wait_until(lambda: counts.rejected_nonfinite == 5 and counts.rejected_length == 2, what="rejections")
+            # The tick takes the newest value of each input: one bad value at a time, each
+            # seen before the next is sent.
+            for k, bad_activation in enumerate((math.nan, math.inf, -math.inf), start=1):
+                ctl.send(activation=bad_activation)
+                wait_until(lambda k=k: counts.rejected_nonfinite == k, what=f"activation {bad_activation} refused")
+            for k, bad_length in enumerate((math.nan, math.inf, 0.0, -0.01), start=1):
+                ctl.send(length=bad_length)
+                wait_until(lambda k=k: counts.rejected_nonfinite + counts.rejected_length == 3 + k,
+                           what=f"length {bad_length} refused")
+            assert counts.rejected_nonfinite == 5 and counts.rejected_length == 2
             snap = node.snapshot()
             assert snap["activation"][0] == 0.5 and snap["length"][0] == ref  # last good values kept
             ctl.send(activation=7.0)

@@ -76,10 +76,10 @@ rclpy.shutdown()
 
 def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
     """10,000 bad activations in one second (NaN, inf, 7, -1) from another process: every
-    one that arrives is rejected or clamped and counted, the node keeps stepping, and the
-    next good value takes effect. (Under overload DDS may drop some of a reliable
-    KEEP_LAST burst; for a control input only the latest value matters, and none is ever
-    applied unchecked.)"""
+    one the node takes is rejected or clamped and counted, the node keeps stepping, the
+    next good value takes effect, and the ones DDS dropped before the node took them
+    (each tick takes the newest: wfm_ros.intake) are estimated, so that taken and dropped
+    account for the whole burst."""
     with ros_context() as ctx:
         node = MuscleNode(context=ctx, parameter_overrides=[Parameter("diagnostics_period_s", value=0.25)])
         listen = Listener(ctx)
@@ -94,11 +94,15 @@ def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
             steps = node._stats.total_steps - steps_before
             counts = node._guard.counts
             received = node._input_messages - 1  # the good value after the burst
+            gaps = node._gaps
             diag = listen.diagnostics[-1]
     burst_s = float(burster.stdout.strip())
     print(f"burst: 10000 sent in {burst_s:.2f} s, {received} received; rejected {counts.rejected_nonfinite}, "
           f"clamped {counts.clamped_activation}; {steps} steps in {elapsed:.2f} s "
-          f"({steps / elapsed:.0f} Hz, burster start-up included)")
+          f"({steps / elapsed:.0f} Hz, burster start-up included); {gaps.dropped} estimated dropped")
+    assert gaps.taken >= received + 1  # two taken in one tick: only the newer is handled
+    # Only the messages before the first one taken (within the first tick) go uncounted.
+    assert 9_900 <= gaps.taken + gaps.dropped <= 10_001
     assert received >= 500
     assert counts.rejected_nonfinite + counts.clamped_activation == received
     assert steps / elapsed > 500.0  # kept stepping throughout (the rate is the benchmark's business)
@@ -124,6 +128,8 @@ def test_out_of_order_stamped_inputs_are_dropped_and_counted():
             send(2.0, 0.6)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.6, what="first stamped input")
             send(1.0, 0.2)  # older: dropped
+            wait_until(lambda: node._stamps.counts.out_of_order_inputs == 1, what="older input refused")
+            assert node.snapshot()["activation"][0] == 0.6
             send(2.5, 0.8)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.8, what="newer stamped input")
             assert node._stamps.counts.out_of_order_inputs == 1

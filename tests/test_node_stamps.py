@@ -98,13 +98,18 @@ def test_real_time_node_survives_hostile_stamps_and_reset_clears_the_history():
         ref = node._reference_length()
         with spinning(ctx, node, drive.node):
             wait_for_subscribers(drive.inputs)
+            counts = node._stamps.counts
+            # In real time the tick takes the newest input: each hostile one is sent after
+            # the one before was seen, so none supersedes another.
             drive.send(-1, 0, 0.9, ref)  # not a time: used to end the process
+            wait_until(lambda: counts.invalid_stamps == 1, what="negative stamp refused")
             drive.send(INT32_MAX, 0, 0.9, ref)  # far future: used to block every later input
+            wait_until(lambda: counts.stamps_far_from_clock == 1, what="far-future stamp refused")
             drive.send(5, NS_PER_S + 3, 0.9, ref)  # nanoseconds out of range
+            wait_until(lambda: counts.invalid_stamps == 2, what="nanoseconds out of range refused")
             sec, ns = now_sec_ns(node)
             drive.send(sec, ns, 0.4, ref)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.4, what="an honest input after hostile ones")
-            counts = node._stamps.counts
             assert counts.invalid_stamps == 2 and counts.stamps_far_from_clock == 1
             assert node.snapshot()["activation"][0] == 0.4
             drive.send(sec, ns + 500_000, 0.5, ref)  # half a millisecond later: the new reference

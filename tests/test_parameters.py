@@ -11,6 +11,7 @@ import yaml
 from tests.conftest import CAT, CONFIG, MOUSE
 from wfm_core.models import MODEL_KINDS, make_model
 from wfm_core.parameters import ParameterFileError, load_parameter_set, save_parameter_set
+from wfm_core.safe_io import dump_yaml  # noqa: E402
 
 
 def test_committed_sets_load_with_si_values(cat_params, mouse_params):
@@ -67,7 +68,7 @@ def _write_variant(tmp_path, mutate):
     doc = yaml.safe_load(MOUSE.read_text())
     mutate(doc)
     path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(doc))
+    path.write_text(dump_yaml(doc))
     return path
 
 
@@ -114,7 +115,7 @@ def test_bad_yaml_and_missing_file(tmp_path):
     with pytest.raises(ParameterFileError, match=r"nope.yaml: cannot read"):
         load_parameter_set(tmp_path / "nope.yaml")
     bad.write_text("- just\n- a list\n")
-    with pytest.raises(ParameterFileError, match=r"broken.yaml: expected a mapping"):
+    with pytest.raises(ParameterFileError, match=r"broken.yaml: not a parameter set"):
         load_parameter_set(bad)
 
 

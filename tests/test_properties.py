@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -16,6 +15,7 @@ from wfm_core.curves import ActiveForceLength
 from wfm_core.models import make_model
 from wfm_core.models.base import LENGTH_ENVELOPE
 from wfm_core.parameters import ParameterFileError, load_parameter_set
+from wfm_core.safe_io import dump_yaml  # noqa: E402
 from wfm_core.units import from_si
 
 FL_KEYS = ("active_fl_zero_short", "active_fl_shallow_start", "active_fl_plateau_start",
@@ -126,6 +126,6 @@ def test_values_outside_the_bounds_are_refused_at_load(tmp_path_factory, key, si
     doc = pset.to_document()
     doc["parameters"][key]["value"] = float(from_si(value, p.unit, p.quantity))
     path = tmp_path_factory.mktemp("bounds") / "set.yaml"
-    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    path.write_text(dump_yaml(doc))
     with pytest.raises(ParameterFileError, match=rf"{path}: parameters\.{key}: "):
         load_parameter_set(path)

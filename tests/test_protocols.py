@@ -9,6 +9,7 @@ import yaml
 
 from tests.conftest import CONFIG
 from wfm_core.protocols import ProtocolFileError, load_protocol
+from wfm_core.safe_io import dump_yaml  # noqa: E402
 
 PROTOCOLS = sorted((CONFIG / "protocols").glob("*.yaml"))
 
@@ -68,6 +69,7 @@ BAD = {
     "missing trials": (lambda d: d.pop("trials"), r"trials: missing"),
     "duplicate ids": (_set(["trials", 1, "id"], "stretch"), r"trials: duplicate id 'stretch'"),
     "string number": (_set(["sample_rate", "value"], "fast"), r"sample_rate.value: expected a finite number"),
+    "id as a list": (_set(["trials", 0, "id"], ["stretch"]), r"trials\[0\].id: expected a string, got a list"),
 }
 
 
@@ -77,7 +79,7 @@ def test_bad_protocols_are_refused(tmp_path, case):
     doc = _doc()
     mutate(doc)
     path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(doc))
+    path.write_text(dump_yaml(doc))
     with pytest.raises(ProtocolFileError, match=message) as info:
         load_protocol(path)
     assert str(path) in str(info.value)

@@ -29,6 +29,7 @@ from wfm_core.driver import run_protocol  # noqa: E402
 from wfm_core.models import make_model  # noqa: E402
 from wfm_core.parameters import load_parameter_set  # noqa: E402
 from wfm_core.protocols import load_protocol  # noqa: E402
+from wfm_core.safe_io import dump_yaml  # noqa: E402
 from wfm_ros.replay import replay  # noqa: E402
 
 FITTED = "parameter_sets/fitted/wfm-exp_parallel.yaml"
@@ -54,7 +55,7 @@ FORCE_TOLERANCE_N = 1e-9  # same step on the same inputs: rounding only
 @pytest.fixture(scope="module")
 def short_protocol(tmp_path_factory):
     path = tmp_path_factory.mktemp("protocol") / "short.yaml"
-    path.write_text(yaml.safe_dump(SHORT_PROTOCOL, sort_keys=False))
+    path.write_text(dump_yaml(SHORT_PROTOCOL))
     load_protocol(path)  # a valid protocol
     return path
 
@@ -230,7 +231,7 @@ def test_sigkill_of_the_recorder_loses_at_most_a_second(tmp_path):
 def test_bad_protocol_is_refused_before_anything_is_published(tmp_path):
     bad = dict(SHORT_PROTOCOL, sample_rate={"value": -5.0, "unit": "Hz"})
     path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(bad, sort_keys=False))
+    path.write_text(dump_yaml(bad))
     with ros_context() as ctx:
         node = Node("bad_protocol_listener", context=ctx)
         heard: list = []
@@ -324,7 +325,7 @@ def test_a_full_disk_stops_the_recorder_cleanly_and_the_replay_says_what_is_whol
         long_protocol = tmp_path / "long.yaml"
         doc = yaml.safe_load(short_protocol.read_text())
         doc["trials"] = [dict(t, id=f"{t['id']}{k}") for k in range(6) for t in doc["trials"]]
-        long_protocol.write_text(yaml.safe_dump(doc, sort_keys=False))
+        long_protocol.write_text(dump_yaml(doc))
         with pytest.raises(RuntimeError) as failed:
             replay("wfm-exp", FITTED, str(long_protocol), str(tiny / "bag"), timeout_s=300)
         report = str(failed.value)

@@ -31,3 +31,37 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+@contextmanager
+def outputs_together(*paths: str | Path | None) -> Iterator[list[Path | None]]:
+    """Several output files replaced together or not at all: yields a temporary path
+    beside each (None stays None) to write to; when the block ends without error every
+    one is renamed into place, else every one is removed and no output is touched. Each
+    output folder is checked for existence and write access first, before any work."""
+    targets = [Path(p) if p is not None else None for p in paths]
+    temps: list[Path | None] = []
+    for target in targets:
+        if target is None:
+            temps.append(None)
+            continue
+        folder = target.parent if str(target.parent) else Path(".")
+        if not folder.is_dir():
+            raise FileNotFoundError(f"{folder}: no such folder (to write {target.name} in)")
+        if not os.access(folder, os.W_OK | os.X_OK):
+            raise PermissionError(f"{folder}: not writable (to write {target.name} in); nothing was written")
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=target.suffix or ".tmp")
+        os.close(fd)
+        temps.append(Path(tmp))
+    try:
+        yield temps
+        for tmp in temps:
+            if tmp is not None:
+                os.chmod(tmp, 0o666 & ~_umask())
+        for tmp, target in zip(temps, targets):
+            if tmp is not None:
+                os.replace(tmp, target)
+    finally:
+        for tmp in temps:
+            if tmp is not None and tmp.exists():
+                tmp.unlink()

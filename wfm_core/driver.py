@@ -88,6 +88,9 @@ def simulate(model: MuscleModel, time: np.ndarray, activation: np.ndarray, lengt
     """
     time, activation, length, dt = _series(time, activation, length)
     n_steps, n = activation.shape
+    if n_steps * n > MAX_MUSCLE_SAMPLES:
+        raise ValueError(f"{n_steps:,} samples of {n} muscles: at most {MAX_MUSCLE_SAMPLES:,} muscle-samples are "
+                         "held (use simulate_total_force, or fewer samples)")
     states = np.empty((n_steps, model.n_states, n))
     state = model.initial_state(activation[0], length[0])
     states[0] = state
@@ -110,9 +113,36 @@ def simulate_total_force(model: MuscleModel, time: np.ndarray, activation: np.nd
     return model.total_force_series(state, activation, length, dt)
 
 
+# The most samples one trial may take (10^4 s at 1 ms): a protocol or step that would
+# need more (a trial of 1e9 s, --dt 1e-12) is refused before anything is allocated.
+MAX_SAMPLES_PER_TRIAL = 10_000_000
+# The most muscle-samples a simulation may hold (its states are some 60 bytes each).
+MAX_MUSCLE_SAMPLES = 20_000_000
+
+
+def sample_count(duration: float, dt: float, what: str) -> int:
+    """Samples of a run of `duration` [s] at step `dt` [s], refusing absurd ones."""
+    if not (np.isfinite(dt) and dt > 0):
+        raise ValueError(f"{what}: the step must be a positive number of seconds")
+    n = duration / dt + 1
+    if not n <= MAX_SAMPLES_PER_TRIAL:
+        raise ValueError(f"{what}: {duration:g} s at a step of {dt:g} s is {n:.3g} samples; at most "
+                         f"{MAX_SAMPLES_PER_TRIAL:,} are run (a longer step or a shorter trial)")
+    return int(round(duration / dt)) + 1
+
+
+def check_lengths(model: MuscleModel, length: np.ndarray, what: str) -> None:
+    """Refuse musculotendon lengths [m] the model's step would clamp (its envelope)."""
+    lo = float(np.min(model.length_envelope()[0]))
+    hi = float(np.max(model.length_envelope()[1]))
+    if not (length.min() >= lo and length.max() <= hi):
+        raise ValueError(f"{what}: lengths from {length.min() * 1e3:.6g} to {length.max() * 1e3:.6g} mm leave the "
+                         f"model's range of {lo * 1e3:.6g} to {hi * 1e3:.6g} mm (0.05 to 20 reference lengths)")
+
+
 def trial_inputs(trial: Trial, reference_length: float, dt: float) -> tuple[np.ndarray, ...]:
     """Sampled time [s], activation [1], length [m], velocity [m/s] of one trial."""
-    n = int(round(trial.duration / dt)) + 1
+    n = sample_count(trial.duration, dt, f"trial {trial.id}")
     t = np.arange(n) * dt
     return t, trial.activation(t), reference_length + trial.length_change(t), trial.velocity(t)
 
@@ -122,7 +152,10 @@ def run_protocol(model: MuscleModel, protocol: Protocol, dt: float = REALTIME_DT
     """Run the protocol's trials (all, or those named) on `model` at step dt [s]."""
     trials = [protocol.trial(i) for i in trial_ids] if trial_ids else list(protocol.trials)
     ref = float(np.mean(model.p["reference_length"]))
-    return run_inputs(model, [(tr, *trial_inputs(tr, ref, dt)) for tr in trials])
+    inputs = [(tr, *trial_inputs(tr, ref, dt)) for tr in trials]
+    for tr, _t, _a, length, _v in inputs:
+        check_lengths(model, length, f"{protocol.source_path}: trial {tr.id}")
+    return run_inputs(model, inputs)
 
 
 def run_inputs(model: MuscleModel, inputs: list[tuple[Trial, np.ndarray, np.ndarray, np.ndarray, np.ndarray]]

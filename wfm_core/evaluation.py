@@ -5,18 +5,27 @@ the three windows and force enhancement, measured vs simulated (wfm_core.metrics
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
-from wfm_core.driver import REALTIME_DT, TrialRun, run_inputs, trial_inputs
+from wfm_core.driver import REALTIME_DT, TrialRun, check_lengths, run_inputs, sample_count, trial_inputs
 from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard, smoothed_length_change
 from wfm_core.metrics import force_enhancement, mean_force_from, passive_reading_time, windowed_r_squared
 from wfm_core.models.base import MuscleModel
 from wfm_core.protocols import Protocol, Stimulation, Trial
 
 WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
+
+
+
+
+class ZeroedBaseline(UserWarning):
+    """A recording whose force at rest reads exactly 0 N (its passive force subtracted)."""
+
+
 # An isometric (or passive) trial is the reference of a stretch that ends within this
 # distance of its length.
 SAME_LENGTH_M = 0.5e-3
@@ -64,7 +73,7 @@ def measured_length_change(exp: Experiment, t: np.ndarray) -> np.ndarray:
 def experiment_inputs(exp: Experiment, reference_length: float, dt: float):
     """Model inputs on a dt grid: the measured length change (`measured_length_change`),
     the derived stimulation window as commanded activation."""
-    t = np.arange(int(round(exp.trial.duration / dt)) + 1) * dt
+    t = np.arange(sample_count(exp.trial.duration, dt, f"{exp.file}: trial {exp.trial.id}")) * dt
     change = measured_length_change(exp, t)
     return exp.trial, t, exp.trial.activation(t), reference_length + change, np.gradient(change, t)
 
@@ -87,9 +96,12 @@ def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: 
     the experiments were described by, from that protocol's trials."""
     ref = float(np.mean(model.p["reference_length"]))
     if protocol is not None:
-        return run_inputs(model, [(e.trial, *trial_inputs(e.trial, ref, dt))
-                                  for e in with_protocol_trials(experiments, protocol)])
-    return run_inputs(model, [experiment_inputs(e, ref, dt) for e in experiments])
+        inputs = [(e.trial, *trial_inputs(e.trial, ref, dt)) for e in with_protocol_trials(experiments, protocol)]
+    else:
+        inputs = [experiment_inputs(e, ref, dt) for e in experiments]
+    for exp, (_trial, _t, _a, length, _v) in zip(experiments, inputs):
+        check_lengths(model, length, f"{exp.file}: trial {exp.trial.id}")
+    return run_inputs(model, inputs)
 
 
 def partner(exp: Experiment, experiments: list[Experiment], kind: str, length_change: float | None = None
@@ -126,12 +138,21 @@ def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun
         row.update({"fe_measured_N": None, "fe_simulated_N": None, "pfe_measured_N": None, "pfe_simulated_N": None})
         if exp.trial.kind == "active_stretch":
             j = partner(exp, experiments, "isometric")
+            k = partner(exp, experiments, "passive_stretch")
+            zeroed = {index for index in (i, j, k) if index is not None and experiments[index].measured.zeroed_baseline}
+            for index in sorted(zeroed):
+                warnings.warn(f"{experiments[index].file}: trial {experiments[index].trial.id}: its force at "
+                              "rest is exactly 0 N (passive force subtracted?); force enhancement against it "
+                              "is left out", ZeroedBaseline, stacklevel=2)
+            # A zeroed stretch has no enhancement to read; a zeroed reference gives none.
+            if i in zeroed:
+                j = k = None
+            j, k = (None if index in zeroed else index for index in (j, k))
             if j is not None:
                 tj, ref_trial = experiments[j].measured.time - experiments[j].measured.time[0], experiments[j].trial
                 row["fe_measured_N"] = force_enhancement(t, measured, exp.trial, tj, experiments[j].measured.force,
                                                          ref_trial)
                 row["fe_simulated_N"] = force_enhancement(t, simulated[i], exp.trial, tj, simulated[j], ref_trial)
-            k = partner(exp, experiments, "passive_stretch")
             if k is not None:
                 # Passive force enhancement: after deactivation, above the passive stretch
                 # read at the same moment.

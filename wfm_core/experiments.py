@@ -10,6 +10,7 @@ described by the same documented rules (`describe_trial`).
 from __future__ import annotations
 
 import csv
+import io
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,9 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from wfm_core.protocols import Ramp, Stimulation, Trial
+from wfm_core.safe_io import MAX_RECORDING_BYTES, InputFileError, read_text
 
 _FORCE = re.compile(r"^F(\w+) \(N\)$")
 _LENGTH = re.compile(r"^L(\w+) \(mm\)$")
+_HEADER_LIKE = re.compile(r"^[A-Za-z]\w{0,15} \([\w/]{1,8}\)$")
 
 # Rules, in one place so the docs and the code cannot disagree.
 SMOOTHING_WINDOW_S = 0.05  # moving average before differentiating
@@ -28,6 +31,9 @@ RAMP_EDGE_FRACTION = 0.05  # ramp edges: where 5 % and 95 % of the amplitude are
 STIM_SLOPE_FRACTION = 0.10  # stimulation edges: where |dF/dt| falls to 10 % of its extreme
 STIM_MIN_RISE_FRACTION = 0.25  # stimulated iff force rises by 25 % of its range before any ramp
 POST_RAMP_SETTLE_S = 1.0  # the force transient after a ramp is over within this time
+MIN_TRIAL_SECONDS = 1.0  # a trial shorter than this cannot hold the windows the metrics score
+MIN_SAMPLES = 20  # nor one with fewer samples
+BASELINE_WINDOW_S = 0.5  # the start of a trial, at rest, where a force is read as its baseline
 
 
 class ExperimentFileError(ValueError):
@@ -41,6 +47,14 @@ class MeasuredTrial:
     time: np.ndarray  # s
     force: np.ndarray  # N
     length_change: np.ndarray  # m, relative to the reference length
+
+    @property
+    def zeroed_baseline(self) -> bool:
+        """Whether its force at rest reads exactly 0 N: a recording whose passive force was
+        subtracted (as in Herzog & Leonard's Fig. 5), not a measured force. Enhancement
+        against such a reference would include the passive force."""
+        rest = self.force[self.time < self.time[0] + BASELINE_WINDOW_S]
+        return bool(rest.size >= 2 and np.all(rest == 0.0))
 
 
 # The length record's sensor noise (std about 0.035 mm in the HL files, nearly all above
@@ -68,31 +82,36 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
     path = Path(path)
     where = str(path)
     try:
-        with path.open(newline="", encoding="utf-8") as fh:
-            rows = list(csv.reader(fh))
-    except OSError as exc:
-        raise ExperimentFileError(f"{where}: cannot read: {exc.strerror}") from None
+        rows = list(csv.reader(io.StringIO(read_text(path, MAX_RECORDING_BYTES), newline="")))
+    except InputFileError as exc:
+        raise ExperimentFileError(str(exc)) from None
+    except csv.Error as exc:
+        raise ExperimentFileError(f"{where}: not CSV ({exc})") from None
     if len(rows) < 3:
         raise ExperimentFileError(f"{where}: expected a header row and at least two data rows")
     header = [h.strip() for h in rows[0]]
     if header[0] != "Time (s)":
-        raise ExperimentFileError(f"{where}: column 1: expected 'Time (s)', found {header[0]!r}")
+        raise ExperimentFileError(f"{where}: column 1: expected 'Time (s)' (not a Herzog & Leonard format file)")
     body = [r for r in rows[1:] if any(c.strip() for c in r)]
     for i, r in enumerate(body, start=2):
         if len(r) != len(header):
             raise ExperimentFileError(f"{where}: row {i}: rows do not all have {len(header)} columns")
     try:
         data = np.array([[float(c) if c.strip() else np.nan for c in r] for r in body])
-    except ValueError as exc:
-        raise ExperimentFileError(f"{where}: non-numeric value: {exc}") from None
+    except ValueError:
+        bad = next(i for i, r in enumerate(body, start=2) if not all(_is_number(c) for c in r))
+        raise ExperimentFileError(f"{where}: row {bad}: a value that is not a number") from None
     time = data[:, 0]
     if not (np.isfinite(time).all() and (np.diff(time) > 0).all()):
         raise ExperimentFileError(f"{where}: column 'Time (s)': must be finite and increasing")
     force_cols = {m.group(1): i for i, h in enumerate(header) if (m := _FORCE.match(h))}
     length_cols = {m.group(1): i for i, h in enumerate(header) if (m := _LENGTH.match(h))}
-    unknown = [h for i, h in enumerate(header[1:], 1) if not (_FORCE.match(h) or _LENGTH.match(h))]
+    unknown = [i for i, h in enumerate(header[1:], 2) if not (_FORCE.match(h) or _LENGTH.match(h))]
     if unknown:
-        raise ExperimentFileError(f"{where}: column {unknown[0]!r}: expected 'F<n> (N)' or 'L<n> (mm)'")
+        name = header[unknown[0] - 1]
+        quoted = f" {name!r}" if _HEADER_LIKE.match(name) else ""  # ours with a typo, not foreign content
+        raise ExperimentFileError(f"{where}: column {unknown[0]}{quoted}: expected a header 'F<n> (N)' or "
+                                  "'L<n> (mm)'")
     if not force_cols:
         raise ExperimentFileError(f"{where}: no 'F<n> (N)' columns")
     trials = []
@@ -101,13 +120,23 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
             raise ExperimentFileError(f"{where}: column 'L{n} (mm)': missing (F{n} has no length)")
         f, ln = data[:, fi], data[:, length_cols[n]]
         ok = np.isfinite(f) & np.isfinite(ln)
-        if ok.sum() < 3:
-            raise ExperimentFileError(f"{where}: columns F{n}/L{n}: fewer than three samples")
+        span = float(time[ok][-1] - time[ok][0]) if ok.any() else 0.0
+        if ok.sum() < MIN_SAMPLES or span < MIN_TRIAL_SECONDS:
+            raise ExperimentFileError(f"{where}: columns F{n}/L{n}: {int(ok.sum())} samples over {span:.3g} s; "
+                                      f"a trial needs at least {MIN_SAMPLES} over {MIN_TRIAL_SECONDS:g} s")
         trials.append(MeasuredTrial(where, n, time[ok], f[ok], ln[ok] * 1e-3))
     for n in length_cols:
         if n not in force_cols:
             raise ExperimentFileError(f"{where}: column 'F{n} (N)': missing (L{n} has no force)")
     return trials
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text) if text.strip() else 0.0
+    except ValueError:
+        return False
+    return True
 
 
 def _smooth(x: np.ndarray, dt: float) -> np.ndarray:

@@ -20,7 +20,7 @@ from typing import TextIO
 import numpy as np
 from scipy.optimize import least_squares
 
-from wfm_core.driver import REALTIME_DT, simulate_total_force
+from wfm_core.driver import REALTIME_DT, sample_count, simulate_total_force
 from wfm_core.evaluation import Experiment, measured_length_change
 from wfm_core.models import make_model
 from wfm_core.parameters import Parameter, ParameterSet
@@ -71,7 +71,7 @@ class BatchedSimulator:
         self.experiments = experiments
         self.coords = [Coordinate(params[n]) for n in names]
         durations = [e.trial.duration for e in experiments]
-        self.time = np.arange(int(round(max(durations) / dt)) + 1) * dt
+        self.time = np.arange(sample_count(max(durations), dt, "the fitted trials")) * dt
         n_exp = len(experiments)
         self.activation = np.empty((self.time.size, n_exp))
         self.change = np.empty((self.time.size, n_exp))
@@ -103,7 +103,7 @@ class BatchedSimulator:
         if own_grid:
             time, act, change = self.time, self.activation, self.change
         else:
-            time = np.arange(int(round(self.time[-1] / dt)) + 1) * dt
+            time = np.arange(sample_count(self.time[-1], dt, "the fitted trials")) * dt
             act = np.column_stack([e.trial.activation(np.minimum(time, e.trial.duration)) for e in self.experiments])
             change = np.column_stack([np.interp(time, self.time, self.change[:, j]) for j in range(n_exp)])
         length = np.tile(change, (1, k)) + ref[None, :]

@@ -24,8 +24,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
-import yaml
-
+from wfm_core.safe_io import InputFileError, describe, load_yaml, shown
 from wfm_core.units import SI_UNIT, UnitError, from_si, to_si
 
 
@@ -223,25 +222,21 @@ _ENTRY_KEYS = {"value", "unit", "bounds", "fit", "source"}
 
 def load_parameter_set(path: str | Path) -> ParameterSet:
     """Load and validate a parameter set file; every problem names the file and key."""
-    path = Path(path)
-    where = str(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ParameterFileError(f"{where}: cannot read: {exc.strerror}") from None
-    try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ParameterFileError(f"{where}: not valid YAML: {_yaml_problem(exc)}") from None
-    return parameter_set_from_document(doc, where)
+        doc = load_yaml(path)
+    except InputFileError as exc:
+        raise ParameterFileError(str(exc)) from None
+    return parameter_set_from_document(doc, str(path))
 
 
 def parameter_set_from_document(doc: Any, where: str) -> ParameterSet:
-    if not isinstance(doc, dict):
-        raise ParameterFileError(f"{where}: expected a mapping with 'name' and 'parameters'")
-    unknown = set(doc) - _TOP_LEVEL
+    if not isinstance(doc, dict) or not {"name", "parameters"} & set(doc):
+        # Not one of ours (say, /etc/shadow): say so without quoting any of it.
+        raise ParameterFileError(f"{where}: not a parameter set (expected a mapping with 'name' and 'parameters')")
+    unknown = sorted(str(k) for k in set(doc) - _TOP_LEVEL)
     if unknown:
-        raise ParameterFileError(f"{where}: {sorted(unknown)[0]}: unknown top-level key")
+        raise ParameterFileError(f"{where}: {shown(unknown[0], quote=False)}: unknown top-level key "
+                                 f"(known: {', '.join(sorted(_TOP_LEVEL))})")
     for key in ("name", "parameters"):
         if key not in doc:
             raise ParameterFileError(f"{where}: {key}: missing")
@@ -254,7 +249,9 @@ def parameter_set_from_document(doc: Any, where: str) -> ParameterSet:
 
     params: dict[str, Parameter] = {}
     for key, entry in entries.items():
-        params[key] = _parse_entry(str(key), entry, where)
+        if not isinstance(key, str):
+            raise ParameterFileError(f"{where}: parameters: a key that is not a name ({describe(key)})")
+        params[key] = _parse_entry(key, entry, where)
     extra = {k: doc[k] for k in ("references", "fitted") if k in doc}
     return ParameterSet(
         name=str(doc["name"]),
@@ -269,7 +266,8 @@ def parameter_set_from_document(doc: Any, where: str) -> ParameterSet:
 def _parse_entry(key: str, entry: Any, where: str) -> Parameter:
     loc = f"{where}: parameters.{key}"
     if key not in SCHEMA:
-        raise ParameterFileError(f"{loc}: unknown parameter (known: see wfm_core.parameters.SCHEMA)")
+        raise ParameterFileError(f"{where}: parameters.{shown(key, quote=False)}: unknown parameter "
+                                 "(known: see wfm_core.parameters.SCHEMA)")
     spec = SCHEMA[key]
     if not isinstance(entry, dict):
         raise ParameterFileError(f"{loc}: expected a mapping with value, unit, bounds, fit, source")
@@ -288,6 +286,8 @@ def _parse_entry(key: str, entry: Any, where: str) -> Parameter:
         raise ParameterFileError(f"{loc}.bounds: expected [lower, upper]")
     lower = _number(bounds[0], f"{loc}.bounds")
     upper = _number(bounds[1], f"{loc}.bounds")
+    if not isinstance(entry["source"], str):
+        raise ParameterFileError(f"{loc}.source: expected a string, got {describe(entry['source'])}")
     if not isinstance(entry["fit"], bool):
         raise ParameterFileError(f"{loc}.fit: expected true or false")
     try:
@@ -310,16 +310,10 @@ def _parse_entry(key: str, entry: Any, where: str) -> Parameter:
 
 def _number(x: Any, loc: str) -> float:
     if isinstance(x, bool) or not isinstance(x, (int, float)):
-        raise ParameterFileError(f"{loc}: expected a number, got {x!r}")
+        raise ParameterFileError(f"{loc}: expected a number, got {describe(x)}")
     if not math.isfinite(x):
-        raise ParameterFileError(f"{loc}: expected a finite number, got {x!r}")
+        raise ParameterFileError(f"{loc}: expected a finite number")
     return float(x)
-
-
-def _yaml_problem(exc: yaml.YAMLError) -> str:
-    mark = getattr(exc, "problem_mark", None)
-    problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-    return f"{problem} (line {mark.line + 1})" if mark is not None else str(problem)
 
 
 def save_parameter_set(pset: ParameterSet, path: str | Path) -> None:

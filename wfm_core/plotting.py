@@ -8,7 +8,7 @@ from pathlib import Path
 from wfm_core.driver import TrialRun
 
 
-def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str) -> None:
+def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str, fmt: str | None = None) -> None:
     """Length, activation and the three forces of every trial, one colour per trial."""
     import matplotlib
 
@@ -31,7 +31,7 @@ def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str) -> None:
     axes[0].legend(fontsize=7, ncol=4)
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, format=fmt)
     plt.close(fig)
 
 

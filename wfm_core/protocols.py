@@ -30,11 +30,17 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from wfm_core.safe_io import InputFileError, describe, load_yaml, shown
 from wfm_core.units import UnitError, to_si
 
 TRIAL_KINDS = ("isometric", "active_stretch", "passive_stretch", "active_shortening", "passive_shortening")
+# Physical sense, checked at load: a trial of at most a day, a length change of at most
+# 1 m either way, a replay rate of at most 1 MHz. (What a model accepts is checked when
+# it runs: wfm_core.driver.)
+MAX_TRIAL_DURATION_S = 86400.0
+MAX_LENGTH_CHANGE_M = 1.0
+MAX_SAMPLE_RATE_HZ = 1e6
 
 
 class ProtocolFileError(ValueError):
@@ -137,25 +143,27 @@ class Protocol:
 
 def load_protocol(path: str | Path) -> Protocol:
     """Load and validate a protocol file; every problem names the file and the field."""
-    path = Path(path)
-    where = str(path)
     try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise ProtocolFileError(f"{where}: cannot read: {exc.strerror}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f" (line {mark.line + 1})" if mark is not None else ""
-        raise ProtocolFileError(f"{where}: not valid YAML{line}") from None
-    return protocol_from_document(doc, where)
+        doc = load_yaml(path)
+    except InputFileError as exc:
+        raise ProtocolFileError(str(exc)) from None
+    return protocol_from_document(doc, str(path))
 
 
 def protocol_from_document(doc: Any, where: str) -> Protocol:
     r = _Reader(where)
+    if not isinstance(doc, dict) or not {"name", "sample_rate", "trials"} & set(doc):
+        raise ProtocolFileError(f"{where}: not a protocol (expected a mapping with 'name', 'sample_rate', "
+                                "'rest_between_trials' and 'trials')")
     doc = r.mapping(doc, "", {"name", "description", "source", "sample_rate", "rest_between_trials", "trials"},
                     required={"name", "sample_rate", "rest_between_trials", "trials"})
-    sample_rate = r.quantity(doc["sample_rate"], "sample_rate", "frequency", positive=True)
-    rest = r.quantity(doc["rest_between_trials"], "rest_between_trials", "time", nonnegative=True)
+    sample_rate = r.quantity(doc["sample_rate"], "sample_rate", "frequency", positive=True,
+                             at_most=MAX_SAMPLE_RATE_HZ)
+    rest = r.quantity(doc["rest_between_trials"], "rest_between_trials", "time", nonnegative=True,
+                      at_most=MAX_TRIAL_DURATION_S)
+    for key in ("name", "description", "source"):
+        if key in doc and not isinstance(doc[key], str):
+            raise ProtocolFileError(f"{where}: {key}: expected a string, got {describe(doc[key])}")
     trials_doc = doc["trials"]
     if not isinstance(trials_doc, list) or not trials_doc:
         raise ProtocolFileError(f"{where}: trials: expected a non-empty list")
@@ -163,7 +171,7 @@ def protocol_from_document(doc: Any, where: str) -> Protocol:
     ids = [t.id for t in trials]
     dupes = sorted({i for i in ids if ids.count(i) > 1})
     if dupes:
-        raise ProtocolFileError(f"{where}: trials: duplicate id {dupes[0]!r}")
+        raise ProtocolFileError(f"{where}: trials: duplicate id {shown(dupes[0])}")
     return Protocol(str(doc["name"]), str(doc.get("description", "")), str(doc.get("source", "")),
                     where, sample_rate, rest, trials)
 
@@ -183,35 +191,47 @@ class _Reader:
                 raise self.fail(f"{loc}.{key}" if loc else str(key),
                                 "a key read as a boolean (YAML 1.1 reads bare on/off/yes/no so); quote it")
             if key not in allowed:
-                raise self.fail(f"{loc}.{key}" if loc else str(key), "unknown field")
+                raise self.fail(f"{loc}.{shown(key, quote=False)}" if loc else shown(key, quote=False),
+                                f"unknown field (known: {', '.join(sorted(allowed))})")
         for key in sorted(required):
             if key not in doc:
                 raise self.fail(f"{loc}.{key}" if loc else key, "missing")
         return doc
 
-    def quantity(self, doc: Any, loc: str, quantity: str, *, positive=False, nonnegative=False) -> float:
+    def quantity(self, doc: Any, loc: str, quantity: str, *, positive=False, nonnegative=False,
+                 at_most: float | None = None) -> float:
+        """The SI value of {value, unit}; `at_most` bounds its magnitude (SI)."""
         doc = self.mapping(doc, loc, {"value", "unit"}, {"value", "unit"})
         value = doc["value"]
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise self.fail(f"{loc}.value", f"expected a finite number, got {value!r}")
+            raise self.fail(f"{loc}.value", f"expected a finite number, got {describe(value)}")
+        if not isinstance(doc["unit"], str):
+            raise self.fail(f"{loc}.unit", f"expected a unit string, got {describe(doc['unit'])}")
         try:
-            si = to_si(value, str(doc["unit"]), quantity)
+            si = to_si(value, doc["unit"], quantity)
         except UnitError as exc:
             raise self.fail(f"{loc}.unit", str(exc)) from None
         if positive and not si > 0:
             raise self.fail(f"{loc}.value", "must be positive")
         if nonnegative and not si >= 0:
             raise self.fail(f"{loc}.value", "must not be negative")
+        if at_most is not None and not abs(si) <= at_most:
+            raise self.fail(f"{loc}.value", f"its magnitude must be at most {at_most:g} (SI units)")
         return si
 
     def trial(self, doc: Any, loc: str) -> Trial:
         doc = self.mapping(doc, loc, {"id", "kind", "duration", "start_length_change", "stimulation", "ramps"},
                            {"id", "kind", "duration", "start_length_change", "stimulation", "ramps"})
         kind = doc["kind"]
-        if kind not in TRIAL_KINDS:
-            raise self.fail(f"{loc}.kind", f"{kind!r} is not one of {', '.join(TRIAL_KINDS)}")
-        duration = self.quantity(doc["duration"], f"{loc}.duration", "time", positive=True)
-        start = self.quantity(doc["start_length_change"], f"{loc}.start_length_change", "length")
+        if not isinstance(kind, str) or kind not in TRIAL_KINDS:
+            raise self.fail(f"{loc}.kind", f"{shown(kind)} is not one of {', '.join(TRIAL_KINDS)}")
+        trial_id = doc["id"]
+        if isinstance(trial_id, bool) or not isinstance(trial_id, (str, int)):
+            raise self.fail(f"{loc}.id", f"expected a string, got {describe(trial_id)}")
+        duration = self.quantity(doc["duration"], f"{loc}.duration", "time", positive=True,
+                                 at_most=MAX_TRIAL_DURATION_S)
+        start = self.quantity(doc["start_length_change"], f"{loc}.start_length_change", "length",
+                              at_most=MAX_LENGTH_CHANGE_M)
         stim = None
         if doc["stimulation"] is not None:
             # YAML 1.1 reads bare `on`/`off` keys as booleans, hence `start`/`end`.
@@ -221,7 +241,7 @@ class _Reader:
             off = self.quantity(s["end"], f"{loc}.stimulation.end", "time", nonnegative=True)
             act = s["activation"]
             if isinstance(act, bool) or not isinstance(act, (int, float)) or not 0.0 < act <= 1.0:
-                raise self.fail(f"{loc}.stimulation.activation", f"expected a number in (0, 1], got {act!r}")
+                raise self.fail(f"{loc}.stimulation.activation", "expected a number in (0, 1]")
             if not on < off <= duration:
                 raise self.fail(f"{loc}.stimulation", "needs start < end <= duration")
             stim = Stimulation(on, off, float(act))
@@ -236,7 +256,8 @@ class _Reader:
                               {"start", "velocity", "end_length_change"})
             ramp = Ramp(self.quantity(rd["start"], f"{rl}.start", "time", nonnegative=True),
                         self.quantity(rd["velocity"], f"{rl}.velocity", "velocity"),
-                        self.quantity(rd["end_length_change"], f"{rl}.end_length_change", "length"))
+                        self.quantity(rd["end_length_change"], f"{rl}.end_length_change", "length",
+                                      at_most=MAX_LENGTH_CHANGE_M))
             if ramp.velocity == 0.0 or (ramp.end_length_change - level) * ramp.velocity <= 0.0:
                 raise self.fail(f"{rl}.velocity", "must be non-zero and point towards end_length_change")
             if ramp.start < free_from:
@@ -247,7 +268,7 @@ class _Reader:
             level = ramp.end_length_change
             ramps.append(ramp)
         self._check_kind(loc, kind, stim, ramps)
-        return Trial(str(doc["id"]), kind, duration, start, stim, tuple(ramps))
+        return Trial(str(trial_id), kind, duration, start, stim, tuple(ramps))
 
     def _check_kind(self, loc, kind, stim, ramps) -> None:
         if kind == "isometric" and ramps:

@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import os
+import re
 import stat
 from pathlib import Path
 from typing import Any
@@ -134,3 +135,16 @@ class _PlainDumper(yaml.SafeDumper):
 def dump_yaml(doc: Any, stream=None) -> str | None:
     """YAML text of `doc` (to `stream` if given), keys in their order, no aliases."""
     return yaml.dump(doc, stream, Dumper=_PlainDumper, sort_keys=False)
+
+
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_./-]{0,63}$")
+
+
+def shown(value: Any, quote: bool = True) -> str:
+    """A value from a file, for an error message: a short name-like string as it is (a
+    typo in our own files is worth showing), anything else only by its kind."""
+    if isinstance(value, str) and _NAME.match(value):
+        return repr(value) if quote else value
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) < 10**6:
+        return str(value)
+    return f"({describe(value)})"

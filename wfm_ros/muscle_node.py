@@ -67,6 +67,7 @@ from wfm_core.bags.records import (
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
 from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet, load_parameter_set
 from wfm_ros.inputs import InputGuard
+from wfm_ros.intake import PolledInputs, SequenceGaps
 from wfm_ros.lifecycle import run_node
 from wfm_ros.paths import resolve_config
 from wfm_ros.qos import QOS, REPLAY_QOS
@@ -84,6 +85,9 @@ STEP_MODES = ("timer", "input")
 # Batch records of the node's output: the state columns and each sample's time.
 BATCH_COLUMNS = (*STATE_COLUMNS, TIME_OFFSET)
 MAX_SAMPLES_PER_MESSAGE = 10_000  # samples one inputs_stamped message may carry (sim time)
+# Per-muscle input topics are polled by the tick up to this many; beyond, each topic's
+# messages are callbacks (polling thousands of empty topics a tick would cost more).
+MAX_POLLED_SCALAR_TOPICS = 16
 MAX_CATCH_UP_S = 10.0  # sim time: the most model time one /clock or stamped input may step through [s]
 
 
@@ -286,8 +290,26 @@ class MuscleNode(Node):
     def _publisher(self, msg_type, topic: str, qos=QOS):
         return self.create_publisher(msg_type, topic, qos, event_callbacks=NO_EVENT_HANDLERS)
 
+    def _subscribe(self, msg_type, topic: str, handler, qos=QOS, polled: bool = True) -> None:
+        """An input: taken by each tick, latest value winning, when the node steps on its
+        timer (wfm_ros.intake); else a callback for every message (sim time and input
+        stepping need each one). Either way every message is counted."""
+        if polled and self._intake is not None:
+            self._intake.subscribe(msg_type, topic, handler)
+            return
+        gaps = self._gaps
+
+        def counted(msg, info) -> None:
+            gaps.seen(topic, info)
+            handler(msg)
+
+        self._subs.append(self.create_subscription(msg_type, topic, counted, qos))
+
     def _make_interfaces(self) -> None:
         frame = self.get_fully_qualified_name()
+        polled = not self._sim_time and not self._step_on_input
+        self._intake = PolledInputs(self, f"{self.get_name()}_intake") if polled else None
+        self._gaps = self._intake.gaps if self._intake is not None else SequenceGaps()
         self._scalar_pubs: list[dict[str, object]] = []
         self._state_pubs = []
         self._state_msgs = []
@@ -299,17 +321,17 @@ class MuscleNode(Node):
                 self._state_pubs.append(self._publisher(PointCloud2, prefix + "state"))
                 self._state_msgs.append(new_state_record(f"{frame}/{self._muscle_names[i]}"))
                 for q in ("activation", "length"):
-                    self._subs.append(self.create_subscription(
-                        Float64, prefix + q, self._scalar_callback(q, i), QOS))
+                    self._subscribe(Float64, prefix + q, self._scalar_callback(q, i),
+                                    polled=2 * len(self._prefixes) <= MAX_POLLED_SCALAR_TOPICS)
         self._aggregate_pub = None
         if self.get_parameter("aggregate_topics").value:
             # In sim time `states` is a replay's record: every message for the recorder.
             self._aggregate_pub = self._publisher(PointCloud2, "states", REPLAY_QOS if self._sim_time else QOS)
             self._aggregate_msg = new_state_record(frame)
             self._batch_msg = new_state_record(frame, BATCH_COLUMNS)
-            self._subs.append(self.create_subscription(Float64MultiArray, "inputs", self._on_inputs, QOS))
-            self._subs.append(self.create_subscription(PointCloud2, "inputs_stamped", self._on_stamped_inputs,
-                                                       REPLAY_QOS if self._sim_time else QOS))
+            self._subscribe(Float64MultiArray, "inputs", self._on_inputs)
+            self._subscribe(PointCloud2, "inputs_stamped", self._on_stamped_inputs,
+                            REPLAY_QOS if self._sim_time else QOS)
         self._diag_pub = self._publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_service(Trigger, "~/reset", self._on_reset)
         self.create_service(SetBool, "~/pause", self._on_pause)
@@ -485,6 +507,8 @@ class MuscleNode(Node):
         if self._paused:
             return
         t0 = time.perf_counter()
+        if self._intake is not None:
+            self._intake.drain()
         self._advance(1)
         self._publish(self.get_clock().now().to_msg())
         self._stats.record(t0, time.perf_counter() - t0)
@@ -666,6 +690,11 @@ class MuscleNode(Node):
         figures = self._stats.summary()
         counts = self._guard.counts.as_dict()
         counts.update(self._stamps.counts.as_dict())
+        for topic in {*self._gaps.last, *(self._intake.topics if self._intake is not None else [])}:
+            self._gaps.publishers(topic, self.count_publishers(topic))
+        counts.update({"input_messages_taken": self._gaps.taken,
+                       "input_messages_dropped_estimate": self._gaps.dropped,
+                       "topics_with_several_publishers": len(self._gaps.several_publishers)})
         counts.update({"nonfinite_outputs": self._nonfinite_outputs, "malformed_messages": self._bad_messages,
                        "clock_rebases": self._clock_rebases,
                        "input_values_offered": self._input_messages,
@@ -693,6 +722,12 @@ class MuscleNode(Node):
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = self.get_clock().now().to_msg()
         self._diag_pub.publish(msg)
+
+    def destroy_node(self) -> None:
+        intake = getattr(self, "_intake", None)
+        if intake is not None:
+            intake.destroy()
+        super().destroy_node()
 
     # For tests and tools: what the node would publish now.
     def snapshot(self) -> dict[str, np.ndarray]:
