@@ -1,15 +1,18 @@
-"""Cost of one real-time step (dt = 1 ms) per muscle-step, for every model (compiled
-kernels and the numpy reference), N = 1, 100, 1000, 10000 muscles, next to OpenSim 4.6
-(Millard2012EquilibriumMuscle) and MuJoCo (<muscle> actuators) stepped the same way:
-one call per 1 ms step with new inputs each step, during a 2 Hz, 3 mm length oscillation
-at full activation; only the step call is timed.
+"""Cost of one real-time step (dt = 1 ms) per muscle-step, for every model, N = 1, 100,
+1000, 10000 muscles, next to OpenSim 4.6 (Millard2012EquilibriumMuscle) and MuJoCo
+(<muscle> actuators) stepped the same way: one call per 1 ms step with new inputs each
+step, during a 2 Hz, 3 mm length oscillation at full activation; only the step call is
+timed. With --against REV, the same models at another commit too (a git worktree of REV,
+stepped in a process of its own): the old code beside the new on the same machine at
+the same time.
 
 Measured side by side in one run, in interleaved rounds (this is a shared 2-vCPU VM;
 interleaving keeps slow spells from landing on one engine): each figure is the median
-over rounds of the median step time in a round. Ratios are against wfm-exp (parallel,
-compiled) at the same N. Prints a table and one JSON line per figure.
+over rounds of the median step time in a round. Ratios are against wfm-exp (parallel)
+at the same N. Prints a table and one JSON line per figure.
 
 Run: bash scripts/bench.sh bench/bench_step.py   (installs OpenSim and MuJoCo on first use)
+     bash scripts/bench.sh bench/bench_step.py --engines --sizes 1000 --against HEAD~1
 """
 
 from __future__ import annotations
@@ -18,6 +21,9 @@ import argparse
 import json
 import os
 import platform
+import subprocess
+import sys
+import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -40,7 +46,7 @@ AMPLITUDE, FREQUENCY = 3e-3, 2.0  # m, Hz
 # The "C figure" of the issue: a C implementation of a three-state WFM-like implicit
 # step, about 30 ns per muscle-step on this machine (quoted, not measured here).
 C_FIGURE_NS = 30.0
-ENGINES = ("numpy", "mujoco", "opensim")
+ENGINES = ("mujoco", "opensim")
 
 
 def length_at(k: int, base: np.ndarray) -> np.ndarray:
@@ -53,10 +59,26 @@ class Entry:
     n: int
     step: Callable[[int], None]  # step(k): the k-th step, inputs set outside the timed call
     prepare: Callable[[int], None] = lambda k: None
+    k: int = 0  # steps taken so far (the oscillation goes on from there)
+
+    def measure(self, seconds: float, min_steps: int) -> float:
+        """The median of one step's wall time [s] over `seconds` (at least min_steps)."""
+        samples = []
+        t_end = time.perf_counter() + seconds
+        while time.perf_counter() < t_end or len(samples) < min_steps:
+            self.prepare(self.k)
+            t0 = time.perf_counter()
+            self.step(self.k)
+            samples.append(time.perf_counter() - t0)
+            self.k += 1
+        return float(np.median(samples))
 
 
-def our_model(kind: str, topology: str | None, ce_law: str | None, n: int, compiled: bool) -> Entry:
-    os.environ["WFM_KERNELS"] = "compiled" if compiled else "numpy"
+def model_label(kind: str, topology: str | None, ce_law: str | None) -> str:
+    return f"{kind} ({topology}{f', {ce_law} CE' if ce_law else ''})" if topology else kind
+
+
+def our_model(kind: str, topology: str | None, ce_law: str | None, n: int) -> Entry:
     pset = load_parameter_set(PARAMS)
     if ce_law is not None:
         pset = pset.with_options(wfm_ce_law=ce_law)
@@ -71,8 +93,81 @@ def our_model(kind: str, topology: str | None, ce_law: str | None, n: int, compi
     def step(k):
         holder["state"] = model.step(holder["state"], activation, holder["length"], DT)
 
-    name = f"{kind} ({topology}{f', {ce_law} CE' if ce_law else ''})" if topology else kind
-    return Entry(name if compiled else f"{name} numpy", n, step, prepare)
+    return Entry(model_label(kind, topology, ce_law), n, step, prepare)
+
+
+# The --against worker: this file's our_model and Entry.measure, run in the other tree
+# with that tree's wfm_core (only its public API: load_parameter_set, make_model,
+# initial_state, step). It reads "kind topology ce_law n seconds" lines and answers each
+# with the median step time [s].
+WORKER = """
+import sys, time
+import numpy as np
+sys.path.insert(0, ".")
+from wfm_core.models import make_model
+from wfm_core.parameters import load_parameter_set
+DT, AMPLITUDE, FREQUENCY = {dt!r}, {amplitude!r}, {frequency!r}
+models = {{}}
+for line in sys.stdin:
+    kind, topology, ce_law, n, seconds = line.split()
+    key = (kind, topology, ce_law, int(n))
+    if key not in models:
+        pset = load_parameter_set({params!r})
+        if ce_law != "-":
+            pset = pset.with_options(wfm_ce_law=ce_law)
+        model = make_model(kind, pset, topology=None if topology == "-" else topology)
+        base = model.p["reference_length"] + np.linspace(-2e-3, 2e-3, int(n))
+        models[key] = [model, model.initial_state(1.0, base), base, 0]
+    entry = models[key]
+    model, state, base, k = entry
+    activation = np.ones(int(n))
+    samples = []
+    t_end = time.perf_counter() + float(seconds)
+    while time.perf_counter() < t_end or len(samples) < 3:
+        length = base + AMPLITUDE * np.sin(2 * np.pi * FREQUENCY * k * DT)
+        t0 = time.perf_counter()
+        state = model.step(state, activation, length, DT)
+        samples.append(time.perf_counter() - t0)
+        k += 1
+    entry[1], entry[3] = state, k
+    print(float(np.median(samples)), flush=True)
+"""
+
+
+class OtherTree:
+    """The models at another commit: a detached git worktree of `rev` in a temporary
+    folder, and one worker process there; removed again by `close`."""
+
+    def __init__(self, rev: str):
+        self.rev = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", rev], check=True,
+                                  capture_output=True, text=True).stdout.strip()
+        self.folder = Path(tempfile.mkdtemp(prefix="bench_step_")) / self.rev
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(self.folder), self.rev],
+                       check=True, capture_output=True)
+        script = WORKER.format(dt=DT, amplitude=AMPLITUDE, frequency=FREQUENCY,
+                               params=str(self.folder / PARAMS.relative_to(ROOT)))
+        self.worker = subprocess.Popen([sys.executable, "-c", script], cwd=self.folder, stdin=subprocess.PIPE,
+                                       stdout=subprocess.PIPE, text=True)
+
+    def entry(self, kind: str, topology: str | None, ce_law: str | None, n: int) -> Entry:
+        entry = Entry(f"{model_label(kind, topology, ce_law)} @{self.rev}", n, lambda k: None)
+        request = f"{kind} {topology or '-'} {ce_law or '-'} {n}"
+
+        def measure(seconds: float, min_steps: int) -> float:
+            self.worker.stdin.write(f"{request} {seconds}\n")
+            self.worker.stdin.flush()
+            answer = self.worker.stdout.readline()
+            if not answer:
+                raise RuntimeError(f"the worker at {self.rev} stopped")
+            return float(answer)
+
+        entry.measure = measure
+        return entry
+
+    def close(self) -> None:
+        self.worker.stdin.close()
+        self.worker.wait(timeout=60)
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(self.folder)], check=True)
 
 
 def opensim_entry(n: int) -> Entry:
@@ -150,19 +245,6 @@ def mujoco_entry(n: int) -> Entry:
     return Entry(f"MuJoCo {mujoco.__version__} muscle", n, step, prepare)
 
 
-def median_step(entry: Entry, seconds: float, min_steps: int, start: int) -> tuple[float, int]:
-    samples = []
-    k = start
-    t_end = time.perf_counter() + seconds
-    while time.perf_counter() < t_end or len(samples) < min_steps:
-        entry.prepare(k)
-        t0 = time.perf_counter()
-        entry.step(k)
-        samples.append(time.perf_counter() - t0)
-        k += 1
-    return float(np.median(samples)), k
-
-
 def versions() -> dict[str, str]:
     import numba
 
@@ -190,32 +272,33 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=0.2, help="time per figure per round [s]")
     parser.add_argument("--opensim-max", type=int, default=100,
                         help="largest N for OpenSim (its step grows faster than N: 35 ms at 100)")
-    parser.add_argument("--numpy-max", type=int, default=10000, help="largest N for the numpy reference path")
-    parser.add_argument("--engines", nargs="+", choices=ENGINES, default=list(ENGINES),
-                        help="what to measure besides the compiled models (always measured: the ratios' baseline)")
+    parser.add_argument("--engines", nargs="*", choices=ENGINES, default=list(ENGINES),
+                        help="what to measure besides our models (none: just ours)")
+    parser.add_argument("--against", metavar="REV", help="also measure our models at this git revision")
     args = parser.parse_args()
 
+    other = OtherTree(args.against) if args.against else None
     entries: list[Entry] = []
     for n in args.sizes:
         for kind, topology, ce_law in MODELS:
-            entries.append(our_model(kind, topology, ce_law, n, compiled=True))
-        if "numpy" in args.engines and n <= args.numpy_max:
-            for kind, topology, ce_law in MODELS:
-                entries.append(our_model(kind, topology, ce_law, n, compiled=False))
+            entries.append(our_model(kind, topology, ce_law, n))
+            if other is not None:
+                entries.append(other.entry(kind, topology, ce_law, n))
         if "mujoco" in args.engines:
             entries.append(mujoco_entry(n))
         if "opensim" in args.engines and n <= args.opensim_max:
             entries.append(opensim_entry(n))
-    os.environ.pop("WFM_KERNELS", None)
 
-    counters = {id(e): 0 for e in entries}
     rounds: dict[tuple[str, int], list[float]] = {}
-    for e in entries:  # warm-up: compiled code loaded, caches filled
-        counters[id(e)] = median_step(e, 0.02, 3, 0)[1]
-    for _ in range(args.rounds):
-        for e in entries:
-            seconds, counters[id(e)] = median_step(e, args.seconds, 3, counters[id(e)])
-            rounds.setdefault((e.name, e.n), []).append(seconds)
+    try:
+        for e in entries:  # warm-up: compiled code loaded, caches filled
+            e.measure(0.02, 3)
+        for _ in range(args.rounds):
+            for e in entries:
+                rounds.setdefault((e.name, e.n), []).append(e.measure(args.seconds, 3))
+    finally:
+        if other is not None:
+            other.close()
     figures = {key: float(np.median(v)) for key, v in rounds.items()}
 
     names = list(dict.fromkeys(e.name for e in entries))
@@ -238,6 +321,22 @@ def main() -> None:
                           "per_muscle_step_ns": seconds / n * 1e9,
                           "ratio_to_wfm_exp": seconds / figures[(BASELINE, n)],
                           "rounds_s": rounds[(name, n)]}))
+    if other is not None:
+        # The best round beside the median: on a shared VM a slow spell can take the
+        # median of one side, while each side's best round is its least disturbed.
+        print(f"# this tree against @{other.rev}: its time over the other's (below 1: faster here), "
+              "median round / best round")
+        print("| model | " + " | ".join(f"N={n}" for n in args.sizes) + " |")
+        print("|---|" + "---|" * len(args.sizes))
+        for kind, topology, ce_law in MODELS:
+            name = model_label(kind, topology, ce_law)
+            pairs = [((name, n), (f"{name} @{other.rev}", n)) for n in args.sizes]
+            ratios = [figures[ours] / figures[theirs] for ours, theirs in pairs]
+            best = [min(rounds[ours]) / min(rounds[theirs]) for ours, theirs in pairs]
+            print(f"| {name} | " + " | ".join(f"x{r:.2f} / x{b:.2f}" for r, b in zip(ratios, best)) + " |")
+            for n, ratio, best_ratio in zip(args.sizes, ratios, best):
+                print(json.dumps({"bench": "step_against", "engine": name, "n_muscles": n, "against": other.rev,
+                                  "ratio_to_against": ratio, "best_round_ratio": best_ratio}))
     if 1000 in args.sizes:
         base = figures[(BASELINE, 1000)] / 1000 * 1e9
         print(json.dumps({"bench": "step_summary", "wfm_exp_ns_at_1000": base,

@@ -1,14 +1,13 @@
 """Where the time goes: the profiling figures docs/performance.md points to.
 
-  evaluations  residual evaluations per step of each model's solve (numpy reference
-               path: the shared solver, counted), and Newton iterations per step of the
-               series-titin kernel (run uncompiled, NUMBA_DISABLE_JIT, to count them)
-  dispatch     one compiled step of one muscle: through model.step, and the kernel
-               called directly (the numba dispatch alone)
+  evaluations  residual evaluations per step of each model's solves (the physics run
+               uncompiled, NUMBA_DISABLE_JIT=1, to count calls: the same source)
+  dispatch     one compiled step of one muscle: through model.step, and the physics'
+               loop called directly (the numba dispatch alone)
   node         muscle_node in-process, no DDS: a 1000-muscle tick and inputs callback,
                and, for one input-stepped muscle, callback start to the `force` publish
   memory       peak resident memory after rclpy, after importing numba, after loading
-               the compiled kernels; and one full garbage collection before gc.freeze
+               the compiled physics; and one full garbage collection before gc.freeze
 
 Each prints one JSON line per figure. Run: bash scripts/bench.sh bench/profile.py WHAT
 """
@@ -46,48 +45,42 @@ def oscillation(model, steps, started, n=1):
         state = model.step(state, np.ones(n), ref + 3e-3 * np.sin(2 * np.pi * 2.0 * k * 1e-3), 1e-3)
 
 
+# The residuals each model's step evaluates (series-titin: eq. 4's balance, evaluated
+# once per iteration of the 2-D Newton and of the nested solves).
+RESIDUALS = {"wfm-exp": ("_parallel_residual", "_literal_residual"), "hill": ("_residual",),
+             "series-titin": ("_titin_balance",)}
+
+
 def evaluations() -> None:
-    if os.environ.get("NUMBA_DISABLE_JIT") != "1":  # the kernel count needs the uncompiled kernels
+    if os.environ.get("NUMBA_DISABLE_JIT") != "1":  # counting calls needs the uncompiled physics
         subprocess.run([sys.executable, "-m", "bench.profile", "evaluations"], cwd=ROOT, check=True,
                        env={**os.environ, "NUMBA_DISABLE_JIT": "1"})
         return
-    import wfm_core.solvers as solvers
-    from wfm_core.kernels import series_titin as kernel
-    from wfm_core.models import hill, make_model, series_titin, wfm
+    from wfm_core.models import make_model
     from wfm_core.parameters import load_parameter_set
 
     count = [0]
-    original = solvers.solve_increasing
 
     def reset():
         count[0] = 0
 
-    def counting(residual, *args, **kwargs):
-        def counted(x):
+    def counting(function):
+        def counted(*args):
             count[0] += 1
-            return residual(x)
-        return original(counted, *args, **kwargs)
+            return function(*args)
+        return counted
 
-    for module in (wfm, hill, series_titin):
-        module.solve_increasing = counting
     params = load_parameter_set(CAT)
-    steps = 1000
+    steps = 300
     for kind, topology in VARIANTS:
         model = make_model(kind, params, topology=topology)
-        model._compiled = None  # the reference path
+        originals = {name: getattr(model.physics, name) for name in RESIDUALS[kind]}
+        for name, function in originals.items():
+            setattr(model.physics, name, counting(function))
         oscillation(model, steps, reset)
-        emit(figure="reference_residual_evaluations_per_step", model=kind, topology=topology,
-             value=count[0] / steps)
-    balance = kernel._titin_balance
-
-    def counted_balance(*args):
-        count[0] += 1
-        return balance(*args)
-
-    kernel._titin_balance = counted_balance
-    model = make_model("series-titin", params)
-    oscillation(model, 300, reset)
-    emit(figure="series_titin_kernel_newton_iterations_per_step", value=count[0] / 300)
+        for name, function in originals.items():
+            setattr(model.physics, name, function)
+        emit(figure="residual_evaluations_per_step", model=kind, topology=topology, value=count[0] / steps)
 
 
 def dispatch() -> None:
@@ -99,12 +92,11 @@ def dispatch() -> None:
     model = make_model("wfm-exp", load_parameter_set(CAT))
     state = model.initial_state(1.0, np.full(1, 0.0733))
     a, length = np.ones(1), np.full(1, 0.0733)
-    path = model._compiled
     out = np.empty_like(state)
-    decay = path._decay_for(1e-3)
+    decay = model._decay_for(1e-3)
     for label, call in (("model.step", lambda: model.step(state, a, length, 1e-3)),
-                        ("kernel called directly", lambda: path._step(state, a, length, 1e-3, path.params,
-                                                                      path.curve, decay, *path.flags, out))):
+                        ("physics loop called directly", lambda: model.physics.step(
+                            state, a, length, 1e-3, model.records, decay, model.variant, out))):
         for _ in range(1000):
             call()
         times = []
@@ -186,7 +178,7 @@ def memory() -> None:
     model = make_model("wfm-exp", load_parameter_set(FITTED))
     state = model.initial_state(1.0, np.full(1000, 0.0733))
     model.outputs(state, 0.0733)
-    emit(figure="peak_rss_mib", stage="kernels loaded, 1000 muscles", value=peak_mib())
+    emit(figure="peak_rss_mib", stage="physics loaded, 1000 muscles", value=peak_mib())
     t0 = time.perf_counter()
     gc.collect()
     emit(figure="full_gc_ms", objects=len(gc.get_objects()), value=(time.perf_counter() - t0) * 1e3)

@@ -1,8 +1,8 @@
-"""Run as a script by tests/test_kernel_cache.py, in a process of its own:
+"""Run as a script by tests/test_compiled_cache.py, in a process of its own:
 
     python tests/cache_worker.py OUT.json LABEL [LABEL ...]
 
-runs each model variant (wfm_core.kernels.warm.VARIANTS, by label) in the order given,
+runs each model variant (wfm_core.models.warm.VARIANTS, by label) in the order given,
 in this one process, through a 3 s trial (activation 0 -> 1 at 0.2 s, a 9 mm ramp at
 9 mm/s from 1.5 s, dt 1 ms), once with `total_force_series` and once step by step with
 `step` and `outputs`, and writes {label: {"series": [...], "step": [...]}} (N)."""
@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from wfm_core.kernels.warm import variant_models
+from wfm_core.models.warm import variant_models
 
 DT = 1e-3
 SAMPLES = 3000

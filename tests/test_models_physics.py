@@ -8,6 +8,7 @@ import pytest
 
 from tests.harness import RAMP_END, RAMP_START, protocol_for
 from wfm_core.driver import run_protocol
+from wfm_core.physics.musculotendon import cos_pennation
 
 DT = 1e-3
 
@@ -15,6 +16,16 @@ DT = 1e-3
 @pytest.fixture(scope="module")
 def runs(variant):
     return {r.trial.id: r for r in run_protocol(variant, protocol_for(variant), dt=DT)}
+
+
+def fibre_to_tendon(model, state) -> np.ndarray:
+    """Factor from fibre force to tendon force at equilibrium: cos(alpha) for Hill, which
+    balances the fibre force's component along the tendon; 1 / cos(alpha) for
+    series-titin, whose eq. 3 balances the tendon force's component along the fibre
+    (the two differ by 1 / cos^2(alpha), 1.5 % at 7 deg)."""
+    fibre = state[model.state_index("fiber_length")]
+    cos_a = np.array([cos_pennation(x, model.records[0]) for x in fibre])
+    return cos_a if model.kind == "hill" else 1.0 / cos_a
 
 
 def _at(run, t, key="total_force"):
@@ -51,7 +62,7 @@ def test_peak_isometric_force_matches_parameter_set(variant):
     # pennated fibre's force reaches the tendon through the model's pennation factor,
     # taken at the peak (the series-titin fibre is longer than l_opt there: titin is
     # stretched while the cross-bridges sit at optimal overlap).
-    along = variant.fibre_to_tendon(state) if hasattr(variant, "fibre_to_tendon") else np.ones_like(lengths)
+    along = fibre_to_tendon(variant, state) if variant.kind in ("hill", "series-titin") else np.ones_like(lengths)
     active_total = out["total_force"] - out["passive_force"] * along
     k = active_total.argmax()
     assert 0 < k < lengths.size - 1, "peak must lie inside the scanned range"

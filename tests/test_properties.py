@@ -11,10 +11,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from tests.conftest import CAT, VARIANT_IDS, VARIANTS, params_for
-from wfm_core.curves import ActiveForceLength
 from wfm_core.models import make_model
-from wfm_core.models.base import LENGTH_ENVELOPE
 from wfm_core.parameters import ParameterFileError, load_parameter_set
+from wfm_core.physics.muscle import LENGTH_ENVELOPE, check_active_force_length
 from wfm_core.safe_io import dump_yaml  # noqa: E402
 from wfm_core.units import from_si
 
@@ -73,7 +72,7 @@ def _model_strategy(kind, topology):
         values = draw(in_bounds_values(pset, keys))
         fl = draw(in_bounds_values(pset, FL_KEYS))
         try:
-            ActiveForceLength(*(fl[k] for k in FL_KEYS))
+            check_active_force_length(fl)
         except ValueError:
             fl = {k: pset[k].value for k in FL_KEYS}  # this draw's corners cross: keep the set's
         return make_model(kind, pset.with_values(**values, **fl), topology=topology)
@@ -85,7 +84,7 @@ def for_any_model_and_trajectory(kind, topology, check_step):
     """Run check_step(model, state, activation, length, dt) -> next state (inputs as
     scalars, one muscle) along every drawn trajectory (N_STEPS steps, from the
     equilibrium at its first inputs) of every drawn in-bounds model of this variant, at
-    dt 0.1, 1 or 10 ms. Shared by the robustness and the kernel-agreement properties."""
+    dt 0.1, 1 or 10 ms."""
     ref = params_for(kind, topology).si("reference_length")
 
     @SETTINGS

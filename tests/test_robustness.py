@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from tests.conftest import VARIANT_IDS, VARIANTS, params_for
-from wfm_core.curves import ActiveForceLength
 from wfm_core.models import make_model
+from wfm_core.physics.muscle import check_active_force_length
 
 N_MUSCLES = 48
 FL_KEYS = ("active_fl_zero_short", "active_fl_shallow_start", "active_fl_plateau_start",
@@ -27,14 +27,18 @@ def _random_model(kind, topology, rng):
     pset = params_for(kind, topology)
     model = make_model(kind, pset, topology=topology)
     overrides = {k: _sample(pset[k], rng, N_MUSCLES) for k in model.required_parameters if k not in FL_KEYS}
-    # The force-length corners are one curve per model (scalars); draw a valid ordering.
-    for _ in range(1000):
-        fl = {k: float(_sample(pset[k], rng, 1)[0]) for k in FL_KEYS}
-        try:
-            ActiveForceLength(*(fl[k] for k in FL_KEYS))
-            break
-        except ValueError:
-            continue
+    # Each muscle's own force-length curve: draws whose corners cross are drawn again.
+    fl = {k: np.empty(N_MUSCLES) for k in FL_KEYS}
+    for i in range(N_MUSCLES):
+        for _ in range(1000):
+            draw = {k: float(_sample(pset[k], rng, 1)[0]) for k in FL_KEYS}
+            try:
+                check_active_force_length(draw)
+                break
+            except ValueError:
+                continue
+        for k in FL_KEYS:
+            fl[k][i] = draw[k]
     overrides.update(fl)
     return make_model(kind, pset, topology=topology, overrides=overrides)
 

@@ -6,11 +6,10 @@ from __future__ import annotations
 import subprocess
 import sys
 
-import numpy as np
-
 from tests.conftest import CAT, ROOT
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
+from wfm_core.physics.wfm import titin_force
 
 SCRIPT = ROOT / "scripts" / "variant_start.py"
 
@@ -41,4 +40,4 @@ def test_titin_off_variant_holds_titin_at_its_lower_bound_and_leaves_it_out_of_t
     # spring, far less for the exponential one.
     for kind in ("wfm-linear", "wfm-exp"):
         model = make_model(kind, variant)
-        assert model.titin.value_and_derivative(np.array([9e-3]))[0][0] <= 0.0091
+        assert titin_force(1.0, 9e-3, model.records[0], model.variant[0])[0] <= 0.0091

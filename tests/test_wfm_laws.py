@@ -8,32 +8,41 @@ import numpy as np
 import pytest
 
 from tests.harness import RAMP_END, RAMP_START, STIM_END, protocol_for
-from wfm_core.curves import ForceVelocity, SaturatingForceVelocity
 from wfm_core.driver import run_protocol, simulate
 from wfm_core.models import make_model
+from wfm_core.physics.curves import force_velocity, saturating_force_velocity
+from wfm_core.physics.wfm import passive_elastic
+
+
+def _curve(v_norm):
+    return saturating_force_velocity(float(v_norm), 0.25, 20.0, 1.5)
 
 
 def test_saturating_force_velocity_starts_at_its_slope_and_levels_off():
-    curve = SaturatingForceVelocity(curvature=0.25, eccentric_slope=20.0, eccentric_max=1.5)
-    value, slope = curve.value_and_derivative(np.array([0.0, 1e-9, 0.1, 1e3]))
-    assert value[0] == 1.0
-    assert slope[1] == pytest.approx(20.0, rel=1e-6)
-    assert value[2] == pytest.approx(1.0 + 0.5 * 0.1 / (0.1 + 0.5 / 20.0))
-    assert value[3] == pytest.approx(1.5, abs=1e-4)  # levels off at eccentric_max
+    assert _curve(0.0)[0] == 1.0
+    assert _curve(1e-9)[1] == pytest.approx(20.0, rel=1e-6)
+    assert _curve(0.1)[0] == pytest.approx(1.0 + 0.5 * 0.1 / (0.1 + 0.5 / 20.0))
+    assert _curve(1e3)[0] == pytest.approx(1.5, abs=1e-4)  # levels off at eccentric_max
     # Shortening: Hill's hyperbola, as the linear-eccentric curve has it.
-    v = np.linspace(-1.2, 0.0, 13)
-    np.testing.assert_array_equal(curve.value_and_derivative(v)[0],
-                                  ForceVelocity(0.25, 20.0).value_and_derivative(v)[0])
+    for v in np.linspace(-1.2, 0.0, 13):
+        assert _curve(v)[0] == force_velocity(float(v), 0.25, 20.0)[0]
     # The derivative is the curve's slope (central differences, away from v = 0 and v_max).
-    v = np.array([-0.7, -0.2, 0.01, 0.3, 2.0])
     h = 1e-7
-    numeric = (curve.value_and_derivative(v + h)[0] - curve.value_and_derivative(v - h)[0]) / (2 * h)
-    np.testing.assert_allclose(curve.value_and_derivative(v)[1], numeric, rtol=1e-6)
+    for v in (-0.7, -0.2, 0.01, 0.3, 2.0):
+        assert _curve(v)[1] == pytest.approx((_curve(v + h)[0] - _curve(v - h)[0]) / (2 * h), rel=1e-6)
 
 
-def test_saturating_force_velocity_refuses_a_maximum_at_or_below_isometric():
-    with pytest.raises(ValueError, match="eccentric force maximum"):
-        SaturatingForceVelocity(0.25, 5.0, 1.0)
+def test_a_maximum_at_or_below_isometric_is_refused(tmp_path):
+    from tests.conftest import CAT
+    from wfm_core.parameters import ParameterFileError, load_parameter_set
+    from wfm_core.safe_io import dump_yaml, load_yaml
+
+    doc = load_yaml(CAT)
+    doc["parameters"]["fv_eccentric_max"].update(value=1.0, bounds=[1.0, 2.0])
+    path = tmp_path / "flat.yaml"
+    path.write_text(dump_yaml(doc))
+    with pytest.raises(ParameterFileError, match=r"fv_eccentric_max.bounds: .* leaves the physical range \(1, inf\]"):
+        load_parameter_set(path)
 
 
 def test_an_unknown_ce_law_is_refused_naming_the_option(cat_params):
@@ -106,10 +115,10 @@ def test_passive_force_relaxes_by_its_fraction_with_its_time_constant(cat_params
     length = np.where(t < 0.5, ref, stretched)
     run = simulate(model, t, np.zeros_like(t), length)
     passive = run.outputs["passive_force"][:, 0]
-    elastic = model.passive_force(np.array([stretched]))[0]
+    elastic = passive_elastic(stretched, model.records[0])
     assert elastic > 0.1  # the stretch loads the passive element [N]
     k0 = int(0.5 / dt)
-    w_before = model.passive_force(np.array([ref]))[0]
+    w_before = passive_elastic(ref, model.records[0])
     for k in (k0, k0 + 500, k0 + 2000):
         w = elastic + (w_before - elastic) * np.exp(-(k - k0 + 1) * dt / tau)
         assert passive[k] == pytest.approx(elastic - g * w, rel=1e-9)

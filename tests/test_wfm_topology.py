@@ -11,6 +11,7 @@ import pytest
 from tests.harness import STIM_END, cached_protocol
 from wfm_core.driver import run_protocol
 from wfm_core.models import make_model
+from wfm_core.physics.wfm import literal_guess, titin_force
 
 OFFSET_MM = 10.0  # starts the stretch on the descending limb of the cat soleus
 
@@ -72,13 +73,18 @@ def test_bound_titin_outlasts_deactivation(cat_params):
     assert stretched["total_force"][k] > passive["total_force"][k] + stretched["titin_force"][k] * 0.5
 
 
+def _titin(model, bound, stretch):
+    return titin_force(bound, stretch, model.records[0], model.variant[0])[0]
+
+
 def _pin_imbalance(model, u, ce, bound, rest, length):
     """K_ss (L - l_ss - X_p) - (1 + rho) F(u), X_p = (u + rho X_ce) / (1 + rho): the
     literal pin's force balance (docs/wfm_derivation.md (F), (K))."""
-    p, r1 = model.p, 1.0 + model.rho
-    x_p = (u + model.rho * ce) / r1
-    titin = model._titin_force(bound, u - rest)[0]
-    return p["series_stiffness"] * (length - p["series_slack_length"] - x_p) - r1 * titin
+    p = model.p
+    rho = p["titin_radius_ratio"]
+    x_p = (u + rho * ce) / (1.0 + rho)
+    return p["series_stiffness"] * (length - p["series_slack_length"] - x_p) - (1.0 + rho) * _titin(model, bound,
+                                                                                                    u - rest)
 
 
 @pytest.mark.parametrize("kind", ["wfm-linear", "wfm-exp"])
@@ -87,13 +93,14 @@ def test_literal_first_guess_is_a_newton_step_on_the_pin_balance(cat_params, kin
     the CE held: for a linear titin spring one Newton step is exact, for the exponential
     one it removes nearly all of the imbalance (quadratic convergence)."""
     model = make_model(kind, cat_params, topology="literal")
+    rho = model.p["titin_radius_ratio"]
     rest, bound, ce = 0.030, 0.8, 0.0425
     u_old = rest + 2e-4  # stretched titin
-    balanced = model.p["series_slack_length"] + (u_old + model.rho * ce) / (1.0 + model.rho) + (
-        (1.0 + model.rho) * model._titin_force(bound, u_old - rest)[0] / model.p["series_stiffness"])
+    balanced = model.p["series_slack_length"] + (u_old + rho * ce) / (1.0 + rho) + (
+        (1.0 + rho) * _titin(model, bound, u_old - rest) / model.p["series_stiffness"])
     assert _pin_imbalance(model, u_old, ce, bound, rest, balanced) == pytest.approx(0.0, abs=1e-9)
     length = balanced + 30e-3 * 1e-3
-    guess = model._literal_guess(bound, rest, u_old, ce, length)
+    guess = literal_guess(bound, rest, u_old, ce, length, model.records[0], model.variant[0])
     before = abs(_pin_imbalance(model, u_old, ce, bound, rest, length))
     after = abs(_pin_imbalance(model, guess, ce, bound, rest, length))
     assert before > 0.1  # N: the guess has work to do

@@ -313,8 +313,8 @@ def cmd_bag_recover(args: argparse.Namespace) -> int:
 def cmd_compile(args: argparse.Namespace) -> int:
     import time
 
-    from wfm_core.kernels.jit import SOURCE_DIGEST, cache_root
-    from wfm_core.kernels.warm import compile_all
+    from wfm_core.models.warm import compile_all
+    from wfm_core.physics.jit import SOURCE_DIGEST, cache_root
 
     start = time.perf_counter()
     labels = compile_all()
@@ -448,7 +448,7 @@ def build_parser() -> argparse.ArgumentParser:
     br = sub.add_parser("bag-recover", help="make a bag whole after its recorder was killed")
     br.add_argument("bag", help="bag folder without metadata.yaml")
     br.set_defaults(func=cmd_bag_recover)
-    co = sub.add_parser("compile", help="compile every model's kernels into the on-disk cache (setup runs it)")
+    co = sub.add_parser("compile", help="compile every model's physics into the on-disk cache (setup runs it)")
     co.set_defaults(func=cmd_compile)
     return parser
 

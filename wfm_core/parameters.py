@@ -24,75 +24,14 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
+from wfm_core.physics import PARAMETER_SPECS
+from wfm_core.physics.declare import ParameterSpec
 from wfm_core.safe_io import InputFileError, describe, load_yaml, shown
 from wfm_core.units import SI_UNIT, UnitError, from_si, to_si
 
-
-@dataclass(frozen=True)
-class ParameterSpec:
-    """What the code knows of a parameter: its quantity and its physical limits (SI)."""
-
-    quantity: str
-    description: str
-    physical_min: float = 0.0
-    physical_max: float = math.inf
-    allow_equal_min: bool = False
-
-
-_S = ParameterSpec
-# Physical limits are generous envelopes (a parameter set narrows them with its own
-# bounds); they exist so that no file can ask for a negative mass or stiffness.
-SCHEMA: Mapping[str, ParameterSpec] = MappingProxyType({
-    # --- every model -----------------------------------------------------------------
-    "max_isometric_force": _S("force", "peak active isometric force of the muscle f_o"),
-    "optimal_fiber_length": _S("length", "fibre (CE) length at which active force peaks"),
-    "reference_length": _S("length", "musculotendon length at a protocol's zero length change"),
-    "activation_time_constant": _S("time", "first-order activation time constant"),
-    "deactivation_time_constant": _S("time", "first-order deactivation time constant"),
-    "active_fl_zero_short": _S("dimensionless", "norm. fibre length where active force reaches zero (short side)"),
-    "active_fl_shallow_start": _S("dimensionless", "norm. length where the steep ascending limb turns shallow"),
-    "active_fl_plateau_start": _S("dimensionless", "norm. length where the plateau starts"),
-    "active_fl_plateau_end": _S("dimensionless", "norm. length where the plateau ends"),
-    "active_fl_zero_long": _S("dimensionless", "norm. length where active force reaches zero (long side)"),
-    "active_fl_shallow_slope": _S("dimensionless", "slope of the shallow ascending limb (norm. force per norm. length)",
-                                  0.0, math.inf, True),
-    "passive_strain_at_one_norm_force": _S("dimensionless", "fibre strain at which passive force equals f_o"),
-    "passive_shape": _S("dimensionless", "exponential shape factor of the passive force-length curve"),
-    # --- force-velocity (hill, series-titin) -----------------------------------------
-    "max_contraction_velocity": _S("optimal_lengths_per_second", "maximum shortening velocity v_max"),
-    "fv_curvature": _S("dimensionless", "Hill's a/f_o, curvature of the shortening hyperbola"),
-    "fv_eccentric_slope": _S("dimensionless", "slope of the lengthening side (norm. force per norm. velocity)"),
-    "fv_eccentric_max": _S("dimensionless", "norm. force the lengthening side levels off at (WFM force_velocity CE)",
-                           1.0),
-    # --- tendon and pennation ---------------------------------------------------------
-    "tendon_slack_length": _S("length", "tendon length at which tendon force starts"),
-    "tendon_strain_at_one_norm_force": _S("dimensionless", "tendon strain at which tendon force equals f_o"),
-    "pennation_angle_at_optimal": _S("angle", "pennation angle at optimal fibre length", 0.0, 1.2, True),
-    "fiber_damping": _S("dimensionless", "parallel fibre damping, norm. force per norm. velocity"),
-    # --- winding filament model -------------------------------------------------------
-    "series_stiffness": _S("stiffness", "series spring K_ss"),
-    "series_slack_length": _S("length", "series spring slack length"),
-    "ce_damping": _S("damping", "viscous damper C_pd in parallel with the CE"),
-    "titin_exp_force_scale": _S("force", "c of the exponential titin spring c(exp(kx)-1)"),
-    "titin_exp_rate": _S("inverse_length", "k of the exponential titin spring c(exp(kx)-1)"),
-    "titin_linear_stiffness": _S("stiffness", "K_ts of the linear titin spring (Petak 2013)"),
-    "titin_radius_ratio": _S("dimensionless", "pulley radius ratio r_ts / r_ce"),
-    "titin_release_time_constant": _S("time", "time constant of titin unbinding after deactivation (WFM)"),
-    "passive_relaxation_fraction": _S("dimensionless", "fraction of the passive force that relaxes at constant "
-                                      "length (WFM; 0: elastic)", 0.0, 1.0, True),
-    "passive_relaxation_time_constant": _S("time", "time constant of passive stress relaxation (WFM)"),
-    # --- series-titin model -----------------------------------------------------------
-    "titin_slack_length": _S("length", "titin slack length l_s^N"),
-    "titin_strain_at_one_norm_force": _S("dimensionless", "titin strain at which titin force equals f_o"),
-    "titin_shape": _S("dimensionless", "exponential shape factor of the titin force-length curve f^K"),
-    "titin_damping": _S("time", "titin damping beta (norm. force per titin slack lengths per second)"),
-    "titin_damping_onset_strain": _S("dimensionless", "titin strain at the middle of the damping step f^D",
-                                     0.0, math.inf, True),
-    "titin_damping_step_width": _S("dimensionless", "titin strain over which f^D rises from 0 to 1"),
-    "myosin_mass": _S("mass", "mass m^M between myosin and the tendon"),
-    "titin_actin_mass": _S("mass", "mass m^N1 between titin and the neighbouring actin"),
-    "zline_contact_stiffness": _S("dimensionless", "Z-line contact stiffness, norm. force per norm. length squared"),
-})
+# Every parameter a file may give, declared once by the physics that reads it
+# (wfm_core.physics.declare.ParameterSpec: quantity, physical limits, description).
+SCHEMA: Mapping[str, ParameterSpec] = PARAMETER_SPECS
 
 
 class ParameterFileError(ValueError):

@@ -1,4 +1,5 @@
-"""The four muscle models behind one interface (`MuscleModel`), and a registry."""
+"""The four muscle models behind one interface (`MuscleModel`), and a registry. Their
+physics is wfm_core.physics."""
 
 from __future__ import annotations
 

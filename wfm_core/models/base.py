@@ -1,34 +1,36 @@
-"""The one interface every muscle model implements.
+"""The one interface every muscle model implements, over its physics module.
 
 A model is built from a validated `ParameterSet` and is otherwise stateless: the state
 lives in a numpy array of shape (n_states, N), so one call steps N muscles at once.
 
 Inputs per step (arrays of shape (N,) or scalars):
-  activation  commanded activation u in [0, 1] (dimensionless). Every model filters it
-              through first-order activation dynamics (`activation_dynamics_step`).
+  activation  commanded activation u in [0, 1] (dimensionless), filtered by every
+              model's first-order activation dynamics.
   length      musculotendon length L in m.
 Outputs (`outputs`): forces in N, arrays of shape (N,); `titin_force`, `ce_force` and
-`total_force` always, plus the model's elastic and damping parts (see OUTPUTS).
+`total_force` always, plus the model's elastic and damping parts (OUTPUT_DESCRIPTIONS).
 
-The real-time path is `step` (fixed dt, implicit, never returns NaN or inf for finite
-inputs and in-bounds parameters). The offline path is the same step at a finer dt
-(`wfm_core.driver.run_protocol(..., dt=...)`).
-
-Each model defines its step and outputs in numpy (`reference_step`, `reference_outputs`)
-and may provide a compiled path with the same results (`_compiled_path`, see
-wfm_core.kernels); `step` and `outputs` use the compiled path when there is one.
+Each model's physics is written once, in its module of wfm_core.physics: compiled
+scalar functions of one muscle, and thin loops over muscles that this class calls. The
+real-time path is `step` (fixed dt, implicit, never returns NaN or inf for finite
+inputs and in-bounds parameters); the offline path is the same step at a finer dt
+(`wfm_core.driver.run_protocol(..., dt=...)`); `derivatives` is the continuous model
+the step discretises, for the reference integration (wfm_core.reference).
 """
 
 from __future__ import annotations
 
-from abc import ABC, abstractmethod
+import os
 from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
+from types import ModuleType
 from typing import ClassVar
 
 import numpy as np
 
-from wfm_core.kernels import CompiledPath, kernels_enabled
 from wfm_core.parameters import ParameterSet
+from wfm_core.physics.declare import decay_factors, pack
+from wfm_core.physics.muscle import LENGTH_ENVELOPE
 
 # Every output is a force in newtons. Descriptions say which part of the model it is.
 OUTPUT_DESCRIPTIONS: Mapping[str, str] = {
@@ -43,30 +45,22 @@ OUTPUT_DESCRIPTIONS: Mapping[str, str] = {
     "series_force": "series elastic element / tendon force [N]",
 }
 
-# Input envelope: lengths outside [MIN, MAX] x reference length are clipped inside the
-# step so that finite but absurd inputs (1e300 m) cannot overflow. Users see this as
-# clamping in the ROS node's diagnostics; the core's protocol checks refuse them first.
-LENGTH_ENVELOPE = (0.05, 20.0)
+# A series run is split across the CPU cores (the loops release the GIL) only when
+# every thread gets at least this many muscles; below that, thread start-up dominates.
+MIN_MUSCLES_PER_THREAD = 32
 
 
-def activation_dynamics_step(a: np.ndarray, u: np.ndarray, dt: float,
-                             tau_act: float, tau_deact: float) -> np.ndarray:
-    """Exact step of da/dt = (u - a) / tau, tau = tau_act when rising, tau_deact when
-    falling (Zajac 1989 first-order form). Exact exponentials are stable for any dt."""
-    u = np.clip(u, 0.0, 1.0)
-    tau = np.where(u > a, tau_act, tau_deact)
-    return u + (a - u) * np.exp(-dt / tau)
-
-
-class MuscleModel(ABC):
-    """Interface: `initial_state`, `step`, `outputs`; vectorised over N muscles."""
+class MuscleModel:
+    """`initial_state`, `step`, `outputs`, `total_force_series`, vectorised over N
+    muscles; a subclass names its physics module and chooses its variant."""
 
     kind: ClassVar[str]
-    state_names: ClassVar[tuple[str, ...]]
-    output_names: ClassVar[tuple[str, ...]]
-    required_parameters: ClassVar[tuple[str, ...]]
+    physics: ClassVar[ModuleType]
 
-    def __init__(self, params: ParameterSet, overrides: Mapping[str, np.ndarray | float] | None = None):
+    def __init__(self, params: ParameterSet, overrides: Mapping[str, np.ndarray | float] | None = None,
+                 variant: tuple[int, ...] = ()):
+        self.variant = variant
+        self.required_parameters: tuple[str, ...] = self._required_parameters()
         params.require(self.required_parameters, context=f"model {self.kind!r}")
         self.params = params
         values: dict[str, np.ndarray | float] = {k: params.si(k) for k in self.required_parameters}
@@ -75,23 +69,31 @@ class MuscleModel(ABC):
                 raise KeyError(f"model {self.kind!r} has no parameter {key!r}")
             values[key] = np.asarray(value, dtype=float)
         self.p = values
-        self._build()
-        self._compiled = self._compiled_path() if kernels_enabled() else None
+        try:
+            derived = self.physics.derived(values, variant)
+        except ValueError as exc:
+            raise ValueError(f"{params.source_path}: {exc}") from None
+        self.records = pack(self.physics.LAYOUT, {**values, **derived})
+        self._decay_dt: float | None = None
+        self._decay: np.ndarray | None = None
 
-    @abstractmethod
-    def _build(self) -> None:
-        """Derive curves and constants from self.p."""
+    def _required_parameters(self) -> tuple[str, ...]:
+        """The parameters this variant reads, in the order fitting frees them."""
+        return tuple(spec.name for group in self.physics.PARAMETER_GROUPS for spec in group)
 
-    def activation_step(self, a_old: np.ndarray, activation: np.ndarray, dt: float) -> np.ndarray:
-        """The model's activation state after dt [s] of commanded `activation`."""
-        return activation_dynamics_step(a_old, np.asarray(activation, dtype=float), dt,
-                                        self.p["activation_time_constant"], self.p["deactivation_time_constant"])
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        return self.physics.STATES
 
-    def activation_rate(self, a: np.ndarray, activation: np.ndarray) -> np.ndarray:
-        """da/dt [1/s] of the same first-order dynamics (for `derivatives`)."""
-        u = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)
-        tau = np.where(u > a, self.p["activation_time_constant"], self.p["deactivation_time_constant"])
-        return (u - a) / tau
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        return self.physics.OUTPUTS
+
+    @property
+    def algebraic_states(self) -> tuple[str, ...]:
+        """Rows of the state fixed by the others and the inputs rather than integrated;
+        `consistent` recomputes them, `derivatives` returns 0 for them."""
+        return self.physics.ALGEBRAIC
 
     @property
     def n_states(self) -> int:
@@ -100,81 +102,91 @@ class MuscleModel(ABC):
     def state_index(self, name: str) -> int:
         return self.state_names.index(name)
 
-    def clip_length(self, length: np.ndarray) -> np.ndarray:
-        return np.clip(length, *self.length_envelope())
-
-    @abstractmethod
-    def rest_guess(self, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
-        """A cheap state near equilibrium, used to start `initial_state`."""
-
-    def step(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray, dt: float) -> np.ndarray:
-        """Advance every muscle by dt seconds; returns a new (n_states, N) array."""
-        if self._compiled is None:
-            return self.reference_step(state, activation, length, dt)
-        return self._compiled.step(state, activation, length, dt)
-
-    def outputs(self, state: np.ndarray, length: np.ndarray) -> dict[str, np.ndarray]:
-        """Forces [N] of the state at musculotendon length `length` [m]."""
-        if self._compiled is None:
-            return self.reference_outputs(state, length)
-        return dict(zip(self.output_names, self._compiled.outputs(state, length)))
-
-    def total_force_series(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
-                           dt: float) -> np.ndarray:
-        """Total force [N], shape (T, N), from `state` (the first sample's) through T - 1
-        steps of activation and length (T, N). Keeps no states: what fitting and sweeps
-        need, without the memory of all T states."""
-        if self._compiled is not None:
-            return self._compiled.total_force_series(state, activation, length, dt)
-        force = np.empty(np.shape(activation))
-        force[0] = self.outputs(state, length[0])["total_force"]
-        for k in range(1, force.shape[0]):
-            state = self.step(state, activation[k], length[k], dt)
-            force[k] = self.outputs(state, length[k])["total_force"]
-        return force
-
-    @property
-    def compiled(self) -> bool:
-        """Whether `step` and `outputs` run the compiled kernels."""
-        return self._compiled is not None
-
-    @abstractmethod
-    def reference_step(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
-                       dt: float) -> np.ndarray:
-        """`step` in numpy: the definition the compiled kernel is held to."""
-
-    @abstractmethod
-    def reference_outputs(self, state: np.ndarray, length: np.ndarray) -> dict[str, np.ndarray]:
-        """`outputs` in numpy, keyed by `output_names` in that order."""
-
-    def _compiled_path(self) -> CompiledPath | None:
-        """The model's compiled step and outputs, or None to use the reference path."""
-        return None
-
-    def _kernel_values(self, **derived) -> dict[str, np.ndarray | float]:
-        """The model's parameters plus what every kernel reads (length envelope) and the
-        model's own `derived` values, for `wfm_core.kernels.pack_parameters`."""
-        length_min, length_max = self.length_envelope()
-        return {**self.p, "length_min": length_min, "length_max": length_max,
-                "passive_denominator": np.expm1(self.p["passive_shape"]), **derived}
-
     def length_envelope(self) -> tuple[np.ndarray, np.ndarray]:
         """Lowest and highest musculotendon length [m] the step accepts (`clip_length`)."""
         ref = self.p["reference_length"]
         return LENGTH_ENVELOPE[0] * ref, LENGTH_ENVELOPE[1] * ref
 
-    # Rows of the state that are algebraic (fixed by the others and the inputs) rather
-    # than integrated; `consistent` recomputes them, `derivatives` returns 0 for them.
-    algebraic_states: ClassVar[tuple[str, ...]] = ()
+    def clip_length(self, length: np.ndarray) -> np.ndarray:
+        return np.clip(length, *self.length_envelope())
 
-    @abstractmethod
-    def derivatives(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
-        """The pure right-hand side d(state)/dt of the continuous model (SI per second),
-        for the offline reference integration with scipy (wfm_core.reference)."""
+    # ---- the compiled loops, fed contiguous float64 arrays ------------------------------
+    def _width(self, n: int) -> None:
+        width = self.records.shape[0]
+        if width > 1 and n != width:
+            raise ValueError(f"{n} muscles, but per-muscle parameters have {width} values")
 
-    def consistent(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
-        """`state` with its algebraic rows recomputed from the others."""
-        return state
+    def _decay_for(self, dt: float) -> np.ndarray:
+        if dt != self._decay_dt:
+            self._decay, self._decay_dt = decay_factors(self.records, self.physics.DECAYS, dt), dt
+        return self._decay
+
+    def step(self, state: np.ndarray, activation, length, dt: float) -> np.ndarray:
+        """Advance every muscle by dt seconds; returns a new (n_states, N) array."""
+        if not (type(state) is np.ndarray and state.dtype == np.float64 and state.flags.c_contiguous):
+            state = np.ascontiguousarray(state, dtype=float)
+        n = state.shape[1]
+        self._width(n)
+        out = np.empty_like(state)
+        dt = float(dt)
+        self.physics.step(state, _per_muscle(activation, n), _per_muscle(length, n), dt, self.records,
+                          self._decay_for(dt), self.variant, out)
+        return out
+
+    def outputs(self, state: np.ndarray, length) -> dict[str, np.ndarray]:
+        """Forces [N] of the state at musculotendon length `length` [m], keyed by
+        `output_names`; any leading shape of the state's muscle axes is kept."""
+        state = np.asarray(state, dtype=float)
+        if state.ndim == 2 and state.flags.c_contiguous:  # the real-time case: one row per state
+            n = state.shape[1]
+            self._width(n)
+            out = np.empty((len(self.output_names), n))
+            self.physics.outputs(state, _per_muscle(length, n), self.records, self.variant, out)
+            return dict(zip(self.output_names, out))
+        shape = state.shape[1:]
+        self._width(shape[-1] if shape else 1)
+        flat = np.ascontiguousarray(state.reshape(state.shape[0], -1))
+        lengths = np.ascontiguousarray(np.broadcast_to(np.asarray(length, dtype=float), shape).reshape(-1))
+        out = np.empty((len(self.output_names), flat.shape[1]))
+        self.physics.outputs(flat, lengths, self.records, self.variant, out)
+        return dict(zip(self.output_names, out.reshape((len(self.output_names), *shape))))
+
+    def total_force_series(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                           dt: float) -> np.ndarray:
+        """Total force [N], shape (T, N), from `state` (the first sample's) through T - 1
+        steps of activation and length (T, N). Keeps no states: what fitting and sweeps
+        need, without the memory of all T states. The muscles are shared out among the
+        CPU cores."""
+        state = np.ascontiguousarray(state, dtype=float)
+        activation = np.ascontiguousarray(activation, dtype=float)
+        length = np.ascontiguousarray(length, dtype=float)
+        n = state.shape[1]
+        self._width(n)
+        dt = float(dt)
+        decay = self._decay_for(dt)
+        force = np.empty(activation.shape)
+        threads = max(1, min(_threads(), n // MIN_MUSCLES_PER_THREAD))
+        bounds = np.linspace(0, n, threads + 1).round().astype(int)
+
+        def run(lo: int, hi: int) -> None:
+            # Column views, not copies: a copy would be made while holding the GIL.
+            shared = self.records.shape[0] == 1
+            records = self.records if shared else self.records[lo:hi]
+            self.physics.run(np.ascontiguousarray(state[:, lo:hi]), activation[:, lo:hi], length[:, lo:hi], dt,
+                             records, decay if shared else decay[lo:hi], self.variant, force[:, lo:hi])
+
+        if threads == 1:
+            run(0, n)
+        else:
+            with ThreadPoolExecutor(threads) as pool:
+                list(pool.map(run, bounds[:-1], bounds[1:]))
+        return force
+
+    def rest_guess(self, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
+        """A cheap state near equilibrium, used to start `initial_state`."""
+        n = np.shape(length)[0]
+        return self._each_muscle(lambda i, a, length, q: self.physics.rest_one(a, length, q, self.variant),
+                                 n, activation, length)
 
     def initial_state(self, activation: np.ndarray | float, length: np.ndarray | float,
                       n: int | None = None) -> np.ndarray:
@@ -194,3 +206,41 @@ class MuscleModel(ABC):
         for dt in np.geomspace(1e-4, 1e2, 60):
             state = self.step(state, a, length, float(dt))
         return state
+
+    # ---- the continuous model ---------------------------------------------------------
+    def consistent(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
+        """`state` with its algebraic rows recomputed from the others."""
+        return self._each_muscle(lambda i, a, length, q: self.physics.consistent_one(
+            tuple(state[:, i]), a, length, q, self.variant), state.shape[1], activation, length)
+
+    def derivatives(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
+        """The right-hand side d(state)/dt of the continuous model (SI per second), for
+        the offline reference integration with scipy (wfm_core.reference)."""
+        return self._each_muscle(lambda i, a, length, q: self.physics.rates_one(
+            tuple(state[:, i]), a, length, q, self.variant), state.shape[1], activation, length)
+
+    def _each_muscle(self, one, n: int, activation, length) -> np.ndarray:
+        """(n_states, n): one(i, activation_i, length_i, record_i) for each muscle, called
+        from Python (a few microseconds each: for what is not in the real-time loop)."""
+        self._width(n)
+        activation, length = _per_muscle(activation, n), _per_muscle(length, n)
+        out = np.empty((self.n_states, n))
+        shared = self.records.shape[0] == 1
+        for i in range(n):
+            out[:, i] = one(i, activation[i], length[i], self.records[0 if shared else i])
+        return out
+
+
+def _threads() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def _per_muscle(values, n: int) -> np.ndarray:
+    """values as a contiguous float64 (n,) array; the common case (already one) costs a
+    few attribute checks, where broadcasting would cost microseconds at every step."""
+    if type(values) is np.ndarray and values.shape == (n,) and values.dtype == np.float64 \
+            and values.flags.c_contiguous:
+        return values
+    if np.ndim(values) == 0:
+        return np.full(n, float(values))
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(values, dtype=float), (n,)))

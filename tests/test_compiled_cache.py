@@ -1,4 +1,4 @@
-"""The on-disk cache of compiled kernels never serves one model's code for another's.
+"""The on-disk cache of compiled physics never serves one model's code for another's.
 
 numba names a compiled function in machine code by its qualified name, its argument
 types and a per-process counter. Two functions made by one factory (closures) share
@@ -26,18 +26,18 @@ import pytest
 from numba.core.caching import NullCache
 from numba.core.registry import CPUDispatcher
 
-import wfm_core.kernels
-from wfm_core.kernels.warm import VARIANTS, variant_label
+import wfm_core.physics
+from wfm_core.models.warm import VARIANTS, variant_label
 
 WORKER = Path(__file__).with_name("cache_worker.py")
 LABELS = [variant_label(kind, options) for kind, options in VARIANTS]
 AGREEMENT_N = 1e-9
 
 
-def kernel_dispatchers():
-    """(where found, dispatcher) of every compiled function the kernel modules hold."""
+def compiled_functions():
+    """(where found, dispatcher) of every compiled function the physics modules hold."""
     seen = set()
-    for info in pkgutil.iter_modules(wfm_core.kernels.__path__, "wfm_core.kernels."):
+    for info in pkgutil.iter_modules(wfm_core.physics.__path__, "wfm_core.physics."):
         module = importlib.import_module(info.name)
         for attribute, value in vars(module).items():
             if isinstance(value, CPUDispatcher) and id(value) not in seen:
@@ -45,9 +45,9 @@ def kernel_dispatchers():
                 yield f"{module.__name__}.{attribute}", value
 
 
-def test_no_compiled_kernel_is_made_by_a_factory():
-    found = list(kernel_dispatchers())
-    assert len(found) > 30  # every kernel module was searched
+def test_no_compiled_function_is_made_by_a_factory():
+    found = list(compiled_functions())
+    assert len(found) > 60  # every physics module was searched
     for where, dispatcher in found:
         func = dispatcher.py_func
         assert func.__closure__ is None, f"{where} is a closure"
@@ -104,7 +104,7 @@ def test_every_variant_agrees_in_any_order_cold_and_warm(tmp_path):
 
 def test_caches_filled_by_separate_processes_and_merged(tmp_path):
     """The cache state that reproduced the fault on cc84b2e: one cache filled by a
-    wfm-exp process and then a series-titin process, Hill's kernels compiled in a
+    wfm-exp process and then a series-titin process, Hill's functions compiled in a
     process of its own elsewhere and copied in. Then both orders in one process."""
     merged, apart = tmp_path / "merged", tmp_path / "apart"
     wfm, series, hill = "wfm-exp force_velocity parallel", "series-titin", "hill"
@@ -132,7 +132,7 @@ def test_this_process_agrees_with_a_fresh_one(label, tmp_path):
         from cache_worker import forces
     finally:
         sys.path.pop(0)
-    from wfm_core.kernels.warm import variant_models
+    from wfm_core.models.warm import variant_models
 
     here = forces(dict(variant_models())[label])
     fresh = run_worker(tmp_path / "cache", [label], tmp_path / "fresh.json")

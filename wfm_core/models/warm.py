@@ -1,4 +1,4 @@
-"""Compile every kernel each model variant runs, so that it is in numba's on-disk cache
+"""Compile every function each model variant runs, so that it is in numba's on-disk cache
 before anything needs it: `wfm compile`, which scripts/setup.sh runs last. Without it
 the first `muscle_node` start or fit in a fresh clone waits several seconds for the
 compiler; with it, a process loads the compiled code.
@@ -6,7 +6,7 @@ compiler; with it, a process loads the compiled code.
 A variant is a model kind with the options that select a different code path (WFM:
 titin law, topology, CE law); one run of each through `initial_state`, `step`,
 `outputs` and `total_force_series` compiles every signature the library calls (the
-kernels take C-contiguous float64 arrays only, CompiledPath sees to it).
+loops take C-contiguous float64 arrays only, wfm_core.models.base sees to it).
 """
 
 from __future__ import annotations
@@ -51,11 +51,12 @@ def exercise(model, n: int = 2, steps: int = 5, dt: float = 1e-3) -> np.ndarray:
     activation = np.ones((steps, n))
     length = np.full((steps, n), ref)
     model.outputs(model.step(state, activation[0], length[0], dt), length[0])
+    model.derivatives(state, activation[0], length[0])
     return model.total_force_series(state, activation, length, dt)
 
 
 def compile_all(params_path: str | Path = DEFAULT_SET) -> list[str]:
-    """Compile (or load from the cache) every variant's kernels; returns the labels."""
+    """Compile (or load from the cache) every variant's functions; returns the labels."""
     labels = []
     for label, model in variant_models(params_path):
         exercise(model)

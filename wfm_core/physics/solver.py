@@ -1,7 +1,14 @@
-"""Scalar form of wfm_core.solvers.solve_increasing, compiled: one safeguarded Newton
-iteration (`newton_iteration`) that every residual's solve loop calls.
+"""The root finder of every implicit step: a safeguarded Newton iteration for a strictly
+increasing scalar residual.
 
-Each solve is a module-level function of its own, written out in the kernel module of
+Every model's implicit step is arranged so that, per muscle, it reduces to scalar
+equations g(x) = 0 with g strictly increasing in x and unbounded (a damping or inertia
+term adds c x with c > 0). Such an equation has exactly one root, a bracket around it
+can always be found by expansion, and Newton's method safeguarded by bisection inside
+the bracket converges from any start. That is what keeps the fixed-step stepper from
+blowing up: no step returns NaN or inf for finite inputs.
+
+Each solve is a module-level function of its own, written out in the physics module of
 its residual:
 
     @jit
@@ -21,17 +28,33 @@ same argument types were compiled in different processes and cached, the counter
 coincide: loaded together, the process links both calls to whichever was loaded first,
 and one model runs another's code (a wrong force or a SolverError, never a crash).
 Passing the residual as an argument would instead defeat the on-disk cache. So no
-compiled function in wfm_core.kernels is made by a factory (tests/test_kernel_cache.py).
+compiled function in wfm_core.physics is made by a factory (tests/core/test_compiled_cache.py).
 """
 
 from __future__ import annotations
 
 import math
 
-from wfm_core.kernels.jit import jit
-from wfm_core.solvers import MAX_ITERATIONS, SolverError
+from wfm_core.physics.jit import jit
 
-__all__ = ["MAX_ITERATIONS", "newton_iteration", "unbracketed"]
+__all__ = ["MAX_ITERATIONS", "STEP_XTOL", "SolverError", "newton_iteration", "unbracketed"]
+
+# Newton iterations plus bracket expansions per solve: a fourfold expansion from a 1e-3
+# relative step spans any physical range in well under 40, and bisection then halves a
+# bracket to 1e-12 of its width in another 40.
+MAX_ITERATIONS = 120
+
+# The per-step solves' tolerance, relative to the model's length scale (l_opt). The solver
+# returns the iterate with its last Newton correction applied, so where Newton converges
+# (quadratically) the returned root is far closer than this; at f_V's kink at zero
+# velocity, where Newton may fall back on bisection, the error is at most this: 1e-9
+# l_opt is 4e-11 m on the cat soleus, 4e-7 N through its series spring. A tighter
+# tolerance costs an evaluation per step and buys nothing measurable.
+STEP_XTOL = 1e-9
+
+
+class SolverError(RuntimeError):
+    """The bracket could not be found (the residual was not increasing and unbounded)."""
 
 
 @jit

@@ -1,16 +1,16 @@
-"""The one set of numba options every kernel is compiled with, and where the compiled
-code is cached.
+"""The one set of numba options every physics function is compiled with, and where the
+compiled code is cached.
 
 cache: compiled code is kept on disk, so a node process starts in well under a second
 after the first run. error_model="numpy": a division by zero gives inf/NaN as in numpy
-(the solver's safeguards rely on that) instead of raising. No fastmath: kernels must
-round like their numpy references (with `arcp` and `contract` the series-titin kernel
-left its 1e-9 agreement with the reference; tests/test_kernels.py).
+(the solver's safeguards rely on that) instead of raising. No fastmath: every result
+must be the same bits whatever the build (NUMBA_DISABLE_JIT=1 included), and
+reassociated or contracted arithmetic is not.
 
 numba invalidates a cached function when its own source file changes, not when a
-function it calls, in another file, does: after an edit to kernels/curves.py the kernels
-in kernels/wfm.py would keep running the old curves. So the kernels' cache lives in a
-directory named by a digest of every source they are compiled from (KernelCacheLocator):
+function it calls, in another file, does: after an edit to physics/curves.py the
+functions in physics/wfm.py would keep running the old curves. So the cache lives in a
+directory named by a digest of every source they are compiled from (PhysicsCacheLocator):
 any edit starts a fresh cache. Root: $NUMBA_CACHE_DIR if set, else $XDG_CACHE_HOME or
 ~/.cache, under wfm/numba/; if that is not writable, numba's own locations are used.
 """
@@ -24,10 +24,9 @@ from pathlib import Path
 from numba import njit
 from numba.core.caching import CacheImpl, UserProvidedCacheLocator
 
-KERNEL_DIR = Path(__file__).resolve().parent
-# Everything the compiled code is built from: the kernels and the two core modules whose
-# constants and exception they compile in.
-KERNEL_SOURCES = (*sorted(KERNEL_DIR.glob("*.py")), KERNEL_DIR.parent / "curves.py", KERNEL_DIR.parent / "solvers.py")
+PHYSICS_DIR = Path(__file__).resolve().parent
+# Everything the compiled code is built from: the physics package, nothing outside it.
+PHYSICS_SOURCES = tuple(sorted(PHYSICS_DIR.glob("*.py")))
 
 
 def source_digest(paths) -> str:
@@ -44,11 +43,11 @@ def cache_root() -> Path:
     return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "wfm" / "numba"
 
 
-SOURCE_DIGEST = source_digest(KERNEL_SOURCES)
+SOURCE_DIGEST = source_digest(PHYSICS_SOURCES)
 
 
-class KernelCacheLocator(UserProvidedCacheLocator):
-    """numba's cache location for functions defined in wfm_core/kernels only:
+class PhysicsCacheLocator(UserProvidedCacheLocator):
+    """numba's cache location for functions defined in wfm_core/physics only:
     cache_root()/SOURCE_DIGEST/... (other numba code in the process is untouched)."""
 
     def __init__(self, py_func, py_file):
@@ -58,14 +57,14 @@ class KernelCacheLocator(UserProvidedCacheLocator):
 
     @classmethod
     def from_function(cls, py_func, py_file):
-        if Path(py_file).resolve().parent != KERNEL_DIR:
+        if Path(py_file).resolve().parent != PHYSICS_DIR:
             return None
         # The source-file mixin's from_function: None unless the file exists and the
         # cache directory can be created and written (then numba tries its own).
         return super(UserProvidedCacheLocator, cls).from_function(py_func, py_file)
 
 
-if KernelCacheLocator not in CacheImpl._locator_classes:
-    CacheImpl._locator_classes.insert(0, KernelCacheLocator)
+if PhysicsCacheLocator not in CacheImpl._locator_classes:
+    CacheImpl._locator_classes.insert(0, PhysicsCacheLocator)
 
 jit = njit(cache=True, error_model="numpy", nogil=True)

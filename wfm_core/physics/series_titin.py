@@ -1,0 +1,339 @@
+"""Series-titin model ("A continuous and differentiable mechanical model of muscle force
+and impedance").
+
+Topology along the fibre, from the Z-line (origin) outwards:
+    Z-line --[titin: spring-damper, eq. 1]-- m^N1 --[cross-bridges, eq. 2]-- m^M --[tendon]-- L
+with the extracellular matrix (ECM) in parallel with the whole fibre, pennation at
+constant thickness, and first-order activation dynamics.
+
+State: fibre length x_M (Z-line to m^M), its velocity v_M, titin length x_N (Z-line to
+m^N1), its velocity v_N, activation a.
+
+    f^N  = f_o (f^K(e_N) + f^D(e_N) beta v_N / l_s^N),  e_N = x_N / l_s^N - 1       (1)
+    f^CE = f_o a f^L(l_eq / l_o) f^V((v_M - v_N) / (v_max l_o))                      (2)
+    m^M  dv_M/dt = f^T cos(alpha) - f^CE - f^ECM + f^Z                               (3)
+    m^N1 dv_N/dt = f^CE - f^N                                                        (4)
+
+The active-force surface f^L(l^N1, l^M) counts the cross-bridge sites available given
+the actin-myosin overlap. Actin moves with m^N1 rather than with the Z-line, so the
+overlap is that of a sarcomere of equivalent length l_eq = x_M - (x_N - l_s^N): the
+fibre length less titin's stretch. f^Z is the Z-line contact force that appears when
+myosin reaches the Z-line (fibre shorter than active_fl_zero_short l_o):
+f^Z = f_o k_Z max(0, l_z - x_M / l_o)^2. Titin is a filament, so (1) is floored at 0.
+In eq. 4 the paper's f^N2 (titin of the neighbouring half-sarcomere) is absorbed by the
+symmetry assumption of its Fig. 2C; this model scales one half-sarcomere to the fibre.
+
+Implicit step: backward Euler on (x, v) for both masses, cos(alpha) and the falling
+part of f^L's slope lagged (`rising_part_implicit`), so f^CE increases with sliding.
+Eq. 4 is strictly increasing in v_N and decreasing in v_M, so v_N*(v_M) is unique; eq.
+3 along that curve is strictly increasing in v_M: the pair's Jacobian [[A, -c], [-c,
+B]] is an M-matrix (A, B > c >= 0). The step takes Newton's method on the pair from the
+old velocities and, should it not converge within NEWTON_2D_ITERATIONS, the two nested
+scalar monotone solves, which cannot diverge. The root is unique, so both routes end
+within the solver tolerance of the same point.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from wfm_core.physics import muscle, musculotendon
+from wfm_core.physics.curves import (
+    clip,
+    exponential_force_length,
+    first_order_step,
+    force_velocity,
+    rising_part_implicit,
+    smooth_step,
+)
+from wfm_core.physics.declare import Derived, ParameterSpec, layout, next_record
+from wfm_core.physics.jit import jit
+from wfm_core.physics.muscle import activation_rate, active_force_length, clip_length, passive_force_length
+from wfm_core.physics.musculotendon import cos_pennation, fibre_length_at_slack_tendon, tendon_force
+from wfm_core.physics.solver import MAX_ITERATIONS, newton_iteration, unbracketed
+
+_S = ParameterSpec
+TITIN = (
+    _S("titin_slack_length", "length", "titin slack length l_s^N"),
+    _S("titin_strain_at_one_norm_force", "dimensionless", "titin strain at which titin force equals f_o"),
+    _S("titin_shape", "dimensionless", "exponential shape factor of the titin force-length curve f^K"),
+    _S("titin_damping", "time", "titin damping beta (norm. force per titin slack lengths per second)"),
+    _S("titin_damping_onset_strain", "dimensionless", "titin strain at the middle of the damping step f^D",
+       0.0, math.inf, True),
+    _S("titin_damping_step_width", "dimensionless", "titin strain over which f^D rises from 0 to 1"),
+    _S("myosin_mass", "mass", "mass m^M between myosin and the tendon"),
+    _S("titin_actin_mass", "mass", "mass m^N1 between titin and the neighbouring actin"),
+    _S("zline_contact_stiffness", "dimensionless", "Z-line contact stiffness, norm. force per norm. length squared"),
+)
+PARAMETER_GROUPS = (muscle.MUSCLE, muscle.FORCE_VELOCITY, musculotendon.TENDON, TITIN)
+DERIVED = (*muscle.DERIVED, *musculotendon.DERIVED,
+           Derived("velocity_scale", "v_max l_opt [m/s], the velocity that normalises f^V"),
+           Derived("titin_denominator", "expm1(titin_shape) [1], f^K's normalisation"),
+           Derived("zline_length", "normalised fibre length l_z at which myosin meets the Z-line [1] "
+                   "(active_fl_zero_short)"))
+LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
+DECAYS = muscle.ACTIVATION_TIME_CONSTANTS
+
+STATES = ("activation", "fiber_length", "fiber_velocity", "titin_length", "titin_velocity")
+ALGEBRAIC = ()
+OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
+           "ce_force_active", "ce_force_damping", "passive_force", "series_force")
+NEWTON_2D_ITERATIONS = 12
+# The velocity solves' tolerance, relative to v_max l_opt.
+VELOCITY_XTOL = 1e-12
+
+
+def derived(p: Mapping[str, float | np.ndarray], variant: tuple = ()) -> dict[str, float | np.ndarray]:
+    return {**muscle.derived(p), **musculotendon.derived(p),
+            "velocity_scale": p["max_contraction_velocity"] * p["optimal_fiber_length"],
+            "titin_denominator": np.expm1(p["titin_shape"]), "zline_length": p["active_fl_zero_short"]}
+
+
+# ---- elements ------------------------------------------------------------------------
+@jit
+def titin(x_n, v_n, q):
+    """Titin force [N] (eq. 1): elastic, damping, total, and d(total)/dx, d(total)/dv."""
+    f_max, slack, damping = q["max_isometric_force"], q["titin_slack_length"], q["titin_damping"]
+    strain = x_n / slack - 1.0
+    fk, dfk = exponential_force_length(strain, q["titin_strain_at_one_norm_force"], q["titin_shape"],
+                                       q["titin_denominator"])
+    fd, dfd = smooth_step(strain, q["titin_damping_onset_strain"], q["titin_damping_step_width"])
+    beta_v = damping * v_n / slack
+    elastic = f_max * fk
+    raw = elastic + f_max * fd * beta_v
+    if raw > 0.0:
+        return elastic, raw - elastic, raw, f_max * (dfk + dfd * beta_v) / slack, f_max * fd * damping / slack
+    return elastic, -elastic, 0.0, 0.0, 0.0
+
+
+@jit
+def fibre_parallel(x_m, q):
+    """ECM force, Z-line contact force [N], and d(ECM - contact)/dx_M."""
+    f_max, l_opt = q["max_isometric_force"], q["optimal_fiber_length"]
+    ecm, decm = passive_force_length(x_m / l_opt - 1.0, q)
+    gap = max(q["zline_length"] - x_m / l_opt, 0.0)
+    k_z = q["zline_contact_stiffness"]
+    zline = f_max * k_z * gap * gap
+    d_zline = -2.0 * f_max * k_z * gap / l_opt
+    return f_max * ecm, zline, f_max * decm / l_opt - d_zline
+
+
+@jit
+def _cross_bridges(v_m, v_n, q, fl_old, dfl_old, a_f, dt):
+    """f^CE [N] (eq. 2) in the step and its derivative with the sliding velocity v_m - v_n."""
+    l_opt, vs = q["optimal_fiber_length"], q["velocity_scale"]
+    sliding = v_m - v_n
+    fl, dfl = rising_part_implicit(fl_old, dfl_old, dt * sliding / l_opt)
+    fv, dfv = force_velocity(sliding / vs, q["fv_curvature"], q["fv_eccentric_slope"])
+    return a_f * fl * fv, a_f * (dfl * dt / l_opt * fv + fl * dfv / vs)
+
+
+# ---- the implicit step ---------------------------------------------------------------
+@jit
+def _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old):
+    """Eq. 4's residual, its derivative with v_n, f^CE and d(f^CE)/d(sliding)."""
+    f_ce, c_ce = _cross_bridges(v_m, v_n, q, fl_old, dfl_old, a_f, dt)
+    _, _, force, d_dx, d_dv = titin(xn_old + dt * v_n, v_n, q)
+    m_n_dt = q["titin_actin_mass"] / dt
+    return m_n_dt * (v_n - vn_old) - f_ce + force, m_n_dt + c_ce + dt * d_dx + d_dv, f_ce, c_ce
+
+
+@jit
+def _titin_residual(v_n, args):
+    v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old = args
+    g, dg, _, _ = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+    return g, dg
+
+
+@jit
+def _solve_titin(args, guess, step, xtol):
+    """The root of _titin_residual (solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _titin_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def _titin_velocity(v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old):
+    """v_N solving eq. 4 at myosin velocity v_m."""
+    vs = q["velocity_scale"]
+    return _solve_titin((v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old), vn_old, vs, VELOCITY_XTOL * vs)
+
+
+@jit
+def _myosin_residual(v_m, args):
+    """Eq. 3 along v_N*(v_m), with its total derivative."""
+    q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length = args
+    v_n = _titin_velocity(v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+    _, g2_dvn, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+    x_m = xm_old + dt * v_m
+    force, d_tendon = tendon_force(length, x_m, q)
+    ecm, zline, d_par = fibre_parallel(x_m, q)
+    m_m_dt = q["myosin_mass"] / dt
+    g = m_m_dt * (v_m - vm_old) - force * cos_a + f_ce + ecm - zline
+    return g, m_m_dt - dt * d_tendon * cos_a + c_ce + dt * d_par - c_ce * c_ce / g2_dvn
+
+
+@jit
+def _solve_myosin(args, guess, step, xtol):
+    """The root of _myosin_residual (solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _myosin_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def _newton_2d(q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length):
+    """(v_M, v_N, converged) by Newton's method on eqs. (3) and (4) from the old velocities."""
+    xtol = VELOCITY_XTOL * q["velocity_scale"]
+    v_m, v_n = vm_old, vn_old
+    m_m_dt = q["myosin_mass"] / dt
+    for _ in range(NEWTON_2D_ITERATIONS):
+        g2, b, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+        x_m = xm_old + dt * v_m
+        force, d_tendon = tendon_force(length, x_m, q)
+        ecm, zline, d_par = fibre_parallel(x_m, q)
+        g1 = m_m_dt * (v_m - vm_old) - force * cos_a + f_ce + ecm - zline
+        a = m_m_dt - dt * d_tendon * cos_a + c_ce + dt * d_par
+        det = a * b - c_ce * c_ce
+        if not (det > 0.0 and math.isfinite(det)):
+            return v_m, v_n, False
+        d_m = -(b * g1 + c_ce * g2) / det
+        d_n = -(c_ce * g1 + a * g2) / det
+        if abs(d_m) <= xtol and abs(d_n) <= xtol:
+            return v_m, v_n, True
+        v_m += d_m
+        v_n += d_n
+    return v_m, v_n, False
+
+
+@jit
+def step_one(s, activation, length, dt, q, decay, variant):
+    """One muscle's state after dt [s] (STATES); decay holds exp(-dt / tau) of DECAYS."""
+    length = clip_length(length, q)
+    a_old, xm_old, vm_old, xn_old, vn_old = s[0], s[1], s[2], s[3], s[4]
+    a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
+                         decay["deactivation_time_constant"])
+    l_eq = xm_old - (xn_old - q["titin_slack_length"])
+    fl_old, dfl_old = active_force_length(l_eq / q["optimal_fiber_length"], q)
+    a_f = a * q["max_isometric_force"]
+    cos_a = cos_pennation(xm_old, q)
+    v_m, v_n, converged = _newton_2d(q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length)
+    if not converged:
+        vs = q["velocity_scale"]
+        args = (q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length)
+        v_m = _solve_myosin(args, vm_old, vs, VELOCITY_XTOL * vs)
+        v_n = _titin_velocity(v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+    return a, xm_old + dt * v_m, v_m, xn_old + dt * v_n, v_n
+
+
+# ---- forces ----------------------------------------------------------------------------
+@jit
+def outputs_one(s, length, q, variant):
+    """OUTPUTS [N] of one muscle in state s at musculotendon length `length` [m]."""
+    length = clip_length(length, q)
+    a, x_m, v_m, x_n, v_n = s[0], s[1], s[2], s[3], s[4]
+    l_eq = x_m - (x_n - q["titin_slack_length"])
+    active = a * q["max_isometric_force"] * active_force_length(l_eq / q["optimal_fiber_length"], q)[0]
+    ce = active * force_velocity((v_m - v_n) / q["velocity_scale"], q["fv_curvature"], q["fv_eccentric_slope"])[0]
+    elastic, damping, force, _, _ = titin(x_n, v_n, q)
+    ecm = fibre_parallel(x_m, q)[0]
+    tendon = tendon_force(length, x_m, q)[0]
+    return tendon, force, elastic, damping, ce, active, ce - active, ecm, tendon
+
+
+@jit
+def total_force_one(s, length, q, variant):
+    """The tendon force [N] at the state's fibre length."""
+    return tendon_force(clip_length(length, q), s[1], q)[0]
+
+
+@jit
+def rest_one(a, length, q, variant):
+    """A cheap state near equilibrium: the fibre at a slack tendon, titin slack, at rest."""
+    return a, fibre_length_at_slack_tendon(clip_length(length, q), q), 0.0, q["titin_slack_length"], 0.0
+
+
+# ---- the continuous model, for the reference integration (wfm_core.reference) --------
+@jit
+def consistent_one(s, activation, length, q, variant):
+    """Every row is integrated: the state as it is."""
+    return s[0], s[1], s[2], s[3], s[4]
+
+
+@jit
+def rates_one(s, activation, length, q, variant):
+    """Eqs. (3) and (4) with the activation dynamics."""
+    length = clip_length(length, q)
+    a, x_m, v_m, x_n, v_n = s[0], s[1], s[2], s[3], s[4]
+    l_eq = x_m - (x_n - q["titin_slack_length"])
+    f_ce = a * q["max_isometric_force"] * active_force_length(l_eq / q["optimal_fiber_length"], q)[0] * \
+        force_velocity((v_m - v_n) / q["velocity_scale"], q["fv_curvature"], q["fv_eccentric_slope"])[0]
+    force = titin(x_n, v_n, q)[2]
+    ecm, zline, _ = fibre_parallel(x_m, q)
+    tendon = tendon_force(length, x_m, q)[0]
+    dv_m = (tendon * cos_pennation(x_m, q) - f_ce - ecm + zline) / q["myosin_mass"]
+    dv_n = (f_ce - force) / q["titin_actin_mass"]
+    return activation_rate(a, activation, q), v_m, dv_m, v_n, dv_n
+
+
+# ---- over muscles: records repeat every m muscles (declare.next_record) -------------
+@jit
+def _column(state, i):
+    """Muscle i's state as a tuple (faster to pass than a column view)."""
+    return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i]
+
+
+@jit
+def step(state, activation, length, dt, p, decay, variant, out):
+    m = p.shape[0]
+    row = m - 1
+    for i in range(state.shape[1]):
+        row = next_record(row, m)
+        new = step_one(_column(state, i), activation[i], length[i], dt, p[row], decay[row], variant)
+        for k in range(len(new)):
+            out[k, i] = new[k]
+
+
+@jit
+def outputs(state, length, p, variant, out):
+    m = p.shape[0]
+    row = m - 1
+    for i in range(state.shape[1]):
+        row = next_record(row, m)
+        forces = outputs_one(_column(state, i), length[i], p[row], variant)
+        for k in range(len(forces)):
+            out[k, i] = forces[k]
+
+
+@jit
+def total_force(state, length, p, variant, out):
+    m = p.shape[0]
+    row = m - 1
+    for i in range(state.shape[1]):
+        row = next_record(row, m)
+        out[i] = total_force_one(_column(state, i), length[i], p[row], variant)
+
+
+@jit
+def run(state, activation, length, dt, p, decay, variant, force):
+    """Total force [N] into force (T, N) of T - 1 steps from `state` through activation
+    and length (T, N)."""
+    current = state.copy()
+    following = np.empty_like(state)
+    total_force(current, length[0], p, variant, force[0])
+    for k in range(1, activation.shape[0]):
+        step(current, activation[k], length[k], dt, p, decay, variant, following)
+        current, following = following, current
+        total_force(current, length[k], p, variant, force[k])

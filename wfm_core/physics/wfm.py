@@ -1,0 +1,493 @@
+"""Winding filament model (WFM), with an exponential (LeMoyne et al. 2014) or linear
+(Petak et al. 2013) titin spring, in two topologies: `literal` and `parallel`.
+
+The full derivation is in docs/wfm_derivation.md (what the paper states and what we
+added, marked so); the short form:
+
+Elements (LeMoyne 2014, Fig. 2): a contractile element (CE) in parallel with a viscous
+damper C_pd pulls on a geared pulley at radius r_ce; the titin spring pulls on the
+pulley at radius r_ts; the pulley's pin centre X_p is joined by a series spring K_ss to
+the muscle end X_m = L. Positions are measured from the fixed muscle origin; rho =
+r_ts / r_ce. CE and titin strands leave the pulley on opposite sides, so a rotation
+theta gives X_ce = X_p - r_ce theta and X_ts = X_p + r_ts theta, that is
+
+    X_ts = (1 + rho) X_p - rho X_ce.                                   (kinematics)
+
+Titin engages at activation (winding filament hypothesis: Ca2+ makes titin's N2A region
+bind the thin filament). A bound fraction b follows activation (target 1 above
+TITIN_BINDING_ACTIVATION, 0 at rest) with TITIN_BINDING_TIME_CONSTANT as it rises and
+titin_release_time_constant as it falls; titin's force is b F_ts(x). Unbound titin
+carries no force. X_b is the mean rest coordinate of the bound titin: titin binds
+unstretched, so binding moves X_b towards the current coordinate by the newly bound
+share, dX_b/dt = max(db/dt, 0) / b (X - X_b), and release leaves it where it is (the
+strands that stay bound keep their stretch). With nothing bound X_b follows X. So
+titin bound at activation keeps the rest length it had then, through the whole hold
+and after deactivation until it lets go.
+
+literal  (massless pulley, everything as drawn). Torque balance F_ts r_ts = F_path r_ce
+         and force balance on the pin K_ss (L - X_p - l_ss) = F_path + F_ts give
+           C_pd dX_ce/dt = rho F_ts(X_ts - X_b) - a F_ce,max f_L(X_ce / l_opt)
+           total force   = (1 + rho) F_ts + F_pe(L).
+         Titin force is tied to the CE force, so total = F_CE (1 + 1/rho): after a
+         stretch on the descending limb the CE settles longer than in the isometric
+         reference and the model shows force depression, not enhancement
+         (tests/core/models/test_wfm_topology.py demonstrates it).
+parallel (the variant the hypothesis implies). Cross-bridges hold the pulley's rotation
+         to the CE's sliding, so titin's torque is carried by the thin filament and its
+         force reaches the pin in parallel with the CE path. Titin is wound by
+         rho * (X_ce - X_b); X_p = X_ce:
+           C_pd dX_ce/dt = K_ss (L - X_ce - l_ss) - a F_max f_L(X_ce/l_opt) - F_ts(rho (X_ce - X_b))
+           total force   = K_ss (L - X_ce - l_ss) + F_pe(L).
+
+Contractile element law (options.wfm_ce_law; the paper gives the CE no force law):
+damper          the CE's force is a F_max f_L(X_ce / l_opt); all velocity dependence is
+                the damper C_pd (LeMoyne 2014 as drawn; the default).
+force_velocity  a F_max f_L f_V(v), v = dX_ce/dt / (v_max l_opt), f_V Hill's hyperbola
+                when shortening and a saturating hyperbola when lengthening
+                (curves.saturating_force_velocity), with C_pd still in parallel.
+
+F_pe is a passive parallel element on the fibre length L - l_ss (the paper has none;
+passive muscle bears force, so every model here has one). Passive muscle relaxes under
+a held stretch (Herzog & Leonard 2002's passive trials lose 12-14 % of their force
+within 5 s, `wfm tables`), so F_pe is quasi-linear viscoelastic with one relaxation
+term: force F_pe(L) - g w, dw/dt = (F_pe(L) - w) / tau_r, g =
+passive_relaxation_fraction (0 makes it elastic), tau_r =
+passive_relaxation_time_constant; at constant length it relaxes to (1 - g) F_pe(L).
+F_ce,max is chosen so that the peak active isometric force of the muscle equals
+max_isometric_force: F_max rho / (1 + rho) in `literal`, F_max in `parallel`.
+
+Implicit step: backward Euler with the falling part of f_L's slope lagged one step
+(`rising_part_implicit`), which turns each step into one strictly increasing scalar
+equation per muscle (in titin length for `literal`, in CE length for `parallel`),
+solved by the safeguarded Newton iteration (physics.solver): f_V rises with velocity,
+so f_L f_V still rises with the unknown. Binding, release, the rest coordinate and the
+passive relaxation take exact exponential or explicit steps before the solve.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from wfm_core.physics import muscle
+from wfm_core.physics.curves import (
+    clip,
+    exponential_titin,
+    first_order_step,
+    linear_titin,
+    rising_part_implicit,
+    saturating_force_velocity,
+)
+from wfm_core.physics.declare import Derived, ParameterSpec, layout, next_record
+from wfm_core.physics.jit import jit
+from wfm_core.physics.muscle import activation_rate, active_force_length, clip_length, passive_force_length
+from wfm_core.physics.solver import MAX_ITERATIONS, STEP_XTOL, newton_iteration, unbracketed
+
+_S = ParameterSpec
+STRUCTURE = (
+    _S("series_stiffness", "stiffness", "series spring K_ss"),
+    _S("series_slack_length", "length", "series spring slack length"),
+    _S("ce_damping", "damping", "viscous damper C_pd in parallel with the CE"),
+    _S("titin_radius_ratio", "dimensionless", "pulley radius ratio r_ts / r_ce"),
+    _S("titin_release_time_constant", "time", "time constant of titin unbinding after deactivation (WFM)"),
+    _S("passive_relaxation_fraction", "dimensionless", "fraction of the passive force that relaxes at constant "
+       "length (WFM; 0: elastic)", 0.0, 1.0, True),
+    _S("passive_relaxation_time_constant", "time", "time constant of passive stress relaxation (WFM)"),
+)
+EXPONENTIAL_SPRING = (
+    _S("titin_exp_force_scale", "force", "c of the exponential titin spring c(exp(kx)-1)"),
+    _S("titin_exp_rate", "inverse_length", "k of the exponential titin spring c(exp(kx)-1)"),
+)
+LINEAR_SPRING = (_S("titin_linear_stiffness", "stiffness", "K_ts of the linear titin spring (Petak 2013)"),)
+FORCE_VELOCITY_CE = (*muscle.FORCE_VELOCITY, _S(
+    "fv_eccentric_max", "dimensionless", "norm. force the lengthening side levels off at (WFM force_velocity CE)",
+    1.0))
+DERIVED = (
+    *muscle.DERIVED,
+    Derived("f_ce_max", "the CE's peak force [N]: max_isometric_force rho / (1 + rho) literal, itself parallel"),
+    Derived("titin_binding_time_constant", "time constant of titin binding [s] (TITIN_BINDING_TIME_CONSTANT)"),
+)
+# Every group any variant reads (a variant's parameter set gives those it uses), and
+# the record's fields.
+PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, EXPONENTIAL_SPRING, LINEAR_SPRING, FORCE_VELOCITY_CE)
+LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
+DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "titin_release_time_constant",
+          "passive_relaxation_time_constant")
+
+STATES = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound", "passive_relaxation",
+          "ce_velocity")
+# The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form
+# dX_ce/dt itself; the step reads it only as its first guess.
+ALGEBRAIC = ("titin_stretch", "ce_velocity")
+OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
+           "ce_force_active", "ce_force_damping", "passive_force", "series_force")
+
+# The variant, a tuple of three flags (spring law, topology, CE law):
+EXPONENTIAL, LINEAR = 0, 1
+PARALLEL, LITERAL = 0, 1
+DAMPER, FORCE_VELOCITY = 0, 1
+
+# Titin's N2A region binds actin whenever activation exceeds this fraction; below it
+# the bound fraction's target falls smoothly to 0 at zero activation.
+TITIN_BINDING_ACTIVATION = 0.1
+# Below this bound fraction titin counts as unbound: its rest coordinate follows the
+# filament (its force, b F_ts, is below 1e-12 of F_ts anyway).
+UNBOUND_FRACTION = 1e-12
+# In the continuous form (`rates`), unbound titin's rest coordinate follows the
+# filament within this time [s]: the step does it at once.
+UNBOUND_FOLLOW_TIME_CONSTANT = 1e-3
+# Ca2+-triggered binding is fast against force development (s). It must be: in the
+# literal topology nothing but titin resists the CE, which would shorten freely
+# while titin is still unbound.
+TITIN_BINDING_TIME_CONSTANT = 0.01
+# Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
+# v_max l_opt for velocities): far below the step's, as a reference should be.
+REFERENCE_XTOL = 1e-13
+
+
+def derived(p: Mapping[str, float | np.ndarray], variant: tuple[int, int, int]) -> dict[str, float | np.ndarray]:
+    rho = p["titin_radius_ratio"]
+    literal = variant[1] == LITERAL
+    return {**muscle.derived(p), "f_ce_max": p["max_isometric_force"] * (rho / (1.0 + rho) if literal else 1.0),
+            "titin_binding_time_constant": TITIN_BINDING_TIME_CONSTANT}
+
+
+# ---- elements ------------------------------------------------------------------------
+@jit
+def binding_target(a):
+    """Bound fraction titin tends to: 0 at zero activation, 1 at and above
+    TITIN_BINDING_ACTIVATION, C1 in between."""
+    t = clip(a / TITIN_BINDING_ACTIVATION, 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
+@jit
+def newly_bound_share(bound_old, bound):
+    """The share of the bound titin that bound during the step (it binds unstretched):
+    1 when nothing is bound, so that the rest coordinate then follows the filament."""
+    if bound > UNBOUND_FRACTION:
+        return max(bound - bound_old, 0.0) / bound
+    return 1.0
+
+
+@jit
+def titin_force(bound, stretch, q, spring_law):
+    """Force [N] of the bound fraction of titin at `stretch` [m], and d/d(stretch)."""
+    if spring_law == EXPONENTIAL:
+        f, df = exponential_titin(stretch, q["titin_exp_force_scale"], q["titin_exp_rate"])
+    else:
+        f, df = linear_titin(stretch, q["titin_linear_stiffness"])
+    return bound * f, bound * df
+
+
+@jit
+def passive_elastic(length, q):
+    """F_pe [N], the parallel element's elastic (unrelaxed) force, at musculotendon
+    length `length` [m] (its fibre length is L - l_ss)."""
+    strain = (length - q["series_slack_length"]) / q["optimal_fiber_length"] - 1.0
+    return q["max_isometric_force"] * passive_force_length(strain, q)[0]
+
+
+@jit
+def force_velocity(v_norm, q, ce_law):
+    """f_V at normalised CE velocity and its derivative; (1, 0) under the damper law."""
+    if ce_law == DAMPER:
+        return 1.0, 0.0
+    return saturating_force_velocity(v_norm, q["fv_curvature"], q["fv_eccentric_slope"], q["fv_eccentric_max"])
+
+
+@jit
+def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, q, ce_law):
+    """a F f_L f_V at CE length ce in the step, and its derivative in ce; inv_v_dt is
+    1 / (dt v_max l_opt)."""
+    l_opt = q["optimal_fiber_length"]
+    fl, dfl = rising_part_implicit(fl_old, dfl_old, (ce - ce_old) / l_opt)
+    if ce_law == DAMPER:
+        return a_f * fl, a_f * dfl / l_opt
+    fv, dfv = force_velocity((ce - ce_old) * inv_v_dt, q, ce_law)
+    return a_f * fl * fv, a_f * (dfl / l_opt * fv + fl * dfv * inv_v_dt)
+
+
+# ---- the implicit step ---------------------------------------------------------------
+@jit
+def _parallel_residual(x, args):
+    """Force balance on the CE at CE length x (parallel)."""
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant = args
+    rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
+    f, df = titin_force(bound, rho * (x - rest), q, variant[0])
+    active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, q, variant[2])
+    g = c_dt * (x - ce_old) + active + f - k_ss * (length - x - q["series_slack_length"])
+    return g, c_dt + d_active + rho * df + k_ss
+
+
+@jit
+def _literal_residual(u, args):
+    """Torque balance on the pulley at titin length u (literal): the pin's force balance
+    gives X_p, the kinematics X_ce."""
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant = args
+    rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
+    f, df = titin_force(bound, u - rest, q, variant[0])
+    x_p = length - q["series_slack_length"] - (1.0 + rho) * f / k_ss
+    ce = ((1.0 + rho) * x_p - u) / rho
+    d_ce = -(1.0 + (1.0 + rho) ** 2 * df / k_ss) / rho  # d(ce)/du < 0
+    active, d_active = _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, q, variant[2])
+    g = rho * f - active - c_dt * (ce - ce_old)
+    return g, rho * df - (d_active + c_dt) * d_ce
+
+
+@jit
+def _solve_parallel(args, guess, step, xtol):
+    """The root of _parallel_residual (solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _parallel_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def _solve_literal(args, guess, step, xtol):
+    """The root of _literal_residual (solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _literal_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def literal_guess(bound, rest, u_old, ce, length, q, spring_law):
+    """Titin length u [m] (literal) at CE length ce and musculotendon length L: one
+    Newton step from the last titin length u_old on the pin's force balance,
+    K_ss (L - X_p - l_ss) = (1 + rho) F(u) with X_p = (u + rho X_ce) / (1 + rho), F the
+    step's titin force b F_ts(u - rest). Its slope comes with the same exponential as
+    its value, so the guess costs no more than one at constant titin force (what it
+    reduces to where titin is slack)."""
+    rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
+    f_old, df_old = titin_force(bound, u_old - rest, q, spring_law)
+    imbalance = k_ss * (length - q["series_slack_length"] - (u_old + rho * ce) / (1.0 + rho)) - (1.0 + rho) * f_old
+    return u_old + imbalance / ((1.0 + rho) * df_old + k_ss / (1.0 + rho))
+
+
+@jit
+def step_one(s, activation, length, dt, q, decay, variant):
+    """One muscle's state after dt [s] of `activation` [1] at musculotendon length
+    `length` [m], from state s (STATES); decay holds exp(-dt / tau) of DECAYS."""
+    length = clip_length(length, q)
+    a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old = s[0], s[1], s[2], s[3], s[4], \
+        s[5], s[6]
+    l_opt = q["optimal_fiber_length"]
+    a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
+                         decay["deactivation_time_constant"])
+    # f_L: rising part of its slope implicit, falling part lagged (keeps the residual monotone).
+    fl_old, dfl_old = active_force_length(ce_old / l_opt, q)
+    a_f = a * q["f_ce_max"]
+    c_dt = q["ce_damping"] / dt
+    bound = first_order_step(bound_old, binding_target(a), decay["titin_binding_time_constant"],
+                             decay["titin_release_time_constant"])
+    uptake = newly_bound_share(bound_old, bound)
+    elastic = passive_elastic(length, q)
+    relaxation = elastic + (relaxation_old - elastic) * decay["passive_relaxation_time_constant"]
+    inv_v_dt = 1.0 / (dt * q["max_contraction_velocity"] * l_opt)
+    if variant[1] == LITERAL:
+        rest = rest_old + stretch_old * uptake
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant)
+        # First guess: the CE keeps its velocity, and the pin's balance at the new length
+        # with titin's force linearised about its last length gives the titin length.
+        guess = literal_guess(bound, rest, rest_old + stretch_old, ce_old + velocity_old * dt, length, q, variant[0])
+        u = _solve_literal(args, guess, 1e-3 * l_opt, STEP_XTOL * l_opt)
+        rho = q["titin_radius_ratio"]
+        f = titin_force(bound, u - rest, q, variant[0])[0]
+        ce = ((1.0 + rho) * (length - q["series_slack_length"] - (1.0 + rho) * f / q["series_stiffness"]) - u) / rho
+        stretch = u - rest
+    else:
+        rest = rest_old + (ce_old - rest_old) * uptake
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant)
+        # The CE keeps its last velocity to first order: the guess that saves Newton the
+        # walk along f_V's steep lengthening branch (half the residual evaluations).
+        ce = _solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt)
+        stretch = q["titin_radius_ratio"] * (ce - rest)
+    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt
+
+
+# ---- forces ----------------------------------------------------------------------------
+@jit
+def _series_and_titin(ce, stretch, bound, length, q, variant):
+    """Series (pin) force and titin force [N]."""
+    titin = titin_force(bound, stretch, q, variant[0])[0]
+    if variant[1] == LITERAL:
+        return (1.0 + q["titin_radius_ratio"]) * titin, titin
+    return q["series_stiffness"] * (length - ce - q["series_slack_length"]), titin
+
+
+@jit
+def outputs_one(s, length, q, variant):
+    """OUTPUTS [N] of one muscle in state s at musculotendon length `length` [m]."""
+    length = clip_length(length, q)
+    a, ce, stretch, bound = s[0], s[1], s[3], s[4]
+    active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"], q)[0]
+    passive = passive_elastic(length, q) - q["passive_relaxation_fraction"] * s[5]
+    series, titin = _series_and_titin(ce, stretch, bound, length, q, variant)
+    ce_force = q["titin_radius_ratio"] * titin if variant[1] == LITERAL else series - titin
+    return series + passive, titin, titin, 0.0, ce_force, active, ce_force - active, passive, series
+
+
+@jit
+def total_force_one(s, length, q, variant):
+    """outputs_one's total force alone."""
+    length = clip_length(length, q)
+    series = _series_and_titin(s[1], s[3], s[4], length, q, variant)[0]
+    return series + passive_elastic(length, q) - q["passive_relaxation_fraction"] * s[5]
+
+
+@jit
+def rest_one(a, length, q, variant):
+    """A cheap state near equilibrium at activation a and length L: titin unstretched,
+    bound as activation asks; its rest coordinate is a titin length in `literal`
+    (X_ts = X_ce when theta = 0) and a CE length in `parallel`."""
+    length = clip_length(length, q)
+    ce = length - q["series_slack_length"]
+    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0
+
+
+# ---- the continuous model, for the reference integration (wfm_core.reference) --------
+@jit
+def _pin_residual(u, args):
+    """K_ss (L - X_p - l_ss) = (1 + rho) F_ts at titin length u, X_p = (u + rho X_ce) / (1 + rho)."""
+    ce, rest, bound, length, q, spring_law = args
+    rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
+    f, df = titin_force(bound, u - rest, q, spring_law)
+    return (1.0 + rho) * f - k_ss * (length - q["series_slack_length"] - (u + rho * ce) / (1.0 + rho)), \
+        (1.0 + rho) * df + k_ss / (1.0 + rho)
+
+
+@jit
+def _solve_pin(args, guess, step, xtol):
+    """The root of _pin_residual (solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _pin_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def _ce_residual(v, args):
+    """a F f_L f_V(v) + C_pd v - F_path at CE velocity v [m/s]."""
+    active, path_force, v_scale, q, ce_law = args
+    fv, dfv = force_velocity(v / v_scale, q, ce_law)
+    return active * fv + q["ce_damping"] * v - path_force, active * dfv / v_scale + q["ce_damping"]
+
+
+@jit
+def _solve_ce(args, guess, step, xtol):
+    """The root of _ce_residual (solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _ce_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def _ce_velocity(path_force, ce, a, q, ce_law):
+    """CE velocity [m/s] at which a F f_L f_V(v) + C_pd v equals `path_force` [N], the
+    force the CE path carries; closed form under the damper law."""
+    active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"], q)[0]
+    if ce_law == DAMPER:
+        return (path_force - active) / q["ce_damping"]
+    v_scale = q["max_contraction_velocity"] * q["optimal_fiber_length"]
+    return _solve_ce((active, path_force, v_scale, q, ce_law), 0.0, 1e-3 * v_scale, REFERENCE_XTOL * v_scale)
+
+
+@jit
+def consistent_one(s, activation, length, q, variant):
+    """State s with its ALGEBRAIC rows (titin stretch, CE velocity) recomputed."""
+    length = clip_length(length, q)
+    a, ce, rest, bound = s[0], s[1], s[2], s[4]
+    if variant[1] == LITERAL:
+        guess = (1.0 + q["titin_radius_ratio"]) * (length - q["series_slack_length"]) - q["titin_radius_ratio"] * ce
+        l_opt = q["optimal_fiber_length"]
+        u = _solve_pin((ce, rest, bound, length, q, variant[0]), guess, 1e-3 * l_opt, REFERENCE_XTOL * l_opt)
+        stretch = u - rest
+        path_force = q["titin_radius_ratio"] * titin_force(bound, stretch, q, variant[0])[0]
+    else:
+        stretch = q["titin_radius_ratio"] * (ce - rest)
+        series = q["series_stiffness"] * (length - ce - q["series_slack_length"])
+        path_force = series - titin_force(bound, stretch, q, variant[0])[0]
+    return a, ce, rest, stretch, bound, s[5], _ce_velocity(path_force, ce, a, q, variant[2])
+
+
+@jit
+def rates_one(s, activation, length, q, variant):
+    """d(state)/dt of the continuous model (0 for the ALGEBRAIC rows)."""
+    a, ce, rest, stretch, bound, relaxation, velocity = consistent_one(s, activation, length, q, variant)
+    length = clip_length(length, q)
+    target = binding_target(a)
+    tau = TITIN_BINDING_TIME_CONSTANT if target > bound else q["titin_release_time_constant"]
+    d_bound = (target - bound) / tau
+    rate = max(d_bound, 0.0) / bound if bound > UNBOUND_FRACTION else 1.0 / UNBOUND_FOLLOW_TIME_CONSTANT
+    d_rest = rate * (stretch if variant[1] == LITERAL else ce - rest)
+    d_relaxation = (passive_elastic(length, q) - relaxation) / q["passive_relaxation_time_constant"]
+    return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0
+
+
+# ---- over muscles: records repeat every m muscles (declare.next_record) -------------
+@jit
+def _column(state, i):
+    """Muscle i's state as a tuple (faster to pass than a column view)."""
+    return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i], state[5, i], state[6, i]
+
+
+@jit
+def step(state, activation, length, dt, p, decay, variant, out):
+    m = p.shape[0]
+    row = m - 1
+    for i in range(state.shape[1]):
+        row = next_record(row, m)
+        new = step_one(_column(state, i), activation[i], length[i], dt, p[row], decay[row], variant)
+        for k in range(len(new)):
+            out[k, i] = new[k]
+
+
+@jit
+def outputs(state, length, p, variant, out):
+    m = p.shape[0]
+    row = m - 1
+    for i in range(state.shape[1]):
+        row = next_record(row, m)
+        forces = outputs_one(_column(state, i), length[i], p[row], variant)
+        for k in range(len(forces)):
+            out[k, i] = forces[k]
+
+
+@jit
+def total_force(state, length, p, variant, out):
+    m = p.shape[0]
+    row = m - 1
+    for i in range(state.shape[1]):
+        row = next_record(row, m)
+        out[i] = total_force_one(_column(state, i), length[i], p[row], variant)
+
+
+@jit
+def run(state, activation, length, dt, p, decay, variant, force):
+    """Total force [N] into force (T, N) of T - 1 steps from `state` through activation
+    and length (T, N)."""
+    current = state.copy()
+    following = np.empty_like(state)
+    total_force(current, length[0], p, variant, force[0])
+    for k in range(1, activation.shape[0]):
+        step(current, activation[k], length[k], dt, p, decay, variant, following)
+        current, following = following, current
+        total_force(current, length[k], p, variant, force[k])
