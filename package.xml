@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <!-- The repository is one ament_python package: `colcon build` in a Jazzy workspace installs
      wfm_core and wfm_ros, the executables in lib/wfm_ros and config/ in share/wfm_ros,
-     so `ros2 run wfm_ros muscle_node` works. The version must match pyproject.toml (tested). -->
+     so `ros2 run wfm_ros muscle_node` works. The version must be wfm_core.__version__ (tested). -->
 <package format="3">
   <name>wfm_ros</name>
   <version>0.1.0</version>

@@ -43,7 +43,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64, Float64MultiArray
-from wfm_ros.muscle_node import fill_state_record, new_state_record
+from wfm_ros.messages import fill_state_record, new_state_record
 from wfm_core.bags.records import INPUT_COLUMNS
 kind, rate, seconds, publishers = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
 rclpy.init()

@@ -2,7 +2,7 @@
 
 1. activation-to-force latency: a controller publishes an activation value and waits for
    its answer on `force`; the same round trip through a bare rclpy echo node
-   (`wfm_ros.echo_node`) is the floor. Median and p99, and the ratio. The muscle node
+   (`bench/echo_node.py`) is the floor. Median and p99, and the ratio. The muscle node
    runs with step_on=input (each activation message is one step, answered at once); a
    timer-stepped node (step_on=timer) is measured too, on the first state record that
    used the activation, which waits for the next tick (half a period on average).
@@ -253,7 +253,7 @@ def main() -> None:
         # The echo and the input-stepped muscle node are idle between samples, so they
         # run side by side; the timer-stepped node ticks at 1 kHz and would load the
         # machine under the others, so it is measured alone, after them.
-        echo = start("wfm_ros.echo_node", namespace="echo")
+        echo = start("bench.echo_node", namespace="echo")
         muscle = start("wfm_ros.muscle_node", {"aggregate_topics": False, "step_on": "input"}, namespace="muscle")
         try:
             side_by_side = latency(probe, [Target("echo_node", "echo", "force", echoes),

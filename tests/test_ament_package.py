@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 
+import wfm_core
 from tests.conftest import ROOT
 from tests.ros_support import ros_context, spinning, wait_for_subscribers, wait_until
 
@@ -72,7 +73,10 @@ def test_package_xml_is_format_3_and_agrees_with_pyproject():
     assert tree.findtext("name") == PACKAGE
     assert tree.find("export/build_type").text == "ament_python"
     pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text())
-    assert tree.findtext("version") == pyproject["project"]["version"]
+    # One version: wfm_core.__version__, which pyproject.toml reads and package.xml repeats.
+    assert pyproject["project"]["dynamic"] == ["version"]
+    assert pyproject["tool"]["setuptools"]["dynamic"]["version"] == {"attr": "wfm_core.__version__"}
+    assert tree.findtext("version") == wfm_core.__version__
     assert set(EXECUTABLES) <= set(pyproject["project"]["scripts"])
     assert (ROOT / "resource" / PACKAGE).is_file()
 

@@ -25,7 +25,8 @@ from tests.conftest import CONFIG  # noqa: E402
 from wfm_core.driver import simulate  # noqa: E402
 from wfm_core.models import make_model  # noqa: E402
 from wfm_core.parameters import load_parameter_set  # noqa: E402
-from wfm_ros.muscle_node import DEFAULT_PARAMETER_SET, MuscleNode  # noqa: E402
+from wfm_ros.muscle_node import MuscleNode  # noqa: E402
+from wfm_ros.settings import DEFAULT_PARAMETER_SET  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 FITTED = CONFIG / DEFAULT_PARAMETER_SET
@@ -38,7 +39,8 @@ class Controller:
     """A test controller node: publishes inputs, records every state record it gets."""
 
     def __init__(self, context, prefix: str = "", clock: bool = False):
-        self.node = Node("test_controller", context=context)
+        name = "test_controller" + ("_" + prefix.strip("/") if prefix else "")
+        self.node = Node(name, context=context)
         self.activation = self.node.create_publisher(Float64, prefix + "activation", QOS)
         self.length = self.node.create_publisher(Float64, prefix + "length", QOS)
         self.clock = self.node.create_publisher(Clock, "/clock", QOS) if clock else None
@@ -140,10 +142,10 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
             # pause came before the node had read the last length.
             n = len(ctl.records)
             wait_until(lambda: len(ctl.records) > n + 200, what="the hold")
-            node._paused = True  # stop stepping; then every step's record must arrive
-            wait_until(lambda: len(ctl.records) == node._stats.total_steps == len(ctl.forces), 5.0,
+            node.muscles.paused = True  # stop stepping; then every step's record must arrive
+            wait_until(lambda: len(ctl.records) == node.stats.total_steps == len(ctl.forces), 5.0,
                        "the last records")
-            total_steps = node._stats.total_steps
+            total_steps = node.stats.total_steps
     rec = {k: np.concatenate([r[k] for _, r in ctl.records]) for k in ctl.records[0][1]}
     assert len(ctl.records) == total_steps  # nothing lost between node and controller
     assert math.isclose(rec["length"][-1], ref + 5e-3, rel_tol=1e-12)
@@ -173,7 +175,7 @@ def test_input_triggered_stepping_steps_once_per_activation_message():
             idle = len(ctl.records)
             stop = threading.Event()
             stop.wait(0.05)  # 50 timer periods at 1 kHz: an input-stepped node publishes nothing
-            assert len(ctl.records) == idle == len(activation) == node._stats.total_steps
+            assert len(ctl.records) == idle == len(activation) == node.stats.total_steps
     rec = {k: np.concatenate([r[k] for _, r in ctl.records]) for k in ctl.records[0][1]}
     np.testing.assert_array_equal(rec["activation"], activation)
     expected = _driver_forces(np.concatenate([[0.0], activation]), np.full(activation.size + 1, ref), 1e-3)
@@ -223,11 +225,11 @@ def test_parameter_file_configures_the_node(tmp_path):
     with ros_context() as ctx:
         node = MuscleNode(context=ctx, cli_args=["--ros-args", "--params-file", str(yaml_file)])
         try:
-            assert node._model.kind == "wfm-linear"
+            assert node.muscles.model.kind == "wfm-linear"
             assert node.get_parameter("max_isometric_force").value == 25.0
-            assert node._model.p["max_isometric_force"] == 25.0
-            assert node._muscle_names == ["soleus", "gastrocnemius"]
-            assert node._dt == pytest.approx(2e-3)
+            assert node.muscles.model.p["max_isometric_force"] == 25.0
+            assert node.settings.muscle_names == ["soleus", "gastrocnemius"]
+            assert node.muscles.dt == pytest.approx(2e-3)
             topics = {name for name, _ in node.get_publisher_names_and_types_by_node(node.get_name(), "/")}
             assert {"/soleus/force", "/gastrocnemius/titin_force", "/states"} <= topics
             descriptor = node.describe_parameter("max_isometric_force")
@@ -242,7 +244,7 @@ def test_the_shipped_node_configuration_loads():
         node = MuscleNode(context=ctx, cli_args=["--ros-args", "--params-file",
                                                  str(CONFIG / "nodes" / "muscle_node.yaml")])
         try:
-            assert node._muscle_names == ["soleus"] and node._model.kind == "wfm-exp"
+            assert node.settings.muscle_names == ["soleus"] and node.muscles.model.kind == "wfm-exp"
             # In real time the inputs belong to the node's intake node (wfm_ros.intake).
             topics = {name for owner in (node.get_name(), f"{node.get_name()}_intake")
                       for name, _ in node.get_subscriber_names_and_types_by_node(owner, "/")}
@@ -262,9 +264,9 @@ def test_rejected_parameter_changes_leave_the_state_untouched():
     with ros_context() as ctx:
         node = _node(ctx)
         try:
-            node._guard.offer("activation", 1.0, 0.0)
-            node._advance(50)
-            state, model = node._state.copy(), node._model
+            node.muscles.guard.offer("activation", 1.0, 0.0)
+            node.muscles.advance(50)
+            state, model = node.muscles.state.copy(), node.muscles.model
             for change in (Parameter("max_isometric_force", value=1e6),
                            Parameter("ce_damping", value=-1.0),
                            Parameter("model", value="hill"),
@@ -272,15 +274,15 @@ def test_rejected_parameter_changes_leave_the_state_untouched():
                 result = node.set_parameters([change])[0]
                 assert not result.successful, change.name
                 assert result.reason
-                assert node._model is model
-                np.testing.assert_array_equal(node._state, state)
+                assert node.muscles.model is model
+                np.testing.assert_array_equal(node.muscles.state, state)
             assert node.get_parameter("model").value == "wfm-exp"
             # An accepted change takes effect from the next step and keeps the state.
             f_o = node.get_parameter("max_isometric_force").value
             result = node.set_parameters([Parameter("max_isometric_force", value=f_o * 1.2)])[0]
             assert result.successful
-            np.testing.assert_array_equal(node._state, state)
-            assert node._model.p["max_isometric_force"] == pytest.approx(f_o * 1.2)
+            np.testing.assert_array_equal(node.muscles.state, state)
+            assert node.muscles.model.p["max_isometric_force"] == pytest.approx(f_o * 1.2)
         finally:
             node.destroy_node()
 
@@ -310,7 +312,7 @@ def test_bad_inputs_are_refused_counted_and_never_published():
             ctl.wait_connected()
             ctl.send(0.5, ref)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.5, what="a good input")
-            counts = node._guard.counts
+            counts = node.muscles.guard.counts
             # The tick takes the newest value of each input: one bad value at a time, each
             # seen before the next is sent.
             for k, bad_activation in enumerate((math.nan, math.inf, -math.inf), start=1):
@@ -362,13 +364,13 @@ def test_reset_and_pause_services():
             wait_until(lambda: ctl.forces and ctl.forces[-1] > 10.0, what="active force")
             response = pause.call(SetBool.Request(data=True), timeout_sec=10.0)
             assert response.success and response.message == "paused"
-            steps = node._stats.total_steps
+            steps = node.stats.total_steps
             n = len(ctl.forces)
-            wait_until(lambda: len(ctl.forces) == n and node._stats.total_steps == steps, 1.0, "quiet")
+            wait_until(lambda: len(ctl.forces) == n and node.stats.total_steps == steps, 1.0, "quiet")
             threading.Event().wait(0.2)
-            assert node._stats.total_steps == steps  # paused: no steps, nothing published
+            assert node.stats.total_steps == steps  # paused: no steps, nothing published
             assert pause.call(SetBool.Request(data=False), timeout_sec=10.0).success
-            wait_until(lambda: node._stats.total_steps > steps + 20, what="stepping again")
+            wait_until(lambda: node.stats.total_steps > steps + 20, what="stepping again")
             ctl.send(length=load_parameter_set(FITTED).si("reference_length") + 0.004)
             wait_until(lambda: node.snapshot()["length"][0] > load_parameter_set(FITTED).si("reference_length"),
                        what="new length")
@@ -379,7 +381,7 @@ def test_reset_and_pause_services():
             snap = node.snapshot()
             model = make_model("wfm-exp", load_parameter_set(FITTED))
             state = model.initial_state(snap["activation"], snap["length"])
-            np.testing.assert_allclose(node._state, state, rtol=0, atol=1e-15)
+            np.testing.assert_allclose(node.muscles.state, state, rtol=0, atol=1e-15)
             expected = model.outputs(state, snap["length"])["total_force"]
             assert snap["force"][0] == pytest.approx(expected[0], abs=1e-12)
 
@@ -397,6 +399,9 @@ def test_two_muscles_in_one_node_step_independently():
             left.wait_connected()
             right.wait_connected()
             wait_for_subscribers(inputs)
+            # Publishers matched is not enough: each controller's own force subscription
+            # may join later than the node's subscriptions to its inputs.
+            wait_until(lambda: left.forces and right.forces, what="both force topics flowing")
             left.send(1.0, ref + 0.003)
             wait_until(lambda: left.forces and left.forces[-1] > 10.0, what="left active")
             assert right.forces[-1] < 1.0
@@ -411,5 +416,5 @@ def test_two_muscles_in_one_node_step_independently():
             wait_until(lambda: aggregate[-1]["activation"].tolist() == [0.0, 1.0], what="aggregate input")
             wait_until(lambda: right.forces[-1] > 10.0, what="right active")
             inputs.publish(Float64MultiArray(data=[1.0, 1.0, ref]))  # wrong size: dropped, counted
-            wait_until(lambda: node._bad_messages == 1, what="malformed aggregate counted")
+            wait_until(lambda: node.malformed_messages == 1, what="malformed aggregate counted")
             assert aggregate[-1]["length"].tolist() == [ref, ref + 0.002]

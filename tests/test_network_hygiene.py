@@ -16,7 +16,7 @@ from tests.conftest import ROOT
 
 TESTS = ROOT / "tests"
 # Ways a test could start DDS: an rclpy context or node, or a process that runs a node.
-STARTS_ROS = re.compile(r"rclpy\.init|Node\(|wfm_ros\.(muscle|ramp_protocol|recorder|echo)_node|replay\(")
+STARTS_ROS = re.compile(r"rclpy\.init|Node\(|(wfm_ros|bench)\.(muscle|ramp_protocol|recorder|echo)_node|replay\(")
 GUARDED = re.compile(r"ros_context\(|require_local_discovery\(")
 
 

@@ -26,7 +26,8 @@ from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, String  # noqa: E402
 
 from wfm_core.bags.records import INPUT_COLUMNS  # noqa: E402
-from wfm_ros.muscle_node import MuscleNode, fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.messages import fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.muscle_node import MuscleNode  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -85,16 +86,16 @@ def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
         listen = Listener(ctx)
         with spinning(ctx, node, listen.node):
             wait_until(lambda: len(listen.diagnostics) >= 2, what="diagnostics")
-            steps_before = node._stats.total_steps
+            steps_before = node.stats.total_steps
             t_start = time.perf_counter()
             burster = subprocess.run([sys.executable, "-c", BURSTER], capture_output=True, text=True, timeout=60)
             assert burster.returncode == 0, burster.stderr
             wait_until(lambda: node.snapshot()["activation"][0] == 0.3, 20.0, "the good value after the burst")
             elapsed = time.perf_counter() - t_start
-            steps = node._stats.total_steps - steps_before
-            counts = node._guard.counts
-            received = node._input_messages - 1  # the good value after the burst
-            gaps = node._gaps
+            steps = node.stats.total_steps - steps_before
+            counts = node.muscles.guard.counts
+            received = node.muscles.values_offered - 1  # the good value after the burst
+            gaps = node.intake.gaps
             diag = listen.diagnostics[-1]
     burst_s = float(burster.stdout.strip())
     print(f"burst: 10000 sent in {burst_s:.2f} s, {received} received; rejected {counts.rejected_nonfinite}, "
@@ -117,7 +118,7 @@ def test_out_of_order_stamped_inputs_are_dropped_and_counted():
         listen = Listener(ctx)
         pub = listen.node.create_publisher(PointCloud2, "inputs_stamped", QOS)
         msg = new_state_record("test", INPUT_COLUMNS)
-        ref = node._reference_length()
+        ref = node.muscles.model.p["reference_length"]
 
         def send(stamp_s_: float, activation: float) -> None:
             cols = {"activation": np.array([activation]), "length": np.array([ref])}
@@ -128,11 +129,11 @@ def test_out_of_order_stamped_inputs_are_dropped_and_counted():
             send(2.0, 0.6)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.6, what="first stamped input")
             send(1.0, 0.2)  # older: dropped
-            wait_until(lambda: node._stamps.counts.out_of_order_inputs == 1, what="older input refused")
+            wait_until(lambda: node.stamps.counts.out_of_order_inputs == 1, what="older input refused")
             assert node.snapshot()["activation"][0] == 0.6
             send(2.5, 0.8)
             wait_until(lambda: node.snapshot()["activation"][0] == 0.8, what="newer stamped input")
-            assert node._stamps.counts.out_of_order_inputs == 1
+            assert node.stamps.counts.out_of_order_inputs == 1
 
 
 def test_a_killed_controller_shows_as_stale_input(tmp_path):
@@ -151,7 +152,7 @@ def test_a_killed_controller_shows_as_stale_input(tmp_path):
                                      "--params-file", str(params)], stdout=subprocess.DEVNULL,
                                     stderr=subprocess.DEVNULL)
             try:
-                wait_until(lambda: node._input_messages > 200, 30.0, "the replay to run")
+                wait_until(lambda: node.muscles.values_offered > 200, 30.0, "the replay to run")
                 wait_until(lambda: listen.diagnostics and listen.diagnostics[-1]["stale_inputs"] == "0",
                            what="fresh inputs")
                 ramp.send_signal(signal.SIGKILL)
@@ -160,8 +161,8 @@ def test_a_killed_controller_shows_as_stale_input(tmp_path):
                 wait_until(lambda: listen.diagnostics[-1]["stale_inputs"] == "2", 5.0, "stale report")
                 assert "stale" in listen.diagnostics[-1]["_message"]
                 assert node.snapshot()["length"][0] == held["length"][0]  # last value kept
-                steps = node._stats.total_steps
-                wait_until(lambda: node._stats.total_steps > steps + 100, what="stepping on")
+                steps = node.stats.total_steps
+                wait_until(lambda: node.stats.total_steps > steps + 100, what="stepping on")
             finally:
                 if ramp.poll() is None:
                     ramp.kill()
@@ -197,7 +198,9 @@ def test_muscle_node_killed_and_restarted_mid_replay(tmp_path):
                                      "--params-file", str(params)], stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, text=True)
             try:
-                wait_until(lambda: len(records) > 20, 60.0, "the replay to run")  # 20 batches: 2 s of 15
+                # 20 batches: 2 s of 15. A replay that ends early says why on its output.
+                wait_until(lambda: len(records) > 20 or ramp.poll() is not None, 60.0, "the replay to run")
+                assert ramp.poll() is None, ramp.communicate()[0]
                 muscle.send_signal(signal.SIGKILL)
                 muscle.wait(timeout=10)
                 killed_at = records[-1]

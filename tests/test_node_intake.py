@@ -70,10 +70,10 @@ def test_a_burst_coalesces_the_newest_value_wins_and_every_message_is_accounted_
         pub = pub_node.create_publisher(Float64, "activation", QOS)
         with spinning(ctx, node, pub_node):
             wait_for_subscribers(pub)
-            gaps = node._gaps
+            gaps = node.intake.gaps
             pub.publish(Float64(data=0.1))
             wait_until(lambda: gaps.taken == 1, what="the first message taken")
-            steps = node._stats.total_steps
+            steps = node.stats.total_steps
             for k in range(BURST - 1):
                 pub.publish(Float64(data=0.2 + 0.5 * k / BURST))
             pub.publish(Float64(data=0.9))
@@ -81,7 +81,7 @@ def test_a_burst_coalesces_the_newest_value_wins_and_every_message_is_accounted_
             wait_until(lambda: gaps.taken + gaps.dropped == BURST + 1, what="every message taken or estimated")
             assert gaps.dropped > 0  # DDS kept only the newest while the tick was away
             assert gaps.taken < BURST / 2  # coalesced: far fewer handled than sent
-            assert node._stats.total_steps > steps  # the clock kept stepping through the burst
+            assert node.stats.total_steps > steps  # the clock kept stepping through the burst
     assert not gaps.several_publishers
 
 
@@ -96,7 +96,7 @@ def test_two_publishers_on_one_input_are_reported_in_diagnostics():
         with spinning(ctx, node, pubs_node):
             for pub in pubs:
                 wait_for_subscribers(pub)
-            wait_until(lambda: node._gaps.several_publishers == {"/activation"},
+            wait_until(lambda: node.intake.gaps.several_publishers == {"/activation"},
                        what="the diagnostics timer sees both publishers in the graph")
             for k in range(200):
                 pubs[k % 2].publish(Float64(data=0.3))

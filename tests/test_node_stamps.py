@@ -22,7 +22,8 @@ from sensor_msgs.msg import PointCloud2, PointField  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from wfm_core.bags.records import INPUT_COLUMNS  # noqa: E402
-from wfm_ros.muscle_node import MuscleNode, fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.messages import fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.muscle_node import MuscleNode  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 INT32_MAX = 2**31 - 1
@@ -95,10 +96,10 @@ def test_real_time_node_survives_hostile_stamps_and_reset_clears_the_history():
     with ros_context() as ctx:
         node = MuscleNode(context=ctx)
         drive = Driver(ctx)
-        ref = node._reference_length()
+        ref = node.muscles.model.p["reference_length"]
         with spinning(ctx, node, drive.node):
             wait_for_subscribers(drive.inputs)
-            counts = node._stamps.counts
+            counts = node.stamps.counts
             # In real time the tick takes the newest input: each hostile one is sent after
             # the one before was seen, so none supersedes another.
             drive.send(-1, 0, 0.9, ref)  # not a time: used to end the process
@@ -126,13 +127,13 @@ def test_sim_time_node_survives_negative_clock_and_stamps():
     with ros_context() as ctx:
         node = MuscleNode(context=ctx, parameter_overrides=[Parameter("use_sim_time", value=True)])
         drive = Driver(ctx)
-        ref = node._reference_length()
+        ref = node.muscles.model.p["reference_length"]
         with spinning(ctx, node, drive.node):
             wait_for_subscribers(drive.clock, 2)  # the node's own /clock and rclpy's time source
             wait_for_subscribers(drive.inputs)
             drive.send_clock(-1)  # used to raise inside rclpy's time source and end the process
             # Seen by the node's handler, so by rclpy's time source in the same executor pass.
-            wait_until(lambda: node._stamps.counts.invalid_stamps == 1, what="the negative /clock refused")
+            wait_until(lambda: node.stamps.counts.invalid_stamps == 1, what="the negative /clock refused")
             drive.send(-1, 0, 0.9, ref)
             drive.send_clock(1)
             drive.send(1, 1_000_000, 0.3, ref)
@@ -140,7 +141,7 @@ def test_sim_time_node_survives_negative_clock_and_stamps():
             drive.send(INT32_MAX, 0, 0.9, ref)  # far from the clock: refused, not a new timeline
             drive.send(1, 2_000_000, 0.3, ref)
             wait_until(lambda: any(t == pytest.approx(1.002) for t, _ in drive.records), what="record at 1.002 s")
-            counts = node._stamps.counts
+            counts = node.stamps.counts
             assert counts.invalid_stamps == 2 and counts.stamps_far_from_clock == 1
             assert all(t < 2.0 for t, _ in drive.records)
 
@@ -194,7 +195,7 @@ def test_fuzz_random_records_and_stamps_through_a_live_node(sim_time):
     with ros_context() as ctx:
         node = MuscleNode(context=ctx, parameter_overrides=[Parameter("use_sim_time", value=sim_time)])
         drive = Driver(ctx)
-        ref = node._reference_length()
+        ref = node.muscles.model.p["reference_length"]
         with spinning(ctx, node, drive.node):
             wait_for_subscribers(drive.inputs)
             if sim_time:

@@ -17,7 +17,6 @@ from wfm_core.models.base import MuscleModel
 from wfm_core.protocols import Protocol, Trial
 
 REALTIME_DT = 1e-3  # s
-ACCURATE_DT = 1e-4  # s
 
 
 @dataclass(frozen=True)

@@ -105,3 +105,43 @@ class PolledInputs:
 
     def destroy(self) -> None:
         self.node.destroy_node()
+
+
+class Intake:
+    """A node's inputs: polled (PolledInputs, latest value wins) when `polled`, else a
+    callback for each message on `owner` itself (sim time and input stepping need every
+    one). Either way every message is counted in `gaps`."""
+
+    def __init__(self, owner: Node, polled: bool):
+        self._owner = owner
+        self._polled = PolledInputs(owner, f"{owner.get_name()}_intake") if polled else None
+        self.gaps = self._polled.gaps if self._polled is not None else SequenceGaps()
+
+    def subscribe(self, msg_type, topic: str, handler: Callable[[object], None], qos: QoSProfile,
+                  polled: bool = True) -> None:
+        """`polled=False` makes this topic a callback even on a polled intake."""
+        if polled and self._polled is not None:
+            self._polled.subscribe(msg_type, topic, handler)
+            return
+        gaps = self.gaps
+
+        def counted(msg, info) -> None:
+            gaps.seen(topic, info)
+            handler(msg)
+
+        self._owner.create_subscription(msg_type, topic, counted, qos)
+
+    def drain(self) -> None:
+        """Polled topics: hand each one's newest message to its handler (no-op otherwise)."""
+        if self._polled is not None:
+            self._polled.drain()
+
+    def count_publishers(self) -> None:
+        """Tell `gaps` the graph's publisher count of each polled topic and each topic a
+        message came on (the callback topics that never had one cost nothing)."""
+        for topic in {*self.gaps.last, *(self._polled.topics if self._polled is not None else [])}:
+            self.gaps.publishers(topic, self._owner.count_publishers(topic))
+
+    def destroy(self) -> None:
+        if self._polled is not None:
+            self._polled.destroy()

@@ -54,9 +54,10 @@ from wfm_core.driver import trial_inputs
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import Trial, load_protocol
 from wfm_ros.lifecycle import run_node
-from wfm_ros.muscle_node import DEFAULT_PARAMETER_SET, fill_state_record, new_state_record, string_list_parameter
+from wfm_ros.messages import fill_state_record, new_state_record
 from wfm_ros.paths import resolve_config
 from wfm_ros.qos import QOS, REPLAY_QOS
+from wfm_ros.settings import DEFAULT_PARAMETER_SET, string_list_parameter
 
 MARKER_TOPIC = "/trial_marker"
 BATCH_INPUT_COLUMNS = (*INPUT_COLUMNS, TIME_OFFSET, RESET)

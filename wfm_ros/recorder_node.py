@@ -30,7 +30,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from wfm_core.bags import BagWriter, TopicInfo
 from wfm_ros.lifecycle import run_node
-from wfm_ros.muscle_node import string_list_parameter
+from wfm_ros.settings import string_list_parameter
 
 INFINITE_DURATION = {"sec": 2147483647, "nsec": 4294967295}  # rosbag2's spelling of "infinite"
 

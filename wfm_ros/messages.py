@@ -1,0 +1,81 @@
+"""The nodes' sensor_msgs/PointCloud2 records: the ROS message around the bytes that
+wfm_core.bags.records defines (one row per muscle, float64 columns; a batch record
+carries several samples, each with its time offset).
+
+A node builds each record message once (`new_state_record`) and refills it for every
+publication (`fill_state_record`): the field list is the costly part of a message.
+"""
+
+from __future__ import annotations
+
+import array
+from dataclasses import dataclass
+
+import numpy as np
+from sensor_msgs.msg import PointCloud2, PointField
+
+from wfm_core.bags.records import (
+    FLOAT64_DATATYPE,
+    INPUT_COLUMNS,
+    RESET,
+    STATE_COLUMNS,
+    TIME_OFFSET,
+    RecordError,
+    decode_samples,
+    pack_rows,
+)
+
+# Batch records of a muscle node's output: the state columns and each sample's time.
+BATCH_COLUMNS = (*STATE_COLUMNS, TIME_OFFSET)
+MAX_SAMPLES_PER_MESSAGE = 10_000  # samples one inputs_stamped message may carry (sim time)
+
+
+def new_state_record(frame_id: str, names: tuple[str, ...] = STATE_COLUMNS) -> PointCloud2:
+    """An empty record message with float64 fields `names`, for fill_state_record."""
+    fields = [PointField(name=name, offset=8 * i, datatype=FLOAT64_DATATYPE, count=1) for i, name in enumerate(names)]
+    msg = PointCloud2(fields=fields, is_bigendian=False, is_dense=True)
+    msg.header.frame_id = frame_id
+    return msg
+
+
+def fill_state_record(msg: PointCloud2, stamp, columns: dict[str, np.ndarray],
+                      names: tuple[str, ...] = STATE_COLUMNS) -> PointCloud2:
+    """Fill `msg` (from new_state_record with the same names) with columns of shape (N,)
+    (one sample of N muscles) or (H, N) (H samples)."""
+    shape = np.broadcast_shapes(*(np.shape(columns[name]) for name in names))
+    height, n = (1, shape[0]) if len(shape) == 1 else shape
+    msg.header.stamp = stamp
+    msg.height, msg.width = height, n
+    msg.point_step = 8 * len(names)
+    msg.row_step = msg.point_step * n
+    msg.data = array.array("B", pack_rows(columns, names))
+    return msg
+
+
+@dataclass(frozen=True)
+class StampedInputs:
+    """The samples of one inputs_stamped message: time offsets [s] to its stamp (rising
+    to 0 at the last), reset flags, and activation [1] and length [m] columns (K, N)."""
+
+    offsets: np.ndarray
+    resets: np.ndarray
+    activation: np.ndarray
+    length: np.ndarray
+
+
+def decode_stamped_inputs(msg: PointCloud2, n_muscles: int, several_samples: bool) -> StampedInputs:
+    """The samples of an inputs_stamped record for `n_muscles`; RecordError says why a
+    message is refused. Several samples in one message are accepted only when
+    `several_samples` (sim time: real-time inputs are the input from their stamp on)."""
+    per_sample, cols = decode_samples(msg, INPUT_COLUMNS, optional=(TIME_OFFSET, RESET))
+    offsets, resets = per_sample[TIME_OFFSET], per_sample[RESET]
+    samples = offsets.size
+    if msg.width != n_muscles:
+        raise RecordError(f"{msg.width} rows for {n_muscles} muscles")
+    if not 1 <= samples <= MAX_SAMPLES_PER_MESSAGE:
+        raise RecordError(f"{samples} samples; 1 to {MAX_SAMPLES_PER_MESSAGE} are accepted")
+    if samples > 1 and not several_samples:
+        raise RecordError("several samples in one message are for sim time (use_sim_time)")
+    if not (np.isfinite(offsets).all() and offsets[-1] == 0.0 and (np.diff(offsets) > 0.0).all()):
+        raise RecordError("time_offset must rise strictly to 0 at the last sample")
+    return StampedInputs(offsets, resets, cols["activation"], cols["length"])

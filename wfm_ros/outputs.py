@@ -1,0 +1,73 @@
+"""What the muscle node publishes after each step: per muscle the three forces [N] as
+std_msgs/Float64 (`force` first: what a controller waits for) and a one-row `state`
+record; for all muscles one `states` record, or in sim time one batch record for the
+samples of one stamped input message (wfm_ros.messages)."""
+
+from __future__ import annotations
+
+import numpy as np
+from builtin_interfaces.msg import Time as TimeMsg
+from rclpy.node import Node
+from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Float64
+
+from wfm_core.bags.records import FORCE_OUTPUTS, TIME_OFFSET
+from wfm_ros.messages import BATCH_COLUMNS, fill_state_record, new_state_record
+from wfm_ros.qos import NO_EVENT_HANDLERS, QOS, REPLAY_QOS
+from wfm_ros.settings import MuscleNodeSettings
+
+NS_PER_S = 1_000_000_000
+
+
+class StatePublishers:
+    """The node's output topics, their reusable messages, and how a state goes out."""
+
+    def __init__(self, node: Node, settings: MuscleNodeSettings):
+        frame = node.get_fully_qualified_name()
+        self.scalars: list[dict[str, object]] = []  # per muscle: output column -> publisher
+        self.states, self._state_msgs = [], []
+        if settings.per_muscle_topics:
+            for name, prefix in zip(settings.muscle_names, settings.prefixes):
+                self.scalars.append({col: publisher(node, Float64, prefix + col)
+                                     for col in sorted(FORCE_OUTPUTS, key=lambda c: c != "force")})
+                self.states.append(publisher(node, PointCloud2, prefix + "state"))
+                self._state_msgs.append(new_state_record(f"{frame}/{name}"))
+        self.aggregate = None
+        if settings.aggregate_topics:
+            # In sim time `states` is a replay's record: every message for the recorder.
+            self.aggregate = publisher(node, PointCloud2, "states", REPLAY_QOS if settings.sim_time else QOS)
+            self._aggregate_msg = new_state_record(frame)
+            self._batch_msg = new_state_record(frame, BATCH_COLUMNS)
+
+    def publish(self, stamp, cols: dict[str, np.ndarray], include_aggregate: bool = True) -> None:
+        """One sample of every muscle (columns (N,))."""
+        for i, pubs in enumerate(self.scalars):
+            for col, pub in pubs.items():
+                pub.publish(Float64(data=float(cols[col][i])))
+            row = {k: v[i:i + 1] for k, v in cols.items()}
+            self.states[i].publish(fill_state_record(self._state_msgs[i], stamp, row))
+        if include_aggregate and self.aggregate is not None:
+            self.aggregate.publish(fill_state_record(self._aggregate_msg, stamp, cols))
+
+    def publish_samples(self, times_ns: np.ndarray, columns: dict[str, np.ndarray]) -> None:
+        """Several samples (times [ns], columns (K, N)): a batch record on `states`; the
+        last sample on the per-muscle topics."""
+        last_ns = int(times_ns[-1])
+        stamp = TimeMsg(sec=last_ns // NS_PER_S, nanosec=last_ns % NS_PER_S)
+        last = {k: v[-1] for k, v in columns.items()}
+        if times_ns.size == 1:
+            self.publish(stamp, last)
+            return
+        if self.aggregate is not None:
+            cols = dict(columns)
+            cols[TIME_OFFSET] = ((times_ns - last_ns) * 1e-9)[:, None]
+            self.aggregate.publish(fill_state_record(self._batch_msg, stamp, cols, BATCH_COLUMNS))
+        self.publish(stamp, last, include_aggregate=False)
+
+    def all(self) -> list:
+        pubs = [pub for group in self.scalars for pub in group.values()] + self.states
+        return pubs + ([self.aggregate] if self.aggregate is not None else [])
+
+
+def publisher(node: Node, msg_type, topic: str, qos=QOS):
+    return node.create_publisher(msg_type, topic, qos, event_callbacks=NO_EVENT_HANDLERS)

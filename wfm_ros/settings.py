@@ -1,0 +1,141 @@
+"""The muscle node's ROS parameters: declared with descriptions, units and ranges, read
+once and checked at start (`declare_settings`), and the model's physical parameters
+declared from the parameter set (`declare_physical_parameters`): every name, unit and
+range there comes from the model's own declaration (wfm_core.physics)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import rclpy
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rclpy.exceptions import ParameterException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from wfm_core.models import MODEL_KINDS, TOPOLOGIES
+from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet
+
+DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
+STEP_MODES = ("timer", "input")
+
+
+def descriptor(description: str, *, read_only: bool = False, lower: float | None = None,
+               upper: float | None = None) -> ParameterDescriptor:
+    d = ParameterDescriptor(description=description, read_only=read_only)
+    if lower is not None:
+        d.floating_point_range = [FloatingPointRange(from_value=float(lower), to_value=float(upper), step=0.0)]
+    return d
+
+
+def string_list_parameter(node: Node, name: str) -> list[str]:
+    """A STRING_ARRAY parameter declared without a default: [] when it was not set."""
+    try:
+        return list(node.get_parameter(name).value)
+    except rclpy.exceptions.ParameterUninitializedException:
+        return []
+
+
+@dataclass(frozen=True)
+class MuscleNodeSettings:
+    """What the node reads once at start (all read-only but input_timeout_s)."""
+
+    model: str
+    topology: str | None  # None: the parameter set's options.wfm_topology
+    parameter_set: str
+    muscle_names: list[str]
+    prefixes: list[str]  # topic prefix of each muscle ("" for one unnamed muscle)
+    rate_hz: float
+    sim_time: bool
+    step_on_input: bool
+    per_muscle_topics: bool
+    aggregate_topics: bool
+    input_timeout_s: float
+    max_stamp_lead_s: float
+    diagnostics_period_s: float
+
+
+def declare_settings(node: Node) -> MuscleNodeSettings:
+    """Declare the node's settings and read them; ParameterException (or
+    ParameterFileError for the model kind) says which one is wrong and why."""
+    ro = {"read_only": True}
+    declare = node.declare_parameter
+    declare("model", "wfm-exp", descriptor(f"model kind: one of {', '.join(MODEL_KINDS)}", **ro))
+    declare("topology", "", descriptor(
+        f"WFM topology ({', '.join(TOPOLOGIES)}); empty = the parameter set's options.wfm_topology", **ro))
+    declare("parameter_set", DEFAULT_PARAMETER_SET, descriptor(
+        "parameter set YAML: a path, or one relative to the package's config/ directory", **ro))
+    declare("muscles", Parameter.Type.STRING_ARRAY, descriptor(
+        "muscle names; each muscle's topics go under its name. Unset: one muscle on the plain topic names", **ro))
+    declare("rate_hz", 1000.0, descriptor(
+        "step rate [Hz]; each step advances the model by 1/rate_hz s", lower=1.0, upper=100000.0, **ro))
+    declare("step_on", "timer", descriptor(
+        "real-time stepping: 'timer' (every 1/rate_hz s) or 'input' (one step per inputs message, "
+        "or per activation message for one muscle)", **ro))
+    declare("per_muscle_topics", True, descriptor("publish and subscribe the scalar per-muscle topics", **ro))
+    declare("aggregate_topics", True, descriptor(
+        "subscribe `inputs` and publish `states` (all muscles in one message per step)", **ro))
+    declare("input_timeout_s", 0.5, descriptor(
+        "an input older than this [s] is reported stale (its last value is kept)", lower=1e-3, upper=3600.0))
+    declare("max_stamp_lead_s", 1.0, descriptor(
+        "real time: a stamped input more than this [s] ahead of the node's clock is refused",
+        lower=1e-3, upper=3600.0, **ro))
+    declare("diagnostics_period_s", 1.0, descriptor(
+        "period of /diagnostics messages [s] (wall time)", lower=0.01, upper=3600.0, **ro))
+
+    value = lambda name: node.get_parameter(name).value  # noqa: E731
+    kind = value("model")
+    if kind not in MODEL_KINDS:
+        raise ParameterFileError(f"model: {kind!r} is not one of {', '.join(MODEL_KINDS)}")
+    step_on = value("step_on")
+    if step_on not in STEP_MODES:
+        raise ParameterException(f"step_on: {step_on!r} is not one of {', '.join(STEP_MODES)}", step_on)
+    names = string_list_parameter(node, "muscles")
+    if len(set(names)) != len(names) or any(not n for n in names):
+        raise ParameterException("muscles: names must be distinct and non-empty", names)
+    sim_time = bool(value("use_sim_time"))
+    step_on_input = step_on == "input"
+    if step_on_input and sim_time:
+        raise ParameterException("step_on: 'input' is a real-time mode; with use_sim_time the node "
+                                 "follows /clock or the stamped inputs", step_on)
+    if step_on_input and len(names) > 1 and not value("aggregate_topics"):
+        raise ParameterException("step_on: 'input' with several muscles steps on the aggregate `inputs` "
+                                 "topic; set aggregate_topics to true", step_on)
+    return MuscleNodeSettings(
+        model=kind, topology=value("topology") or None, parameter_set=value("parameter_set"),
+        muscle_names=names or ["muscle"], prefixes=[f"{n}/" for n in names] if names else [""],
+        rate_hz=value("rate_hz"), sim_time=sim_time, step_on_input=step_on_input,
+        per_muscle_topics=value("per_muscle_topics"), aggregate_topics=value("aggregate_topics"),
+        input_timeout_s=value("input_timeout_s"), max_stamp_lead_s=value("max_stamp_lead_s"),
+        diagnostics_period_s=value("diagnostics_period_s"))
+
+
+def declare_physical_parameters(node: Node, pset: ParameterSet, names) -> list[str]:
+    """Every parameter the model uses (`names`), in SI, with the set's bounds as its range."""
+    names = list(names)
+    for name in names:
+        p = pset[name]
+        node.declare_parameter(name, float(p.value), descriptor(
+            f"{SCHEMA[name].description} [{p.si_unit}] (source: {p.source})", lower=p.lower, upper=p.upper))
+    return names
+
+
+def changed_parameter_set(pset: ParameterSet, params: Sequence[Parameter], physical: Sequence[str],
+                          sim_time: bool) -> ParameterSet | None:
+    """The set with the new values of the physical parameters among `params` (None when
+    there are none). ParameterFileError says why a change is refused: a value out of its
+    bounds or not finite, or a change of use_sim_time, which is fixed at start (the
+    stepping source and every stamp follow from it; switching mid-run would leave them
+    inconsistent)."""
+    for p in params:
+        if p.name == "use_sim_time" and p.value != sim_time:
+            raise ParameterFileError(f"use_sim_time is fixed at start ({str(sim_time).lower()}): "
+                                     "restart the node with the value wanted")
+    values = {p.name: float(p.value) for p in params if p.name in physical}
+    if not values:
+        return None
+    if not all(math.isfinite(v) for v in values.values()):
+        raise ParameterFileError("values must be finite")
+    return pset.with_values(**values)
