@@ -18,7 +18,7 @@ default_start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
 out=docs/validation
 mkdir -p "$out/loso" "$out/traces"
 # model:topology[:control]. A control is fitted from a variant of the starting set, kept
-# beside the results (scripts/variant_start.py): `damper`, the WFM with the paper's CE
+# beside the results (`wfm control-start`): `damper`, the WFM with the paper's CE
 # law; `no-titin`, the WFM with titin switched off.
 for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
     wfm-linear:parallel:no-titin series-titin: hill:}; do
@@ -32,7 +32,7 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
       no-titin) variant=(--titin-off) ;;
       *) variant=(--ce-law "$control") ;;
     esac
-    .venv/bin/python scripts/variant_start.py "$default_start" "$start" "${variant[@]}"
+    .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
   fi
   echo "[validate] $name: in-sample fit on both speeds"
   .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \

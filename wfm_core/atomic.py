@@ -50,16 +50,16 @@ def outputs_together(*paths: str | Path | None) -> Iterator[list[Path | None]]:
             raise FileNotFoundError(f"{folder}: no such folder (to write {target.name} in)")
         if not os.access(folder, os.W_OK | os.X_OK):
             raise PermissionError(f"{folder}: not writable (to write {target.name} in); nothing was written")
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=target.suffix or ".tmp")
+        fd, temp_name = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=target.suffix or ".tmp")
         os.close(fd)
-        temps.append(Path(tmp))
+        temps.append(Path(temp_name))
     try:
         yield temps
         for tmp in temps:
             if tmp is not None:
                 os.chmod(tmp, 0o666 & ~_umask())
         for tmp, target in zip(temps, targets):
-            if tmp is not None:
+            if tmp is not None and target is not None:
                 os.replace(tmp, target)
     finally:
         for tmp in temps:

@@ -13,13 +13,14 @@ import numpy as np
 
 from wfm_core import __version__
 from wfm_core.atomic import atomic_write, outputs_together
-from wfm_core.driver import REALTIME_DT, run_protocol
-from wfm_core.experiments import ExperimentFileError, describe_trial, load_herzog_leonard
+from wfm_core.driver import REALTIME_DT, TrialRun, run_protocol
+from wfm_core.experiments import ExperimentFileError, protocol_document_from_data
 from wfm_core.io import write_runs_csv
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
+from wfm_core.models.wfm import CE_LAWS
 from wfm_core.parameters import ParameterFileError, load_parameter_set
-from wfm_core.protocols import ProtocolFileError, load_protocol, protocol_from_document, trial_document
-from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_FILES, KIRSCH_DIR
+from wfm_core.protocols import ProtocolFileError, load_protocol, protocol_from_document
+from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_DIR, HERZOG_LEONARD_FILES, KIRSCH_DIR, PACKAGE_ROOT
 from wfm_core.safe_io import dump_yaml
 
 DEFAULT_START = CAT_SOLEUS_SET
@@ -48,8 +49,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             for name, series in run.outputs.items():
                 if not np.isfinite(series).all():
                     raise ValueError(f"trial {run.trial.id}: {name} is not finite (please report this as a bug)")
+        assert csv_tmp is not None  # --out is required
         write_runs_csv(runs, csv_tmp)
         if args.plot:
+            assert plot_tmp is not None
             from wfm_core.plotting import plot_runs
 
             topo = f" ({model.topology})" if hasattr(model, "topology") else ""
@@ -92,7 +95,7 @@ def _strength_calibrated_runs(args: argparse.Namespace, params, experiments, pro
     from wfm_core.fitting import STRENGTH, calibrate_strength
 
     fits = calibrate_strength(args.model, params, experiments, topology=args.topology, dt=args.dt, progress=None)
-    runs = [None] * len(experiments)
+    runs: list[TrialRun | None] = [None] * len(experiments)
     calibration = []
     for file, result in fits.items():
         mine = [i for i, e in enumerate(experiments) if e.file == file]
@@ -179,18 +182,17 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_anova(args: argparse.Namespace) -> int:
-    from scipy.stats import f_oneway
+    from wfm_core.sweep import anova_of_profiles
 
     docs = []
     for path in args.sweeps:
         with open(path, encoding="utf-8") as fh:
             docs.append(json.load(fh))
-    groups = [np.array([x for x in d["mean_r2"] if x is not None]) for d in docs]
-    for d, g in zip(docs, groups):
+    result = anova_of_profiles(docs)
+    for d, g in zip(docs, result.groups):
         print(f"{d['model']} {d['param']}: {g.size} valid values, mean R^2 {g.mean():.4f}, sd {g.std(ddof=1):.4f}")
-    stat = f_oneway(*groups)
-    print(f"one-way ANOVA: F = {stat.statistic:.4g}, p = {stat.pvalue:.4g}"
-          f" ({'different' if stat.pvalue < 0.05 else 'not different'} at p < 0.05)")
+    print(f"one-way ANOVA: F = {result.statistic:.4g}, p = {result.pvalue:.4g}"
+          f" ({'different' if result.pvalue < 0.05 else 'not different'} at p < 0.05)")
     if args.plot:
         from wfm_core.plotting import plot_sweeps
 
@@ -210,18 +212,18 @@ def cmd_impedance(args: argparse.Namespace) -> int:
 
 
 def cmd_impedance_table(args: argparse.Namespace) -> int:
-    from wfm_core.impedance import impedance, read_kirsch_curves
+    from wfm_core.impedance import KIRSCH_WINDOW_N, impedance, mean_near_force, read_kirsch_curves
 
     model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
     k_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_K.csv")["Curve1"]
     b_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_D.csv")["Curve1"]
 
-    def near(data, force):  # mean of the digitised soleus points within 0.75 N
-        pts = data[np.abs(data[:, 0] - force) <= 0.75, 1]
-        return f"{pts.mean():8.3f}" if pts.size else f"{'-':>8}"
+    def near(data, force):
+        value = mean_near_force(data, force)
+        return f"{'-':>8}" if value is None else f"{value:8.3f}"
 
     print(f"{args.model}, {args.amplitude:g} mm, {args.bandwidth:g} Hz; Kirsch 1994 Fig. 12 soleus "
-          f"(mean of digitised points within 0.75 N)")
+          f"(mean of digitised points within {KIRSCH_WINDOW_N:g} N)")
     print(f"{'force [N]':>9} {'K [N/mm]':>9} {'Kirsch K':>9} {'B [N s/mm]':>11} {'Kirsch B':>9} {'VAF':>6}")
     for force in args.forces:
         r = impedance(model, force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
@@ -231,23 +233,12 @@ def cmd_impedance_table(args: argparse.Namespace) -> int:
 
 
 def cmd_protocol_from_data(args: argparse.Namespace) -> int:
-    trials = []
-    for path in args.data:
-        label = Path(path).stem.replace("dataHerzogLeonard2002Figure", "")
-        trials += [describe_trial(m, label) for m in load_herzog_leonard(path)]
-    doc = {
-        "name": args.name,
-        "description": "Derived from the measured files by `wfm protocol-from-data` (rules in wfm_core.experiments).",
-        "source": "; ".join(str(p) for p in args.data),
-        "sample_rate": {"value": args.sample_rate, "unit": "Hz"},
-        "rest_between_trials": {"value": args.rest, "unit": "s"},
-        "trials": [trial_document(t) for t in trials],
-    }
+    doc = protocol_document_from_data(args.data, args.name, args.sample_rate, args.rest)
     protocol_from_document(doc, f"{args.out} (as derived)")  # validated before anything is written
     with atomic_write(args.out) as fh:
         fh.write(f"# Generated by: wfm protocol-from-data --data {' '.join(args.data)} --name {args.name}\n")
         dump_yaml(doc, fh)
-    print(f"wrote {args.out} ({len(trials)} trials)")
+    print(f"wrote {args.out} ({len(doc['trials'])} trials)")
     return 0
 
 
@@ -307,6 +298,25 @@ def cmd_bag_recover(args: argparse.Namespace) -> int:
     print(f"recovered {r.messages} messages{partial} into {args.bag} (original kept as {r.original})")
     for skipped in r.skipped:
         print(f"wfm bag-recover: could not recover {skipped}", file=sys.stderr)
+    return 0
+
+
+def cmd_control_start(args: argparse.Namespace) -> int:
+    from wfm_core.parameters import save_parameter_set
+    from wfm_core.validation import control_start
+
+    if not (args.ce_law or args.titin_off):
+        raise ValueError("nothing to change: give --ce-law and/or --titin-off")
+    save_parameter_set(control_start(load_parameter_set(args.source), args.ce_law, args.titin_off), args.out)
+    load_parameter_set(args.out)  # what we write must read back
+    print(f"wrote {args.out}")
+    return 0
+
+
+def cmd_validation_tables(args: argparse.Namespace) -> int:
+    from wfm_core.validation import print_tables
+
+    print_tables(Path(args.results), Path(args.data_dir))
     return 0
 
 
@@ -448,6 +458,19 @@ def build_parser() -> argparse.ArgumentParser:
     br = sub.add_parser("bag-recover", help="make a bag whole after its recorder was killed")
     br.add_argument("bag", help="bag folder without metadata.yaml")
     br.set_defaults(func=cmd_bag_recover)
+    cs = sub.add_parser("control-start", help="a starting set for the validation controls (scripts/validate.sh)")
+    cs.add_argument("source", help="starting parameter set YAML")
+    cs.add_argument("out", help="the variant to write")
+    cs.add_argument("--ce-law", choices=CE_LAWS, help="the WFM's CE law (options.wfm_ce_law), nothing else changed")
+    cs.add_argument("--titin-off", action="store_true",
+                    help="titin's spring constants held at their lower bounds and, with its release time, not fitted")
+    cs.set_defaults(func=cmd_control_start)
+    vt = sub.add_parser("validation-tables", help="the tables of docs/validation.md from scripts/validate.sh's results")
+    vt.add_argument("--results", default=str(PACKAGE_ROOT / "docs" / "validation"),
+                    help="folder scripts/validate.sh wrote (default docs/validation)")
+    vt.add_argument("--data-dir", default=str(HERZOG_LEONARD_DIR),
+                    help="the Herzog & Leonard recordings, for the reproducibility tables")
+    vt.set_defaults(func=cmd_validation_tables)
     co = sub.add_parser("compile", help="compile every model's physics into the on-disk cache (setup runs it)")
     co.set_defaults(func=cmd_compile)
     return parser

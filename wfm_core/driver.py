@@ -4,7 +4,7 @@
 `run_protocol` turns a protocol's trials into input series, runs all trials together
 as N muscles of one vectorised simulation, and cuts the result back into trials.
 The real-time path is dt = 1 ms; the accurate offline path is the same implicit
-stepper at a finer dt (first-order convergence, see tests/test_convergence.py).
+stepper at a finer dt (first-order convergence, see tests/core/models/test_convergence.py).
 """
 
 from __future__ import annotations
@@ -139,7 +139,12 @@ def check_lengths(model: MuscleModel, length: np.ndarray, what: str) -> None:
                          f"model's range of {lo * 1e3:.6g} to {hi * 1e3:.6g} mm (0.05 to 20 reference lengths)")
 
 
-def trial_inputs(trial: Trial, reference_length: float, dt: float) -> tuple[np.ndarray, ...]:
+# The sampled inputs of one trial: time [s], activation [1], length [m], velocity [m/s].
+Series = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+TrialInputs = tuple[Trial, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+
+def trial_inputs(trial: Trial, reference_length: float, dt: float) -> Series:
     """Sampled time [s], activation [1], length [m], velocity [m/s] of one trial."""
     n = sample_count(trial.duration, dt, f"trial {trial.id}")
     t = np.arange(n) * dt
@@ -151,14 +156,13 @@ def run_protocol(model: MuscleModel, protocol: Protocol, dt: float = REALTIME_DT
     """Run the protocol's trials (all, or those named) on `model` at step dt [s]."""
     trials = [protocol.trial(i) for i in trial_ids] if trial_ids else list(protocol.trials)
     ref = float(np.mean(model.p["reference_length"]))
-    inputs = [(tr, *trial_inputs(tr, ref, dt)) for tr in trials]
+    inputs: list[TrialInputs] = [(tr, *trial_inputs(tr, ref, dt)) for tr in trials]
     for tr, _t, _a, length, _v in inputs:
         check_lengths(model, length, f"{protocol.source_path}: trial {tr.id}")
     return run_inputs(model, inputs)
 
 
-def run_inputs(model: MuscleModel, inputs: list[tuple[Trial, np.ndarray, np.ndarray, np.ndarray, np.ndarray]]
-               ) -> list[TrialRun]:
+def run_inputs(model: MuscleModel, inputs: list[TrialInputs]) -> list[TrialRun]:
     """Run trials given as (trial, time [s], activation [1], length [m], velocity [m/s])
     series on one time step, side by side as N muscles of one vectorised simulation;
     shorter trials hold their last input until the longest ends and are cut back."""

@@ -8,10 +8,11 @@ import math
 import warnings
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from wfm_core.driver import REALTIME_DT, TrialRun, check_lengths, run_inputs, sample_count, trial_inputs
+from wfm_core.driver import REALTIME_DT, TrialInputs, TrialRun, check_lengths, run_inputs, sample_count, trial_inputs
 from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard, smoothed_length_change
 from wfm_core.metrics import force_enhancement, mean_force_from, passive_reading_time, windowed_r_squared
 from wfm_core.models.base import MuscleModel
@@ -70,7 +71,7 @@ def measured_length_change(exp: Experiment, t: np.ndarray) -> np.ndarray:
     return np.interp(t + m.time[0], m.time, smoothed_length_change(m))
 
 
-def experiment_inputs(exp: Experiment, reference_length: float, dt: float):
+def experiment_inputs(exp: Experiment, reference_length: float, dt: float) -> TrialInputs:
     """Model inputs on a dt grid: the measured length change (`measured_length_change`),
     the derived stimulation window as commanded activation."""
     t = np.arange(sample_count(exp.trial.duration, dt, f"{exp.file}: trial {exp.trial.id}")) * dt
@@ -96,7 +97,8 @@ def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: 
     the experiments were described by, from that protocol's trials."""
     ref = float(np.mean(model.p["reference_length"]))
     if protocol is not None:
-        inputs = [(e.trial, *trial_inputs(e.trial, ref, dt)) for e in with_protocol_trials(experiments, protocol)]
+        inputs: list[TrialInputs] = [(e.trial, *trial_inputs(e.trial, ref, dt))
+                                     for e in with_protocol_trials(experiments, protocol)]
     else:
         inputs = [experiment_inputs(e, ref, dt) for e in experiments]
     for exp, (_trial, _t, _a, length, _v) in zip(experiments, inputs):
@@ -128,7 +130,7 @@ def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun
     for exp, run in zip(experiments, runs):
         t = exp.measured.time - exp.measured.time[0]
         simulated.append(np.interp(t, run.time, run.outputs["total_force"]))
-    rows = []
+    rows: list[dict[str, Any]] = []
     for i, exp in enumerate(experiments):
         t = exp.measured.time - exp.measured.time[0]
         measured = exp.measured.force
@@ -164,7 +166,7 @@ def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun
         rows.append(row)
     mean = {}
     for key in WINDOWS:
-        values = [r[key] for r in rows if r[key] is not None]
+        values = [float(r[key]) for r in rows if r[key] is not None]
         mean[key] = float(np.mean(values)) if values else None
     return {"model": model_name, "trials": rows, "mean": mean}
 

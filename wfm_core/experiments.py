@@ -215,3 +215,23 @@ def describe_trial(m: MeasuredTrial, label: str) -> Trial:
         kind = "active_stretch" if ramp.velocity > 0 else "active_shortening"
     duration = float(m.time[-1] - m.time[0])
     return Trial(f"{label}/{m.trial}", kind, duration, start, stim, (ramp,) if ramp else ())
+
+
+def protocol_document_from_data(paths, name: str, sample_rate_hz: float, rest_s: float) -> dict:
+    """A protocol document (wfm_core.protocols) of every trial in the Herzog & Leonard
+    files `paths`, each described by `describe_trial`; trial ids are the file's figure
+    label and the trial's number (7A/50)."""
+    from wfm_core.protocols import trial_document
+
+    trials = []
+    for path in paths:
+        label = Path(path).stem.replace("dataHerzogLeonard2002Figure", "")
+        trials += [describe_trial(m, label) for m in load_herzog_leonard(path)]
+    return {
+        "name": name,
+        "description": "Derived from the measured files by `wfm protocol-from-data` (rules in wfm_core.experiments).",
+        "source": "; ".join(str(p) for p in paths),
+        "sample_rate": {"value": sample_rate_hz, "unit": "Hz"},
+        "rest_between_trials": {"value": rest_s, "unit": "s"},
+        "trials": [trial_document(t) for t in trials],
+    }

@@ -128,3 +128,14 @@ def read_kirsch_curves(path: str | Path) -> dict[str, np.ndarray]:
                 raise ValueError(f"{path}: data before the first 'x,CurveN' header")
             series[current].append([float(row[0]), float(row[1])])
     return {k: np.array(v) for k, v in series.items()}
+
+
+KIRSCH_WINDOW_N = 0.75  # digitised points within this of a force are averaged [N]
+
+
+def mean_near_force(points: np.ndarray, force_N: float, window_N: float = KIRSCH_WINDOW_N) -> float | None:
+    """The mean value [column 1] of the digitised (force [N], value) points within
+    window_N of force_N, or None when there are none (Kirsch 1994 Fig. 12 gives K and B
+    as scattered points, not at the forces a model is asked about)."""
+    near = points[np.abs(points[:, 0] - force_N) <= window_N, 1]
+    return float(near.mean()) if near.size else None

@@ -23,6 +23,7 @@ def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str, fmt: str |
         axes[0].plot(run.time, (run.length - ref) * 1e3, lw=1, color=colour, label=run.trial.id)
         axes[1].plot(run.time, run.activation, lw=1, color=colour)
         for ax, (_, key) in zip(axes[2:], panels[2:]):
+            assert key is not None  # the force panels name their output
             ax.plot(run.time, run.outputs[key], lw=1, color=colour)
     for ax, (label, _) in zip(axes, panels):
         ax.set_ylabel(label)

@@ -38,12 +38,12 @@ def reference_trial(model: MuscleModel, trial: Trial, t_eval: np.ndarray, *, rto
     states = np.empty((model.n_states, t_eval.size))
     edges = _breakpoints(trial)
     for t0, t1 in zip(edges[:-1], edges[1:]):
-        u = trial.activation(np.array([0.5 * (t0 + t1)]))  # constant between edges
+        command = trial.activation(np.array([0.5 * (t0 + t1)]))  # constant between edges
 
-        def rhs(t, y, u=u, start=state):
+        def rhs(t, y, command=command, start=state):
             full = start.copy()
             full[diff] = y
-            return model.derivatives(full[:, None], u, length_at(t))[diff, 0]
+            return model.derivatives(full[:, None], command, length_at(t))[diff, 0]
 
         sol = solve_ivp(rhs, (t0, t1), state[diff], method=method, rtol=rtol, atol=rtol * scale,
                         dense_output=True)
@@ -53,8 +53,8 @@ def reference_trial(model: MuscleModel, trial: Trial, t_eval: np.ndarray, *, rto
         for k in np.flatnonzero(inside):
             full = state.copy()
             full[diff] = sol.sol(t_eval[k])
-            states[:, k] = model.consistent(full[:, None], u, length_at(t_eval[k]))[:, 0]
+            states[:, k] = model.consistent(full[:, None], command, length_at(t_eval[k]))[:, 0]
         state = state.copy()
         state[diff] = sol.y[:, -1]
-        state = model.consistent(state[:, None], u, length_at(t1))[:, 0]
+        state = model.consistent(state[:, None], command, length_at(t1))[:, 0]
     return model.outputs(states, length_at(t_eval))

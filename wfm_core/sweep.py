@@ -123,3 +123,24 @@ def sweep(kind: str, params: ParameterSet, name: str, values_in_unit: np.ndarray
             scores[k] = float(np.mean(r2)) if r2 else math.nan
     valid = np.array([r == "" for r in reasons])
     return SweepResult(name, param.unit, np.asarray(values_in_unit, dtype=float), scores, valid, reasons, window)
+
+
+@dataclass(frozen=True)
+class ProfileAnova:
+    groups: list[np.ndarray]  # each profile's valid mean R^2 values
+    statistic: float  # F
+    pvalue: float
+
+
+def anova_of_profiles(docs: list[dict]) -> ProfileAnova:
+    """One-way ANOVA of the valid mean R^2 values of sweep profiles (`wfm sweep --json`):
+    whether the models' sensitivity profiles differ (LeMoyne et al. 2014, Fig. 3)."""
+    from scipy.stats import f_oneway
+
+    if len(docs) < 2:
+        raise ValueError("an ANOVA needs at least two profiles")
+    groups = [np.array([x for x in d["mean_r2"] if x is not None]) for d in docs]
+    if any(g.size < 2 for g in groups):
+        raise ValueError("each profile needs at least two valid values")
+    stat = f_oneway(*groups)
+    return ProfileAnova(groups, float(stat.statistic), float(stat.pvalue))

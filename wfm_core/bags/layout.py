@@ -7,6 +7,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from mcap.well_known import MessageEncoding
+
 from wfm_core.atomic import atomic_write
 from wfm_core.safe_io import InputFileError, describe, dump_yaml, load_yaml
 
@@ -98,7 +100,7 @@ def write_metadata(bag: Path, topics: list, start_ns: int, end_ns: int,
         "starting_time": {"nanoseconds_since_epoch": start_ns},
         "message_count": total,
         "topics_with_message_count": [
-            {"topic_metadata": {"name": t.name, "type": t.type, "serialization_format": "cdr",
+            {"topic_metadata": {"name": t.name, "type": t.type, "serialization_format": MessageEncoding.CDR,
                                 "offered_qos_profiles": t.qos_profiles, "type_description_hash": t.type_hash},
              "message_count": t.count}
             for t in topics

@@ -33,7 +33,7 @@ class Damage:
         where = ", ".join(self.topics) if self.topics else "every topic"
         if self.start_s is None:
             when = "an unknown time range"
-        elif math.isinf(self.end_s):
+        elif self.end_s is None or math.isinf(self.end_s):
             when = f"from {self.start_s:.3f} s on"
         else:
             when = f"{self.start_s:.3f} s to {self.end_s:.3f} s"
@@ -42,7 +42,7 @@ class Damage:
     def overlaps(self, start_s: float, end_s: float) -> bool:
         if self.start_s is None:
             return True
-        return self.start_s <= end_s and self.end_s >= start_s
+        return self.start_s <= end_s and (self.end_s is None or self.end_s >= start_s)
 
 
 @dataclass
@@ -63,7 +63,8 @@ def _damage(result: Scan, corruption: Corruption) -> Damage:
                                  if c in result.channels)})
     start = corruption.start_ns * 1e-9 if corruption.start_ns is not None else None
     end = corruption.end_ns * 1e-9 if corruption.end_ns is not None else None
-    if start is not None and not (math.isfinite(start) and math.isfinite(end) and start <= end):  # header damaged
+    if start is not None and not (end is not None and math.isfinite(start) and math.isfinite(end)
+                                  and start <= end):  # header damaged
         start = end = None
     return Damage(corruption.reason, topics, start, end)
 

@@ -101,9 +101,9 @@ def _write(bag: Path, temp: Path, found: BagScan) -> tuple[int, int, int, list[T
                                        channel.metadata.get("topic_type_hash", "")))
         count = 0
         for m in result.messages:
-            channel = result.channels.get(m.channel_id)
-            if channel is not None and channel.topic in writer.topics:
-                writer.write(channel.topic, m.data, m.log_time, m.publish_time)
+            of_message = result.channels.get(m.channel_id)
+            if of_message is not None and of_message.topic in writer.topics:
+                writer.write(of_message.topic, m.data, m.log_time, m.publish_time)
                 count += 1
         writer.finish_file()
     except BaseException:

@@ -82,7 +82,7 @@ class BagWriter:
                 name=info.type, encoding=SchemaEncoding.ROS2, data=info.msgdef.encode())
         self._channels[info.name] = self._writer.register_channel(
             topic=info.name, message_encoding=MessageEncoding.CDR, schema_id=self._schemas[info.type],
-            metadata={"offered_qos_profiles": dump_yaml(info.qos_profiles),
+            metadata={"offered_qos_profiles": dump_yaml(info.qos_profiles) or "",
                       "topic_type_hash": info.type_hash})
         self.topics[info.name] = info
 

@@ -4,7 +4,7 @@ A model is built from a validated `ParameterSet` and is otherwise stateless: the
 lives in a numpy array of shape (n_states, N), so one call steps N muscles at once.
 
 Inputs per step (arrays of shape (N,) or scalars):
-  activation  commanded activation u in [0, 1] (dimensionless), filtered by every
+  activation  commanded activation in [0, 1] (dimensionless), filtered by every
               model's first-order activation dynamics.
   length      musculotendon length L in m.
 Outputs (`outputs`): forces in N, arrays of shape (N,); `titin_force`, `ce_force` and
@@ -102,7 +102,7 @@ class MuscleModel:
     def state_index(self, name: str) -> int:
         return self.state_names.index(name)
 
-    def length_envelope(self) -> tuple[np.ndarray, np.ndarray]:
+    def length_envelope(self) -> tuple[np.ndarray | float, np.ndarray | float]:
         """Lowest and highest musculotendon length [m] the step accepts (`clip_length`)."""
         ref = self.p["reference_length"]
         return LENGTH_ENVELOPE[0] * ref, LENGTH_ENVELOPE[1] * ref
@@ -117,9 +117,11 @@ class MuscleModel:
             raise ValueError(f"{n} muscles, but per-muscle parameters have {width} values")
 
     def _decay_for(self, dt: float) -> np.ndarray:
-        if dt != self._decay_dt:
-            self._decay, self._decay_dt = decay_factors(self.records, self.physics.DECAYS, dt), dt
-        return self._decay
+        decay = self._decay
+        if decay is None or dt != self._decay_dt:
+            decay = self._decay = decay_factors(self.records, self.physics.DECAYS, dt)
+            self._decay_dt = dt
+        return decay
 
     def step(self, state: np.ndarray, activation, length, dt: float) -> np.ndarray:
         """Advance every muscle by dt seconds; returns a new (n_states, N) array."""

@@ -4,6 +4,9 @@ derivation, is wfm_core.physics.wfm."""
 
 from __future__ import annotations
 
+from types import ModuleType
+from typing import ClassVar
+
 from wfm_core.models.base import MuscleModel
 from wfm_core.physics import wfm as physics
 
@@ -17,7 +20,7 @@ class WindingFilamentModel(MuscleModel):
     """WFM: the titin spring law is the subclass's, topology and CE law the set's options
     (`topology` overrides options.wfm_topology)."""
 
-    physics = physics
+    physics: ClassVar[ModuleType] = physics
     spring_law: int
     spring_parameters: tuple
 
@@ -34,7 +37,7 @@ class WindingFilamentModel(MuscleModel):
                          (self.spring_law, TOPOLOGY_FLAGS[self.topology], CE_LAW_FLAGS[self.ce_law]))
 
     def _required_parameters(self) -> tuple[str, ...]:
-        groups = (physics.muscle.MUSCLE, physics.STRUCTURE, self.spring_parameters)
+        groups: tuple[tuple, ...] = (physics.muscle.MUSCLE, physics.STRUCTURE, self.spring_parameters)
         if self.ce_law == "force_velocity":
             groups += (physics.FORCE_VELOCITY_CE,)
         return tuple(spec.name for group in groups for spec in group)

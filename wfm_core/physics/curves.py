@@ -87,7 +87,7 @@ def tendon_force_strain(strain, strain_at_one):
 @jit
 def force_velocity(v_norm, curvature, eccentric_slope):
     """Hill's (1938) hyperbola when shortening, linear when lengthening (as the
-    series-titin paper prescribes). Argument: fibre velocity / (v_max l_opt),
+    series-titin paper prescribes). Argument: fiber velocity / (v_max l_opt),
     lengthening positive; value 0 at and beyond v_max shortening, 1 isometric."""
     if v_norm > 0.0:
         return 1.0 + eccentric_slope * v_norm, eccentric_slope

@@ -2,12 +2,12 @@
 elastic element and a small parallel damper, in series with an elastic tendon, with
 pennation. Same curves as the series-titin model.
 
-Fibre equilibrium along the tendon (Zajac 1989; damped form of Millard et al. 2013,
+Fiber equilibrium along the tendon (Zajac 1989; damped form of Millard et al. 2013,
 which keeps the model free of singularities as activation goes to zero):
 
     F_T(L, l) = [a f_o f_L(l) f_V(v) + f_o f_PE(l) + f_o beta v / (v_max l_o)] cos(alpha)
 
-Implicit step: backward Euler in fibre length l with cos(alpha) and the falling part
+Implicit step: backward Euler in fiber length l with cos(alpha) and the falling part
 of f_L's slope lagged (`rising_part_implicit`), so the residual is strictly increasing
 in l (f_V, f_PE and the damper increase with l, the tendon force decreases) and the
 safeguarded Newton iteration (physics.solver) always finds its one root.
@@ -25,10 +25,10 @@ from wfm_core.physics.curves import clip, first_order_step, force_velocity, risi
 from wfm_core.physics.declare import Derived, ParameterSpec, layout, next_record
 from wfm_core.physics.jit import jit
 from wfm_core.physics.muscle import activation_rate, active_force_length, clip_length, passive_force_length
-from wfm_core.physics.musculotendon import cos_pennation, fibre_length_at_slack_tendon, tendon_force
+from wfm_core.physics.musculotendon import cos_pennation, fiber_length_at_slack_tendon, tendon_force
 from wfm_core.physics.solver import MAX_ITERATIONS, STEP_XTOL, newton_iteration, unbracketed
 
-DAMPER = (ParameterSpec("fiber_damping", "dimensionless", "parallel fibre damping, norm. force per norm. velocity"),)
+DAMPER = (ParameterSpec("fiber_damping", "dimensionless", "parallel fiber damping, norm. force per norm. velocity"),)
 DERIVED = (*muscle.DERIVED, *musculotendon.DERIVED,
            Derived("velocity_scale", "v_max l_opt [m/s], the velocity that normalises f_V"))
 PARAMETER_GROUPS = (muscle.MUSCLE, muscle.FORCE_VELOCITY, musculotendon.TENDON, DAMPER)
@@ -49,17 +49,17 @@ def derived(p: Mapping[str, float | np.ndarray], variant: tuple = ()) -> dict[st
 
 
 @jit
-def _residual(fibre, args):
-    """Tendon force balance along the tendon at fibre length `fibre` [m]."""
+def _residual(fiber, args):
+    """Tendon force balance along the tendon at fiber length `fiber` [m]."""
     l_old, dt, fl_old, dfl_old, a_f, inv, cos_a, length, q = args
     f_max, l_opt, v_scale, beta = q["max_isometric_force"], q["optimal_fiber_length"], q["velocity_scale"], \
         q["fiber_damping"]
-    v = (fibre - l_old) / dt
-    fl, dfl = rising_part_implicit(fl_old, dfl_old, (fibre - l_old) / l_opt)
+    v = (fiber - l_old) / dt
+    fl, dfl = rising_part_implicit(fl_old, dfl_old, (fiber - l_old) / l_opt)
     fv, dfv = force_velocity(v / v_scale, q["fv_curvature"], q["fv_eccentric_slope"])
-    fpe, dfpe = passive_force_length(fibre / l_opt - 1.0, q)
+    fpe, dfpe = passive_force_length(fiber / l_opt - 1.0, q)
     damper = f_max * beta * v / v_scale
-    ft, dft = tendon_force(length, fibre, q)
+    ft, dft = tendon_force(length, fiber, q)
     g = (a_f * fl * fv + f_max * fpe + damper) * cos_a - ft
     d_active = a_f * (dfl / l_opt * fv + fl * dfv * inv)
     return g, (d_active + f_max * dfpe / l_opt + f_max * beta * inv) * cos_a - dft
@@ -88,41 +88,41 @@ def step_one(s, activation, length, dt, q, decay, variant):
     fl_old, dfl_old = active_force_length(l_old / l_opt, q)
     args = (l_old, dt, fl_old, dfl_old, a * q["max_isometric_force"], 1.0 / (dt * v_scale), cos_pennation(l_old, q),
             length, q)
-    fibre = _solve(args, l_old, v_scale * dt, STEP_XTOL * l_opt)
-    return a, fibre, (fibre - l_old) / dt
+    fiber = _solve(args, l_old, v_scale * dt, STEP_XTOL * l_opt)
+    return a, fiber, (fiber - l_old) / dt
 
 
 @jit
 def outputs_one(s, length, q, variant):
     """OUTPUTS [N] of one muscle in state s at musculotendon length `length` [m]."""
     length = clip_length(length, q)
-    a, fibre, v = s[0], s[1], s[2]
+    a, fiber, v = s[0], s[1], s[2]
     f_max, l_opt, v_scale = q["max_isometric_force"], q["optimal_fiber_length"], q["velocity_scale"]
-    active = a * f_max * active_force_length(fibre / l_opt, q)[0]
+    active = a * f_max * active_force_length(fiber / l_opt, q)[0]
     fv = force_velocity(v / v_scale, q["fv_curvature"], q["fv_eccentric_slope"])[0]
-    passive = f_max * passive_force_length(fibre / l_opt - 1.0, q)[0]
+    passive = f_max * passive_force_length(fiber / l_opt - 1.0, q)[0]
     damper = f_max * q["fiber_damping"] * v / v_scale
-    tendon = tendon_force(length, fibre, q)[0]
+    tendon = tendon_force(length, fiber, q)[0]
     ce = active * fv + damper
     return tendon, 0.0, ce, active, ce - active, passive, tendon
 
 
 @jit
 def total_force_one(s, length, q, variant):
-    """The tendon force [N] at the state's fibre length."""
+    """The tendon force [N] at the state's fiber length."""
     return tendon_force(clip_length(length, q), s[1], q)[0]
 
 
 @jit
 def rest_one(a, length, q, variant):
-    """A cheap state near equilibrium: the fibre at a slack tendon, at rest."""
-    return a, fibre_length_at_slack_tendon(clip_length(length, q), q), 0.0
+    """A cheap state near equilibrium: the fiber at a slack tendon, at rest."""
+    return a, fiber_length_at_slack_tendon(clip_length(length, q), q), 0.0
 
 
 # ---- the continuous model, for the reference integration (wfm_core.reference) --------
 @jit
 def _velocity_residual(v, args):
-    """The tendon force balance at fibre velocity v [m/s], the fibre length held."""
+    """The tendon force balance at fiber velocity v [m/s], the fiber length held."""
     active, passive, tendon, cos_a, q = args
     f_max, v_scale, beta = q["max_isometric_force"], q["velocity_scale"], q["fiber_damping"]
     fv, dfv = force_velocity(v / v_scale, q["fv_curvature"], q["fv_eccentric_slope"])
@@ -144,14 +144,14 @@ def _solve_velocity(args, guess, step, xtol):
 
 @jit
 def consistent_one(s, activation, length, q, variant):
-    """State s with its fibre velocity the one that balances the tendon force."""
+    """State s with its fiber velocity the one that balances the tendon force."""
     length = clip_length(length, q)
-    a, fibre = s[0], s[1]
+    a, fiber = s[0], s[1]
     f_max, l_opt, v_scale = q["max_isometric_force"], q["optimal_fiber_length"], q["velocity_scale"]
-    active = a * f_max * active_force_length(fibre / l_opt, q)[0]
-    passive = f_max * passive_force_length(fibre / l_opt - 1.0, q)[0]
-    args = (active, passive, tendon_force(length, fibre, q)[0], cos_pennation(fibre, q), q)
-    return a, fibre, _solve_velocity(args, 0.0, v_scale, REFERENCE_XTOL * v_scale)
+    active = a * f_max * active_force_length(fiber / l_opt, q)[0]
+    passive = f_max * passive_force_length(fiber / l_opt - 1.0, q)[0]
+    args = (active, passive, tendon_force(length, fiber, q)[0], cos_pennation(fiber, q), q)
+    return a, fiber, _solve_velocity(args, 0.0, v_scale, REFERENCE_XTOL * v_scale)
 
 
 @jit

@@ -7,6 +7,17 @@ after the first run. error_model="numpy": a division by zero gives inf/NaN as in
 must be the same bits whatever the build (NUMBA_DISABLE_JIT=1 included), and
 reassociated or contracted arithmetic is not.
 
+numba names a record type in machine code by a counter of the types the process has
+met so far (types.Record.mangling_args), and a function's symbol by its name, a second
+per-process counter and its argument types. Two processes that met their record types
+in different orders can thus give two models' specialisations of one shared function
+(muscle.active_force_length for the Hill record, say, and for the series-titin record)
+one symbol; loaded from the cache into one process, one model's code then reads its
+parameters at the other's offsets (the Hill model's isometric force came out 1e-4 N
+instead of 20.8 N after series-titin had run). Here a record type is named by a digest
+of its layout (`_record_mangling_args`): the same layout, the same name, in every
+process; different layouts, different names.
+
 numba invalidates a cached function when its own source file changes, not when a
 function it calls, in another file, does: after an edit to physics/curves.py the
 functions in physics/wfm.py would keep running the old curves. So the cache lives in a
@@ -21,7 +32,7 @@ import hashlib
 import os
 from pathlib import Path
 
-from numba import njit
+from numba import njit, types
 from numba.core.caching import CacheImpl, UserProvidedCacheLocator
 
 PHYSICS_DIR = Path(__file__).resolve().parent
@@ -66,5 +77,14 @@ class PhysicsCacheLocator(UserProvidedCacheLocator):
 
 if PhysicsCacheLocator not in CacheImpl._locator_classes:
     CacheImpl._locator_classes.insert(0, PhysicsCacheLocator)
+
+def _record_mangling_args(record: types.Record) -> tuple[str, tuple[str, ...]]:
+    """A record type's name in machine code: its layout's digest (fields, types, offsets,
+    size, alignment, all in record.name), not the order the process met it in."""
+    return "Record", (hashlib.sha256(record.name.encode()).hexdigest()[:20],)
+
+
+# numba declares mangling_args as a property of every type; this replaces Record's.
+types.Record.mangling_args = property(_record_mangling_args)  # type: ignore[method-assign,assignment]
 
 jit = njit(cache=True, error_model="numpy", nogil=True)

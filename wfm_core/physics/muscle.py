@@ -2,7 +2,7 @@
 passive force-length curves, and the force-velocity parameters of the models that have
 one; with the values derived from them and the length envelope of every step.
 
-Activation: first-order dynamics da/dt = (u - a) / tau, tau the activation time
+Activation: first-order dynamics da/dt = (command - a) / tau, tau the activation time
 constant when rising and the deactivation one when falling (Zajac 1989), stepped
 exactly (exponential decay factors), so stable at any dt.
 
@@ -11,11 +11,12 @@ used for cat soleus by Millard et al. (2023): zero below `active_fl_zero_short`,
 then a shallow ascending limb, a plateau of 1 between `active_fl_plateau_start` and
 `active_fl_plateau_end`, a linear descending limb to zero at `active_fl_zero_long`;
 each corner rounded by a parabola (C1), the plateau exactly 1 at its centre. Argument:
-fibre length / optimal fibre length.
+fiber length / optimal fiber length.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 
@@ -28,18 +29,18 @@ from wfm_core.physics.jit import jit
 _S = ParameterSpec
 MUSCLE = (
     _S("max_isometric_force", "force", "peak active isometric force of the muscle f_o"),
-    _S("optimal_fiber_length", "length", "fibre (CE) length at which active force peaks"),
+    _S("optimal_fiber_length", "length", "fiber (CE) length at which active force peaks"),
     _S("reference_length", "length", "musculotendon length at a protocol's zero length change"),
     _S("activation_time_constant", "time", "first-order activation time constant"),
     _S("deactivation_time_constant", "time", "first-order deactivation time constant"),
-    _S("active_fl_zero_short", "dimensionless", "norm. fibre length where active force reaches zero (short side)"),
+    _S("active_fl_zero_short", "dimensionless", "norm. fiber length where active force reaches zero (short side)"),
     _S("active_fl_shallow_start", "dimensionless", "norm. length where the steep ascending limb turns shallow"),
     _S("active_fl_plateau_start", "dimensionless", "norm. length where the plateau starts"),
     _S("active_fl_plateau_end", "dimensionless", "norm. length where the plateau ends"),
     _S("active_fl_zero_long", "dimensionless", "norm. length where active force reaches zero (long side)"),
     _S("active_fl_shallow_slope", "dimensionless", "slope of the shallow ascending limb (norm. force per norm. "
        "length)", 0.0, math.inf, True),
-    _S("passive_strain_at_one_norm_force", "dimensionless", "fibre strain at which passive force equals f_o"),
+    _S("passive_strain_at_one_norm_force", "dimensionless", "fiber strain at which passive force equals f_o"),
     _S("passive_shape", "dimensionless", "exponential shape factor of the passive force-length curve"),
 )
 FORCE_VELOCITY = (
@@ -93,7 +94,7 @@ def derived(p: Mapping[str, float | np.ndarray]) -> dict[str, float | np.ndarray
         "length_min": LENGTH_ENVELOPE[0] * ref,
         "length_max": LENGTH_ENVELOPE[1] * ref,
         "passive_denominator": np.expm1(p["passive_shape"]),
-        "active_fl_half_width": 0.3 * np.minimum.reduce([b - a for a, b in zip(corners, corners[1:])]),
+        "active_fl_half_width": 0.3 * functools.reduce(np.minimum, [b - a for a, b in zip(corners, corners[1:])]),
     }
     for corner, before, after in zip(CORNERS, slopes, slopes[1:]):
         values[f"{corner}_slope_change"] = after - before
@@ -108,7 +109,7 @@ def _corner(value, slope, l_norm, corner, half_width, change):
 
 @jit
 def active_force_length(l_norm, q):
-    """Normalised active force at normalised fibre length `l_norm`, and its slope: the
+    """Normalised active force at normalised fiber length `l_norm`, and its slope: the
     sum of the rounded slope changes at each corner, floored at 0."""
     h = q["active_fl_half_width"]
     value, slope = _corner(0.0, 0.0, l_norm, q["active_fl_zero_short"], h, q["active_fl_zero_short_slope_change"])
@@ -126,7 +127,7 @@ def active_force_length(l_norm, q):
 
 @jit
 def passive_force_length(strain, q):
-    """Normalised passive (parallel, ECM) force at fibre strain `strain`, and its slope."""
+    """Normalised passive (parallel, ECM) force at fiber strain `strain`, and its slope."""
     return exponential_force_length(strain, q["passive_strain_at_one_norm_force"], q["passive_shape"],
                                     q["passive_denominator"])
 
@@ -137,8 +138,8 @@ def clip_length(length, q):
 
 
 @jit
-def activation_rate(a, u, q):
-    """da/dt [1/s] under commanded activation u (clipped to [0, 1])."""
-    u = min(max(u, 0.0), 1.0)
-    tau = q["activation_time_constant"] if u > a else q["deactivation_time_constant"]
-    return (u - a) / tau
+def activation_rate(a, command, q):
+    """da/dt [1/s] of activation a under the commanded activation (clipped to [0, 1])."""
+    command = min(max(command, 0.0), 1.0)
+    tau = q["activation_time_constant"] if command > a else q["deactivation_time_constant"]
+    return (command - a) / tau

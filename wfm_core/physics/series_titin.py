@@ -1,12 +1,12 @@
 """Series-titin model ("A continuous and differentiable mechanical model of muscle force
 and impedance").
 
-Topology along the fibre, from the Z-line (origin) outwards:
+Topology along the fiber, from the Z-line (origin) outwards:
     Z-line --[titin: spring-damper, eq. 1]-- m^N1 --[cross-bridges, eq. 2]-- m^M --[tendon]-- L
-with the extracellular matrix (ECM) in parallel with the whole fibre, pennation at
+with the extracellular matrix (ECM) in parallel with the whole fiber, pennation at
 constant thickness, and first-order activation dynamics.
 
-State: fibre length x_M (Z-line to m^M), its velocity v_M, titin length x_N (Z-line to
+State: fiber length x_M (Z-line to m^M), its velocity v_M, titin length x_N (Z-line to
 m^N1), its velocity v_N, activation a.
 
     f^N  = f_o (f^K(e_N) + f^D(e_N) beta v_N / l_s^N),  e_N = x_N / l_s^N - 1       (1)
@@ -17,11 +17,11 @@ m^N1), its velocity v_N, activation a.
 The active-force surface f^L(l^N1, l^M) counts the cross-bridge sites available given
 the actin-myosin overlap. Actin moves with m^N1 rather than with the Z-line, so the
 overlap is that of a sarcomere of equivalent length l_eq = x_M - (x_N - l_s^N): the
-fibre length less titin's stretch. f^Z is the Z-line contact force that appears when
-myosin reaches the Z-line (fibre shorter than active_fl_zero_short l_o):
+fiber length less titin's stretch. f^Z is the Z-line contact force that appears when
+myosin reaches the Z-line (fiber shorter than active_fl_zero_short l_o):
 f^Z = f_o k_Z max(0, l_z - x_M / l_o)^2. Titin is a filament, so (1) is floored at 0.
 In eq. 4 the paper's f^N2 (titin of the neighbouring half-sarcomere) is absorbed by the
-symmetry assumption of its Fig. 2C; this model scales one half-sarcomere to the fibre.
+symmetry assumption of its Fig. 2C; this model scales one half-sarcomere to the fiber.
 
 Implicit step: backward Euler on (x, v) for both masses, cos(alpha) and the falling
 part of f^L's slope lagged (`rising_part_implicit`), so f^CE increases with sliding.
@@ -52,7 +52,7 @@ from wfm_core.physics.curves import (
 from wfm_core.physics.declare import Derived, ParameterSpec, layout, next_record
 from wfm_core.physics.jit import jit
 from wfm_core.physics.muscle import activation_rate, active_force_length, clip_length, passive_force_length
-from wfm_core.physics.musculotendon import cos_pennation, fibre_length_at_slack_tendon, tendon_force
+from wfm_core.physics.musculotendon import cos_pennation, fiber_length_at_slack_tendon, tendon_force
 from wfm_core.physics.solver import MAX_ITERATIONS, newton_iteration, unbracketed
 
 _S = ParameterSpec
@@ -72,7 +72,7 @@ PARAMETER_GROUPS = (muscle.MUSCLE, muscle.FORCE_VELOCITY, musculotendon.TENDON, 
 DERIVED = (*muscle.DERIVED, *musculotendon.DERIVED,
            Derived("velocity_scale", "v_max l_opt [m/s], the velocity that normalises f^V"),
            Derived("titin_denominator", "expm1(titin_shape) [1], f^K's normalisation"),
-           Derived("zline_length", "normalised fibre length l_z at which myosin meets the Z-line [1] "
+           Derived("zline_length", "normalised fiber length l_z at which myosin meets the Z-line [1] "
                    "(active_fl_zero_short)"))
 LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
 DECAYS = muscle.ACTIVATION_TIME_CONSTANTS
@@ -110,7 +110,7 @@ def titin(x_n, v_n, q):
 
 
 @jit
-def fibre_parallel(x_m, q):
+def fiber_parallel(x_m, q):
     """ECM force, Z-line contact force [N], and d(ECM - contact)/dx_M."""
     f_max, l_opt = q["max_isometric_force"], q["optimal_fiber_length"]
     ecm, decm = passive_force_length(x_m / l_opt - 1.0, q)
@@ -175,7 +175,7 @@ def _myosin_residual(v_m, args):
     _, g2_dvn, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
     x_m = xm_old + dt * v_m
     force, d_tendon = tendon_force(length, x_m, q)
-    ecm, zline, d_par = fibre_parallel(x_m, q)
+    ecm, zline, d_par = fiber_parallel(x_m, q)
     m_m_dt = q["myosin_mass"] / dt
     g = m_m_dt * (v_m - vm_old) - force * cos_a + f_ce + ecm - zline
     return g, m_m_dt - dt * d_tendon * cos_a + c_ce + dt * d_par - c_ce * c_ce / g2_dvn
@@ -203,7 +203,7 @@ def _newton_2d(q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_
         g2, b, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
         x_m = xm_old + dt * v_m
         force, d_tendon = tendon_force(length, x_m, q)
-        ecm, zline, d_par = fibre_parallel(x_m, q)
+        ecm, zline, d_par = fiber_parallel(x_m, q)
         g1 = m_m_dt * (v_m - vm_old) - force * cos_a + f_ce + ecm - zline
         a = m_m_dt - dt * d_tendon * cos_a + c_ce + dt * d_par
         det = a * b - c_ce * c_ce
@@ -248,21 +248,21 @@ def outputs_one(s, length, q, variant):
     active = a * q["max_isometric_force"] * active_force_length(l_eq / q["optimal_fiber_length"], q)[0]
     ce = active * force_velocity((v_m - v_n) / q["velocity_scale"], q["fv_curvature"], q["fv_eccentric_slope"])[0]
     elastic, damping, force, _, _ = titin(x_n, v_n, q)
-    ecm = fibre_parallel(x_m, q)[0]
+    ecm = fiber_parallel(x_m, q)[0]
     tendon = tendon_force(length, x_m, q)[0]
     return tendon, force, elastic, damping, ce, active, ce - active, ecm, tendon
 
 
 @jit
 def total_force_one(s, length, q, variant):
-    """The tendon force [N] at the state's fibre length."""
+    """The tendon force [N] at the state's fiber length."""
     return tendon_force(clip_length(length, q), s[1], q)[0]
 
 
 @jit
 def rest_one(a, length, q, variant):
-    """A cheap state near equilibrium: the fibre at a slack tendon, titin slack, at rest."""
-    return a, fibre_length_at_slack_tendon(clip_length(length, q), q), 0.0, q["titin_slack_length"], 0.0
+    """A cheap state near equilibrium: the fiber at a slack tendon, titin slack, at rest."""
+    return a, fiber_length_at_slack_tendon(clip_length(length, q), q), 0.0, q["titin_slack_length"], 0.0
 
 
 # ---- the continuous model, for the reference integration (wfm_core.reference) --------
@@ -281,7 +281,7 @@ def rates_one(s, activation, length, q, variant):
     f_ce = a * q["max_isometric_force"] * active_force_length(l_eq / q["optimal_fiber_length"], q)[0] * \
         force_velocity((v_m - v_n) / q["velocity_scale"], q["fv_curvature"], q["fv_eccentric_slope"])[0]
     force = titin(x_n, v_n, q)[2]
-    ecm, zline, _ = fibre_parallel(x_m, q)
+    ecm, zline, _ = fiber_parallel(x_m, q)
     tendon = tendon_force(length, x_m, q)[0]
     dv_m = (tendon * cos_pennation(x_m, q) - f_ce - ecm + zline) / q["myosin_mass"]
     dv_n = (f_ce - force) / q["titin_actin_mass"]

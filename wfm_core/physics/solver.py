@@ -28,7 +28,7 @@ same argument types were compiled in different processes and cached, the counter
 coincide: loaded together, the process links both calls to whichever was loaded first,
 and one model runs another's code (a wrong force or a SolverError, never a crash).
 Passing the residual as an argument would instead defeat the on-disk cache. So no
-compiled function in wfm_core.physics is made by a factory (tests/core/test_compiled_cache.py).
+compiled function in wfm_core.physics is made by a factory (tests/core/physics/test_compiled_cache.py).
 """
 
 from __future__ import annotations

@@ -46,10 +46,10 @@ force_velocity  a F_max f_L f_V(v), v = dX_ce/dt / (v_max l_opt), f_V Hill's hyp
                 when shortening and a saturating hyperbola when lengthening
                 (curves.saturating_force_velocity), with C_pd still in parallel.
 
-F_pe is a passive parallel element on the fibre length L - l_ss (the paper has none;
+F_pe is a passive parallel element on the fiber length L - l_ss (the paper has none;
 passive muscle bears force, so every model here has one). Passive muscle relaxes under
 a held stretch (Herzog & Leonard 2002's passive trials lose 12-14 % of their force
-within 5 s, `wfm tables`), so F_pe is quasi-linear viscoelastic with one relaxation
+within 5 s, `wfm validation-tables`), so F_pe is quasi-linear viscoelastic with one relaxation
 term: force F_pe(L) - g w, dw/dt = (F_pe(L) - w) / tau_r, g =
 passive_relaxation_fraction (0 makes it elastic), tau_r =
 passive_relaxation_time_constant; at constant length it relaxes to (1 - g) F_pe(L).
@@ -185,7 +185,7 @@ def titin_force(bound, stretch, q, spring_law):
 @jit
 def passive_elastic(length, q):
     """F_pe [N], the parallel element's elastic (unrelaxed) force, at musculotendon
-    length `length` [m] (its fibre length is L - l_ss)."""
+    length `length` [m] (its fiber length is L - l_ss)."""
     strain = (length - q["series_slack_length"]) / q["optimal_fiber_length"] - 1.0
     return q["max_isometric_force"] * passive_force_length(strain, q)[0]
 

@@ -2,7 +2,7 @@ name: herzog_leonard2002_cat_soleus_variant_fitted_wfm-linear
 description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog (VEXAT,
   2023) and the OpenSim Millard2012EquilibriumMuscle defaults, with WFM and series-titin
   constants derived from them where the literature gives none. Variant for the validation
-  controls: titin switched off (scripts/variant_start.py).'
+  controls: titin switched off (wfm control-start).'
 options:
   wfm_topology: parallel
   wfm_ce_law: force_velocity

@@ -2,7 +2,7 @@ name: herzog_leonard2002_cat_soleus_variant_fitted_wfm-exp
 description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog (VEXAT,
   2023) and the OpenSim Millard2012EquilibriumMuscle defaults, with WFM and series-titin
   constants derived from them where the literature gives none. Variant for the validation
-  controls: options.wfm_ce_law = damper (scripts/variant_start.py).'
+  controls: options.wfm_ce_law = damper (wfm control-start).'
 options:
   wfm_topology: parallel
   wfm_ce_law: damper

@@ -1,0 +1,60 @@
+"""Impedance identification recovers K and B of a pure spring-damper; the Kirsch
+files read; a muscle model gives a positive stiffness that grows with force."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from wfm_core.impedance import identify_spring_damper, impedance, perturbation, read_kirsch_curves
+from wfm_core.models import make_model
+from wfm_core.resources import KIRSCH_DIR
+
+
+def test_spring_damper_is_recovered_exactly():
+    t, x = perturbation(0.8e-3, 35.0, seed=3)
+    t_fine = np.arange(0, t[-1], 1e-4)
+    x_fine = np.interp(t_fine, t, x)
+    v = np.gradient(x_fine, t_fine)
+    k_true, b_true = 2470.0, 20.0  # 2.47 N/mm and 0.020 N s/mm, Kirsch's soleus at 5 N
+    force = 5.0 + k_true * x_fine + b_true * v
+    k, b, vaf = identify_spring_damper(x_fine, v, force)
+    assert k == pytest.approx(k_true, rel=1e-9) and b == pytest.approx(b_true, rel=1e-9)
+    assert vaf == pytest.approx(1.0)
+
+
+def test_perturbation_shape():
+    t, x = perturbation(0.8e-3, 35.0)
+    assert np.abs(x).max() == pytest.approx(0.8e-3)
+    assert t[1] == pytest.approx(1 / 333.0)
+    spectrum = np.abs(np.fft.rfft(x)) ** 2
+    freqs = np.fft.rfftfreq(x.size, t[1])
+    assert spectrum[freqs > 120].sum() < 0.01 * spectrum.sum()  # band-limited
+    with pytest.raises(ValueError, match="--bandwidth"):
+        perturbation(0.8e-3, 200.0)
+
+
+def test_kirsch_files_read():
+    curves = read_kirsch_curves(KIRSCH_DIR / "fig_KirschBoskovRymer1994_Fig12_K.csv")
+    assert set(curves) == {"Curve1", "Curve2"}
+    assert curves["Curve1"].shape[1] == 2 and curves["Curve1"][:, 0].max() > 10
+
+
+def test_hill_impedance_grows_with_force(cat_params):
+    model = make_model("hill", cat_params)
+    low = impedance(model, 3.0, 0.8e-3, 35.0)
+    high = impedance(model, 10.0, 0.8e-3, 35.0)
+    assert low.mean_force_N == pytest.approx(3.0, rel=0.015)
+    assert 0 < low.stiffness_N_per_mm < high.stiffness_N_per_mm
+    assert high.vaf > 0.5
+
+
+def test_impedance_command(capsys):
+    from tests.helpers import CAT
+    from wfm_core.cli import main
+
+    assert main(["impedance", "--model", "hill", "--params", str(CAT), "--force", "5", "--amplitude", "0.8",
+                 "--bandwidth", "35"]) == 0
+    out = capsys.readouterr().out
+    assert "K = " in out and "B = " in out and "VAF = " in out
+    assert main(["impedance", "--model", "hill", "--params", str(CAT), "--force", "500"]) == 2

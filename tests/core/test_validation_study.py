@@ -1,0 +1,69 @@
+"""The validation study's own code (wfm_core.validation): `wfm control-start` writes the
+controls' starting sets, only the asked-for change, in a set every command accepts;
+`wfm validation-tables` prints the tables docs/validation.md shows."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.helpers import CAT, ROOT
+from wfm_core.cli import main as wfm
+from wfm_core.models import make_model
+from wfm_core.parameters import load_parameter_set
+from wfm_core.physics.wfm import titin_force
+
+
+def _variant(tmp_path, *args):
+    out = tmp_path / "variant.yaml"
+    assert wfm(["control-start", str(CAT), str(out), *args]) == 0
+    return load_parameter_set(out)
+
+
+def test_ce_law_variant_changes_the_option_and_nothing_else(tmp_path):
+    base, variant = load_parameter_set(CAT), _variant(tmp_path, "--ce-law", "damper")
+    assert variant.options["wfm_ce_law"] == "damper"
+    assert {k: (p.value, p.fit) for k, p in variant.parameters.items()} == {
+        k: (p.value, p.fit) for k, p in base.parameters.items()}
+    assert make_model("wfm-exp", variant).ce_law == "damper"
+
+
+def test_titin_off_variant_holds_titin_at_its_lower_bound_and_leaves_it_out_of_the_fit(tmp_path):
+    base, variant = load_parameter_set(CAT), _variant(tmp_path, "--titin-off")
+    for name in ("titin_exp_force_scale", "titin_exp_rate", "titin_linear_stiffness"):
+        assert variant.si(name) == base[name].lower and not variant[name].fit
+    assert not variant["titin_release_time_constant"].fit
+    free = variant.free_parameters(make_model("wfm-linear", variant).required_parameters)
+    assert not any(name.startswith("titin") for name in free)
+    assert variant.options == base.options
+    # Titin then carries almost nothing over a 9 mm stretch: under 0.01 N for the linear
+    # spring, far less for the exponential one.
+    for kind in ("wfm-linear", "wfm-exp"):
+        model = make_model(kind, variant)
+        assert titin_force(1.0, 9e-3, model.records[0], model.variant[0])[0] <= 0.0091
+
+
+def test_a_control_without_a_change_is_refused(tmp_path, capsys):
+    assert wfm(["control-start", str(CAT), str(tmp_path / "same.yaml")]) == 2
+    assert "nothing to change" in capsys.readouterr().err
+    assert not (tmp_path / "same.yaml").exists()
+
+
+def test_every_table_printed_is_the_one_in_the_docs(capsys):
+    """docs/validation.md shows the tables from the committed results: each row the
+    command prints appears there as printed (a re-run of scripts/validate.sh that moves a
+    number makes this fail until the docs are updated)."""
+    assert wfm(["validation-tables"]) == 0
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("|")]
+    doc = (ROOT / "docs" / "validation.md").read_text()
+    assert len(rows) > 50
+    assert [row for row in rows if row not in doc] == []
+
+
+def test_tables_without_results_say_so(tmp_path, capsys):
+    assert wfm(["validation-tables", "--results", str(tmp_path)]) == 2
+    assert "no results" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("flag", ["--titin-off", "--ce-law=damper"])
+def test_the_description_names_the_command(tmp_path, flag):
+    assert "(wfm control-start)" in _variant(tmp_path, flag).description

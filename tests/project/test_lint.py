@@ -1,0 +1,34 @@
+"""Linters run as tests."""
+
+import subprocess
+import sys
+
+from tests.helpers import ROOT
+
+
+def test_ruff_is_clean():
+    paths = ["wfm_core", "wfm_ros", "tests", "bench", "scripts", "setup.py"]
+    result = subprocess.run([sys.executable, "-m", "ruff", "check", *paths], cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_mypy_is_clean_over_the_library():
+    """The configuration is pyproject.toml's [tool.mypy]: the library's public API typed."""
+    result = subprocess.run([sys.executable, "-m", "mypy"], cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_the_pre_commit_hooks_run_the_pinned_tools():
+    """.pre-commit-config.yaml: local hooks only (nothing fetched), each on the project's
+    .venv and a tool the lock file pins."""
+    import yaml
+
+    config = yaml.safe_load((ROOT / ".pre-commit-config.yaml").read_text())
+    hooks = [hook for repo in config["repos"] for hook in repo["hooks"]]
+    assert [repo["repo"] for repo in config["repos"]] == ["local"]
+    assert {hook["id"] for hook in hooks} == {"ruff", "mypy", "library-tests"}
+    lock = (ROOT / "requirements.lock").read_text().splitlines()
+    for hook in hooks:
+        python, flag, module = hook["entry"].split()[:3]
+        assert (python, flag, hook["language"]) == (".venv/bin/python", "-m", "system")
+        assert any(line.startswith(f"{module}==") for line in lock), module

@@ -1,0 +1,121 @@
+"""wfm_ros as an ament_python package: installed the way colcon installs it, found
+through the ament index the way `ros2 run wfm_ros muscle_node` finds it, and run."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import tomllib
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+import wfm_core
+from tests.helpers import ROOT
+from tests.helpers.ros import ros_context, spinning, wait_for_subscribers, wait_until
+
+rclpy = pytest.importorskip("rclpy")
+from rclpy.node import Node  # noqa: E402
+from std_msgs.msg import Float64  # noqa: E402
+
+PACKAGE = "wfm_ros"
+EXECUTABLES = ("muscle_node", "wfm")
+
+
+@pytest.fixture(scope="module")
+def install_prefix(tmp_path_factory):
+    """`colcon build` of an ament_python package runs setup.py egg_info/build/install
+    into the workspace's install/<pkg> prefix; do the same into a temporary prefix."""
+    prefix = tmp_path_factory.mktemp("install")
+    build = tmp_path_factory.mktemp("build")
+    subprocess.run(
+        [sys.executable, "setup.py", "-q", "egg_info", "--egg-base", str(build), "build", "--build-base",
+         str(build / "build"), "install", "--prefix", str(prefix), "--single-version-externally-managed",
+         "--record", str(build / "record.txt")],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    )
+    return prefix
+
+
+def _site_packages(prefix: Path) -> Path:
+    return prefix / "lib" / f"python{sys.version_info.major}.{sys.version_info.minor}" / "site-packages"
+
+
+def _env(prefix: Path) -> dict[str, str]:
+    env = dict(os.environ)
+    env["AMENT_PREFIX_PATH"] = f"{prefix}{os.pathsep}{env.get('AMENT_PREFIX_PATH', '')}"
+    env["PYTHONPATH"] = f"{_site_packages(prefix)}{os.pathsep}{env.get('PYTHONPATH', '')}"
+    return env
+
+
+def resolve_like_ros2_run(package: str, executable: str, env: dict[str, str]) -> Path:
+    """ros2run's lookup: the package's prefix from the ament index, then an executable
+    file of that name in <prefix>/lib/<package>/."""
+    code = (
+        "import sys\n"
+        "from ament_index_python.packages import get_package_prefix\n"
+        f"print(get_package_prefix({package!r}))\n"
+    )
+    prefix = Path(subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True,
+                                 text=True).stdout.strip())
+    candidates = [p for p in (prefix / "lib" / package).iterdir()
+                  if p.name == executable and p.is_file() and os.access(p, os.X_OK)]
+    assert len(candidates) == 1, f"{executable} not found (or ambiguous) in {prefix}/lib/{package}"
+    return candidates[0]
+
+
+def test_package_xml_is_format_3_and_agrees_with_pyproject():
+    tree = ET.parse(ROOT / "package.xml").getroot()
+    assert tree.tag == "package" and tree.get("format") == "3"
+    assert tree.findtext("name") == PACKAGE
+    assert tree.find("export/build_type").text == "ament_python"
+    pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    # One version: wfm_core.__version__, which pyproject.toml reads and package.xml repeats.
+    assert pyproject["project"]["dynamic"] == ["version"]
+    assert pyproject["tool"]["setuptools"]["dynamic"]["version"] == {"attr": "wfm_core.__version__"}
+    assert tree.findtext("version") == wfm_core.__version__
+    assert set(EXECUTABLES) <= set(pyproject["project"]["scripts"])
+    assert (ROOT / "resource" / PACKAGE).is_file()
+
+
+def test_install_layout(install_prefix):
+    marker = install_prefix / "share" / "ament_index" / "resource_index" / "packages" / PACKAGE
+    assert marker.is_file()
+    assert (install_prefix / "share" / PACKAGE / "package.xml").is_file()
+    shared = install_prefix / "share" / PACKAGE / "config"
+    for path in (ROOT / "config").rglob("*.yaml"):
+        assert (shared / path.relative_to(ROOT / "config")).is_file(), path
+    for exe in EXECUTABLES:
+        assert os.access(install_prefix / "lib" / PACKAGE / exe, os.X_OK)
+
+
+def test_ros2_run_muscle_node_serves_forces_and_stops_on_sigterm(install_prefix):
+    env = _env(install_prefix)
+    exe = resolve_like_ros2_run(PACKAGE, "muscle_node", env)
+    assert exe.parent == install_prefix / "lib" / PACKAGE
+    # The installed node reads its default parameter set from share/wfm_ros/config.
+    proc = subprocess.Popen([str(exe), "--ros-args", "-r", "__node:=muscle_under_test"], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        with ros_context() as ctx:
+            node = Node("ament_test_controller", context=ctx)
+            forces: list[float] = []
+            node.create_subscription(Float64, "force", lambda m: forces.append(m.data), 100)
+            activation = node.create_publisher(Float64, "activation", 10)
+            with spinning(ctx, node):
+                wait_for_subscribers(activation, timeout=30.0)
+                wait_until(lambda: len(forces) > 10, 30.0, "forces from the installed node")
+                passive = forces[-1]
+                activation.publish(Float64(data=1.0))
+                wait_until(lambda: forces[-1] > passive + 10.0, 10.0, "active force")
+        proc.send_signal(signal.SIGTERM)
+        out, _ = proc.communicate(timeout=15)
+        assert proc.returncode == 0, out
+        assert str(install_prefix / "share" / PACKAGE / "config") in out, out
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()

@@ -1,0 +1,93 @@
+"""The muscles a node steps, without ROS (wfm_ros.muscles): the replay's fast path gives
+what stepping sample by sample gives, clock jumps re-base instead of integrating, and
+a non-finite result is never handed out."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tests.helpers import CONFIG
+from wfm_core.models import make_model
+from wfm_core.parameters import load_parameter_set
+from wfm_ros.muscles import MAX_CATCH_UP_S, MuscleBank
+
+DT = 1e-3
+
+
+def bank(warnings: list[str] | None = None, n: int = 2) -> MuscleBank:
+    model = make_model("wfm-exp", load_parameter_set(CONFIG / "parameter_sets" / "fitted" / "wfm-exp_parallel.yaml"))
+    return MuscleBank(model, n, DT, 0.5, 0.0, (warnings if warnings is not None else []).append)
+
+
+def ramp(bank: MuscleBank, k: int):
+    ref = float(bank.model.p["reference_length"])
+    times_ns = (1_000_000_000 + np.arange(1, k + 1) * 1_000_000).astype(np.int64)
+    activation = np.tile(np.linspace(0.2, 1.0, k)[:, None], (1, bank.n))
+    length = ref + np.linspace(0.0, 3e-3, k)[:, None] * np.array([1.0, 0.5])[:bank.n]
+    return times_ns, activation, length
+
+
+def test_the_fast_path_gives_what_sample_by_sample_gives():
+    fast, slow = bank(), bank()
+    for b in (fast, slow):
+        assert b.advance_to(1.0) == 0  # the timeline starts: model time set, nothing stepped
+    times_ns, activation, length = ramp(fast, 200)
+    columns = fast.step_through(times_ns, activation, length, 0.0)
+    assert columns is not None
+    steps, produced_ns, slow_columns = slow.samples_one_by_one(times_ns, activation, length,
+                                                               np.zeros(len(times_ns)), 0.0)
+    assert steps == 200 and produced_ns.tolist() == times_ns.tolist()
+    for name, values in columns.items():
+        np.testing.assert_array_equal(values, slow_columns[name], err_msg=name)
+    np.testing.assert_array_equal(fast.state, slow.state)
+    assert fast.model_time == pytest.approx(slow.model_time, abs=1e-12)
+    assert columns["force"][-1].min() > columns["force"][0].max()  # activated and stretched: more force
+
+
+def test_the_fast_path_declines_what_it_cannot_do_and_changes_nothing():
+    b = bank()
+    b.advance_to(1.0)
+    times_ns, activation, length = ramp(b, 10)
+    before = b.state.copy()
+    gapped = times_ns.copy()
+    gapped[5:] += 3_000_000  # a jump of three steps inside the message
+    assert b.step_through(gapped, activation, length, 0.0) is None
+    out_of_range = activation.copy()
+    out_of_range[3, 0] = 1.5
+    assert b.step_through(times_ns, out_of_range, length, 0.0) is None
+    np.testing.assert_array_equal(b.state, before)
+    assert b.model_time == 1.0
+
+
+def test_a_clock_jump_rebases_without_integrating():
+    warnings: list[str] = []
+    b = bank(warnings)
+    b.advance_to(5.0)
+    state = b.state.copy()
+    assert b.advance_to(5.0 + 2 * MAX_CATCH_UP_S) == 0  # far ahead: re-based, not stepped
+    assert b.advance_to(1.0) == 0  # behind: re-based
+    np.testing.assert_array_equal(b.state, state)
+    assert b.clock_rebases == 2 and len(warnings) == 2 and "re-based" in warnings[0]
+    assert b.advance_to(1.0 + 5 * DT) == 5 and b.model_time == pytest.approx(1.005, abs=1e-12)
+
+
+def test_a_non_finite_result_is_held_back_per_muscle(monkeypatch):
+    b = bank(n=2)
+    good_state, good_force = b.state.copy(), b.outputs["total_force"].copy()
+    real_step = b.model.step
+
+    def step_with_a_nan(state, activation, length, dt):
+        out = real_step(state, activation, length, dt)
+        out[:, 1] = np.nan  # the second muscle's step fails
+        return out
+
+    monkeypatch.setattr(b.model, "step", step_with_a_nan)
+    for _ in range(2):  # one step each: the held-back state is what the next step starts from
+        b.advance(1)
+    assert np.isfinite(b.state).all() and np.isfinite(b.outputs["total_force"]).all()
+    np.testing.assert_array_equal(b.state[:, 1], good_state[:, 1])
+    assert b.outputs["total_force"][1] == good_force[1]
+    assert b.nonfinite_outputs == 2
+    problems, figures = b.health(0.0)
+    assert "non-finite outputs held" in problems and figures["nonfinite_outputs"] == 2

@@ -1,0 +1,123 @@
+"""How inputs reach muscle_node in real time (wfm_ros.intake): the newest value wins,
+every message taken is counted, and the ones lost before the node took them are
+estimated from sequence numbers, never inflated by a second publisher."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.helpers.ros import ros_context, spinning, wait_for_subscribers, wait_until
+
+rclpy = pytest.importorskip("rclpy")
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data  # noqa: E402
+from std_msgs.msg import Float64  # noqa: E402
+
+from wfm_ros.intake import SequenceGaps  # noqa: E402
+from wfm_ros.muscle_node import MuscleNode  # noqa: E402
+
+QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+BURST = 3000  # messages published back to back, far faster than the 1 kHz tick
+
+
+def info(sequence: int) -> dict:
+    return {"publication_sequence_number": sequence}
+
+
+def test_sequence_gaps_count_what_was_skipped():
+    gaps = SequenceGaps()
+    for s in (1, 2, 7, 8, 12):
+        gaps.seen("/a", info(s))
+    assert gaps.taken == 5 and gaps.dropped == 4 + 3
+    gaps.seen("/b", info(40))  # a topic's first message: nothing known before it
+    gaps.seen("/b", None)  # an RMW that gives no sequence numbers: counted, not estimated
+    assert gaps.taken == 7 and gaps.dropped == 7
+
+
+def test_a_second_publisher_is_flagged_as_soon_as_numbers_go_back():
+    gaps = SequenceGaps()
+    for s in (1, 2, 5):
+        gaps.seen("/a", info(s))
+    assert gaps.dropped == 2
+    for s in (1, 6, 2, 40, 3):  # a second publisher's numbers interleaved: not estimated
+        gaps.seen("/a", info(s))
+    assert gaps.dropped == 2 and gaps.several_publishers == {"/a"}
+    gaps.publishers("/a", 1)  # the graph says one publisher, but numbers went back this period
+    assert gaps.several_publishers == {"/a"}
+    gaps.publishers("/a", 1)  # a whole period alone: the estimate starts again
+    assert gaps.several_publishers == set()
+    for s in (50, 53):
+        gaps.seen("/a", info(s))
+    assert gaps.dropped == 2 + 2
+
+
+def test_the_graph_flags_a_topic_with_several_publishers():
+    gaps = SequenceGaps()
+    gaps.publishers("/a", 2)
+    for s in (1, 9, 30):
+        gaps.seen("/a", info(s))
+    assert gaps.dropped == 0 and gaps.several_publishers == {"/a"}
+    gaps.publishers("/a", 1)
+    assert gaps.several_publishers == set()
+
+
+def test_a_burst_coalesces_the_newest_value_wins_and_every_message_is_accounted_for():
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx)
+        pub_node = Node("burst", context=ctx)
+        pub = pub_node.create_publisher(Float64, "activation", QOS)
+        with spinning(ctx, node, pub_node):
+            wait_for_subscribers(pub)
+            gaps = node.intake.gaps
+            pub.publish(Float64(data=0.1))
+            wait_until(lambda: gaps.taken == 1, what="the first message taken")
+            steps = node.stats.total_steps
+            for k in range(BURST - 1):
+                pub.publish(Float64(data=0.2 + 0.5 * k / BURST))
+            pub.publish(Float64(data=0.9))
+            wait_until(lambda: node.snapshot()["activation"][0] == 0.9, what="the burst's last value")
+            wait_until(lambda: gaps.taken + gaps.dropped == BURST + 1, what="every message taken or estimated")
+            assert gaps.dropped > 0  # DDS kept only the newest while the tick was away
+            assert gaps.taken < BURST / 2  # coalesced: far fewer handled than sent
+            assert node.stats.total_steps > steps  # the clock kept stepping through the burst
+    assert not gaps.several_publishers
+
+
+def test_two_publishers_on_one_input_are_reported_in_diagnostics():
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx, parameter_overrides=[Parameter("diagnostics_period_s", value=0.05)])
+        pubs_node = Node("two_publishers", context=ctx)
+        pubs = [pubs_node.create_publisher(Float64, "activation", QOS) for _ in range(2)]
+        reports: list[dict[str, str]] = []
+        pubs_node.create_subscription(DiagnosticArray, "/diagnostics", lambda m: reports.append(
+            {kv.key: kv.value for kv in m.status[0].values}), 10)
+        with spinning(ctx, node, pubs_node):
+            for pub in pubs:
+                wait_for_subscribers(pub)
+            wait_until(lambda: node.intake.gaps.several_publishers == {"/activation"},
+                       what="the diagnostics timer sees both publishers in the graph")
+            for k in range(200):
+                pubs[k % 2].publish(Float64(data=0.3))
+            wait_until(lambda: node.snapshot()["activation"][0] == 0.3, what="the inputs taken")
+            wait_until(lambda: reports and int(reports[-1]["input_messages_taken"]) >= 1,
+                       what="a report after the inputs")
+            assert reports[-1]["topics_with_several_publishers"] == "1"
+            assert reports[-1]["input_messages_dropped_estimate"] == "0"  # interleaved numbers: no estimate
+
+
+def test_a_best_effort_publisher_drives_the_node_in_real_time():
+    """Sensor-data QoS (REP 2003: best effort) on an input matches the intake, as a
+    reliable publisher does."""
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx)
+        pub_node = Node("sensor", context=ctx)
+        pub = pub_node.create_publisher(Float64, "activation", qos_profile_sensor_data)
+        with spinning(ctx, node, pub_node):
+            wait_for_subscribers(pub)
+
+            def delivered() -> bool:
+                pub.publish(Float64(data=0.45))  # best effort: offered until one is taken
+                return node.snapshot()["activation"][0] == 0.45
+            wait_until(delivered, what="a best-effort value taken")
