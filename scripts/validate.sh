@@ -17,6 +17,10 @@ fast=$data_dir/dataHerzogLeonard2002Figure7C.csv   # 27 mm/s
 default_start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
 out=docs/validation
 mkdir -p "$out/loso" "$out/traces"
+# The recordings-alone ceiling of the held-out scores: each file predicted by the other
+# file's traces of the same trials (`wfm baseline`).
+.venv/bin/wfm baseline --data "$fast" --from "$slow" --json > "$out/loso/recordings-alone_on-27mm_s.json"
+.venv/bin/wfm baseline --data "$slow" --from "$fast" --json > "$out/loso/recordings-alone_on-3mm_s.json"
 # model:topology[:control]. A control is fitted from a variant of the starting set, kept
 # beside the results (`wfm control-start`): `damper`, the WFM with the paper's CE
 # law; `no-titin`, the WFM with titin switched off.

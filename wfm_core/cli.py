@@ -124,6 +124,17 @@ def _report_evaluation(args: argparse.Namespace, result: dict, experiments, runs
     return 0
 
 
+def cmd_baseline(args: argparse.Namespace) -> int:
+    from wfm_core.evaluation import evaluate_forces, file_label, format_table, load_experiments, recordings_baseline
+
+    scored = load_experiments(args.data)
+    pool = load_experiments(getattr(args, "from"))
+    name = f"recordings alone ({', '.join(file_label(p) for p in getattr(args, 'from'))})"
+    result = evaluate_forces(name, scored, recordings_baseline(scored, pool))
+    print(json.dumps(result) if args.json else format_table(result))
+    return 0
+
+
 def cmd_fit(args: argparse.Namespace) -> int:
     from wfm_core.evaluation import evaluate, format_table, load_experiments, simulate_experiments
     from wfm_core.fitting import fit, record_fit
@@ -385,6 +396,14 @@ def build_parser() -> argparse.ArgumentParser:
                     "(the session's strength), then score every trial with its file's value")
     _step_option(ev)
     ev.set_defaults(func=cmd_evaluate)
+
+    bl = sub.add_parser("baseline", help="score the recordings-alone predictor: the other sessions' traces of "
+                        "each trial, as 'evaluate' scores a model (the ceiling for one muscle)")
+    _data_options(bl, stimulation_override=False)
+    bl.add_argument("--from", nargs="+", required=True, metavar="CSV",
+                    help="the other sessions' recordings whose traces of the same trials predict --data")
+    bl.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    bl.set_defaults(func=cmd_baseline)
 
     ft = sub.add_parser("fit", help="fit a model's free parameters to measured trials")
     _model_options(ft, params_default=DEFAULT_START,

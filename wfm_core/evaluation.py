@@ -14,11 +14,21 @@ import numpy as np
 
 from wfm_core.driver import REALTIME_DT, TrialInputs, TrialRun, check_lengths, run_inputs, sample_count, trial_inputs
 from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard, smoothed_length_change
-from wfm_core.metrics import force_enhancement, mean_force_from, passive_reading_time, windowed_r_squared
+from wfm_core.metrics import (
+    force_enhancement,
+    hold_scores,
+    mean_force_from,
+    passive_reading_time,
+    windowed_r_squared,
+)
 from wfm_core.models.base import MuscleModel
 from wfm_core.protocols import Protocol, Stimulation, Trial
 
 WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
+# Per-trial figures summarised over the trials: their mean (errors: of the absolute
+# value) and their worst (the lowest R^2, the largest RMSE or absolute error).
+SCORES = (*WINDOWS, "r2_hold_offset_removed", "hold_rmse_N", "fe_error_N", "pfe_error_N")
+LOWER_IS_WORSE = {"r2_stretch", "r2_hold", "r2_stimulated", "r2_hold_offset_removed"}
 
 
 
@@ -125,18 +135,25 @@ def _none_if_nan(x: float) -> float | None:
 
 
 def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun]) -> dict:
-    """The evaluation as one JSON-ready object (NaN as None): per trial and mean."""
+    """The evaluation as one JSON-ready object (NaN as None): per trial, mean and worst."""
     simulated = []
     for exp, run in zip(experiments, runs):
         t = exp.measured.time - exp.measured.time[0]
         simulated.append(np.interp(t, run.time, run.outputs["total_force"]))
+    return evaluate_forces(model_name, experiments, simulated)
+
+
+def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: list[np.ndarray]) -> dict:
+    """`evaluate` of forces [N] given on each experiment's own sample times (a NaN trace
+    scores None)."""
     rows: list[dict[str, Any]] = []
     for i, exp in enumerate(experiments):
         t = exp.measured.time - exp.measured.time[0]
         measured = exp.measured.force
-        row = {"file": exp.file, "trial": exp.trial.id, "kind": exp.trial.kind,
+        row: dict[str, Any] = {"file": exp.file, "trial": exp.trial.id, "kind": exp.trial.kind,
                "speed_mm_s": round(exp.trial.stretch_speed * 1e3, 3)}
         row.update({k: _none_if_nan(v) for k, v in windowed_r_squared(t, measured, simulated[i], exp.trial).items()})
+        row.update({k: _none_if_nan(v) for k, v in hold_scores(t, measured, simulated[i], exp.trial).items()})
         row.update({"fe_measured_N": None, "fe_simulated_N": None, "pfe_measured_N": None, "pfe_simulated_N": None})
         if exp.trial.kind == "active_stretch":
             j = partner(exp, experiments, "isometric")
@@ -154,7 +171,8 @@ def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun
                 tj, ref_trial = experiments[j].measured.time - experiments[j].measured.time[0], experiments[j].trial
                 row["fe_measured_N"] = force_enhancement(t, measured, exp.trial, tj, experiments[j].measured.force,
                                                          ref_trial)
-                row["fe_simulated_N"] = force_enhancement(t, simulated[i], exp.trial, tj, simulated[j], ref_trial)
+                row["fe_simulated_N"] = _none_if_nan(force_enhancement(t, simulated[i], exp.trial, tj, simulated[j],
+                                                                       ref_trial))
             if k is not None:
                 # Passive force enhancement: after deactivation, above the passive stretch
                 # read at the same moment.
@@ -162,13 +180,70 @@ def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun
                 at = passive_reading_time(t, exp.trial)
                 row["pfe_measured_N"] = mean_force_from(t, measured, at) - mean_force_from(
                     tk, experiments[k].measured.force, at)
-                row["pfe_simulated_N"] = mean_force_from(t, simulated[i], at) - mean_force_from(tk, simulated[k], at)
+                row["pfe_simulated_N"] = _none_if_nan(mean_force_from(t, simulated[i], at)
+                                                      - mean_force_from(tk, simulated[k], at))
+        for kind in ("fe", "pfe"):
+            sim, meas = row[f"{kind}_simulated_N"], row[f"{kind}_measured_N"]
+            row[f"{kind}_error_N"] = None if sim is None or meas is None else _none_if_nan(float(sim) - float(meas))
         rows.append(row)
-    mean = {}
-    for key in WINDOWS:
-        values = [float(r[key]) for r in rows if r[key] is not None]
+    mean: dict[str, float | None] = {}
+    worst: dict[str, float | None] = {}
+    for key in SCORES:
+        values = [float(r[key]) for r in rows if r[key] is not None and math.isfinite(r[key])]
+        if key.endswith("_error_N"):
+            values = [abs(v) for v in values]
         mean[key] = float(np.mean(values)) if values else None
-    return {"model": model_name, "trials": rows, "mean": mean}
+        worst[key] = (min(values) if key in LOWER_IS_WORSE else max(values)) if values else None
+    return {"model": model_name, "trials": rows, "mean": mean, "worst": worst}
+
+
+def landmarks(exp: Experiment) -> np.ndarray:
+    """A trial's events [s] in order: start, stimulation onset, each ramp's start and
+    end, deactivation, end (those the trial has)."""
+    events = [0.0]
+    stim = exp.trial.stimulation
+    if stim is not None:
+        events.append(stim.on)
+    if exp.trial.ramps:
+        events += [x for interval in exp.trial.ramp_intervals() for x in interval]
+    if stim is not None:
+        events.append(stim.off)
+    events.append(float(exp.measured.time[-1] - exp.measured.time[0]))
+    return np.sort(np.asarray(events))
+
+
+def same_trial(a: Experiment, b: Experiment) -> bool:
+    """The same condition: kind, start and final length within SAME_LENGTH_M."""
+    return (a.trial.kind == b.trial.kind
+            and abs(a.trial.start_length_change - b.trial.start_length_change) <= SAME_LENGTH_M
+            and abs(a.trial.final_length_change - b.trial.final_length_change) <= SAME_LENGTH_M)
+
+
+def recordings_baseline(experiments: list[Experiment], pool: list[Experiment]) -> list[np.ndarray]:
+    """The best predictor the recordings alone give: for each experiment, the mean of
+    the same trial's measured force [N] in the other sessions (`pool`, other files),
+    each on a time axis warped piecewise linearly so that its events (`landmarks`:
+    stimulation onset, ramp start and end, deactivation) fall on the experiment's, and
+    sampled at the experiment's times; NaN where no other session has the trial. Scored
+    like a model (`evaluate_forces`), it is the ceiling a model of one muscle can be
+    held to: how far the muscle differs from itself between sessions."""
+    out = []
+    for exp in experiments:
+        t = exp.measured.time - exp.measured.time[0]
+        others = [o for o in pool if o.file != exp.file and same_trial(exp, o)]
+        if not others:
+            out.append(np.full(t.shape, math.nan))
+            continue
+        traces = []
+        own = landmarks(exp)
+        for o in others:
+            theirs = landmarks(o)
+            if theirs.shape != own.shape or (np.diff(own) <= 0.0).any() or (np.diff(theirs) <= 0.0).any():
+                continue  # events that do not pair up: no warp
+            t_other = o.measured.time - o.measured.time[0]
+            traces.append(np.interp(np.interp(t, own, theirs), t_other, o.measured.force))
+        out.append(np.mean(traces, axis=0) if traces else np.full(t.shape, math.nan))
+    return out
 
 
 def format_table(result: dict) -> str:
@@ -188,4 +263,11 @@ def format_table(result: dict) -> str:
     m = result["mean"]
     lines.append(f"{'mean':<8} {'':<16} {'':>7} {f(m['r2_stretch'], '10.3f')} {f(m['r2_hold'], '8.3f')} "
                  f"{f(m['r2_stimulated'], '8.3f')}")
+    for label, figures in (("mean", m), ("worst", result.get("worst"))):
+        if figures and "hold_rmse_N" in figures:
+            lines.append(f"{label} over trials: hold R^2 offset removed "
+                         f"{f(figures['r2_hold_offset_removed'], '6.3f')}, "
+                         f"hold RMSE {f(figures['hold_rmse_N'], '5.2f')} N, "
+                         f"|FE error| {f(figures['fe_error_N'], '5.2f')} N, "
+                         f"|PFE error| {f(figures['pfe_error_N'], '5.2f')} N")
     return "\n".join(lines)

@@ -36,6 +36,27 @@ def r_squared(measured: np.ndarray, simulated: np.ndarray) -> float:
     return 1.0 - float(np.sum((measured - simulated) ** 2)) / ss_tot
 
 
+def rmse(measured: np.ndarray, simulated: np.ndarray) -> float:
+    """Root-mean-square difference [N]; NaN for no samples."""
+    measured, simulated = np.asarray(measured, dtype=float), np.asarray(simulated, dtype=float)
+    if measured.shape != simulated.shape:
+        raise ValueError(f"measured {measured.shape} and simulated {simulated.shape} differ in shape")
+    return float(np.sqrt(np.mean((measured - simulated) ** 2))) if measured.size else math.nan
+
+
+def hold_scores(time: np.ndarray, measured: np.ndarray, simulated: np.ndarray, trial: Trial) -> dict[str, float]:
+    """The hold window's RMSE [N] and its R^2 with the simulation's mean offset in the
+    window removed: whether the shape of the force's fall in the hold is right, whatever
+    the level (NaN where the trial has no hold)."""
+    window = trial_windows(trial)["hold"]
+    if window is None:
+        return {"hold_rmse_N": math.nan, "r2_hold_offset_removed": math.nan}
+    mask = in_window(time, window)
+    m, s = measured[mask], simulated[mask]
+    shifted = s + (np.mean(m - s) if m.size else 0.0)
+    return {"hold_rmse_N": rmse(m, s), "r2_hold_offset_removed": r_squared(m, shifted)}
+
+
 def trial_windows(trial: Trial) -> dict[str, tuple[float, float] | None]:
     """The scoring windows [s] of a trial: `stretch` (the ramps), `hold` (end of the
     last ramp to deactivation) and `stimulated` (the stimulation). None where a trial

@@ -89,6 +89,32 @@ def _runs(results: Path, name: str, patterns: dict[str, str] = LOSO, in_sample: 
     return {label: r for label, r in runs.items() if r is not None}
 
 
+# The recordings-alone predictor of each held-out file (`wfm baseline`), beside the fits.
+RECORDINGS_ALONE = {"fit 3 mm/s, score 27 mm/s": "recordings-alone_on-27mm_s.json",
+                    "fit 27 mm/s, score 3 mm/s": "recordings-alone_on-3mm_s.json"}
+
+
+def hold_table(results: Path, emit: Callable[..., None]) -> None:
+    """Held out, per direction: the hold window's error and shape, and the worst force
+    enhancement errors, of every model and of the recordings-alone predictor."""
+    emit("| model | fit / score | hold R^2 | hold R^2, offset removed | hold RMSE [N] (worst) | "
+         "max abs FE error [N] | max abs PFE error [N] |")
+    emit("|---|---|---|---|---|---|---|")
+    rows = [(name, _runs(results, name, in_sample=False)) for name in MODELS]
+    rows.append(("recordings alone", {label: r for label, pattern in RECORDINGS_ALONE.items()
+                                      if (r := _load(results / "loso" / pattern)) is not None}))
+    for name, runs in rows:
+        for label in LOSO:
+            r = runs.get(label)
+            if r is None or "worst" not in r:
+                continue
+            m, w = r["mean"], r["worst"]
+            emit(f"| {name} | {label} | {_f(m['r2_hold'])} | {_f(m['r2_hold_offset_removed'])} | "
+                 f"{_f(m['hold_rmse_N'], '.2f')} ({_f(w['hold_rmse_N'], '.2f')}) | {_f(w['fe_error_N'], '.2f')} | "
+                 f"{_f(w['pfe_error_N'], '.2f')} |")
+    emit()
+
+
 def session_table(results: Path, emit: Callable[..., None]) -> None:
     """Per held-out direction: the held-out score as fitted, with the strength calibrated
     to the scored session, and the same fit on its own session (what one parameter set
@@ -146,6 +172,7 @@ def print_tables(results_dir: Path, data_dir: Path, out: TextIO | None = None) -
                 emit(f"| {name} | {label} | {max(errors):.2f} | {sum(errors) / len(errors):.2f} |")
     emit()
     session_table(Path(results_dir), emit)
+    hold_table(Path(results_dir), emit)
     reproducibility(Path(data_dir), emit)
 
 

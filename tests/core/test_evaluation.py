@@ -9,9 +9,16 @@ import numpy as np
 import pytest
 
 from tests.helpers import CAT
-from tests.helpers.recordings import self_recorded_file, synthetic_file
+from tests.helpers.recordings import self_recorded_file, synthetic_file, write_file
 from wfm_core.cli import main
-from wfm_core.evaluation import evaluate, load_experiments, partner, simulate_experiments
+from wfm_core.evaluation import (
+    evaluate,
+    evaluate_forces,
+    load_experiments,
+    partner,
+    recordings_baseline,
+    simulate_experiments,
+)
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 
@@ -53,14 +60,22 @@ def test_evaluate_json_on_the_real_files(hl_files, capsys):
     assert result["model"] == "hill"
     assert len(result["trials"]) == 12
     keys = {"file", "trial", "kind", "speed_mm_s", "r2_stretch", "r2_hold", "r2_stimulated",
-            "fe_measured_N", "fe_simulated_N"}
+            "fe_measured_N", "fe_simulated_N", "pfe_measured_N", "pfe_simulated_N", "hold_rmse_N",
+            "r2_hold_offset_removed", "fe_error_N", "pfe_error_N"}
     for row in result["trials"]:
         assert keys <= set(row)
         if row["kind"] == "active_stretch":
             # Herzog & Leonard: force after the stretch stays above the 9 mm isometric force.
             assert row["fe_measured_N"] > 1.0
-    assert set(result["mean"]) == {"r2_stretch", "r2_hold", "r2_stimulated"}
+    assert set(result["mean"]) == set(result["worst"]) == {"r2_stretch", "r2_hold", "r2_stimulated",
+                                                           "r2_hold_offset_removed", "hold_rmse_N",
+                                                           "fe_error_N", "pfe_error_N"}
     assert all(np.isfinite(v) for v in result["mean"].values())
+    for row in result["trials"]:
+        if row["fe_error_N"] is not None:
+            assert row["fe_error_N"] == pytest.approx(row["fe_simulated_N"] - row["fe_measured_N"], abs=1e-12)
+    assert result["worst"]["fe_error_N"] == max(abs(r["fe_error_N"]) for r in result["trials"]
+                                                if r["fe_error_N"] is not None)
 
 
 def test_partner_finds_the_reference_at_the_final_or_a_given_length(hl_files):
@@ -73,3 +88,52 @@ def test_partner_finds_the_reference_at_the_final_or_a_given_length(hl_files):
     assert partner(stretch, experiments, "isometric", 20e-3) is None
     # A trial is not its own partner.
     assert partner(experiments[ids.index("7A/43")], experiments, "isometric") is None
+
+
+def test_a_model_against_itself_has_no_errors_and_every_summary(tmp_path):
+    model = make_model("wfm-exp", load_parameter_set(CAT), topology="parallel")
+    experiments = load_experiments([str(self_recorded_file(tmp_path, model))], stim_on=1.0, stim_off=6.0)
+    result = evaluate("wfm-exp", experiments, simulate_experiments(model, experiments))
+    stretch = result["trials"][0]
+    assert abs(stretch["fe_error_N"]) < 1e-6 and abs(stretch["pfe_error_N"]) < 1e-6
+    assert stretch["hold_rmse_N"] < 1e-3 and stretch["r2_hold_offset_removed"] > 0.99999
+    assert set(result["mean"]) == set(result["worst"]) >= {"r2_stretch", "r2_hold", "r2_stimulated",
+                                                          "hold_rmse_N", "fe_error_N", "pfe_error_N"}
+    assert result["worst"]["hold_rmse_N"] >= result["mean"]["hold_rmse_N"]
+
+
+def test_the_recordings_alone_baseline_of_an_identical_session_is_exact(tmp_path):
+    """Two sessions with the same traces: each predicts the other perfectly; a trial the
+    other session lacks is not scored."""
+    model = make_model("wfm-exp", load_parameter_set(CAT), topology="parallel")
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    a = load_experiments([str(synthetic_file(tmp_path / "a", model))])
+    b = load_experiments([str(synthetic_file(tmp_path / "b", model))])
+    result = evaluate_forces("recordings alone", a, recordings_baseline(a, b))
+    for row in result["trials"]:
+        for key in ("r2_stretch", "r2_hold", "r2_stimulated"):
+            assert row[key] is None or row[key] == pytest.approx(1.0, abs=1e-12), (row["trial"], key)
+    assert result["worst"]["hold_rmse_N"] == pytest.approx(0.0, abs=1e-12)
+    assert result["worst"]["fe_error_N"] == pytest.approx(0.0, abs=1e-12)
+    # The pool never predicts a file from itself, and a missing trial gives no score.
+    alone = evaluate_forces("itself", a, recordings_baseline(a, a))
+    assert all(row["r2_stimulated"] is None for row in alone["trials"])
+
+
+def test_the_baseline_warps_a_session_whose_events_come_later(tmp_path):
+    """The other session's trial ran 1 s later: its trace, warped onto this session's
+    events, predicts the hold as well as an unshifted copy would."""
+    t = np.arange(0.0, 12.0, 0.01)
+    def record(delay):
+        on, ramp, off = 1.0 + delay, 3.0 + delay, 8.0 + delay
+        length = np.clip((t - ramp) * 9.0, 0.0, 9.0) * 1e-3
+        force = np.where((t >= on) & (t < off), 20.0 + 3.0 * np.exp(-np.clip(t - ramp - 1.0, 0.0, None)), 0.5)
+        return force, length
+    f0, l0 = record(0.0)
+    f1, l1 = record(1.0)
+    here = load_experiments([str(write_file(tmp_path / "here.csv", t, {"1": f0}, {"1": l0}))])
+    there = load_experiments([str(write_file(tmp_path / "there.csv", t, {"1": f1}, {"1": l1}))])
+    predicted = recordings_baseline(here, there)[0]
+    result = evaluate_forces("recordings alone", here, [predicted])
+    assert result["trials"][0]["r2_hold"] > 0.99

@@ -10,7 +10,9 @@ import pytest
 from wfm_core.metrics import (
     force_after_deactivation,
     force_enhancement,
+    hold_scores,
     r_squared,
+    rmse,
     trial_windows,
     windowed_r_squared,
 )
@@ -60,3 +62,22 @@ def test_force_enhancement_of_step_series():
     assert force_after_deactivation(t, stretched, STRETCH) == pytest.approx(5.0)  # read at 10 s - 0.1 s
     with pytest.raises(ValueError, match="not stimulated"):
         force_enhancement(t, stretched, Trial("p", "passive_stretch", 10, 0, None, STRETCH.ramps), t, iso, ISO)
+
+
+def test_hold_scores_separate_level_from_shape():
+    """A simulation that is the measured hold force plus 0.5 N: RMSE 0.5 N, plain hold R^2
+    poor, offset-removed R^2 exact. A flat simulation at the right mean: offset removed
+    it still scores 0 (the fall in the hold is missing)."""
+    t = np.arange(0.0, 10.0, 0.01)
+    measured = 20.0 + np.where(t > 4.0, 3.0 * np.exp(-(t - 4.0)), 0.0)
+    hold = (t >= 4.0) & (t < 8.0)
+    shifted = hold_scores(t, measured, measured + 0.5, STRETCH)
+    assert shifted["hold_rmse_N"] == pytest.approx(0.5, abs=1e-12)
+    assert shifted["r2_hold_offset_removed"] == pytest.approx(1.0, abs=1e-12)
+    assert windowed_r_squared(t, measured, measured + 0.5, STRETCH)["r2_hold"] < 0.5
+    flat = np.full_like(measured, np.mean(measured[hold]))
+    assert hold_scores(t, measured, flat, STRETCH)["r2_hold_offset_removed"] == pytest.approx(0.0, abs=1e-12)
+    assert all(math.isnan(v) for v in hold_scores(t, measured, measured, ISO).values())  # no hold
+    assert rmse(np.array([1.0, 2.0]), np.array([1.0, 4.0])) == pytest.approx(math.sqrt(2.0))
+    with pytest.raises(ValueError, match="differ in shape"):
+        rmse(np.zeros(2), np.zeros(3))

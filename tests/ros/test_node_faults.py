@@ -104,7 +104,9 @@ def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
     assert gaps.taken >= received + 1  # two taken in one tick: only the newer is handled
     # Only the messages before the first one taken (within the first tick) go uncounted.
     assert 9_900 <= gaps.taken + gaps.dropped <= 10_001
-    assert received >= 500
+    # Each tick during the burst takes the newest message: the messages handled follow the
+    # ticks the node managed while the burst lasted (both slow down on a loaded machine).
+    assert received >= 0.3 * burst_s * steps / elapsed
     assert counts.rejected_nonfinite + counts.clamped_activation == received
     assert steps / elapsed > 500.0  # kept stepping throughout (the rate is the benchmark's business)
     assert all(np.isfinite(listen.forces))
@@ -176,7 +178,10 @@ def test_muscle_node_killed_and_restarted_mid_replay(tmp_path):
         "muscle_node": {"ros__parameters": {"use_sim_time": True}},
         "ramp_protocol_node": {"ros__parameters": {
             "protocol": "protocols/herzog_leonard_2002_fig7.yaml", "trials": ["7A/50"], "drive_clock": True,
-            "response_timeout_s": 1.0, "expected_subscribers": 2}},
+            "response_timeout_s": 1.0, "expected_subscribers": 2,
+            # Small batches, one in flight: the 15 s trial then takes seconds of wall time
+            # (at the defaults it replays in a third of a second, before a kill could land).
+            "samples_per_message": 10, "messages_in_flight": 1}},
     }))
 
     def start_muscle():
@@ -187,23 +192,26 @@ def test_muscle_node_killed_and_restarted_mid_replay(tmp_path):
     with ros_context() as ctx:
         listen = Node("marker_listener", context=ctx)
         listen.create_subscription(String, "/trial_marker", lambda m: markers.append(json.loads(m.data)), QOS)
-        records: list[float] = []
-        listen.create_subscription(PointCloud2, "states", lambda m: records.append(stamp_s(m)), QOS)
-        # Listening like a recorder, so the replay waits for this node before it starts.
+        # Listening like a recorder, so the replay waits for this node before it starts:
+        # the replay's /clock publisher has matched this subscription before the first
+        # batch (the muscle node's records may reach a late-matched listener later).
+        listen.create_subscription(PointCloud2, "states", lambda m: None, QOS)
         listen.create_subscription(PointCloud2, "inputs_stamped", lambda m: None, QOS)
-        listen.create_subscription(Clock, "/clock", lambda m: None, QOS)
+        clocks: list[float] = []
+        listen.create_subscription(Clock, "/clock", lambda m: clocks.append(m.clock.sec + m.clock.nanosec * 1e-9),
+                                   QOS)
         with spinning(ctx, listen):
             muscle = start_muscle()
             ramp = subprocess.Popen([sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args",
                                      "--params-file", str(params)], stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, text=True)
             try:
-                # 20 batches: 2 s of 15. A replay that ends early says why on its output.
-                wait_until(lambda: len(records) > 20 or ramp.poll() is not None, 60.0, "the replay to run")
+                # 200 batches: 2 s of 15. A replay that ends early says why on its output.
+                wait_until(lambda: len(clocks) > 200 or ramp.poll() is not None, 60.0, "the replay to run")
                 assert ramp.poll() is None, ramp.communicate()[0]
                 muscle.send_signal(signal.SIGKILL)
                 muscle.wait(timeout=10)
-                killed_at = records[-1]
+                killed_at = clocks[-1]
                 wait_until(lambda: any(m["event"] == "gap" for m in markers), 20.0, "the gap marker")
                 muscle = start_muscle()
                 out, _ = ramp.communicate(timeout=240)
@@ -214,6 +222,11 @@ def test_muscle_node_killed_and_restarted_mid_replay(tmp_path):
                         p.send_signal(signal.SIGTERM)
                         p.wait(timeout=10)
     gap = next(m for m in markers if m["event"] == "gap")
-    assert gap["trial"] == "7A/50" and gap["time_s"] >= killed_at
+    # The gap is the first batch left unanswered: at most the one in flight (10 samples,
+    # 10 ms) before the last clock seen.
+    assert gap["trial"] == "7A/50" and gap["time_s"] >= killed_at - 0.010 - 1e-9
     assert [m["event"] for m in markers] == ["start", "gap", "end"]
-    assert records[-1] == pytest.approx(14.99, abs=1e-6)  # the replay reached the end of the trial
+    # The replay reached the end of the trial (its own marker: this listener may match the
+    # restarted node's publisher only after the last records went out).
+    end = markers[-1]
+    assert end["time_s"] - markers[0]["time_s"] == pytest.approx(14.99, abs=1e-6)

@@ -32,6 +32,10 @@ fitted:
     r2_stretch: -0.664062
     r2_hold: -1.571777
     r2_stimulated: 0.504105
+    r2_hold_offset_removed: 0.146102
+    hold_rmse_N: 1.784615
+    fe_error_N: 3.017894
+    pfe_error_N: 2.232337
 parameters:
   max_isometric_force:
     value: 23.1862900445

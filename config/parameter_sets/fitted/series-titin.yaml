@@ -32,6 +32,10 @@ fitted:
     r2_stretch: -0.833676
     r2_hold: -0.82586
     r2_stimulated: 0.661974
+    r2_hold_offset_removed: 0.335583
+    hold_rmse_N: 1.481314
+    fe_error_N: 3.015235
+    pfe_error_N: 2.260704
 parameters:
   max_isometric_force:
     value: 22.8637785213

@@ -32,6 +32,10 @@ fitted:
     r2_stretch: 0.269602
     r2_hold: -0.668824
     r2_stimulated: 0.599392
+    r2_hold_offset_removed: 0.830447
+    hold_rmse_N: 1.287789
+    fe_error_N: 1.068055
+    pfe_error_N: 3.254482
 parameters:
   max_isometric_force:
     value: 21.7343910542

@@ -32,6 +32,10 @@ fitted:
     r2_stretch: 0.815624
     r2_hold: 0.166417
     r2_stimulated: 0.94644
+    r2_hold_offset_removed: 0.836322
+    hold_rmse_N: 0.917857
+    fe_error_N: 0.660143
+    pfe_error_N: 0.347946
 parameters:
   max_isometric_force:
     value: 22.0188060331

@@ -31,6 +31,10 @@ fitted:
     r2_stretch: -0.887797
     r2_hold: -0.16158
     r2_stimulated: 0.909761
+    r2_hold_offset_removed: 0.601583
+    hold_rmse_N: 1.130329
+    fe_error_N: 0.640576
+    pfe_error_N: 0.336476
 parameters:
   max_isometric_force:
     value: 22.3112571759

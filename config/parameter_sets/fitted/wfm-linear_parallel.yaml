@@ -32,6 +32,10 @@ fitted:
     r2_stretch: 0.824526
     r2_hold: 0.162971
     r2_stimulated: 0.951925
+    r2_hold_offset_removed: 0.843684
+    hold_rmse_N: 0.906936
+    fe_error_N: 0.625108
+    pfe_error_N: 0.71372
 parameters:
   max_isometric_force:
     value: 21.7560385229

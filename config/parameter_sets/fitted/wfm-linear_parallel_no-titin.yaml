@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.711552
     r2_hold: 0.308728
     r2_stimulated: 0.93707
+    r2_hold_offset_removed: 0.772011
+    hold_rmse_N: 0.864555
+    fe_error_N: 0.395279
+    pfe_error_N: 2.64464
 parameters:
   max_isometric_force:
     value: 22.1386127497

@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.62004
     r2_hold: -1.270256
     r2_stimulated: 0.603812
+    r2_hold_offset_removed: 0.185804
+    hold_rmse_N: 1.659367
+    fe_error_N: 2.95102
+    pfe_error_N: 2.145829
 parameters:
   max_isometric_force:
     value: 22.7791314176

@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.509602
     r2_hold: -1.812529
     r2_stimulated: 0.527555
+    r2_hold_offset_removed: 0.294386
+    hold_rmse_N: 1.909415
+    fe_error_N: 3.137738
+    pfe_error_N: 2.322685
 parameters:
   max_isometric_force:
     value: 22.7436224166

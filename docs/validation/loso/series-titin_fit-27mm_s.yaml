@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.27068
     r2_hold: -0.478323
     r2_stimulated: 0.734449
+    r2_hold_offset_removed: 0.504196
+    hold_rmse_N: 1.347595
+    fe_error_N: 2.944892
+    pfe_error_N: 2.191216
 parameters:
   max_isometric_force:
     value: 22.5832104336

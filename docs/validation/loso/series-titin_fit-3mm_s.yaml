@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.501745
     r2_hold: -0.026213
     r2_stimulated: 0.777862
+    r2_hold_offset_removed: 0.730771
+    hold_rmse_N: 1.165725
+    fe_error_N: 2.969131
+    pfe_error_N: 2.324963
 parameters:
   max_isometric_force:
     value: 22.5254997433

@@ -31,6 +31,10 @@ fitted:
     r2_stretch: -0.445834
     r2_hold: 0.0429
     r2_stimulated: 0.65712
+    r2_hold_offset_removed: 0.72918
+    hold_rmse_N: 0.964926
+    fe_error_N: 0.684147
+    pfe_error_N: 3.105474
 parameters:
   max_isometric_force:
     value: 21.4957679531

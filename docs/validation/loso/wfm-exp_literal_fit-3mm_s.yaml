@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.35145
     r2_hold: -0.125265
     r2_stimulated: 0.626089
+    r2_hold_offset_removed: 0.780546
+    hold_rmse_N: 1.056269
+    fe_error_N: 1.050061
+    pfe_error_N: 3.304166
 parameters:
   max_isometric_force:
     value: 21.9724961821

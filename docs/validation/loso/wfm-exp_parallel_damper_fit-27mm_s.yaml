@@ -30,6 +30,10 @@ fitted:
     r2_stretch: -1.255638
     r2_hold: 0.30211
     r2_stimulated: 0.958205
+    r2_hold_offset_removed: 0.611579
+    hold_rmse_N: 0.924138
+    fe_error_N: 0.594393
+    pfe_error_N: 0.400277
 parameters:
   max_isometric_force:
     value: 21.9243454651

@@ -30,6 +30,10 @@ fitted:
     r2_stretch: 0.500947
     r2_hold: 0.304281
     r2_stimulated: 0.941665
+    r2_hold_offset_removed: 0.758058
+    hold_rmse_N: 0.95093
+    fe_error_N: 0.725085
+    pfe_error_N: 0.303244
 parameters:
   max_isometric_force:
     value: 22.3329324206

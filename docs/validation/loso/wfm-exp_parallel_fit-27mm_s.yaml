@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.809436
     r2_hold: 0.520668
     r2_stimulated: 0.964696
+    r2_hold_offset_removed: 0.847494
+    hold_rmse_N: 0.762588
+    fe_error_N: 0.606985
+    pfe_error_N: 0.401491
 parameters:
   max_isometric_force:
     value: 21.793507732

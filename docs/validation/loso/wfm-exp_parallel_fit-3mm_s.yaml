@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.928915
     r2_hold: 0.437691
     r2_stimulated: 0.963435
+    r2_hold_offset_removed: 0.882754
+    hold_rmse_N: 0.841534
+    fe_error_N: 0.694894
+    pfe_error_N: 0.340845
 parameters:
   max_isometric_force:
     value: 22.1014189865

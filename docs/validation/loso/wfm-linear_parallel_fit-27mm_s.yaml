@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.792173
     r2_hold: 0.483293
     r2_stimulated: 0.969588
+    r2_hold_offset_removed: 0.855662
+    hold_rmse_N: 0.762509
+    fe_error_N: 0.66
+    pfe_error_N: 0.536852
 parameters:
   max_isometric_force:
     value: 21.5767093275

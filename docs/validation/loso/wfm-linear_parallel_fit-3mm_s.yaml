@@ -31,6 +31,10 @@ fitted:
     r2_stretch: 0.951793
     r2_hold: 0.506483
     r2_stimulated: 0.970862
+    r2_hold_offset_removed: 0.876314
+    hold_rmse_N: 0.753682
+    fe_error_N: 0.597958
+    pfe_error_N: 0.822061
 parameters:
   max_isometric_force:
     value: 21.9121748564

@@ -30,6 +30,10 @@ fitted:
     r2_stretch: 0.533217
     r2_hold: 0.577935
     r2_stimulated: 0.946919
+    r2_hold_offset_removed: 0.700676
+    hold_rmse_N: 0.713781
+    fe_error_N: 0.246962
+    pfe_error_N: 2.53409
 parameters:
   max_isometric_force:
     value: 21.8646171883

@@ -30,6 +30,10 @@ fitted:
     r2_stretch: 0.807522
     r2_hold: 0.59749
     r2_stimulated: 0.956394
+    r2_hold_offset_removed: 0.900782
+    hold_rmse_N: 0.710897
+    fe_error_N: 0.573616
+    pfe_error_N: 2.70432
 parameters:
   max_isometric_force:
     value: 22.290857506

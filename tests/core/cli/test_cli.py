@@ -4,6 +4,7 @@ protocols writes finite forces with units in the header; errors are one line, ex
 from __future__ import annotations
 
 import csv
+import json
 import subprocess
 import sys
 
@@ -132,3 +133,16 @@ def test_simulate_plot_gives_every_trial_its_own_colour(tmp_path, monkeypatch):
     colours = [tuple(c) if not isinstance(c, str) else c for c in seen["colours"]]
     assert len(colours) == 12 and len(set(colours)) == 12
     assert plotting.trial_colours(25)[0] != plotting.trial_colours(25)[1]
+
+
+def test_baseline_scores_one_session_by_the_others_traces(hl_files, capsys):
+    slow, fast = map(str, hl_files)
+    assert main(["baseline", "--data", fast, "--from", slow, "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["model"] == "recordings alone (7A)"
+    assert {row["file"] for row in result["trials"]} == {fast}
+    # Every 7C trial has its condition in 7A: all are scored, and the same condition
+    # recorded twice is close (isometric stimulated R^2 well above 0).
+    assert all(row["r2_stimulated"] is not None for row in result["trials"] if row["kind"] != "passive_stretch")
+    assert min(row["r2_stimulated"] for row in result["trials"] if row["kind"] == "isometric") > 0.5
+    assert result["worst"]["fe_error_N"] < 1.0
