@@ -24,6 +24,9 @@ if [ ! -f "$stamp" ]; then
   touch "$stamp"
   echo "[setup] done: $("$VENV/bin/python" --version), log in $log"
 fi
+# wfm_ros in .venv's ament index, as a workspace install would register it: with
+# AMENT_PREFIX_PATH=.venv (scripts/env.sh) `ros2 run wfm_ros muscle_node` finds it.
+"$VENV/bin/python" -m wfm_ros.ament_index "$VENV" | sed 's/^/[setup] /'
 # Compiled once here (several seconds when the kernel sources are new, well under a
 # second once cached), so that no node start or fit waits for the compiler.
 "$VENV/bin/wfm" compile | sed 's/^/[setup] /'

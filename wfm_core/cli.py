@@ -331,6 +331,28 @@ def cmd_validation_tables(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_hold_prediction(args: argparse.Namespace) -> int:
+    from wfm_core.validation import HOLD_TRIALS, hold_predictions
+
+    protocol = load_protocol(args.protocol)
+    times = tuple(args.times)
+    print(f"FE [N] of {HOLD_TRIALS[0]} above {HOLD_TRIALS[1]} ({protocol.name}), stimulation held "
+          f"{args.hold:g} s after the ramp; PFE above {HOLD_TRIALS[2]} 2 s after deactivation")
+    print("| model | parameter set | " + " | ".join(f"FE at {x:g} s" for x in times) + " | PFE |")
+    print("|---|---|" + "---|" * (len(times) + 1))
+    for path in args.params:
+        pset = load_parameter_set(path)
+        fitted = pset.extra.get("fitted") or {}
+        kind = args.model or fitted.get("model")
+        if kind not in MODEL_KINDS:
+            raise ValueError(f"{path}: not a fitted set naming its model; give --model")
+        model = make_model(kind, pset, topology=args.topology or fitted.get("topology"))
+        p = hold_predictions(model, protocol, args.hold, times, dt=args.dt)
+        print(f"| {kind} | {Path(path).stem} | " + " | ".join(f"{x:.2f}" for x in p["fe_N"]) +
+              f" | {p['pfe_N'][0]:.2f} |")
+    return 0
+
+
 def cmd_compile(args: argparse.Namespace) -> int:
     import time
 
@@ -490,6 +512,17 @@ def build_parser() -> argparse.ArgumentParser:
     vt.add_argument("--data-dir", default=str(HERZOG_LEONARD_DIR),
                     help="the Herzog & Leonard recordings, for the reproducibility tables")
     vt.set_defaults(func=cmd_validation_tables)
+    hp = sub.add_parser("hold-prediction", help="FE over a long stimulated hold after a stretch, per model")
+    hp.add_argument("--params", nargs="+", required=True, help="parameter sets (fitted ones name their model)")
+    hp.add_argument("--model", choices=MODEL_KINDS, help="model kind (default: the one each fitted set names)")
+    hp.add_argument("--topology", choices=TOPOLOGIES, help="WFM topology (default: the set's)")
+    hp.add_argument("--protocol", default=str(PACKAGE_ROOT / "config" / "protocols" / "herzog_leonard_2002_fig7.yaml"),
+                    help="protocol holding the trials 7A/50 and 7A/44")
+    hp.add_argument("--hold", type=_positive_float, default=30.0, help="stimulated hold after the ramp [s]")
+    hp.add_argument("--times", type=_positive_float, nargs="+", default=[5.0, 10.0, 20.0, 30.0],
+                    help="when FE is read, after the ramp [s]")
+    _step_option(hp)
+    hp.set_defaults(func=cmd_hold_prediction)
     co = sub.add_parser("compile", help="compile every model's physics into the on-disk cache (setup runs it)")
     co.set_defaults(func=cmd_compile)
     return parser

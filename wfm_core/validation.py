@@ -11,7 +11,11 @@ print_tables       the tables of docs/validation.md from what scripts/validate.s
                    --json`), and the reproducibility of the recordings themselves, which
                    bounds what any model can score in the hold window.
 
-Commands: `wfm control-start`, `wfm validation-tables`.
+hold_predictions   what each fitted model predicts for force enhancement over a hold
+                   longer than the recordings' 5 s: trial 7A/50 (0 -> 9 mm at 3 mm/s)
+                   and its isometric reference 7A/44 with their stimulation extended.
+
+Commands: `wfm control-start`, `wfm validation-tables`, `wfm hold-prediction`.
 """
 
 from __future__ import annotations
@@ -27,9 +31,19 @@ from typing import TextIO
 
 import numpy as np
 
+from wfm_core.driver import REALTIME_DT, run_protocol
 from wfm_core.evaluation import load_experiments, partner
-from wfm_core.metrics import force_before_deactivation, in_window, mean_force_from, r_squared, trial_windows
+from wfm_core.metrics import (
+    BEFORE_DEACTIVATION_S,
+    force_before_deactivation,
+    in_window,
+    mean_force_from,
+    r_squared,
+    trial_windows,
+)
+from wfm_core.models.base import MuscleModel
 from wfm_core.parameters import ParameterSet
+from wfm_core.protocols import Protocol
 
 TITIN_SPRING = ("titin_exp_force_scale", "titin_exp_rate", "titin_linear_stiffness")
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
@@ -56,6 +70,35 @@ def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool
     return replace(pset, name=f"{pset.name}_variant",
                    description=f"{pset.description.strip()} Variant for the validation controls: "
                                f"{'; '.join(changes)} (wfm control-start).")
+
+
+# The 9 mm stretch at 3 mm/s, the isometric trial at its end, the passive stretch beside it.
+HOLD_TRIALS = ("7A/50", "7A/44", "7A/49")
+
+
+def hold_predictions(model: MuscleModel, protocol: Protocol, hold_s: float, times_s: tuple[float, ...],
+                     dt: float = REALTIME_DT) -> dict[str, list[float]]:
+    """FE [N] (stretch minus isometric force, both still stimulated) at `times_s` after
+    the ramp's end, with the stimulation of HOLD_TRIALS extended to `hold_s` after it,
+    and PFE [N] (the stretch's force above the passive stretch's, as `wfm evaluate`
+    reads it) 2 s after deactivation."""
+    if not times_s or max(times_s) > hold_s or min(times_s) <= 0.0:
+        raise ValueError(f"times must lie in (0, {hold_s:g}] s after the ramp")
+    stretch, iso, passive = (protocol.trial(t) for t in HOLD_TRIALS)
+    ramp_end = stretch.ramp_intervals()[-1][1]
+    off = ramp_end + hold_s
+    trials = [replace(t, duration=off + 3.0, stimulation=replace(t.stimulation, off=off) if t.stimulation else None)
+              for t in (stretch, iso, passive)]
+    runs = {r.trial.id: r for r in run_protocol(model, replace(protocol, trials=tuple(trials)), dt=dt)}
+    t = runs[stretch.id].time
+    force = {k: r.outputs["total_force"] for k, r in runs.items()}
+
+    def mean_at(k: str, at: float) -> float:
+        return mean_force_from(t, force[k], at - BEFORE_DEACTIVATION_S)
+
+    fe = [mean_at(stretch.id, ramp_end + x) - mean_at(iso.id, ramp_end + x) for x in times_s]
+    pfe = mean_force_from(t, force[stretch.id], off + 2.0) - mean_force_from(t, force[passive.id], off + 2.0)
+    return {"fe_N": fe, "pfe_N": [pfe]}
 
 
 # ---- the tables ------------------------------------------------------------------------

@@ -10,10 +10,13 @@ stop", so the process exits 0. Errors in the node's configuration exit 2 with on
 from __future__ import annotations
 
 import gc
+import os
 import sys
 from collections.abc import Callable
+from pathlib import Path
 
 import rclpy
+from rclpy._rclpy_pybind11 import RCLError
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
@@ -25,6 +28,20 @@ CONFIG_ERRORS: tuple[type[BaseException], ...] = (
 )
 
 
+def params_file_problems(argv: list[str]) -> list[str]:
+    """Each `--params-file` that names no readable file (rcl would raise with a
+    traceback)."""
+    problems = []
+    for flag, value in zip(argv, argv[1:]):
+        if flag == "--params-file":
+            path = Path(value)
+            if not path.is_file():
+                problems.append(f"--params-file {value}: no such file")
+            elif not os.access(path, os.R_OK):
+                problems.append(f"--params-file {value}: not readable")
+    return problems
+
+
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None,
              on_stop: Callable[[Node], None] | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
@@ -34,7 +51,15 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     if problems:
         print(refusal(name, problems), file=sys.stderr)
         return 2
-    rclpy.init(args=args)
+    missing = params_file_problems(sys.argv if args is None else args)
+    if missing:
+        print(f"{name}: {'; '.join(missing)}", file=sys.stderr)
+        return 2
+    try:
+        rclpy.init(args=args)
+    except RCLError as exc:  # a --ros-args rcl cannot parse: one line, not a traceback
+        print(f"{name}: {str(exc).splitlines()[0]}", file=sys.stderr)
+        return 2
     executor = SingleThreadedExecutor()
     node = None
     code = 0

@@ -19,7 +19,9 @@ def config_dir() -> Path:
         return REPO_CONFIG
     try:
         shared = Path(get_package_share_directory(PACKAGE)) / "config"
-    except (PackageNotFoundError, KeyError, ValueError):
+    except (PackageNotFoundError, KeyError, ValueError, OSError):
+        # OSError: ament's "AMENT_PREFIX_PATH is not set" (a console script run without
+        # scripts/env.sh); the checkout's config/ serves then.
         return REPO_CONFIG
     return shared if shared.is_dir() else REPO_CONFIG
 

@@ -3,8 +3,8 @@
 # For a deterministic replay faster than real time, use wfm_ros.replay (drive_clock: true).
 ramp_protocol_node:
   ros__parameters:
-    protocol: protocols/lemoyne2014_table1.yaml      # relative to config/, or a path
-    parameter_set: parameter_sets/lemoyne2014_mouse_soleus.yaml   # its reference_length anchors the lengths
+    protocol: protocols/herzog_leonard_2002_fig7.yaml   # relative to config/, or a path
+    parameter_set: parameter_sets/fitted/wfm-exp_parallel.yaml   # the muscle node's set: its reference_length anchors the lengths
     muscles: [soleus]
     aggregate_inputs: false
     drive_clock: false

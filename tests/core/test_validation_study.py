@@ -67,3 +67,26 @@ def test_tables_without_results_say_so(tmp_path, capsys):
 @pytest.mark.parametrize("flag", ["--titin-off", "--ce-law=damper"])
 def test_the_description_names_the_command(tmp_path, flag):
     assert "(wfm control-start)" in _variant(tmp_path, flag).description
+
+
+def test_hold_predictions_tell_titin_from_no_titin(hl_protocol, cat_params):
+    """Over a 20 s stimulated hold: the Hill model has no FE and no PFE at any time; the
+    parallel WFM keeps titin's PFE after deactivation."""
+    from wfm_core.models import make_model
+    from wfm_core.validation import hold_predictions
+
+    times = (2.0, 10.0, 20.0)
+    hill = hold_predictions(make_model("hill", cat_params), hl_protocol, 20.0, times)
+    assert all(abs(x) < 0.1 for x in hill["fe_N"] + hill["pfe_N"])
+    wfm = hold_predictions(make_model("wfm-exp", cat_params, topology="parallel"), hl_protocol, 20.0, times)
+    assert wfm["pfe_N"][0] > 1.0 and all(x > 0.5 for x in wfm["fe_N"])
+    with pytest.raises(ValueError, match="times must lie"):
+        hold_predictions(make_model("hill", cat_params), hl_protocol, 20.0, (25.0,))
+
+
+def test_the_hold_prediction_command_reads_the_model_from_a_fitted_set(capsys):
+    fitted = ROOT / "config" / "parameter_sets" / "fitted"
+    assert wfm(["hold-prediction", "--params", str(fitted / "hill.yaml"), "--hold", "6", "--times", "3", "6"]) == 0
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| hill")]
+    assert len(rows) == 1 and rows[0].count("|") == 6
+    assert wfm(["hold-prediction", "--params", str(CAT)]) == 2  # a starting set names no model

@@ -119,3 +119,42 @@ def test_ros2_run_muscle_node_serves_forces_and_stops_on_sigterm(install_prefix)
         if proc.poll() is None:
             proc.kill()
             proc.wait()
+
+
+@pytest.mark.skipif(Path(sys.prefix).resolve() != (ROOT / ".venv").resolve(),
+                    reason="the project's .venv (scripts/setup.sh registers wfm_ros in it)")
+def test_the_project_venv_is_an_ament_prefix_that_ros2_run_resolves():
+    """scripts/setup.sh registered wfm_ros in .venv: with AMENT_PREFIX_PATH=.venv every
+    console script resolves as `ros2 run` resolves it, to the venv's own script, and the
+    share directory holds package.xml and config/."""
+    from wfm_ros.ament_index import console_scripts
+
+    venv = Path(sys.prefix)
+    env = {**os.environ, "AMENT_PREFIX_PATH": str(venv)}
+    for name in console_scripts():
+        assert resolve_like_ros2_run(PACKAGE, name, env).resolve() == (venv / "bin" / name).resolve()
+    share = venv / "share" / PACKAGE
+    assert (share / "package.xml").is_file() and (share / "config" / "nodes" / "muscle_node.yaml").is_file()
+
+
+def test_registering_twice_changes_nothing_and_refuses_to_clobber(tmp_path):
+    from wfm_ros.ament_index import console_scripts, register
+
+    (tmp_path / "bin").mkdir()
+    for name in console_scripts():
+        (tmp_path / "bin" / name).write_text("#!/bin/sh\n")
+    first = register(tmp_path)
+    links = {p: p.resolve() for p in first if p.is_symlink()}
+    assert register(tmp_path) == first and {p: p.resolve() for p in links} == links
+    (tmp_path / "lib" / PACKAGE / "wfm").unlink()
+    (tmp_path / "lib" / PACKAGE / "wfm").mkdir()
+    with pytest.raises(FileExistsError, match="not a link"):
+        register(tmp_path)
+
+
+def test_config_is_found_without_ament_prefix_path():
+    """A console script run without scripts/env.sh: the checkout's config/, no error."""
+    env = {k: v for k, v in os.environ.items() if k != "AMENT_PREFIX_PATH"}
+    out = subprocess.run([sys.executable, "-c", "from wfm_ros.paths import config_dir; print(config_dir())"],
+                         env=env, capture_output=True, text=True, check=True)
+    assert Path(out.stdout.strip()) == ROOT / "config"

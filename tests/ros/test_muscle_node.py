@@ -4,12 +4,23 @@ parameter file, rejected changes, bad inputs, services, several muscles."""
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 import threading
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from tests.helpers.ros import decode_state, ros_context, spinning, stamp_s, wait_for_subscribers, wait_until
+from tests.helpers.ros import (
+    decode_state,
+    require_local_discovery,
+    ros_context,
+    spinning,
+    stamp_s,
+    wait_for_subscribers,
+    wait_until,
+)
 
 rclpy = pytest.importorskip("rclpy")
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
@@ -251,6 +262,18 @@ def test_the_shipped_node_configuration_loads():
             assert {"/soleus/activation", "/soleus/length", "/inputs", "/inputs_stamped"} <= topics
         finally:
             node.destroy_node()
+
+
+@pytest.mark.parametrize("executable", ["muscle_node", "ramp_protocol_node", "bag_recorder"])
+def test_a_missing_params_file_is_one_line_and_exit_2(tmp_path, executable):
+    """rcl raises with a traceback on a --params-file it cannot open: the nodes say which
+    file, in one line, before starting anything."""
+    require_local_discovery()
+    missing = tmp_path / "nowhere.yaml"
+    result = subprocess.run([str(Path(sys.executable).parent / executable), "--ros-args", "--params-file",
+                             str(missing)], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"{executable}: --params-file {missing}: no such file"
 
 
 def test_out_of_range_parameter_in_the_file_refuses_to_start(tmp_path):

@@ -269,6 +269,21 @@ def test_the_shipped_protocol_node_configuration_loads():
     assert "timed out waiting for the muscle node" in result.stdout + result.stderr
 
 
+def test_the_shipped_node_configurations_agree():
+    """config/nodes/: the protocol node anchors its lengths on the muscle node's own
+    parameter set (two sets with different reference lengths gave 0.99 N peaks)."""
+    import yaml
+
+    from wfm_core.parameters import load_parameter_set
+
+    nodes = CONFIG / "nodes"
+    muscle = yaml.safe_load((nodes / "muscle_node.yaml").read_text())["muscle_node"]["ros__parameters"]
+    ramp = yaml.safe_load((nodes / "ramp_protocol_node.yaml").read_text())["ramp_protocol_node"]["ros__parameters"]
+    assert ramp["parameter_set"] == muscle["parameter_set"]
+    assert ramp["muscles"] == muscle["muscles"]
+    assert load_parameter_set(CONFIG / muscle["parameter_set"]).options["wfm_topology"] == "parallel"
+
+
 def _children(pattern: str) -> list[int]:
     out = subprocess.run(["pgrep", "-P", str(os.getpid()), "-f", pattern], capture_output=True, text=True).stdout
     return [int(p) for p in out.split()]
