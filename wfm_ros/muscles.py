@@ -23,6 +23,10 @@ from wfm_core.models.base import MuscleModel
 from wfm_ros.inputs import InputGuard
 
 MAX_CATCH_UP_S = 10.0  # sim time: the most model time one target time may step through [s]
+# A length this many optimal fiber lengths from the reference length puts the fibers off
+# the active force-length curve (its corners lie about half an optimal fiber length either
+# side of optimum): a controller in the wrong unit, or a protocol for another muscle.
+PHYSIOLOGICAL_HALF_RANGE = 0.5  # optimal fiber lengths
 
 
 class MuscleBank:
@@ -40,6 +44,7 @@ class MuscleBank:
         self.nonfinite_outputs = 0  # muscle-steps whose non-finite result was held back
         self.clock_rebases = 0
         self.values_offered = 0
+        self.physiological_range_warnings = 0  # health checks that found a muscle far outside
         self._warn = warn
         self.reset()
 
@@ -175,17 +180,44 @@ class MuscleBank:
             return len(times_ns), times_ns, columns
         return self.samples_one_by_one(times_ns, activation, length, resets, now_s)
 
+    def physiological_range(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lengths [m] the muscles work within: reference length -/+ PHYSIOLOGICAL_HALF_RANGE
+        optimal fiber lengths, per muscle."""
+        ref = np.broadcast_to(self.model.p["reference_length"], (self.n,))
+        half = PHYSIOLOGICAL_HALF_RANGE * np.broadcast_to(self.model.p["optimal_fiber_length"], (self.n,))
+        return ref - half, ref + half
+
+    def outside_physiological_range(self) -> np.ndarray:
+        """Which muscles' held length lies outside `physiological_range`."""
+        low, high = self.physiological_range()
+        length = self.guard.values["length"]
+        return (length < low) | (length > high)
+
     def health(self, now_s: float) -> tuple[list[str], dict[str, object]]:
-        """The problems to report (stale inputs, paused, non-finite results held back)
-        and the figures behind them, for /diagnostics."""
+        """The problems to report (stale inputs, paused, non-finite results held back,
+        lengths far outside the muscle's range) and the figures behind them, for
+        /diagnostics; a length far outside is also warned about, with the range."""
         stale = self.guard.check_stale(now_s)
+        outside = self.outside_physiological_range()
+        far = int(outside.sum())
+        if far:
+            self.physiological_range_warnings += 1
+            low, high = (x[outside][0] for x in self.physiological_range())
+            self._warn(f"{far} muscle(s) held at a length far outside their range (e.g. "
+                       f"{self.guard.values['length'][outside][0]:.6g} m where {low:.6g}-{high:.6g} m is the "
+                       "reference length -/+ half an optimal fiber length): check the controller's unit and "
+                       "the parameter set")
         problems = [text for text, present in ((f"{stale} stale input(s)", stale), ("paused", self.paused),
-                                               ("non-finite outputs held", self.nonfinite_outputs)) if present]
+                                               ("non-finite outputs held", self.nonfinite_outputs),
+                                               (f"{far} length(s) far outside the muscle's range", far))
+                    if present]
         ages = self.guard.ages(now_s)
         figures = {"model": self.model.kind, "muscles": self.n, "paused": str(self.paused).lower(),
                    "input_age_max_s": max(float(a.max()) for a in ages.values()), "stale_inputs": stale,
                    **self.guard.counts.as_dict(), "nonfinite_outputs": self.nonfinite_outputs,
-                   "clock_rebases": self.clock_rebases, "input_values_offered": self.values_offered}
+                   "clock_rebases": self.clock_rebases, "input_values_offered": self.values_offered,
+                   "lengths_outside_physiological_range": far,
+                   "physiological_range_warnings": self.physiological_range_warnings}
         return problems, figures
 
     def columns(self) -> dict[str, np.ndarray]:

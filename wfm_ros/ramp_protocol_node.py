@@ -54,10 +54,10 @@ from wfm_core.driver import trial_inputs
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import Trial, load_protocol
 from wfm_ros.lifecycle import run_node
-from wfm_ros.messages import fill_state_record, new_state_record
+from wfm_ros.messages import MAX_SAMPLES_PER_MESSAGE, fill_state_record, new_state_record
 from wfm_ros.paths import resolve_config
 from wfm_ros.qos import QOS, REPLAY_QOS
-from wfm_ros.settings import DEFAULT_PARAMETER_SET, string_list_parameter
+from wfm_ros.settings import DEFAULT_PARAMETER_SET, descriptor, string_list_parameter
 
 MARKER_TOPIC = "/trial_marker"
 BATCH_INPUT_COLUMNS = (*INPUT_COLUMNS, TIME_OFFSET, RESET)
@@ -72,22 +72,41 @@ class ReplayFailed(RuntimeError):
 class RampProtocolNode(Node):
     def __init__(self, **kwargs):
         super().__init__("ramp_protocol_node", **kwargs)
-        self.declare_parameter("protocol", "protocols/herzog_leonard_2002_fig7.yaml")
-        self.declare_parameter("parameter_set", DEFAULT_PARAMETER_SET)
-        self.declare_parameter("trials", rclpy.Parameter.Type.STRING_ARRAY)
-        self.declare_parameter("muscles", rclpy.Parameter.Type.STRING_ARRAY)
-        self.declare_parameter("aggregate_inputs", False)
-        self.declare_parameter("drive_clock", False)
-        self.declare_parameter("lockstep_topic", "states")
-        self.declare_parameter("reset_between_trials", True)
-        self.declare_parameter("reset_service", "/muscle_node/reset")
-        # Subscribers each input topic must have before the replay starts: 1 (the muscle
-        # node), 2 with a recorder (which then must also hear the markers and records).
-        self.declare_parameter("expected_subscribers", 1)
-        self.declare_parameter("start_timeout_s", 30.0)
-        self.declare_parameter("response_timeout_s", 5.0)  # lockstep: no record this long = a gap
-        self.declare_parameter("samples_per_message", 100)  # sim time: samples in one inputs_stamped batch
-        self.declare_parameter("messages_in_flight", 4)  # lockstep: batches sent before the oldest is answered
+        ro = {"read_only": True}
+        declare = self.declare_parameter
+        declare("protocol", "protocols/herzog_leonard_2002_fig7.yaml", descriptor(
+            "protocol YAML: a path, or one relative to the package's config/ directory", **ro))
+        declare("parameter_set", DEFAULT_PARAMETER_SET, descriptor(
+            "parameter set YAML whose reference_length [m] anchors the protocol's length changes "
+            "(the muscle node's own)", **ro))
+        declare("trials", rclpy.Parameter.Type.STRING_ARRAY, descriptor(
+            "trial ids to replay, in order; unset: every trial of the protocol", **ro))
+        declare("muscles", rclpy.Parameter.Type.STRING_ARRAY, descriptor(
+            "muscle names (topics under each name, as the muscle node's); unset: the plain topic names", **ro))
+        declare("aggregate_inputs", False, descriptor(
+            "real time: one Float64MultiArray on `inputs` instead of per-muscle topics", **ro))
+        declare("drive_clock", False, descriptor(
+            "publish /clock and stamped input batches (muscle node with use_sim_time): a deterministic "
+            "replay faster than real time", **ro))
+        declare("lockstep_topic", "states", descriptor(
+            "sim time: the muscle node's record topic whose answers pace the replay; empty: no lockstep", **ro))
+        declare("reset_between_trials", True, descriptor(
+            "each trial starts from the equilibrium at its initial length", **ro))
+        declare("reset_service", "/muscle_node/reset", descriptor(
+            "real time: the muscle node's reset service (std_srvs/Trigger)", **ro))
+        declare("expected_subscribers", 1, descriptor(
+            "subscribers each input topic must have before the replay starts: 1 (the muscle node), 2 with a "
+            "recorder (which then must also hear the markers and records)", lower=1, upper=1000, integer=True, **ro))
+        declare("start_timeout_s", 30.0, descriptor(
+            "how long to wait for those subscribers [s] (and for a restarted muscle node)",
+            lower=0.1, upper=86400.0, **ro))
+        declare("response_timeout_s", 5.0, descriptor(
+            "lockstep: no record for this long [s] is a gap, marked on /trial_marker", lower=0.01, upper=3600.0, **ro))
+        declare("samples_per_message", 100, descriptor(
+            "sim time: samples in one inputs_stamped batch", lower=1, upper=MAX_SAMPLES_PER_MESSAGE, integer=True,
+            **ro))
+        declare("messages_in_flight", 4, descriptor(
+            "lockstep: batches sent before the oldest is answered", lower=1, upper=1000, integer=True, **ro))
         # Everything is validated before a publisher exists.
         self.protocol = load_protocol(resolve_config(self.get_parameter("protocol").value))
         wanted = string_list_parameter(self, "trials")

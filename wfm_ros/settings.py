@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -23,9 +23,13 @@ STEP_MODES = ("timer", "input")
 
 
 def descriptor(description: str, *, read_only: bool = False, lower: float | None = None,
-               upper: float | None = None) -> ParameterDescriptor:
+               upper: float | None = None, integer: bool = False) -> ParameterDescriptor:
+    """A parameter's description and, with `lower`, its range [lower, upper] (an integer
+    range with `integer`): rclpy refuses a value outside it, with the range."""
     d = ParameterDescriptor(description=description, read_only=read_only)
-    if lower is not None:
+    if lower is not None and integer:
+        d.integer_range = [IntegerRange(from_value=int(lower), to_value=int(upper), step=1)]
+    elif lower is not None:
         d.floating_point_range = [FloatingPointRange(from_value=float(lower), to_value=float(upper), step=0.0)]
     return d
 

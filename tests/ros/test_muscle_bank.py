@@ -91,3 +91,20 @@ def test_a_non_finite_result_is_held_back_per_muscle(monkeypatch):
     assert b.nonfinite_outputs == 2
     problems, figures = b.health(0.0)
     assert "non-finite outputs held" in problems and figures["nonfinite_outputs"] == 2
+
+
+def test_a_length_far_outside_the_muscles_range_is_warned_about_and_counted():
+    """A controller sending millimetres as metres, say: the node keeps stepping (the
+    length is within the model's envelope) but reports it, with the range."""
+    warnings: list[str] = []
+    b = bank(warnings, n=2)
+    ref, l_opt = float(b.model.p["reference_length"]), float(b.model.p["optimal_fiber_length"])
+    problems, figures = b.health(0.0)
+    assert figures["lengths_outside_physiological_range"] == 0 and not warnings
+    b.offer("length", np.array([ref + 0.4 * l_opt, ref + 0.6 * l_opt]), slice(None), 0.0)
+    problems, figures = b.health(0.0)
+    assert figures["lengths_outside_physiological_range"] == 1 and figures["physiological_range_warnings"] == 1
+    assert any("far outside" in p for p in problems)
+    assert len(warnings) == 1 and f"{ref + 0.6 * l_opt:.6g} m" in warnings[0]
+    b.offer("length", np.full(2, ref), slice(None), 0.0)
+    assert b.health(0.0)[1]["lengths_outside_physiological_range"] == 0

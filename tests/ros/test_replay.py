@@ -269,6 +269,18 @@ def test_the_shipped_protocol_node_configuration_loads():
     assert "timed out waiting for the muscle node" in result.stdout + result.stderr
 
 
+@pytest.mark.parametrize("setting", ["samples_per_message:=0", "expected_subscribers:=0",
+                                     "response_timeout_s:=-1.0"])
+def test_the_protocol_node_refuses_a_setting_out_of_its_range(setting):
+    """Its settings carry descriptors with ranges, as muscle_node's do: one line, exit 2."""
+    require_local_discovery()
+    result = subprocess.run([sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args", "-p", setting],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2, result.stderr
+    name = setting.split(":=")[0]
+    assert f"Parameter {name} out of range" in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
 def test_the_shipped_node_configurations_agree():
     """config/nodes/: the protocol node anchors its lengths on the muscle node's own
     parameter set (two sets with different reference lengths gave 0.99 N peaks)."""

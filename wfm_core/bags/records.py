@@ -28,9 +28,6 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 STATE_COLUMNS: tuple[str, ...] = ("activation", "length", "titin_force", "ce_force", "force")
-STATE_UNITS: Mapping[str, str] = {
-    "activation": "1", "length": "m", "titin_force": "N", "ce_force": "N", "force": "N",
-}
 # The stamped aggregate input (a replay's samples): the same layout with these columns.
 INPUT_COLUMNS: tuple[str, ...] = ("activation", "length")
 # A batch record's extra column: each sample's time minus the header stamp [s].
