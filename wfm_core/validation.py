@@ -104,7 +104,6 @@ def hold_predictions(model: MuscleModel, protocol: Protocol, hold_s: float, time
 # ---- the tables ------------------------------------------------------------------------
 MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-linear_parallel_no-titin",
           "wfm-exp_literal", "series-titin", "hill"]
-WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
 
 
 def _load(path: Path) -> dict | None:

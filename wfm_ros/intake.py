@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos_overriding_options import QoSOverridingOptions
 from rclpy.serialization import deserialize_message
 
 LATEST_ONLY = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
@@ -107,6 +108,12 @@ class PolledInputs:
         self.node.destroy_node()
 
 
+def copy_of(qos: QoSProfile) -> QoSProfile:
+    """A new profile with the same policies (QoSProfile holds durations that do not
+    deep-copy)."""
+    return QoSProfile(**{slot.lstrip("_"): getattr(qos, slot.lstrip("_")) for slot in QoSProfile.__slots__})
+
+
 class Intake:
     """A node's inputs: polled (PolledInputs, latest value wins) when `polled`, else a
     callback for each message on `owner` itself (sim time and input stepping need every
@@ -118,8 +125,12 @@ class Intake:
         self.gaps = self._polled.gaps if self._polled is not None else SequenceGaps()
 
     def subscribe(self, msg_type, topic: str, handler: Callable[[object], None], qos: QoSProfile,
-                  polled: bool = True) -> None:
-        """`polled=False` makes this topic a callback even on a polled intake."""
+                  polled: bool = True, overridable: bool = False) -> None:
+        """`polled=False` makes this topic a callback even on a polled intake. A callback
+        topic that is `overridable` takes its history, depth and reliability from the
+        standard `qos_overrides.<topic>.subscription.*` parameters when they are given
+        (e.g. reliability best_effort, to hear a REP 2003 sensor-data publisher); the
+        polled topics are best effort already, so they hear either kind."""
         if polled and self._polled is not None:
             self._polled.subscribe(msg_type, topic, handler)
             return
@@ -129,7 +140,11 @@ class Intake:
             gaps.seen(topic, info)
             handler(msg)
 
-        self._owner.create_subscription(msg_type, topic, counted, qos)
+        options = QoSOverridingOptions.with_default_policies() if overridable else None
+        # rclpy writes the overrides into the profile it is given: a copy, so that the
+        # shared profiles (wfm_ros.qos) stay what they say for every later endpoint.
+        profile = copy_of(qos) if overridable else qos
+        self._owner.create_subscription(msg_type, topic, counted, profile, qos_overriding_options=options)
 
     def drain(self) -> None:
         """Polled topics: hand each one's newest message to its handler (no-op otherwise)."""

@@ -106,15 +106,18 @@ class MuscleNode(Node):
         # need every message (wfm_ros.intake).
         self.intake = Intake(self, polled=not s.sim_time and not s.step_on_input)
         self.outputs = StatePublishers(self, s)
+        # QoS overrides (qos_overrides.<topic>.subscription.*) for every callback input but
+        # thousands of per-muscle topics, which would each add three parameters.
+        few = 2 * len(s.prefixes) <= MAX_POLLED_SCALAR_TOPICS
         if s.per_muscle_topics:
             for i, prefix in enumerate(s.prefixes):
                 for q in ("activation", "length"):
-                    self.intake.subscribe(Float64, prefix + q, self._scalar_callback(q, i), QOS,
-                                          polled=2 * len(s.prefixes) <= MAX_POLLED_SCALAR_TOPICS)
+                    self.intake.subscribe(Float64, prefix + q, self._scalar_callback(q, i), QOS, polled=few,
+                                          overridable=few)
         if s.aggregate_topics:
-            self.intake.subscribe(Float64MultiArray, "inputs", self._on_inputs, QOS)
+            self.intake.subscribe(Float64MultiArray, "inputs", self._on_inputs, QOS, overridable=True)
             self.intake.subscribe(PointCloud2, "inputs_stamped", self._on_stamped_inputs,
-                                  REPLAY_QOS if s.sim_time else QOS)
+                                  REPLAY_QOS if s.sim_time else QOS, overridable=True)
         self._diag_pub = publisher(self, DiagnosticArray, "/diagnostics", 10)
         self.create_service(Trigger, "~/reset", self._on_reset)
         self.create_service(SetBool, "~/pause", self._on_pause)

@@ -158,3 +158,32 @@ def test_config_is_found_without_ament_prefix_path():
     out = subprocess.run([sys.executable, "-c", "from wfm_ros.paths import config_dir; print(config_dir())"],
                          env=env, capture_output=True, text=True, check=True)
     assert Path(out.stdout.strip()) == ROOT / "config"
+
+
+# A Python distribution's rosdep key: the Debian name where rosdep has one, else the
+# project's -pip key (config/rosdep/wfm.yaml).
+ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "pyyaml": "python3-yaml",
+               "matplotlib": "python3-matplotlib", "tqdm": "python3-tqdm", "numba": "python3-numba-pip",
+               "mcap": "python3-mcap-pip", "mcap-ros2-support": "python3-mcap-ros2-support-pip",
+               "rosbags": "python3-rosbags-pip"}
+
+
+def test_package_xml_lists_every_run_dependency():
+    """Each distribution pyproject.toml needs at run time (core and bags) and each ROS
+    package the code imports is an exec_depend; each -pip key is defined for rosdep."""
+    import re
+
+    import yaml
+
+    tree = ET.parse(ROOT / "package.xml").getroot()
+    exec_depends = {e.text for e in tree.findall("exec_depend")}
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    needed = [*project["dependencies"], *project["optional-dependencies"]["bags"]]
+    names = {re.split(r"[<>=!~ ]", spec, maxsplit=1)[0].lower() for spec in needed}
+    assert {ROSDEP_KEYS[name] for name in names} <= exec_depends
+    imported = set()
+    for path in [*(ROOT / "wfm_ros").glob("*.py"), *(ROOT / "wfm_core").rglob("*.py")]:
+        imported |= set(re.findall(r"^from (\w+(?:_msgs|_srvs|_interfaces))\b", path.read_text(), re.M))
+    assert imported and imported <= exec_depends
+    pip_keys = {key for key in exec_depends if key.endswith("-pip")}
+    assert pip_keys == set(yaml.safe_load((ROOT / "config" / "rosdep" / "wfm.yaml").read_text()))

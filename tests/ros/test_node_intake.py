@@ -17,6 +17,7 @@ from std_msgs.msg import Float64  # noqa: E402
 
 from wfm_ros.intake import SequenceGaps  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
+from wfm_ros.qos import REPLAY_QOS  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 BURST = 3000  # messages published back to back, far faster than the 1 kHz tick
@@ -121,3 +122,52 @@ def test_a_best_effort_publisher_drives_the_node_in_real_time():
                 pub.publish(Float64(data=0.45))  # best effort: offered until one is taken
                 return node.snapshot()["activation"][0] == 0.45
             wait_until(delivered, what="a best-effort value taken")
+
+
+@pytest.mark.parametrize("override", [None, "best_effort"])
+def test_a_qos_override_lets_a_sensor_data_publisher_step_a_sim_time_node(override):
+    """Sim time takes every stamped input, reliably by default; the standard
+    qos_overrides parameter makes the subscription best effort, and a REP 2003
+    sensor-data publisher then steps the node."""
+    import numpy as np
+    from sensor_msgs.msg import PointCloud2
+
+    from tests.helpers.ros import decode_state
+    from wfm_core.bags.records import INPUT_COLUMNS
+    from wfm_ros.messages import fill_state_record, new_state_record
+
+    params = [Parameter("use_sim_time", value=True)]
+    if override:
+        params.append(Parameter("qos_overrides./inputs_stamped.subscription.reliability", value=override))
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx, parameter_overrides=params)
+        sensor = Node("sensor_replay", context=ctx)
+        pub = sensor.create_publisher(PointCloud2, "inputs_stamped", qos_profile_sensor_data)
+        records = []
+        sensor.create_subscription(PointCloud2, "states", lambda m: records.append(decode_state(m)), QOS)
+        (info,) = [i for i in node.get_subscriptions_info_by_topic("/inputs_stamped") if i.node_name == node.get_name()]
+        wanted = ReliabilityPolicy.BEST_EFFORT if override else ReliabilityPolicy.RELIABLE
+        assert info.qos_profile.reliability == wanted
+        # The override is this subscription's only: rclpy writes it into the profile it is
+        # handed, and the node hands it a copy of the shared one.
+        assert REPLAY_QOS.reliability == ReliabilityPolicy.RELIABLE
+        if not override:
+            return  # a reliable subscription does not match a best-effort publisher (DDS)
+        ref = float(node.muscles.model.p["reference_length"])
+        msg = new_state_record("sensor", INPUT_COLUMNS)
+        with spinning(ctx, node, sensor):
+            wait_for_subscribers(pub)
+            wait_until(lambda: sensor.count_publishers("/states") >= 1, what="the node's states publisher")
+            # Best effort may lose a message while the match settles: one sample (1 ms on)
+            # every 50 ms until the node's record of one comes back.
+            for k in range(1, 200):
+                cols = {"activation": np.array([0.5]), "length": np.array([ref])}
+                fill_state_record(msg, msg.header.stamp, cols, INPUT_COLUMNS)
+                msg.header.stamp.sec, msg.header.stamp.nanosec = 1, k * 1_000_000
+                pub.publish(msg)
+                try:
+                    wait_until(lambda: records, 0.05, "a record of the best-effort input")
+                    break
+                except AssertionError:
+                    continue
+        assert records and records[-1]["activation"][0] == 0.5

@@ -1,0 +1,32 @@
+# rosdep keys for the run dependencies that come from PyPI only (package.xml names them).
+# Register once:  echo "yaml file://$PWD/config/rosdep/wfm.yaml" | \
+#                   sudo tee /etc/ros/rosdep/sources.list.d/50-wfm.list && rosdep update
+# The versions the project is tested with are pinned in requirements.lock.
+python3-numba-pip:
+  debian:
+    pip:
+      packages: [numba]
+  ubuntu:
+    pip:
+      packages: [numba]
+python3-mcap-pip:
+  debian:
+    pip:
+      packages: [mcap]
+  ubuntu:
+    pip:
+      packages: [mcap]
+python3-mcap-ros2-support-pip:
+  debian:
+    pip:
+      packages: [mcap-ros2-support]
+  ubuntu:
+    pip:
+      packages: [mcap-ros2-support]
+python3-rosbags-pip:
+  debian:
+    pip:
+      packages: [rosbags]
+  ubuntu:
+    pip:
+      packages: [rosbags]
