@@ -91,7 +91,10 @@ class MuscleNode(Node):
         self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
         self._qos_check = SubscriberQosCheck(self)
         self._make_interfaces()
-        self.add_on_set_parameters_callback(self._on_set_parameters)
+        # Checked in on-set, applied in post-set (as ros2/demos does): a change is applied
+        # only once every check of the request has passed.
+        self.add_on_set_parameters_callback(self._check_parameters)
+        self.add_post_set_parameters_callback(self._apply_parameters)
         self.get_logger().info(
             f"{model.kind} ({self._pset.source_path}) x {self.muscles.n} muscle(s) at {s.rate_hz:g} Hz, "
             f"{'following /clock' if s.sim_time else 'real time'}")
@@ -241,21 +244,29 @@ class MuscleNode(Node):
             self.muscles.model.kind, problems, "stepping", values))
 
     # ---- parameters and services ---------------------------------------------------------
-    def _on_set_parameters(self, params: Sequence[Parameter]) -> SetParametersResult:
+    def _check_parameters(self, params: Sequence[Parameter]) -> SetParametersResult:
+        """Refuse, with the reason, a change that cannot apply: out of bounds, not finite,
+        a model that does not build, use_sim_time switched. Changes nothing."""
         try:
             pset = changed_parameter_set(self._pset, params, self._physical, self.settings.sim_time)
-            model = self._build_model(pset) if pset is not None else None
+            if pset is not None:
+                self._build_model(pset)
         except (ParameterFileError, ValueError, TypeError) as exc:
             reason = f"rejected, state untouched: {exc}"
             self.get_logger().warning(reason)
             return SetParametersResult(successful=False, reason=reason)
-        if model is not None:  # the state carries over: the new values act from the next step on
+        return SetParametersResult(successful=True)
+
+    def _apply_parameters(self, params: Sequence[Parameter]) -> None:
+        """The accepted change: new physical values act from the next step on (the state
+        carries over); a new input timeout from the next check."""
+        pset = changed_parameter_set(self._pset, params, self._physical, self.settings.sim_time)
+        if pset is not None:
             self._pset = pset
-            self.muscles.replace_model(model)
+            self.muscles.replace_model(self._build_model(pset))
         for p in params:
             if p.name == "input_timeout_s":
                 self.muscles.guard.timeout_s = float(p.value)
-        return SetParametersResult(successful=True)
 
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         self.muscles.reset()

@@ -306,6 +306,19 @@ def test_rejected_parameter_changes_leave_the_state_untouched():
             assert result.successful
             np.testing.assert_array_equal(node.muscles.state, state)
             assert node.muscles.model.p["max_isometric_force"] == pytest.approx(f_o * 1.2)
+            # Applied only once every check has passed: another on-set callback's veto
+            # leaves the model as it was (checked in on-set, applied in post-set).
+            from rcl_interfaces.msg import SetParametersResult
+
+            # rclpy runs the newest on-set callback first: the veto is put behind the node's own.
+            ours = node._on_set_parameters_callbacks[0]
+            node.remove_on_set_parameters_callback(ours)
+            node.add_on_set_parameters_callback(lambda ps: SetParametersResult(successful=False, reason="vetoed"))
+            node.add_on_set_parameters_callback(ours)
+            model = node.muscles.model
+            result = node.set_parameters([Parameter("max_isometric_force", value=f_o)])[0]
+            assert not result.successful and node.muscles.model is model
+            assert node.muscles.model.p["max_isometric_force"] == pytest.approx(f_o * 1.2)
         finally:
             node.destroy_node()
 
