@@ -145,14 +145,18 @@ def test_a_qos_override_lets_a_sensor_data_publisher_step_a_sim_time_node(overri
         pub = sensor.create_publisher(PointCloud2, "inputs_stamped", qos_profile_sensor_data)
         records = []
         sensor.create_subscription(PointCloud2, "states", lambda m: records.append(decode_state(m)), QOS)
-        (info,) = [i for i in node.get_subscriptions_info_by_topic("/inputs_stamped") if i.node_name == node.get_name()]
+        # The node's own subscription, not the graph's view (which may still list a node
+        # of the test before).
+        (sub,) = [x for x in node.subscriptions if x.topic_name == "/inputs_stamped"]
         wanted = ReliabilityPolicy.BEST_EFFORT if override else ReliabilityPolicy.RELIABLE
-        assert info.qos_profile.reliability == wanted
+        assert sub.qos_profile.reliability == wanted
         # The override is this subscription's only: rclpy writes it into the profile it is
         # handed, and the node hands it a copy of the shared one.
         assert REPLAY_QOS.reliability == ReliabilityPolicy.RELIABLE
-        if not override:
-            return  # a reliable subscription does not match a best-effort publisher (DDS)
+        if not override:  # a reliable subscription does not match a best-effort publisher (DDS)
+            sensor.destroy_node()
+            node.destroy_node()
+            return
         ref = float(node.muscles.model.p["reference_length"])
         msg = new_state_record("sensor", INPUT_COLUMNS)
         with spinning(ctx, node, sensor):
