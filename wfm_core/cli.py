@@ -128,8 +128,8 @@ def cmd_baseline(args: argparse.Namespace) -> int:
     from wfm_core.evaluation import evaluate_forces, file_label, format_table, load_experiments, recordings_baseline
 
     scored = load_experiments(args.data)
-    pool = load_experiments(getattr(args, "from"))
-    name = f"recordings alone ({', '.join(file_label(p) for p in getattr(args, 'from'))})"
+    pool = load_experiments(args.sessions)
+    name = f"recordings alone ({', '.join(file_label(p) for p in args.sessions)})"
     result = evaluate_forces(name, scored, recordings_baseline(scored, pool))
     print(json.dumps(result) if args.json else format_table(result))
     return 0
@@ -422,7 +422,7 @@ def build_parser() -> argparse.ArgumentParser:
     bl = sub.add_parser("baseline", help="score the recordings-alone predictor: the other sessions' traces of "
                         "each trial, as 'evaluate' scores a model (the ceiling for one muscle)")
     _data_options(bl, stimulation_override=False)
-    bl.add_argument("--from", nargs="+", required=True, metavar="CSV",
+    bl.add_argument("--from", dest="sessions", nargs="+", required=True, metavar="CSV",
                     help="the other sessions' recordings whose traces of the same trials predict --data")
     bl.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     bl.set_defaults(func=cmd_baseline)

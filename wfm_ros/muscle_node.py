@@ -48,6 +48,7 @@ from std_srvs.srv import SetBool, Trigger
 
 from wfm_core.bags.records import RecordError
 from wfm_core.models import make_model
+from wfm_core.models.base import MuscleModel
 from wfm_core.parameters import ParameterFileError, ParameterSet, load_parameter_set
 from wfm_ros.diagnostics import status_array
 from wfm_ros.intake import Intake
@@ -90,6 +91,7 @@ class MuscleNode(Node):
         self.malformed_messages = 0  # aggregate messages of the wrong size or shape
         self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
         self._qos_check = SubscriberQosCheck(self)
+        self._checked: tuple[ParameterSet, MuscleModel] | None = None  # a change checked, not yet applied
         self._make_interfaces()
         # Checked in on-set, applied in post-set (as ros2/demos does): a change is applied
         # only once every check of the request has passed.
@@ -247,10 +249,11 @@ class MuscleNode(Node):
     def _check_parameters(self, params: Sequence[Parameter]) -> SetParametersResult:
         """Refuse, with the reason, a change that cannot apply: out of bounds, not finite,
         a model that does not build, use_sim_time switched. Changes nothing."""
+        self._checked = None
         try:
             pset = changed_parameter_set(self._pset, params, self._physical, self.settings.sim_time)
             if pset is not None:
-                self._build_model(pset)
+                self._checked = (pset, self._build_model(pset))
         except (ParameterFileError, ValueError, TypeError) as exc:
             reason = f"rejected, state untouched: {exc}"
             self.get_logger().warning(reason)
@@ -258,12 +261,13 @@ class MuscleNode(Node):
         return SetParametersResult(successful=True)
 
     def _apply_parameters(self, params: Sequence[Parameter]) -> None:
-        """The accepted change: new physical values act from the next step on (the state
-        carries over); a new input timeout from the next check."""
-        pset = changed_parameter_set(self._pset, params, self._physical, self.settings.sim_time)
-        if pset is not None:
-            self._pset = pset
-            self.muscles.replace_model(self._build_model(pset))
+        """The accepted change (the set and model `_check_parameters` built): new physical
+        values act from the next step on (the state carries over); a new input timeout
+        from the next check."""
+        if self._checked is not None:
+            self._pset, model = self._checked
+            self._checked = None
+            self.muscles.replace_model(model)
         for p in params:
             if p.name == "input_timeout_s":
                 self.muscles.guard.timeout_s = float(p.value)
