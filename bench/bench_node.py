@@ -8,7 +8,8 @@
    used the activation, which waits for the next tick (half a period on average).
 2. achieved step rate and period jitter at 1 kHz for N muscles (aggregate `inputs` in at
    1 kHz, aggregate `states` out), from the records' stamps; the node's own step time
-   (/diagnostics) and its peak resident memory (VmHWM).
+   (/diagnostics) and its peak resident memory (VmHWM); the largest size again with the
+   JointState topics on, for their cost.
 
 Nodes run as separate processes (the controller would otherwise share their GIL), with
 discovery on localhost in a domain of the bench's own. Prints a table and one JSON line
@@ -174,9 +175,11 @@ def any_message(msg, activation) -> bool:
     return True
 
 
-def rate_and_jitter(probe: Probe, n: int, seconds: float) -> dict[str, float]:
+def rate_and_jitter(probe: Probe, n: int, seconds: float, joint_states: bool = False) -> dict[str, float]:
+    # The JointState topics (for plotting tools) are off unless asked for: a controller
+    # of hundreds of muscles reads `states`. The last table row measures what they cost.
     proc = start("wfm_ros.muscle_node", {"muscles": [f"m{i}" for i in range(n)], "per_muscle_topics": False,
-                                         "diagnostics_period_s": 0.5})
+                                         "joint_state_topics": joint_states, "diagnostics_period_s": 0.5})
     try:
         stamps, arrivals, diags = [], [], []
         inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
@@ -275,17 +278,20 @@ def main() -> None:
         # Each size several times, sizes interleaved: a run on this shared machine varies
         # (p99 jitter by up to 2x from run to run), so the table gives the median run and
         # the worst.
+        variants = [(n, False) for n in args.sizes] + [(max(args.sizes), True)]
         for repeat in range(args.repeats):
-            for n in args.sizes:
-                results.append({"figure": "rate_at_1khz_run", "muscles": n, "repeat": repeat,
-                                **rate_and_jitter(probe, n, args.seconds)})
-        for n in args.sizes:
-            runs = [r for r in results if r["figure"] == "rate_at_1khz_run" and r["muscles"] == n]
+            for n, joint_states in variants:
+                results.append({"figure": "rate_at_1khz_run", "muscles": n, "joint_states": joint_states,
+                                "repeat": repeat, **rate_and_jitter(probe, n, args.seconds, joint_states)})
+        for n, joint_states in variants:
+            runs = [r for r in results if r["figure"] == "rate_at_1khz_run" and r["muscles"] == n
+                    and r["joint_states"] == joint_states]
             summary = {key: float(np.median([r[key] for r in runs])) for key in runs[0]
-                       if key not in ("figure", "muscles", "repeat")}
+                       if key not in ("figure", "muscles", "joint_states", "repeat")}
             summary["jitter_p99_ms_worst_run"] = max(r["jitter_p99_ms"] for r in runs)
             summary["rate_hz_worst_run"] = min(r["rate_hz"] for r in runs)
-            results.append({"figure": "rate_at_1khz", "muscles": n, "runs": len(runs), **summary})
+            results.append({"figure": "rate_at_1khz", "muscles": n, "joint_states": joint_states, "runs": len(runs),
+                            **summary})
     finally:
         probe.close()
         rclpy.shutdown(context=context)
@@ -301,7 +307,8 @@ def main() -> None:
     print("|---|---|---|---|---|---|")
     for r in results:
         if r["figure"] == "rate_at_1khz":
-            print(f"| {r['muscles']} | {r['rate_hz']:.1f} Hz ({r['rate_hz_worst_run']:.1f}) | "
+            label = f"{r['muscles']}" + (" + JointState topics" if r["joint_states"] else "")
+            print(f"| {label} | {r['rate_hz']:.1f} Hz ({r['rate_hz_worst_run']:.1f}) | "
                   f"{r['jitter_p99_ms']:.3f} ms ({r['jitter_p99_ms_worst_run']:.3f}) | "
                   f"{r['arrival_jitter_p99_ms']:.3f} ms | {r['step_time_us']:.0f} us | {r['peak_rss_mib']:.0f} MiB |")
     for r in results:

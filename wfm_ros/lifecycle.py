@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import gc
 import os
+import signal
 import sys
+import threading
 from collections.abc import Callable
 from pathlib import Path
 
@@ -19,6 +21,7 @@ import rclpy
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from wfm_ros.network import network_problems, refusal
 
@@ -46,6 +49,9 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
              on_stop: Callable[[Node], None] | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
     executor has stopped and before the node is destroyed (e.g. to close files).
+    With `on_stop`, SIGINT and SIGTERM are the process's own (not rclpy's, which would
+    shut the context down at once): they end the spin, and `on_stop` can still take
+    what DDS holds for the node's subscriptions.
     Exits 2 without starting DDS when the network rule does not hold (wfm_ros.network)."""
     problems = network_problems()
     if problems:
@@ -55,8 +61,14 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     if missing:
         print(f"{name}: {'; '.join(missing)}", file=sys.stderr)
         return 2
+    stop = threading.Event()  # set by our own signal handlers (with on_stop)
     try:
-        rclpy.init(args=args)
+        if on_stop is None:
+            rclpy.init(args=args)
+        else:
+            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                signal.signal(signum, lambda signum, frame: stop.set())
     except RCLError as exc:  # a --ros-args rcl cannot parse: one line, not a traceback
         print(f"{name}: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
@@ -72,7 +84,11 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
         # freezing, collections only walk what the loop itself allocates.
         gc.collect()
         gc.freeze()
-        executor.spin()
+        if on_stop is None:
+            executor.spin()
+        else:
+            while not stop.is_set():  # a signal lands between two waits, never inside a callback
+                executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except CONFIG_ERRORS as exc:

@@ -1,6 +1,7 @@
 """The nodes' sensor_msgs/PointCloud2 records: the ROS message around the bytes that
 wfm_core.bags.records defines (one row per muscle, float64 columns; a batch record
-carries several samples, each with its time offset).
+carries several samples, each with its time offset); and the same samples as
+sensor_msgs/JointState messages, for plotting tools (JointStateSample).
 
 A node builds each record message once (`new_state_record`) and refills it for every
 publication (`fill_state_record`): the field list is the costly part of a message.
@@ -9,10 +10,11 @@ publication (`fill_state_record`): the field list is the costly part of a messag
 from __future__ import annotations
 
 import array
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from sensor_msgs.msg import PointCloud2, PointField
+from sensor_msgs.msg import JointState, PointCloud2, PointField
 
 from wfm_core.bags.records import (
     FLOAT64_DATATYPE,
@@ -79,3 +81,58 @@ def decode_stamped_inputs(msg: PointCloud2, n_muscles: int, several_samples: boo
     if not (np.isfinite(offsets).all() and offsets[-1] == 0.0 and (np.diff(offsets) > 0.0).all()):
         raise RecordError("time_offset must rise strictly to 0 at the last sample")
     return StampedInputs(offsets, resets, cols["activation"], cols["length"])
+
+
+class JointStateLayout:
+    """One sample of N muscles as three sensor_msgs/JointState messages, names in the
+    muscles' order:
+      muscle_states      name = muscle; position = musculotendon length [m],
+                         effort = total force [N]
+      muscle_forces      name = <muscle>/titin and <muscle>/ce; effort = that force [N]
+      muscle_activation  name = muscle; position = the activation the step used [1]
+    Forces are efforts and the length a position, as JointState defines them;
+    activation has no JointState field of its own and goes in `position` of a message
+    of its own, so that no field of a message mixes units. Fields not listed are
+    empty."""
+
+    TOPICS = ("muscle_states", "muscle_forces", "muscle_activation")
+
+    def __init__(self, muscle_names: Sequence[str]):
+        names = list(muscle_names)
+        self.names = (names, [f"{m}/{part}" for m in names for part in ("titin", "ce")], names)
+
+    @staticmethod
+    def values(cols: dict[str, np.ndarray]) -> tuple[tuple[np.ndarray | None, np.ndarray | None], ...]:
+        """(position, effort) of each message for one sample (columns of shape (N,));
+        None is an empty field."""
+        return ((cols["length"], cols["force"]),
+                (None, np.column_stack([cols["titin_force"], cols["ce_force"]]).ravel()),
+                (cols["activation"], None))
+
+
+class JointStateSample:
+    """JointStateLayout's messages as rclpy messages, built once and refilled."""
+
+    def __init__(self, muscle_names: Sequence[str], frame_id: str):
+        self.layout = JointStateLayout(muscle_names)
+        self.messages = tuple(JointState(name=names) for names in self.layout.names)
+        for msg in self.messages:
+            msg.header.frame_id = frame_id
+
+    def fill(self, stamp, cols: dict[str, np.ndarray]) -> tuple[JointState, ...]:
+        """The three messages of one sample (columns of shape (N,)), in TOPICS order."""
+        for msg, (position, effort) in zip(self.messages, self.layout.values(cols)):
+            msg.header.stamp = stamp
+            if position is not None:
+                msg.position = doubles(position)
+            if effort is not None:
+                msg.effort = doubles(effort)
+        return self.messages
+
+
+def doubles(values: np.ndarray) -> array.array:
+    """A float64 sequence field's value without a Python float per element (rclpy copies
+    an array.array in one go; a list or ndarray element by element)."""
+    out = array.array("d")
+    out.frombytes(np.ascontiguousarray(values, dtype=np.float64).tobytes())
+    return out

@@ -22,16 +22,22 @@ With `use_sim_time`, the node steps on every /clock message instead: the model i
 stepped from the last clock time to the new one in steps of 1/rate_hz s, so a replay
 that drives /clock gives the same numbers every time.
 
+Timer stepping runs in a thread of its own on absolute deadlines (wfm_ros.ticker) and
+publishes from there; the executor keeps the inputs, services and parameters.
+
 Services: `~/reset` (std_srvs/Trigger) to the equilibrium under the inputs held (at
 start: activation 0, length = reference_length), and in sim-time mode the next /clock
 starts model time afresh; `~/pause` (std_srvs/SetBool: true pauses, false resumes).
 Diagnostics on /diagnostics once per `diagnostics_period_s` (wall time).
+
+The same node as a managed (lifecycle) node: wfm_ros.managed_muscle_node.
 """
 
 from __future__ import annotations
 
 import array
 import sys
+import threading
 import time
 from collections.abc import Sequence
 
@@ -61,6 +67,7 @@ from wfm_ros.qos import QOS, REPLAY_QOS, SubscriberQosCheck
 from wfm_ros.settings import changed_parameter_set, declare_physical_parameters, declare_settings
 from wfm_ros.stamps import ACCEPT, RESTART, StampGate, stamp_ns
 from wfm_ros.step_stats import StepStats
+from wfm_ros.ticker import Ticker
 from wfm_ros.time_source import guard_time_source
 
 # Per-muscle input topics are polled by the tick up to this many; beyond, each topic's
@@ -68,10 +75,18 @@ from wfm_ros.time_source import guard_time_source
 MAX_POLLED_SCALAR_TOPICS = 16
 
 
-class MuscleNode(Node):
-    def __init__(self, node_name: str = "muscle_node", **kwargs):
-        super().__init__(node_name, **kwargs)
+class MuscleNodeCore:
+    """What the muscle node does, for a node class that mixes it in with rclpy's Node
+    (MuscleNode) or LifecycleNode (wfm_ros.managed_muscle_node): `_configure` loads and
+    checks the settings and the parameter set and makes the interfaces, `_activate`
+    starts stepping, `_deactivate` stops it, `_clean_up` removes what `_configure` made."""
+
+    _active = False
+    _ticker: Ticker | None = None
+
+    def _configure(self) -> None:
         guard_time_source(self)
+        self._made_before = {id(entity) for _, entity in _entities(self)}
         self.settings = s = declare_settings(self)
         self._pset = load_parameter_set(resolve_config(s.parameter_set))
         # The model's parameter list depends on the set's options (the WFM's CE law), so
@@ -92,6 +107,8 @@ class MuscleNode(Node):
         self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
         self._qos_check = SubscriberQosCheck(self)
         self._checked: tuple[ParameterSet, MuscleModel] | None = None  # a change checked, not yet applied
+        # The tick thread, the services and the diagnostics timer share the muscles.
+        self._lock = threading.Lock()
         self._make_interfaces()
         # Checked in on-set, applied in post-set (as ros2/demos does): a change is applied
         # only once every check of the request has passed.
@@ -100,6 +117,39 @@ class MuscleNode(Node):
         self.get_logger().info(
             f"{model.kind} ({self._pset.source_path}) x {self.muscles.n} muscle(s) at {s.rate_hz:g} Hz, "
             f"{'following /clock' if s.sim_time else 'real time'}")
+
+    def _activate(self) -> None:
+        """Start stepping (timer stepping: the tick thread)."""
+        self._active = True
+        if self._ticker is not None:
+            self._ticker.start()
+
+    def _deactivate(self) -> None:
+        """Stop stepping: the tick thread is stopped and joined; inputs are still taken."""
+        self._active = False
+        if self._ticker is not None:
+            self._ticker.stop()
+
+    def _clean_up(self) -> None:
+        """Remove every interface `_configure` made, all of them or the ones it made
+        before it failed (parameters stay declared)."""
+        self._deactivate()
+        before = self.__dict__.pop("_made_before", None)
+        if before is None:
+            return
+        for callback, remove in ((self._check_parameters, self.remove_on_set_parameters_callback),
+                                 (self._apply_parameters, self.remove_post_set_parameters_callback)):
+            try:
+                remove(callback)
+            except ValueError:  # not added: configuration failed before
+                pass
+        for destroy, entity in _entities(self):
+            if id(entity) not in before:
+                destroy(entity)
+        intake = self.__dict__.pop("intake", None)
+        if intake is not None:
+            intake.destroy()
+        self._ticker = None
 
     def _build_model(self, pset: ParameterSet):
         return make_model(self.settings.model, pset, topology=self.settings.topology)
@@ -131,7 +181,8 @@ class MuscleNode(Node):
         if s.sim_time:
             self.create_subscription(ClockMsg, "/clock", self._on_clock, QOS)
         elif not s.step_on_input:
-            self.create_timer(self.muscles.dt, self._on_tick, clock=steady)
+            self._ticker = Ticker(self.muscles.dt, self._on_tick, self._on_tick_failure,
+                                  f"{self.get_name()}_tick")
 
     # ---- inputs ------------------------------------------------------------------------
     def _scalar_callback(self, quantity: str, index: int):
@@ -190,25 +241,38 @@ class MuscleNode(Node):
             muscles.offer("activation", inputs.activation[0], slice(None), now)
             muscles.offer("length", inputs.length[0], slice(None), now)
             return
+        if not self._active:
+            self.get_logger().warning("inputs_stamped: the node is not active; message dropped",
+                                      throttle_duration_sec=1.0)
+            return
         self._stepped_by_inputs = True
         self.stamps.last_ns = ns  # the last sample's time is the reference for the next message
-        t0 = time.perf_counter()
-        times_ns = ns + np.round(inputs.offsets * 1e9).astype(np.int64)
-        steps, times_ns, columns = muscles.step_samples(times_ns, inputs.activation, inputs.length,
-                                                        inputs.resets, now)
-        if times_ns.size:
-            self.outputs.publish_samples(times_ns, columns)
-        self.stats.record(t0, time.perf_counter() - t0, steps)
+        with self._lock:
+            t0 = time.perf_counter()
+            times_ns = ns + np.round(inputs.offsets * 1e9).astype(np.int64)
+            steps, times_ns, columns = muscles.step_samples(times_ns, inputs.activation, inputs.length,
+                                                            inputs.resets, now)
+            if times_ns.size:
+                self.outputs.publish_samples(times_ns, columns)
+            self.stats.record(t0, time.perf_counter() - t0, steps)
 
     # ---- stepping ----------------------------------------------------------------------
     def _on_tick(self) -> None:
-        if self.muscles.paused:
-            return
-        t0 = time.perf_counter()
-        self.intake.drain()
-        self.muscles.advance(1)
-        self._publish(self.get_clock().now().to_msg())
-        self.stats.record(t0, time.perf_counter() - t0)
+        with self._lock:
+            if self.muscles.paused or not self._active:
+                return
+            # Stamped when the inputs are taken: the time the sample stands for, and
+            # free of the variation in how long the step and the messages take.
+            stamp = self.get_clock().now().to_msg()
+            t0 = time.perf_counter()
+            self.intake.drain()
+            self.muscles.advance(1)
+            self._publish(stamp)
+            self.stats.record(t0, time.perf_counter() - t0)
+
+    def _on_tick_failure(self, exc: BaseException) -> None:
+        if self.context.ok():  # not a shutdown under way: say why stepping stopped
+            self.get_logger().error(f"stepping stopped: {exc!r}")
 
     def _on_clock(self, msg: ClockMsg) -> None:
         ns = stamp_ns(msg.clock.sec, msg.clock.nanosec)
@@ -217,13 +281,14 @@ class MuscleNode(Node):
             self.get_logger().warning("/clock: not a time (negative seconds or nanoseconds >= 1e9); ignored",
                                       throttle_duration_sec=1.0)
             return
-        if self._stepped_by_inputs:
+        if self._stepped_by_inputs or not self._active:
             return
-        t0 = time.perf_counter()
-        steps = self.muscles.advance_to(ns * 1e-9)
-        if steps is not None:
-            self._publish(msg.clock)
-            self.stats.record(t0, time.perf_counter() - t0, steps)
+        with self._lock:
+            t0 = time.perf_counter()
+            steps = self.muscles.advance_to(ns * 1e-9)
+            if steps is not None:
+                self._publish(msg.clock)
+                self.stats.record(t0, time.perf_counter() - t0, steps)
 
     # ---- outputs -----------------------------------------------------------------------
     def _publish(self, stamp) -> None:
@@ -232,10 +297,16 @@ class MuscleNode(Node):
     def _publish_diagnostics(self) -> None:
         now, gaps = time.monotonic(), self.intake.gaps
         self.intake.count_publishers()
-        problems, figures = self.muscles.health(now)
+        with self._lock:
+            problems, figures = self.muscles.health(now)
+        if not self._active:
+            problems.append("inactive")
+        if self._ticker is not None and self._ticker.failure is not None:
+            problems.append(f"stepping stopped: {self._ticker.failure!r}")
         values = {
             "parameter_set": self._pset.source_path, "nominal_rate_hz": f"{self.settings.rate_hz:g}", **figures,
             **self.stats.summary(), **self.stamps.counts.as_dict(),
+            "ticks_skipped_after_stalls": self._ticker.skipped if self._ticker is not None else 0,
             "input_messages_taken": gaps.taken, "input_messages_dropped_estimate": gaps.dropped,
             "topics_with_several_publishers": len(gaps.several_publishers),
             "malformed_messages": self.malformed_messages,
@@ -267,39 +338,62 @@ class MuscleNode(Node):
         if self._checked is not None:
             self._pset, model = self._checked
             self._checked = None
-            self.muscles.replace_model(model)
+            with self._lock:
+                self.muscles.replace_model(model)
         for p in params:
             if p.name == "input_timeout_s":
                 self.muscles.guard.timeout_s = float(p.value)
 
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
-        self.muscles.reset()
-        self.stamps.reset()  # whatever stamp comes next starts afresh
-        if self.settings.sim_time:
-            # A new timeline: the next stamped input or /clock sets model time and
-            # carries the reset state's record.
-            self.muscles.model_time = None
-        elif not self.muscles.paused:
-            self._publish(self.get_clock().now().to_msg())
+        with self._lock:
+            self.muscles.reset()
+            self.stamps.reset()  # whatever stamp comes next starts afresh
+            if self.settings.sim_time:
+                # A new timeline: the next stamped input or /clock sets model time and
+                # carries the reset state's record.
+                self.muscles.model_time = None
+            elif self._active and not self.muscles.paused:
+                self._publish(self.get_clock().now().to_msg())
         response.success = True
         response.message = f"reset {self.muscles.n} muscle(s) to the equilibrium under their current inputs"
         return response
 
+    def set_paused(self, paused: bool) -> None:
+        """Pause or resume stepping; once this returns no step is under way or follows."""
+        with self._lock:
+            self.muscles.paused = paused
+
     def _on_pause(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
-        self.muscles.paused = bool(request.data)
+        self.set_paused(bool(request.data))
         response.success = True
         response.message = "paused" if self.muscles.paused else "stepping"
         return response
 
     def destroy_node(self) -> None:
-        intake = getattr(self, "intake", None)
-        if intake is not None:
-            intake.destroy()
+        self._clean_up()  # the tick thread is joined before the node goes
         super().destroy_node()
 
     def snapshot(self) -> dict[str, np.ndarray]:
         """For tests and tools: a copy of what the node would publish now."""
-        return {k: v.copy() for k, v in self.muscles.columns().items()}
+        with self._lock:
+            return {k: v.copy() for k, v in self.muscles.columns().items()}
+
+
+class MuscleNode(MuscleNodeCore, Node):
+    """The muscle node, configured and stepping from construction on."""
+
+    def __init__(self, node_name: str = "muscle_node", **kwargs):
+        Node.__init__(self, node_name, **kwargs)
+        self._configure()
+        self._activate()
+
+
+def _entities(node: Node) -> list[tuple[object, object]]:
+    """(destroy function, entity) of each publisher, subscription, service and timer of
+    `node`, for removing what one configuration made."""
+    return [(destroy, entity) for entities, destroy in (
+        (node.publishers, node.destroy_publisher), (node.subscriptions, node.destroy_subscription),
+        (node.services, node.destroy_service), (node.timers, node.destroy_timer)) for entity in entities]
 
 
 def main(args: list[str] | None = None) -> int:
@@ -307,7 +401,7 @@ def main(args: list[str] | None = None) -> int:
     return run_node("muscle_node", MuscleNode, args)
 
 
-__all__ = ["MuscleNode", "main"]
+__all__ = ["MuscleNode", "MuscleNodeCore", "main"]
 
 if __name__ == "__main__":
     sys.exit(main())

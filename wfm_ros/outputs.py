@@ -1,18 +1,27 @@
 """What the muscle node publishes after each step: per muscle the three forces [N] as
 std_msgs/Float64 (`force` first: what a controller waits for) and a one-row `state`
 record; for all muscles one `states` record, or in sim time one batch record for the
-samples of one stamped input message (wfm_ros.messages)."""
+samples of one stamped input message (wfm_ros.messages); and, for plotting tools, three
+sensor_msgs/JointState messages per sample (JointStateOutputs; a replay's recorder makes
+them from the records instead, wfm_ros.recorder_node).
+
+Why JointState: it is the stamped standard message that Foxglove, PlotJuggler and
+rqt_plot plot as it is, by joint name, and a muscle is a joint in its sense (a length
+[m] as position, a force [N] as effort, in its own unit convention). The records are
+kept beside it: they carry every sample of a batch in one message, which the replay
+paces on and `wfm bag-eval` reads, and their column names make them self-describing.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from rclpy.node import Node
-from sensor_msgs.msg import PointCloud2
+from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Float64
 
 from wfm_core.bags.records import FORCE_OUTPUTS, TIME_OFFSET
-from wfm_ros.messages import BATCH_COLUMNS, fill_state_record, new_state_record
+from wfm_ros.messages import BATCH_COLUMNS, JointStateLayout, JointStateSample, fill_state_record, new_state_record
 from wfm_ros.qos import NO_EVENT_HANDLERS, QOS, REPLAY_QOS
 from wfm_ros.settings import MuscleNodeSettings
 
@@ -32,6 +41,7 @@ class StatePublishers:
                                      for col in sorted(FORCE_OUTPUTS, key=lambda c: c != "force")})
                 self.states.append(publisher(node, PointCloud2, prefix + "state"))
                 self._state_msgs.append(new_state_record(f"{frame}/{name}"))
+        self.joint_states = JointStateOutputs(node, settings) if settings.joint_state_topics else None
         self.aggregate = None
         if settings.aggregate_topics:
             # In sim time `states` is a replay's record: every message for the recorder.
@@ -48,6 +58,8 @@ class StatePublishers:
             self.states[i].publish(fill_state_record(self._state_msgs[i], stamp, row))
         if include_aggregate and self.aggregate is not None:
             self.aggregate.publish(fill_state_record(self._aggregate_msg, stamp, cols))
+        if include_aggregate and self.joint_states is not None:
+            self.joint_states.publish(stamp, cols)
 
     def publish_samples(self, times_ns: np.ndarray, columns: dict[str, np.ndarray]) -> None:
         """Several samples (times [ns], columns (K, N)): a batch record on `states`; the
@@ -58,6 +70,11 @@ class StatePublishers:
         if times_ns.size == 1:
             self.publish(stamp, last)
             return
+        if self.joint_states is not None:
+            for k, t_ns in enumerate(times_ns):
+                t_ns = int(t_ns)
+                self.joint_states.publish(TimeMsg(sec=t_ns // NS_PER_S, nanosec=t_ns % NS_PER_S),
+                                          {name: v[k] for name, v in columns.items()})
         if self.aggregate is not None:
             cols = dict(columns)
             cols[TIME_OFFSET] = ((times_ns - last_ns) * 1e-9)[:, None]
@@ -66,7 +83,23 @@ class StatePublishers:
 
     def all(self) -> list:
         pubs = [pub for group in self.scalars for pub in group.values()] + self.states
+        pubs += self.joint_states.publishers if self.joint_states is not None else []
         return pubs + ([self.aggregate] if self.aggregate is not None else [])
+
+
+class JointStateOutputs:
+    """The JointState topics (wfm_ros.messages.JointStateLayout), one message each per
+    sample."""
+
+    def __init__(self, node: Node, settings: MuscleNodeSettings):
+        qos = REPLAY_QOS if settings.sim_time else QOS
+        self.publishers = [publisher(node, JointState, topic, qos) for topic in JointStateLayout.TOPICS]
+        self._sample = JointStateSample(settings.muscle_names, node.get_fully_qualified_name())
+
+    def publish(self, stamp, cols: dict[str, np.ndarray]) -> None:
+        """One sample: columns of shape (N,)."""
+        for msg, pub in zip(self._sample.fill(stamp, cols), self.publishers):
+            pub.publish(msg)
 
 
 def publisher(node: Node, msg_type, topic: str, qos=QOS):

@@ -33,6 +33,10 @@ from wfm_ros.paths import resolve_config
 # muscle, in one record), the trial markers, time and the node's health. The muscle
 # node's per-muscle scalar topics are off in a replay: they repeat what /states holds.
 RECORDED_TOPICS = ["/inputs_stamped", "/states", "/trial_marker", "/clock", "/diagnostics"]
+# The bag's JointState topics, for plotting tools, are made by the recorder from /states
+# (wfm_ros.recorder_node): published by the muscle node as well, they would be three
+# more messages a sample through DDS, and the recorder could not keep the pace.
+RECORDS_FOR_PLOTTING = "/states"
 
 
 def _params_file(params: dict[str, dict]) -> str:
@@ -142,14 +146,17 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     problems = network_problems()
     if problems:
         raise RuntimeError(refusal("replay", problems))
+    recorded = topics or RECORDED_TOPICS
     ramp = {"protocol": protocol, "parameter_set": params, "drive_clock": True, "lockstep_topic": "states",
             "expected_subscribers": 2, "samples_per_message": samples_per_message,
             "messages_in_flight": messages_in_flight}
     if trials:
         ramp["trials"] = trials
     params_file = _params_file({
-        "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False},
-        "bag_recorder": {"output": str(bag), "topics": topics or RECORDED_TOPICS, "use_sim_time": True,
+        "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False,
+                        "joint_state_topics": False},
+        "bag_recorder": {"output": str(bag), "topics": recorded, "use_sim_time": True,
+                         "joint_states_from": RECORDS_FOR_PLOTTING if RECORDS_FOR_PLOTTING in recorded else "",
                          "custom_data": [f"wfm.model={model}", f"wfm.parameter_set={params}",
                                          f"wfm.protocol={protocol}"]},
         "ramp_protocol_node": ramp,

@@ -34,6 +34,13 @@ def descriptor(description: str, *, read_only: bool = False, lower: float | None
     return d
 
 
+def declare_once(node: Node, name: str, value, descriptor: ParameterDescriptor | None = None) -> None:
+    """Declare `name` unless it is declared already (a managed node configured again
+    keeps the values its parameters were given)."""
+    if not node.has_parameter(name):
+        node.declare_parameter(name, value, descriptor or ParameterDescriptor())
+
+
 def string_list_parameter(node: Node, name: str) -> list[str]:
     """A STRING_ARRAY parameter declared without a default: [] when it was not set."""
     try:
@@ -56,6 +63,7 @@ class MuscleNodeSettings:
     step_on_input: bool
     per_muscle_topics: bool
     aggregate_topics: bool
+    joint_state_topics: bool
     input_timeout_s: float
     max_stamp_lead_s: float
     diagnostics_period_s: float
@@ -65,7 +73,10 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
     """Declare the node's settings and read them; ParameterException (or
     ParameterFileError for the model kind) says which one is wrong and why."""
     ro = {"read_only": True}
-    declare = node.declare_parameter
+
+    def declare(name: str, value, d: ParameterDescriptor) -> None:
+        declare_once(node, name, value, d)
+
     declare("model", "wfm-exp", descriptor(f"model kind: one of {', '.join(MODEL_KINDS)}", **ro))
     declare("topology", "", descriptor(
         f"WFM topology ({', '.join(TOPOLOGIES)}); empty = the parameter set's options.wfm_topology", **ro))
@@ -81,6 +92,9 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
     declare("per_muscle_topics", True, descriptor("publish and subscribe the scalar per-muscle topics", **ro))
     declare("aggregate_topics", True, descriptor(
         "subscribe `inputs` and publish `states` (all muscles in one message per step)", **ro))
+    declare("joint_state_topics", True, descriptor(
+        "publish `muscle_states`, `muscle_forces` and `muscle_activation` (sensor_msgs/JointState, one "
+        "message per sample: what Foxglove and PlotJuggler plot as they are)", **ro))
     declare("input_timeout_s", 0.5, descriptor(
         "an input older than this [s] is reported stale (its last value is kept)", lower=1e-3, upper=3600.0))
     declare("max_stamp_lead_s", 1.0, descriptor(
@@ -112,6 +126,7 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
         muscle_names=names or ["muscle"], prefixes=[f"{n}/" for n in names] if names else [""],
         rate_hz=value("rate_hz"), sim_time=sim_time, step_on_input=step_on_input,
         per_muscle_topics=value("per_muscle_topics"), aggregate_topics=value("aggregate_topics"),
+        joint_state_topics=value("joint_state_topics"),
         input_timeout_s=value("input_timeout_s"), max_stamp_lead_s=value("max_stamp_lead_s"),
         diagnostics_period_s=value("diagnostics_period_s"))
 
@@ -121,7 +136,7 @@ def declare_physical_parameters(node: Node, pset: ParameterSet, names) -> list[s
     names = list(names)
     for name in names:
         p = pset[name]
-        node.declare_parameter(name, float(p.value), descriptor(
+        declare_once(node, name, float(p.value), descriptor(
             f"{SCHEMA[name].description} [{p.si_unit}] (source: {p.source})", lower=p.lower, upper=p.upper))
     return names
 

@@ -14,7 +14,7 @@ def guard_time_source(node: Node) -> None:
     process from inside rclpy. What is not a time is dropped before it gets there (the
     node's own /clock handler counts it)."""
     sub = getattr(node._time_source, "_clock_sub", None)
-    if sub is None:
+    if sub is None or getattr(sub.callback, "guards_time_source", False):
         return
     deliver = sub.callback
 
@@ -22,4 +22,5 @@ def guard_time_source(node: Node) -> None:
         if stamp_ns(msg.clock.sec, msg.clock.nanosec) is not None:
             deliver(msg)
 
+    callback.guards_time_source = True  # type: ignore[attr-defined]
     sub.callback = callback

@@ -63,17 +63,27 @@ def ros_context():
 
 @contextmanager
 def spinning(context, *nodes):
-    """Spin `nodes` in a background executor; on exit shut it down, join, then destroy."""
+    """Spin `nodes` in a background executor; on exit stop and join its thread, then
+    shut it down, then destroy the nodes. (Executor.shutdown from another thread does
+    not wait for a spin under way: it destroys the guard conditions the spinning
+    thread may be waiting on.)"""
     executor = SingleThreadedExecutor(context=context)
     for node in nodes:
         executor.add_node(node)
-    thread = threading.Thread(target=executor.spin, daemon=True)
+    stop = threading.Event()
+
+    def spin() -> None:
+        while not stop.is_set() and context.ok():
+            executor.spin_once(timeout_sec=0.05)
+
+    thread = threading.Thread(target=spin, daemon=True)
     thread.start()
     try:
         yield executor
     finally:
-        executor.shutdown(timeout_sec=5.0)
+        stop.set()
         thread.join(timeout=5.0)
+        executor.shutdown(timeout_sec=5.0)
         for node in nodes:
             node.destroy_node()
 

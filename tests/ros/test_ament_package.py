@@ -18,11 +18,13 @@ from tests.helpers import ROOT
 from tests.helpers.ros import ros_context, spinning, wait_for_subscribers, wait_until
 
 rclpy = pytest.importorskip("rclpy")
+from lifecycle_msgs.msg import Transition  # noqa: E402
+from lifecycle_msgs.srv import ChangeState  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 
 PACKAGE = "wfm_ros"
-EXECUTABLES = ("muscle_node", "wfm")
+EXECUTABLES = ("muscle_node", "managed_muscle_node", "wfm")
 
 
 @pytest.fixture(scope="module")
@@ -115,6 +117,32 @@ def test_ros2_run_muscle_node_serves_forces_and_stops_on_sigterm(install_prefix)
         out, _ = proc.communicate(timeout=15)
         assert proc.returncode == 0, out
         assert str(install_prefix / "share" / PACKAGE / "config") in out, out
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def test_ros2_run_managed_muscle_node_steps_once_a_manager_activates_it(install_prefix):
+    env = _env(install_prefix)
+    exe = resolve_like_ros2_run(PACKAGE, "managed_muscle_node", env)
+    proc = subprocess.Popen([str(exe), "--ros-args", "-r", "__node:=managed_under_test"], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        with ros_context() as ctx:
+            node = Node("ament_test_manager", context=ctx)
+            forces: list[float] = []
+            node.create_subscription(Float64, "force", lambda m: forces.append(m.data), 100)
+            change = node.create_client(ChangeState, "/managed_under_test/change_state")
+            with spinning(ctx, node):
+                assert change.wait_for_service(timeout_sec=30.0)
+                for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_ACTIVATE):
+                    answer = change.call(ChangeState.Request(transition=Transition(id=transition)), timeout_sec=30.0)
+                    assert answer is not None and answer.success, transition
+                wait_until(lambda: len(forces) > 10, 30.0, "forces from the activated node")
+        proc.send_signal(signal.SIGTERM)
+        out, _ = proc.communicate(timeout=15)
+        assert proc.returncode == 0, out
     finally:
         if proc.poll() is None:
             proc.kill()

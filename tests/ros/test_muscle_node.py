@@ -138,9 +138,15 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
     ref = load_parameter_set(FITTED).si("reference_length")
     with ros_context() as ctx:
         node = _node(ctx)
+        # The tick thread steps from construction on: held until the controller hears
+        # the records, so that every step's record reaches it.
+        node.set_paused(True)
         ctl = Controller(ctx)
         with spinning(ctx, node, ctl.node):
             ctl.wait_connected()
+            wait_for_subscribers(node.outputs.states[0])
+            wait_for_subscribers(node.outputs.scalars[0]["force"])
+            node.set_paused(False)
             wait_until(lambda: len(ctl.records) > 10, what="first records")
             ctl.send(1.0)
             wait_until(lambda: len(ctl.records) > 300, what="activation to rise")
@@ -153,7 +159,7 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
             # pause came before the node had read the last length.
             n = len(ctl.records)
             wait_until(lambda: len(ctl.records) > n + 200, what="the hold")
-            node.muscles.paused = True  # stop stepping; then every step's record must arrive
+            node.set_paused(True)  # stop stepping; then every step's record must arrive
             wait_until(lambda: len(ctl.records) == node.stats.total_steps == len(ctl.forces), 5.0,
                        "the last records")
             total_steps = node.stats.total_steps
@@ -286,6 +292,7 @@ def test_out_of_range_parameter_in_the_file_refuses_to_start(tmp_path):
 def test_rejected_parameter_changes_leave_the_state_untouched():
     with ros_context() as ctx:
         node = _node(ctx)
+        node.set_paused(True)  # the tick thread must not step between the checks below
         try:
             node.muscles.guard.offer("activation", 1.0, 0.0)
             node.muscles.advance(50)
@@ -420,6 +427,42 @@ def test_reset_and_pause_services():
             np.testing.assert_allclose(node.muscles.state, state, rtol=0, atol=1e-15)
             expected = model.outputs(state, snap["length"])["total_force"]
             assert snap["force"][0] == pytest.approx(expected[0], abs=1e-12)
+
+
+def test_the_joint_state_topics_carry_each_tick_as_the_states_record_does():
+    """muscle_states, muscle_forces and muscle_activation (sensor_msgs/JointState), named
+    by muscle, hold the numbers of the `states` record of the same stamp."""
+    from sensor_msgs.msg import JointState
+
+    ref = load_parameter_set(FITTED).si("reference_length")
+    with ros_context() as ctx:
+        node = _node(ctx, muscles=["left", "right"], per_muscle_topics=False)
+        listener = Node("joint_state_listener", context=ctx)
+        records, joint = {}, {"muscle_states": {}, "muscle_forces": {}, "muscle_activation": {}}
+        listener.create_subscription(PointCloud2, "states", lambda m: records.setdefault(stamp_s(m), decode_state(m)),
+                                     QOS)
+        for topic, got in joint.items():
+            listener.create_subscription(JointState, topic, lambda m, got=got: got.setdefault(stamp_s(m), m), QOS)
+        inputs = listener.create_publisher(Float64MultiArray, "inputs", QOS)
+        with spinning(ctx, node, listener):
+            wait_for_subscribers(inputs)
+            inputs.publish(Float64MultiArray(data=[1.0, 0.3, ref + 0.002, ref]))
+            wait_until(lambda: any(r["activation"].tolist() == [1.0, 0.3] and r["force"][0] > 5.0
+                                   for r in list(records.values())), what="records of the input")
+            node.set_paused(True)
+            # The newest record's stamp: its messages are the last published, never
+            # pushed out of a history by later ones.
+            wait_until(lambda: records and max(records) in joint["muscle_activation"], what="the last record")
+            stamp = max(records)
+            wait_until(lambda: all(stamp in got for got in joint.values()), what="its JointState messages")
+    r = records[stamp]
+    assert r["activation"].tolist() == [1.0, 0.3]
+    states, forces, activation = (joint[t][stamp] for t in ("muscle_states", "muscle_forces", "muscle_activation"))
+    assert list(states.name) == ["left", "right"] and list(activation.name) == ["left", "right"]
+    assert list(forces.name) == ["left/titin", "left/ce", "right/titin", "right/ce"]
+    assert list(states.position) == r["length"].tolist() and list(states.effort) == r["force"].tolist()
+    assert list(forces.effort) == [r["titin_force"][0], r["ce_force"][0], r["titin_force"][1], r["ce_force"][1]]
+    assert list(activation.position) == [1.0, 0.3]
 
 
 def test_two_muscles_in_one_node_step_independently():

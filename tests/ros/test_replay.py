@@ -88,6 +88,77 @@ def test_replay_records_the_drivers_forces(replay_bag, short_protocol):
     assert series["force"].max() > 10.0
 
 
+def _raw_state_samples(bag) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """Every sample of every /states record in the order recorded, nothing merged."""
+    from wfm_core.bags.records import STATE_COLUMNS, TIME_OFFSET, decode_samples, stamp_seconds
+
+    times, cols = [], {c: [] for c in STATE_COLUMNS}
+    for _topic, _t, msg in bags.read_messages(bag, ["/states"]):
+        per_sample, columns = decode_samples(msg)
+        times.append(stamp_seconds(msg.header.stamp) + per_sample[TIME_OFFSET])
+        for c in STATE_COLUMNS:
+            cols[c].append(columns[c][:, 0])
+    return np.concatenate(times), {c: np.concatenate(v) for c, v in cols.items()}
+
+
+def test_each_sample_is_recorded_once_with_no_record_before_a_reset(replay_bag):
+    """No trial starts with a second record at its first stamp (the state before the
+    reset): the raw records' sample times rise strictly through the whole bag."""
+    times, cols = _raw_state_samples(replay_bag)
+    assert (np.diff(times) > 0).all()
+    for m in bags.trial_markers(replay_bag):
+        first = np.flatnonzero(np.abs(times - m["start_s"]) < 1e-6)
+        assert first.size == 1, m["trial"]
+
+
+def test_joint_state_topics_carry_every_sample_as_the_records_do(replay_bag):
+    """What Foxglove and PlotJuggler plot (sensor_msgs/JointState, one message per
+    sample, stamped with the sample's time) is the records' numbers, sample for sample."""
+    times, cols = _raw_state_samples(replay_bag)
+    got: dict[str, list] = {}
+    for topic, _t, msg in bags.read_messages(replay_bag, ["/muscle_states", "/muscle_forces", "/muscle_activation"]):
+        got.setdefault(topic, []).append(msg)
+    assert set(got) == {"/muscle_states", "/muscle_forces", "/muscle_activation"}
+    for topic, msgs in got.items():
+        stamps = np.array([m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in msgs])
+        np.testing.assert_allclose(stamps, times, rtol=0, atol=1e-9, err_msg=topic)
+    states, forces, activation = got["/muscle_states"], got["/muscle_forces"], got["/muscle_activation"]
+    assert list(states[0].name) == ["muscle"] and list(forces[0].name) == ["muscle/titin", "muscle/ce"]
+    np.testing.assert_array_equal([m.position[0] for m in states], cols["length"])
+    np.testing.assert_array_equal([m.effort[0] for m in states], cols["force"])
+    np.testing.assert_array_equal([list(m.effort) for m in forces],
+                                  np.column_stack([cols["titin_force"], cols["ce_force"]]))
+    np.testing.assert_array_equal([m.position[0] for m in activation], cols["activation"])
+    assert len(states[0].velocity) == 0 and len(forces[0].position) == 0  # empty: not a value
+
+
+def test_the_shipped_plot_layouts_name_what_a_replay_bag_holds(replay_bag):
+    """config/layouts: every Foxglove message path and PlotJuggler curve names a topic,
+    joint and field present in a replay bag."""
+    import xml.etree.ElementTree as ET
+
+    messages = {}
+    for topic, _t, msg in bags.read_messages(replay_bag, ["/muscle_states", "/muscle_forces", "/muscle_activation"]):
+        messages.setdefault(topic, msg)
+    layout = json.loads((CONFIG / "layouts" / "foxglove_replay.json").read_text())
+    paths = [p["value"] for panel in layout["configById"].values() for p in panel.get("paths", [])]
+    assert len(paths) >= 5
+    for path in paths:
+        topic, _, field = path.partition(".")
+        name, _, index = field.rstrip("]").partition("[")
+        assert topic in messages, path
+        assert int(index) < len(getattr(messages[topic], name)), path
+    panels = {p["timestampMethod"] for panel in layout["configById"].values() for p in panel.get("paths", [])}
+    assert panels == {"headerStamp"}  # the sample's time, not when the recorder heard it
+    curves = [c.get("name") for c in ET.parse(CONFIG / "layouts" / "plotjuggler_replay.xml").iter("curve")]
+    assert len(curves) >= 5
+    for curve in curves:
+        topic = "/" + curve.split("/")[1]
+        joint, field = curve[len(topic) + 1:].rsplit("/", 1)
+        msg = messages[topic]
+        assert joint in msg.name and len(getattr(msg, field)) == len(msg.name), curve
+
+
 def test_two_independent_readers_agree(replay_bag):
     from mcap.reader import make_reader
     from mcap_ros2.decoder import DecoderFactory
@@ -117,6 +188,8 @@ def _content(topic: str, msg):
         return (msg.header.stamp.sec, msg.header.stamp.nanosec, msg.width, bytes(msg.data))
     if topic == "/clock":
         return (msg.clock.sec, msg.clock.nanosec)
+    if topic.startswith("/muscle_"):
+        return (msg.header.stamp.sec, msg.header.stamp.nanosec, list(msg.name), list(msg.position), list(msg.effort))
     return None
 
 

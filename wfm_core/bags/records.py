@@ -49,9 +49,11 @@ def pack_rows(columns: Mapping[str, np.ndarray], names: Sequence[str] = STATE_CO
     """Bytes of the table, columns in `names` order: each column (N,) for one sample of N
     muscles, or (H, N) for H samples (sample-major, as PointCloud2 rows)."""
     arrays = [np.asarray(columns[name], dtype="<f8") for name in names]
-    shape = np.broadcast_shapes(*(a.shape for a in arrays))
-    table = np.stack([np.broadcast_to(a, shape) for a in arrays], axis=-1)
-    return np.ascontiguousarray(table).tobytes()
+    shape = arrays[0].shape
+    if any(a.shape != shape for a in arrays):  # e.g. a (H, 1) time offset beside (H, N) columns
+        shape = np.broadcast_shapes(*(a.shape for a in arrays))
+        arrays = [np.broadcast_to(a, shape) for a in arrays]
+    return np.stack(arrays, axis=-1).tobytes()  # stack copies: C order, rows sample-major
 
 
 def unpack_rows(field_names: Sequence[str], offsets: Sequence[int], datatypes: Sequence[int],
