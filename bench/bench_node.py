@@ -9,7 +9,7 @@
 2. achieved step rate and period jitter at 1 kHz for N muscles (aggregate `inputs` in at
    1 kHz, aggregate `states` out), from the records' stamps; the node's own step time
    (/diagnostics) and its peak resident memory (VmHWM); the largest size again with the
-   JointState topics on, for their cost.
+   JointState topics on, for their cost, and with the tick thread under SCHED_FIFO.
 
 Nodes run as separate processes (the controller would otherwise share their GIL), with
 discovery on localhost in a domain of the bench's own. Prints a table and one JSON line
@@ -175,11 +175,14 @@ def any_message(msg, activation) -> bool:
     return True
 
 
-def rate_and_jitter(probe: Probe, n: int, seconds: float, joint_states: bool = False) -> dict[str, float]:
+def rate_and_jitter(probe: Probe, n: int, seconds: float, joint_states: bool = False,
+                    priority: int = 0) -> dict[str, float]:
     # The JointState topics (for plotting tools) are off unless asked for: a controller
-    # of hundreds of muscles reads `states`. The last table row measures what they cost.
+    # of hundreds of muscles reads `states`. The last table rows measure what they cost
+    # and what a real-time priority of the tick thread gains.
     proc = start("wfm_ros.muscle_node", {"muscles": [f"m{i}" for i in range(n)], "per_muscle_topics": False,
-                                         "joint_state_topics": joint_states, "diagnostics_period_s": 0.5})
+                                         "joint_state_topics": joint_states, "tick_priority": priority,
+                                         "diagnostics_period_s": 0.5})
     try:
         stamps, arrivals, diags = [], [], []
         inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
@@ -247,6 +250,8 @@ def main() -> None:
     parser.add_argument("--sizes", type=int, nargs="+", default=[1, 100, 1000])
     parser.add_argument("--seconds", type=float, default=5.0, help="rate/jitter window per size [s]")
     parser.add_argument("--repeats", type=int, default=3, help="rate/jitter runs per size")
+    parser.add_argument("--tick-priority", type=int, default=50,
+                        help="SCHED_FIFO priority for one more row at the largest size (0: no such row)")
     args = parser.parse_args()
     context = Context()
     rclpy.init(context=context)
@@ -278,20 +283,23 @@ def main() -> None:
         # Each size several times, sizes interleaved: a run on this shared machine varies
         # (p99 jitter by up to 2x from run to run), so the table gives the median run and
         # the worst.
-        variants = [(n, False) for n in args.sizes] + [(max(args.sizes), True)]
+        largest = max(args.sizes)
+        variants = ([(n, False, 0) for n in args.sizes] + [(largest, True, 0)]
+                    + ([(largest, False, args.tick_priority)] if args.tick_priority else []))
         for repeat in range(args.repeats):
-            for n, joint_states in variants:
+            for n, joint_states, priority in variants:
                 results.append({"figure": "rate_at_1khz_run", "muscles": n, "joint_states": joint_states,
-                                "repeat": repeat, **rate_and_jitter(probe, n, args.seconds, joint_states)})
-        for n, joint_states in variants:
+                                "tick_priority": priority, "repeat": repeat,
+                                **rate_and_jitter(probe, n, args.seconds, joint_states, priority)})
+        for n, joint_states, priority in variants:
             runs = [r for r in results if r["figure"] == "rate_at_1khz_run" and r["muscles"] == n
-                    and r["joint_states"] == joint_states]
+                    and r["joint_states"] == joint_states and r["tick_priority"] == priority]
             summary = {key: float(np.median([r[key] for r in runs])) for key in runs[0]
-                       if key not in ("figure", "muscles", "joint_states", "repeat")}
+                       if key not in ("figure", "muscles", "joint_states", "tick_priority", "repeat")}
             summary["jitter_p99_ms_worst_run"] = max(r["jitter_p99_ms"] for r in runs)
             summary["rate_hz_worst_run"] = min(r["rate_hz"] for r in runs)
-            results.append({"figure": "rate_at_1khz", "muscles": n, "joint_states": joint_states, "runs": len(runs),
-                            **summary})
+            results.append({"figure": "rate_at_1khz", "muscles": n, "joint_states": joint_states,
+                            "tick_priority": priority, "runs": len(runs), **summary})
     finally:
         probe.close()
         rclpy.shutdown(context=context)
@@ -307,7 +315,8 @@ def main() -> None:
     print("|---|---|---|---|---|---|")
     for r in results:
         if r["figure"] == "rate_at_1khz":
-            label = f"{r['muscles']}" + (" + JointState topics" if r["joint_states"] else "")
+            label = (f"{r['muscles']}" + (" + JointState topics" if r["joint_states"] else "")
+                     + (f", tick_priority {r['tick_priority']}" if r["tick_priority"] else ""))
             print(f"| {label} | {r['rate_hz']:.1f} Hz ({r['rate_hz_worst_run']:.1f}) | "
                   f"{r['jitter_p99_ms']:.3f} ms ({r['jitter_p99_ms_worst_run']:.3f}) | "
                   f"{r['arrival_jitter_p99_ms']:.3f} ms | {r['step_time_us']:.0f} us | {r['peak_rss_mib']:.0f} MiB |")

@@ -15,7 +15,7 @@ out=runs/main/$stamp
 mkdir -p "$out"
 
 hl_bag=bags/hl2002_fig7_wfm-exp_parallel_$stamp
-echo "[main] 1/2: Herzog & Leonard 2002 Fig. 7 through ROS -> $hl_bag (a few seconds)"
+echo "[main] 1/2: Herzog & Leonard 2002 Fig. 7 through ROS -> $hl_bag (about 10 s)"
 wfm_isolated .venv/bin/python -m wfm_ros.replay --model wfm-exp \
   --params parameter_sets/fitted/wfm-exp_parallel.yaml \
   --protocol protocols/herzog_leonard_2002_fig7.yaml --bag "$hl_bag" --log "$out/replay_hl.log"

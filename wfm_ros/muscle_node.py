@@ -182,7 +182,7 @@ class MuscleNodeCore:
             self.create_subscription(ClockMsg, "/clock", self._on_clock, QOS)
         elif not s.step_on_input:
             self._ticker = Ticker(self.muscles.dt, self._on_tick, self._on_tick_failure,
-                                  f"{self.get_name()}_tick")
+                                  f"{self.get_name()}_tick", priority=s.tick_priority)
 
     # ---- inputs ------------------------------------------------------------------------
     def _scalar_callback(self, quantity: str, index: int):
@@ -303,6 +303,8 @@ class MuscleNodeCore:
             problems.append("inactive")
         if self._ticker is not None and self._ticker.failure is not None:
             problems.append(f"stepping stopped: {self._ticker.failure!r}")
+        if self._ticker is not None and self._ticker.priority_refused is not None:
+            problems.append(f"tick_priority {self._ticker.priority} refused ({self._ticker.priority_refused})")
         values = {
             "parameter_set": self._pset.source_path, "nominal_rate_hz": f"{self.settings.rate_hz:g}", **figures,
             **self.stats.summary(), **self.stamps.counts.as_dict(),

@@ -64,6 +64,7 @@ class MuscleNodeSettings:
     per_muscle_topics: bool
     aggregate_topics: bool
     joint_state_topics: bool
+    tick_priority: int
     input_timeout_s: float
     max_stamp_lead_s: float
     diagnostics_period_s: float
@@ -92,6 +93,9 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
     declare("per_muscle_topics", True, descriptor("publish and subscribe the scalar per-muscle topics", **ro))
     declare("aggregate_topics", True, descriptor(
         "subscribe `inputs` and publish `states` (all muscles in one message per step)", **ro))
+    declare("tick_priority", 0, descriptor(
+        "timer stepping: 0 = normal scheduling; 1-99 = SCHED_FIFO priority of the tick thread (needs root "
+        "or an rtprio limit; refused, it is reported on /diagnostics)", lower=0, upper=99, integer=True, **ro))
     declare("joint_state_topics", True, descriptor(
         "publish `muscle_states`, `muscle_forces` and `muscle_activation` (sensor_msgs/JointState, one "
         "message per sample: what Foxglove and PlotJuggler plot as they are)", **ro))
@@ -126,7 +130,7 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
         muscle_names=names or ["muscle"], prefixes=[f"{n}/" for n in names] if names else [""],
         rate_hz=value("rate_hz"), sim_time=sim_time, step_on_input=step_on_input,
         per_muscle_topics=value("per_muscle_topics"), aggregate_topics=value("aggregate_topics"),
-        joint_state_topics=value("joint_state_topics"),
+        joint_state_topics=value("joint_state_topics"), tick_priority=value("tick_priority"),
         input_timeout_s=value("input_timeout_s"), max_stamp_lead_s=value("max_stamp_lead_s"),
         diagnostics_period_s=value("diagnostics_period_s"))
 

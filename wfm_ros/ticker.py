@@ -8,11 +8,13 @@ holding the rate and not. Here the k-th tick is due at start + k * period whatev
 previous ticks took, so lateness does not accumulate: a tick that runs late is followed
 at once by the next one due. Only a stall of more than MAX_LATE_TICKS periods (a
 suspended process, a debugger) gives up the missed ticks: the deadlines are re-based,
-and the ticks given up are counted.
+and the ticks given up are counted. With a `priority` the thread runs under SCHED_FIFO,
+as real-time control loops do (ros2_control's thread_priority).
 """
 
 from __future__ import annotations
 
+import os
 import sys
 import threading
 import time
@@ -32,10 +34,13 @@ class Ticker:
 
     def __init__(self, period_s: float, tick: Callable[[], None], on_error: Callable[[BaseException], None],
                  name: str = "tick", clock: Callable[[], float] = time.monotonic,
-                 sleep: Callable[[float], None] = time.sleep):
+                 sleep: Callable[[float], None] = time.sleep, priority: int = 0):
         if not period_s > 0.0:
             raise ValueError(f"period_s must be positive [s], got {period_s!r}")
-        self.period_s = period_s
+        if not 0 <= priority <= 99:
+            raise ValueError(f"priority must be 0 (normal scheduling) or 1-99 (SCHED_FIFO), got {priority!r}")
+        self.period_s, self.priority = period_s, priority
+        self.priority_refused: str | None = None  # why the real-time priority was not granted
         self._tick, self._on_error, self._name = tick, on_error, name
         self._clock, self._sleep = clock, sleep  # injectable: the schedule is tested on a fake clock
         self._stopping = threading.Event()
@@ -68,6 +73,15 @@ class Ticker:
                 raise RuntimeError(f"{self._name}: the tick thread did not stop within {timeout_s} s")
 
     def _run(self) -> None:
+        if self.priority:
+            # Real-time scheduling for this thread alone (Linux: pid 0 is the calling
+            # thread): a tick that is due preempts every normal thread on its core.
+            # It needs root or an rtprio limit; without, ticking goes on at normal
+            # priority and the reason is kept.
+            try:
+                os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(self.priority))
+            except (OSError, AttributeError) as exc:
+                self.priority_refused = str(exc)
         period, clock = self.period_s, self._clock
         due = clock() + period
         while not self._stopping.is_set():

@@ -12,5 +12,7 @@ muscle_node:
     step_on: timer                                               # timer, or input (one step per inputs message)
     per_muscle_topics: true
     aggregate_topics: true                                       # inputs / inputs_stamped in, states out
+    joint_state_topics: true                                     # muscle_states, muscle_forces, muscle_activation
+    tick_priority: 0                                             # 1-99: SCHED_FIFO tick thread (root or rtprio)
     input_timeout_s: 0.5                                         # s
     diagnostics_period_s: 1.0                                    # s

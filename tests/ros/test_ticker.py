@@ -3,6 +3,7 @@ late tick caught up at once, a stall given up and counted, a failure reported.""
 
 from __future__ import annotations
 
+import os
 import threading
 
 import pytest
@@ -107,3 +108,22 @@ def test_stop_joins_the_thread_and_no_tick_follows():
 def test_a_period_must_be_positive():
     with pytest.raises(ValueError, match="period_s must be positive"):
         Ticker(0.0, lambda: None, lambda exc: None)
+
+
+def test_a_priority_runs_the_tick_thread_under_sched_fifo_or_says_why_not():
+    policies, done = [], threading.Event()
+
+    def tick() -> None:
+        policies.append(os.sched_getscheduler(0))
+        done.set()
+
+    ticker = Ticker(1e-3, tick, lambda exc: done.set(), priority=10)
+    ticker.start()
+    assert done.wait(5.0)
+    ticker.stop()
+    if ticker.priority_refused is None:
+        assert policies[0] == os.SCHED_FIFO
+    else:  # no permission here: ticking went on at normal priority
+        assert policies[0] == os.SCHED_OTHER and os.geteuid() != 0
+    with pytest.raises(ValueError, match="priority must be 0"):
+        Ticker(1e-3, lambda: None, lambda exc: None, priority=100)
