@@ -159,6 +159,49 @@ def cmd_fit(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_uncertainty(args: argparse.Namespace) -> int:
+    from functools import partial
+
+    from wfm_core import uncertainty as u
+    from wfm_core.evaluation import load_experiments
+
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers: need at least 1, got {args.workers}")
+    params = load_parameter_set(args.params)
+    experiments = load_experiments(args.data, args.stim_on, args.stim_off)
+    if args.without_pfe_windows:
+        experiments = u.without_pfe_windows(experiments)
+    problem = u.Problem(args.model, params, experiments, args.topology, args.dt, args.max_evals)
+    free = problem.free()
+    parameters = args.parameters or u.default_profile_parameters(free)
+    u.check_request(free, args.method, args.n, parameters, args.points)
+    out = Path(args.out)
+    if not out.parent.is_dir():
+        raise FileNotFoundError(f"--out {args.out}: no such folder")
+    # What makes a rerun the same job (and so resumable from --out).
+    description = {
+        "model": args.model, "topology": args.topology, "params": os.path.relpath(args.params),
+        "params_digest": u.data_digest([args.params]), "data": [os.path.relpath(d) for d in args.data],
+        "data_digest": u.data_digest(args.data), "dt": args.dt, "max_evaluations": args.max_evals,
+        "stim_on": args.stim_on, "stim_off": args.stim_off, "without_pfe_windows": args.without_pfe_windows,
+        "method": args.method, "seed": args.seed,
+        **({"n": args.n} if args.method == "bootstrap" else {"parameters": parameters, "points": args.points}),
+    }
+    client = u.connect(args.scheduler, args.workers, warm=partial(u.warm_model, args.model, params, args.topology))
+    try:
+        summary = u.study(problem, args.method, args.n, args.seed, parameters, args.points, description, out, client)
+    finally:
+        client.close()
+    print(u.format_summary(summary))
+    if args.plot:
+        from wfm_core.plotting import plot_profiles
+
+        for path in plot_profiles(summary, Path(args.plot), prefix=out.stem):
+            print(f"wrote {path}")
+    print(f"wrote {out}")
+    return 0
+
+
 def cmd_sweep(args: argparse.Namespace) -> int:
     from wfm_core.evaluation import load_experiments
     from wfm_core.sweep import sweep
@@ -418,6 +461,32 @@ def build_parser() -> argparse.ArgumentParser:
                     "(the session's strength), then score every trial with its file's value")
     _step_option(ev)
     ev.set_defaults(func=cmd_evaluate)
+
+    un = sub.add_parser("uncertainty", help="bootstrap intervals or profile likelihoods of the fitted "
+                        "parameters, each replicate refitted as `fit` does, on Dask (a LocalCluster by default)")
+    _model_options(un, params_default=None, params_help="parameter set YAML; its `fit: true` entries are fitted "
+                   "first (the point fit) and then refitted in every replicate")
+    _data_options(un)
+    un.add_argument("--method", choices=("bootstrap", "profile"), default="bootstrap",
+                    help="bootstrap: percentile intervals from refits to resampled residual blocks (default); "
+                         "profile: the cost against each --parameters value, the others refitted")
+    un.add_argument("--n", type=int, default=200, help="bootstrap replicates (default 200)")
+    un.add_argument("--parameters", nargs="+", metavar="NAME",
+                    help="profile: the parameters to profile (default: titin's stiffness and rate)")
+    un.add_argument("--points", type=int, default=9, help="profile: values per parameter (default 9)")
+    un.add_argument("--seed", type=int, default=0, help="the job's seed; each task's comes from it and its index")
+    un.add_argument("--max-evals", type=int, default=40, help="each fit's budget, as `fit` (default 40)")
+    un.add_argument("--scheduler", metavar="ADDRESS",
+                    help="an existing Dask scheduler (tcp://host:8786); default: a LocalCluster here")
+    un.add_argument("--workers", type=int, help="LocalCluster worker processes (default: the cores)")
+    un.add_argument("--out", required=True, help="results JSON; completed fits are checkpointed there, and a "
+                    "rerun of the same job resumes from it")
+    un.add_argument("--without-pfe-windows", action="store_true",
+                    help="leave each stimulated trial's samples from its passive reading time on (where passive "
+                         "force enhancement is read) out of the objective")
+    un.add_argument("--plot", metavar="DIR", help="profile: a PNG per parameter")
+    _step_option(un)
+    un.set_defaults(func=cmd_uncertainty)
 
     bl = sub.add_parser("baseline", help="score the recordings-alone predictor: the other sessions' traces of "
                         "each trial, as 'evaluate' scores a model (the ceiling for one muscle)")

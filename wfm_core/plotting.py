@@ -31,9 +31,7 @@ def plot_runs(runs: Sequence[TrialRun], path: str | Path, title: str, fmt: str |
     axes[-1].set_xlabel("time [s]")
     axes[0].legend(fontsize=7, ncol=4)
     fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format=fmt)
-    plt.close(fig)
+    save(fig, path, fmt)
 
 
 def trial_colours(n: int) -> list:
@@ -73,10 +71,8 @@ def plot_evaluation(experiments, runs, directory: str | Path, title: str) -> lis
         axes[0, 0].legend(fontsize=7, loc="upper right")
         axes[-1, 0].set_xlabel("time [s]")
         fig.suptitle(f"{title} | {Path(path).name}", fontsize=9)
-        fig.tight_layout()
         out = directory / f"{Path(path).stem}.png"
-        fig.savefig(out, dpi=110)
-        plt.close(fig)
+        save(fig, out)
         written.append(out)
     return written
 
@@ -111,6 +107,39 @@ def plot_sweeps(docs: list[dict], path: str | Path) -> None:
         ax.set_title(f"{d['model']}: optimum {d['optimum']:.3g} {d['unit']}, R^2 {best:.3f}"
                      + (f"\n({hidden} values below {low:.2f} off the panel)" if hidden else ""), fontsize=9)
         ax.grid(alpha=0.3)
+    save(fig, path)
+
+
+def plot_profiles(summary: dict, folder: Path, prefix: str = "profile") -> list[Path]:
+    """One figure per profile of a `wfm uncertainty --method profile` summary,
+    `<prefix>_<parameter>.png`: cost against value, with the 95 % threshold."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, p in summary.get("profiles", {}).items():
+        fig, ax = plt.subplots(figsize=(5, 3.2))
+        ax.plot(p["values"], p["cost_N2"], "o-", label="cost, others refitted")
+        ax.axhline(p["threshold_N2"], color="k", ls="--", lw=1, label="95 % threshold")
+        if min(p["values"]) > 0 and max(p["values"]) / min(p["values"]) > 20:
+            ax.set_xscale("log")
+        ax.set_xlabel(f"{name} [{p['unit']}]")
+        ax.set_ylabel("cost [N$^2$]")
+        ax.set_title(p["verdict"].split(":")[0], fontsize=9)
+        ax.legend(fontsize=8)
+        path = folder / f"{prefix}_{name}.png"
+        save(fig, path)
+        written.append(path)
+    return written
+
+
+def save(fig, path: str | Path, fmt: str | None = None) -> None:
+    """Lay out, write (110 dpi) and close a figure."""
+    import matplotlib.pyplot as plt
+
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, format=fmt)
     plt.close(fig)

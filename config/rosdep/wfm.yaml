@@ -30,3 +30,10 @@ python3-rosbags-pip:
   ubuntu:
     pip:
       packages: [rosbags]
+python3-distributed-pip:
+  debian:
+    pip:
+      packages: [distributed]
+  ubuntu:
+    pip:
+      packages: [distributed]

@@ -33,3 +33,15 @@ def test_step_bench_prints_a_figure_per_model_and_size_beside_another_commit():
     assert "| wfm-exp (parallel) |" in out and "| series-titin @" in out
     worktrees = subprocess.run(["git", "-C", str(ROOT), "worktree", "list"], capture_output=True, text=True).stdout
     assert "bench_step_" not in worktrees  # the other tree is removed again
+
+
+def test_uncertainty_bench_prints_its_figures_and_the_configurations_agree():
+    out = subprocess.run([sys.executable, "-m", "bench.bench_uncertainty", "--n", "2", "--max-evals", "2"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=600, check=True).stdout
+    figures = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+    walls = [f for f in figures if f["figure"] == "bootstrap_wall_time"]
+    assert [f["configuration"] for f in walls] == ["serial loop, this process", "LocalCluster, 1 worker",
+                                                    "LocalCluster, 2 workers"]
+    assert all(f["fits"] == 2 and f["wall_s"] > 0 for f in walls)
+    expected = next(f for f in figures if f["figure"] == "expected_64_cores")
+    assert expected["same_intervals"] is True and expected["wall_s"] > 0

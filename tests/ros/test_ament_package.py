@@ -193,7 +193,7 @@ def test_config_is_found_without_ament_prefix_path():
 ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "pyyaml": "python3-yaml",
                "matplotlib": "python3-matplotlib", "tqdm": "python3-tqdm", "numba": "python3-numba-pip",
                "mcap": "python3-mcap-pip", "mcap-ros2-support": "python3-mcap-ros2-support-pip",
-               "rosbags": "python3-rosbags-pip"}
+               "rosbags": "python3-rosbags-pip", "distributed": "python3-distributed-pip"}
 
 
 def test_package_xml_lists_every_run_dependency():
