@@ -9,7 +9,8 @@
 2. achieved step rate and period jitter at 1 kHz for N muscles (aggregate `inputs` in at
    1 kHz, aggregate `states` out), from the records' stamps; the node's own step time
    (/diagnostics) and its peak resident memory (VmHWM); the largest size again with the
-   JointState topics on, for their cost, and with the tick thread under SCHED_FIFO.
+   JointState topics on, for their cost, and with the tick thread under SCHED_FIFO; and
+   the floor: the same tick thread with no model in it (`bench/tick_node.py`).
 
 Nodes run as separate processes (the controller would otherwise share their GIL), with
 discovery on localhost in a domain of the bench's own. Prints a table and one JSON line
@@ -177,12 +178,16 @@ def any_message(msg, activation) -> bool:
 
 def rate_and_jitter(probe: Probe, n: int, seconds: float, joint_states: bool = False,
                     priority: int = 0) -> dict[str, float]:
+    """n = 0: the floor, bench/tick_node.py (the same tick thread, no model)."""
     # The JointState topics (for plotting tools) are off unless asked for: a controller
     # of hundreds of muscles reads `states`. The last table rows measure what they cost
     # and what a real-time priority of the tick thread gains.
-    proc = start("wfm_ros.muscle_node", {"muscles": [f"m{i}" for i in range(n)], "per_muscle_topics": False,
-                                         "joint_state_topics": joint_states, "tick_priority": priority,
-                                         "diagnostics_period_s": 0.5})
+    if n == 0:
+        proc = start("bench.tick_node", {"tick_priority": priority})
+    else:
+        proc = start("wfm_ros.muscle_node", {"muscles": [f"m{i}" for i in range(n)], "per_muscle_topics": False,
+                                             "joint_state_topics": joint_states, "tick_priority": priority,
+                                             "diagnostics_period_s": 0.5})
     try:
         stamps, arrivals, diags = [], [], []
         inputs = probe.node.create_publisher(Float64MultiArray, "inputs", QOS)
@@ -193,7 +198,9 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float, joint_states: bool = F
             lambda raw: (stamps.append(cdr_header_stamp(raw)), arrivals.append(time.perf_counter())), QOS,
             raw=True)
         dsub = probe.node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
-        wait(lambda: inputs.get_subscription_count() > 0 and len(stamps) > 100, 60, f"node with {n} muscles")
+        # (the floor, n = 0, takes no inputs; the probe publishes them all the same: the same load)
+        wait(lambda: (n == 0 or inputs.get_subscription_count() > 0) and len(stamps) > 100, 60,
+             f"node with {n} muscles")
         ref = 0.0733
         data = np.concatenate([np.ones(n), np.full(n, ref)])
         t_end = time.perf_counter() + seconds + 1.0
@@ -284,7 +291,7 @@ def main() -> None:
         # (p99 jitter by up to 2x from run to run), so the table gives the median run and
         # the worst.
         largest = max(args.sizes)
-        variants = ([(n, False, 0) for n in args.sizes] + [(largest, True, 0)]
+        variants = ([(0, False, 0)] + [(n, False, 0) for n in args.sizes] + [(largest, True, 0)]
                     + ([(largest, False, args.tick_priority)] if args.tick_priority else []))
         for repeat in range(args.repeats):
             for n, joint_states, priority in variants:
@@ -315,7 +322,8 @@ def main() -> None:
     print("|---|---|---|---|---|---|")
     for r in results:
         if r["figure"] == "rate_at_1khz":
-            label = (f"{r['muscles']}" + (" + JointState topics" if r["joint_states"] else "")
+            label = ("0 (bench/tick_node.py: the tick thread alone, the floor)" if r["muscles"] == 0 else
+                     f"{r['muscles']}" + (" + JointState topics" if r["joint_states"] else "")
                      + (f", tick_priority {r['tick_priority']}" if r["tick_priority"] else ""))
             print(f"| {label} | {r['rate_hz']:.1f} Hz ({r['rate_hz_worst_run']:.1f}) | "
                   f"{r['jitter_p99_ms']:.3f} ms ({r['jitter_p99_ms_worst_run']:.3f}) | "

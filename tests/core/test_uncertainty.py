@@ -97,6 +97,8 @@ def test_a_parameter_the_data_cannot_see_has_a_flat_profile(recorded, tmp_path):
 
 
 def test_the_same_job_gives_the_same_result_on_one_or_two_workers_and_with_a_worker_killed(recorded, tmp_path):
+    """Inline, on a LocalCluster of 1 and of 2 workers, on an existing cluster reached by
+    its address, and with a worker SIGKILLed mid-run: the same summary."""
     experiments, _ = recorded
     problem = noisy_problem(experiments, seed=7, max_evaluations=6)
     point = u.point_fit(problem)
@@ -117,6 +119,19 @@ def test_the_same_job_gives_the_same_result_on_one_or_two_workers_and_with_a_wor
     inline = job()
     u.run_job(inline, None, tmp_path / "inline.json", stream=None)
     assert u.summarise(problem, point, inline, "bootstrap") == results[1]
+
+    # An existing cluster, reached by its address (--scheduler): the same job, unchanged.
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address="127.0.0.1:0") as cluster:
+        client = u.connect(cluster.scheduler_address, None)
+        try:
+            remote = job()
+            u.run_job(remote, client, tmp_path / "remote.json", stream=None)
+        finally:
+            client.close()
+    assert u.summarise(problem, point, remote, "bootstrap") == results[1]
 
     # A worker killed (SIGKILL) once the first results are in: its tasks run again.
     client = u.connect(None, 2)
