@@ -4,7 +4,9 @@ Latest value wins (real time, timer stepping): the input subscriptions belong to
 of their own that no executor spins, with a history of one message; each tick takes
 what is there. However fast inputs arrive, DDS keeps only the newest, and the node
 pays a small fixed cost per input topic per tick, not one callback per message: a
-10 kHz burst cannot starve the 1 kHz step.
+10 kHz burst adds no work to the step. It still takes CPU: on two vCPUs, with the
+burster on one and DDS receiving the burst on the other, the tick slows to about
+400 Hz while the burst lasts (tests/ros/test_node_faults.py prints it).
 
 Every message taken is counted, and the ones DDS dropped before the node took them
 (superseded in the one-message history, or lost) are estimated from the publisher's

@@ -66,7 +66,7 @@ for k, v in enumerate(values):  # 10 kHz, ten per millisecond
     pub.publish(Float64(data=v))
     if k % 10 == 9:
         time.sleep(max(0.0, t0 + (k + 1) * 1e-4 - time.perf_counter()))
-print(f"{time.perf_counter() - t0:.3f}")
+print(f"{t0:.6f} {time.perf_counter():.6f}")  # the burst's start and end (CLOCK_MONOTONIC, as the node's)
 time.sleep(0.5)
 pub.publish(Float64(data=0.3))
 time.sleep(1.0)
@@ -97,16 +97,23 @@ def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
             received = node.muscles.values_offered - 1  # the good value after the burst
             gaps = node.intake.gaps
             diag = listen.diagnostics[-1]
-    burst_s = float(burster.stdout.strip())
+            ticks = np.asarray(node.stats.ticks)  # each tick's start (perf_counter: CLOCK_MONOTONIC)
+    burst_start, burst_end = (float(x) for x in burster.stdout.split())
+    burst_s = burst_end - burst_start
+    ticks_in_burst = int(((ticks > burst_start) & (ticks < burst_end)).sum())
     print(f"burst: 10000 sent in {burst_s:.2f} s, {received} received; rejected {counts.rejected_nonfinite}, "
           f"clamped {counts.clamped_activation}; {steps} steps in {elapsed:.2f} s "
-          f"({steps / elapsed:.0f} Hz, burster start-up included); {gaps.dropped} estimated dropped")
+          f"({steps / elapsed:.0f} Hz, burster start-up included), {ticks_in_burst} ticks during the burst; "
+          f"{gaps.dropped} estimated dropped")
     assert gaps.taken >= received + 1  # two taken in one tick: only the newer is handled
     # Only the messages before the first one taken (within the first tick) go uncounted.
     assert 9_900 <= gaps.taken + gaps.dropped <= 10_001
-    # Each tick during the burst takes the newest message: the messages handled follow the
-    # ticks the node managed while the burst lasted (both slow down on a loaded machine).
-    assert received >= 0.3 * burst_s * steps / elapsed
+    # Each tick during the burst takes the newest message, however few ticks a loaded
+    # machine leaves the node (about 400 a second here, with the burster on one of two
+    # cores): the messages handled are the ticks of the burst. A tick finds none only
+    # when DDS delivered nothing since the last one; on these two cores its receive
+    # thread is starved too, and 0.88 of the ticks was the lowest share seen.
+    assert ticks_in_burst > 20 and received >= 0.75 * ticks_in_burst
     assert counts.rejected_nonfinite + counts.clamped_activation == received
     assert steps / elapsed > 500.0  # kept stepping throughout (the rate is the benchmark's business)
     assert all(np.isfinite(listen.forces))
