@@ -9,6 +9,7 @@ import subprocess
 import sys
 import tomllib
 import xml.etree.ElementTree as ET
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -94,59 +95,59 @@ def test_install_layout(install_prefix):
         assert os.access(install_prefix / "lib" / PACKAGE / exe, os.X_OK)
 
 
-def test_ros2_run_muscle_node_serves_forces_and_stops_on_sigterm(install_prefix):
+@contextmanager
+def installed_node(install_prefix, executable: str, node_name: str):
+    """Run `executable` found as `ros2 run` finds it, under `node_name`; yields a
+    context and a test node spinning in it. On leaving, the process gets SIGTERM and
+    must exit 0; the output it printed is put in the yielded dict's "out"."""
     env = _env(install_prefix)
-    exe = resolve_like_ros2_run(PACKAGE, "muscle_node", env)
+    exe = resolve_like_ros2_run(PACKAGE, executable, env)
     assert exe.parent == install_prefix / "lib" / PACKAGE
-    # The installed node reads its default parameter set from share/wfm_ros/config.
-    proc = subprocess.Popen([str(exe), "--ros-args", "-r", "__node:=muscle_under_test"], env=env,
+    proc = subprocess.Popen([str(exe), "--ros-args", "-r", f"__node:={node_name}"], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    result: dict = {}
     try:
         with ros_context() as ctx:
-            node = Node("ament_test_controller", context=ctx)
-            forces: list[float] = []
-            node.create_subscription(Float64, "force", lambda m: forces.append(m.data), 100)
-            activation = node.create_publisher(Float64, "activation", 10)
-            with spinning(ctx, node):
-                wait_for_subscribers(activation, timeout=30.0)
-                wait_until(lambda: len(forces) > 10, 30.0, "forces from the installed node")
-                passive = forces[-1]
-                activation.publish(Float64(data=1.0))
-                wait_until(lambda: forces[-1] > passive + 10.0, 10.0, "active force")
+            node = Node(f"ament_test_peer_of_{node_name}", context=ctx)
+            result["node"] = node
+            yield result
         proc.send_signal(signal.SIGTERM)
-        out, _ = proc.communicate(timeout=15)
-        assert proc.returncode == 0, out
-        assert str(install_prefix / "share" / PACKAGE / "config") in out, out
+        result["out"], _ = proc.communicate(timeout=15)
+        assert proc.returncode == 0, result["out"]
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.wait()
+
+
+def test_ros2_run_muscle_node_serves_forces_and_stops_on_sigterm(install_prefix):
+    # The installed node reads its default parameter set from share/wfm_ros/config.
+    with installed_node(install_prefix, "muscle_node", "muscle_under_test") as run:
+        node = run["node"]
+        forces: list[float] = []
+        node.create_subscription(Float64, "force", lambda m: forces.append(m.data), 100)
+        activation = node.create_publisher(Float64, "activation", 10)
+        with spinning(node.context, node):
+            wait_for_subscribers(activation, timeout=30.0)
+            wait_until(lambda: len(forces) > 10, 30.0, "forces from the installed node")
+            passive = forces[-1]
+            activation.publish(Float64(data=1.0))
+            wait_until(lambda: forces[-1] > passive + 10.0, 10.0, "active force")
+    assert str(install_prefix / "share" / PACKAGE / "config") in run["out"], run["out"]
 
 
 def test_ros2_run_managed_muscle_node_steps_once_a_manager_activates_it(install_prefix):
-    env = _env(install_prefix)
-    exe = resolve_like_ros2_run(PACKAGE, "managed_muscle_node", env)
-    proc = subprocess.Popen([str(exe), "--ros-args", "-r", "__node:=managed_under_test"], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        with ros_context() as ctx:
-            node = Node("ament_test_manager", context=ctx)
-            forces: list[float] = []
-            node.create_subscription(Float64, "force", lambda m: forces.append(m.data), 100)
-            change = node.create_client(ChangeState, "/managed_under_test/change_state")
-            with spinning(ctx, node):
-                assert change.wait_for_service(timeout_sec=30.0)
-                for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_ACTIVATE):
-                    answer = change.call(ChangeState.Request(transition=Transition(id=transition)), timeout_sec=30.0)
-                    assert answer is not None and answer.success, transition
-                wait_until(lambda: len(forces) > 10, 30.0, "forces from the activated node")
-        proc.send_signal(signal.SIGTERM)
-        out, _ = proc.communicate(timeout=15)
-        assert proc.returncode == 0, out
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
+    with installed_node(install_prefix, "managed_muscle_node", "managed_under_test") as run:
+        node = run["node"]
+        forces: list[float] = []
+        node.create_subscription(Float64, "force", lambda m: forces.append(m.data), 100)
+        change = node.create_client(ChangeState, "/managed_under_test/change_state")
+        with spinning(node.context, node):
+            assert change.wait_for_service(timeout_sec=30.0)
+            for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_ACTIVATE):
+                answer = change.call(ChangeState.Request(transition=Transition(id=transition)), timeout_sec=30.0)
+                assert answer is not None and answer.success, transition
+            wait_until(lambda: len(forces) > 10, 30.0, "forces from the activated node")
 
 
 @pytest.mark.skipif(Path(sys.prefix).resolve() != (ROOT / ".venv").resolve(),
