@@ -411,7 +411,7 @@ def test_the_replay_restarts_a_dead_muscle_node_and_marks_the_gap(short_protocol
 
 
 def test_a_full_disk_stops_the_recorder_cleanly_and_the_replay_says_what_is_whole(short_protocol, tmp_path):
-    """The bag on a 64 kB filesystem: the recorder stops writing when it is full and
+    """The bag on a 256 kB filesystem: the recorder stops writing when it is full and
     exits 3, the replay names the trials recorded whole, and the bag, copied to a disk
     with room, recovers everything up to the failed write."""
     if os.geteuid() != 0:
@@ -419,7 +419,9 @@ def test_a_full_disk_stops_the_recorder_cleanly_and_the_replay_says_what_is_whol
     require_local_discovery()
     tiny = tmp_path / "tiny"
     tiny.mkdir()
-    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(tiny)]).returncode != 0:
+    # Room for a few of the twelve trials (with the JointState topics the recorder makes,
+    # about 40 kB each), not for all of them.
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", str(tiny)]).returncode != 0:
         pytest.skip("cannot mount a tmpfs here")
     try:
         long_protocol = tmp_path / "long.yaml"
@@ -438,5 +440,6 @@ def test_a_full_disk_stops_the_recorder_cleanly_and_the_replay_says_what_is_whol
     recovered = bags.recover_bag(copy)
     assert recovered.messages > 0
     whole = report.split("recorded whole: ")[1].split(";")[0].split(", ")
+    assert whole != ["none"], report  # some trials fit before the disk filled
     markers = {m["trial"] for m in bags.trial_markers(copy)}
     assert set(whole) <= markers
