@@ -110,10 +110,11 @@ def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
     assert 9_900 <= gaps.taken + gaps.dropped <= 10_001
     # Each tick during the burst takes the newest message, however few ticks a loaded
     # machine leaves the node (about 400 a second here, with the burster on one of two
-    # cores): the messages handled are the ticks of the burst. A tick finds none only
-    # when DDS delivered nothing since the last one; on these two cores its receive
-    # thread is starved too, and 0.88 of the ticks was the lowest share seen.
-    assert ticks_in_burst > 20 and received >= 0.75 * ticks_in_burst
+    # cores): the messages handled follow the ticks of the burst. A tick finds none when
+    # DDS delivered nothing since the last one; on these two cores its receive thread is
+    # starved too: shares of 0.75 to 1.0 of the ticks were seen. Half is the bound: a
+    # node whose callbacks or queue stood in the way would handle a small fraction.
+    assert ticks_in_burst > 20 and received >= 0.5 * ticks_in_burst
     assert counts.rejected_nonfinite + counts.clamped_activation == received
     assert steps / elapsed > 500.0  # kept stepping throughout (the rate is the benchmark's business)
     assert all(np.isfinite(listen.forces))
