@@ -60,6 +60,7 @@ from wfm_ros.qos import QOS, REPLAY_QOS
 from wfm_ros.settings import DEFAULT_PARAMETER_SET, descriptor, string_list_parameter
 
 MARKER_TOPIC = "/trial_marker"
+PEERS_SETTLE_S = 0.2  # how long the peers must stay connected before a replay starts [s]
 BATCH_INPUT_COLUMNS = (*INPUT_COLUMNS, TIME_OFFSET, RESET)
 RESPONSE_TIMEOUT_S = 10.0
 FINAL_ACK_TIMEOUT = Duration(seconds=5.0)
@@ -187,9 +188,18 @@ class RampProtocolNode(Node):
                 return False  # the recorder listens to the records too
             return self.reset_client is None or self.reset_client.service_is_ready()
 
-        while not ready():
+        # The graph lists a recorder's subscription a moment before the muscle node's
+        # writer has matched it, and what is published in between never reaches the
+        # recorder (a fresh-clone run lost a first trial's first 500 samples so): the
+        # peers must stay ready for PEERS_SETTLE_S before the first sample goes out.
+        ready_since = None
+        while ready_since is None or time.monotonic() - ready_since < PEERS_SETTLE_S:
             if time.monotonic() > deadline:
                 raise ReplayFailed("timed out waiting for the muscle node (and recorder) to connect")
+            if not ready():
+                ready_since = None
+            elif ready_since is None:
+                ready_since = time.monotonic()
             time.sleep(0.01)
 
     def _replay(self, trial: Trial, t0_ns: int, rest_s: float) -> int:
