@@ -5,7 +5,7 @@
 #     strength calibrated to the scored file's isometric trials; and each of those fits
 #     scored on its own file (one session in-sample) -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-# Takes about 3.5 min on 2 cores for the seven models below, three fits and seven
+# Takes about 7 min on 2 cores for the eleven models below, three fits and seven
 # scorings each; a second run reproduces the committed fitted sets and scores exactly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,11 +21,13 @@ mkdir -p "$out/loso" "$out/traces"
 # file's traces of the same trials (`wfm baseline`).
 .venv/bin/wfm baseline --data "$fast" --from "$slow" --json > "$out/loso/recordings-alone_on-27mm_s.json"
 .venv/bin/wfm baseline --data "$slow" --from "$fast" --json > "$out/loso/recordings-alone_on-3mm_s.json"
-# model:topology[:control]. A control is fitted from a variant of the starting set, kept
-# beside the results (`wfm control-start`): `damper`, the WFM with the paper's CE
-# law; `no-titin`, the WFM with titin switched off.
+# model:topology[:control]. A control or candidate is fitted from a variant of the
+# starting set, kept beside the results (`wfm control-start`): `damper`, the WFM with
+# the paper's CE law; `no-titin`, the WFM with titin switched off; any other, that hold
+# mechanism (options.wfm_hold_mechanism, docs/models.md) with its parameters fitted.
 for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
-    wfm-linear:parallel:no-titin series-titin: hill:}; do
+    wfm-linear:parallel:no-titin series-titin: hill: wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation \
+    wfm-exp:parallel:ce_memory wfm-exp:parallel:nonuniformity}; do
   IFS=: read -r model topology control <<< "$spec"
   name=$model${topology:+_$topology}${control:+_$control}
   topo_args=(); [[ -n $topology ]] && topo_args=(--topology "$topology")
@@ -34,7 +36,8 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
     start=$out/start_$control.yaml
     case $control in
       no-titin) variant=(--titin-off) ;;
-      *) variant=(--ce-law "$control") ;;
+      damper|force_velocity) variant=(--ce-law "$control") ;;
+      *) variant=(--hold-mechanism "$control") ;;
     esac
     .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
   fi

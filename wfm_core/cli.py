@@ -17,7 +17,7 @@ from wfm_core.driver import REALTIME_DT, TrialRun, run_protocol
 from wfm_core.experiments import ExperimentFileError, protocol_document_from_data
 from wfm_core.io import write_runs_csv
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
-from wfm_core.models.wfm import CE_LAWS
+from wfm_core.models.wfm import CE_LAWS, HOLD_MECHANISMS
 from wfm_core.parameters import ParameterFileError, load_parameter_set
 from wfm_core.protocols import ProtocolFileError, load_protocol, protocol_from_document
 from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_DIR, HERZOG_LEONARD_FILES, KIRSCH_DIR, PACKAGE_ROOT
@@ -359,9 +359,10 @@ def cmd_control_start(args: argparse.Namespace) -> int:
     from wfm_core.parameters import save_parameter_set
     from wfm_core.validation import control_start
 
-    if not (args.ce_law or args.titin_off):
-        raise ValueError("nothing to change: give --ce-law and/or --titin-off")
-    save_parameter_set(control_start(load_parameter_set(args.source), args.ce_law, args.titin_off), args.out)
+    if not (args.ce_law or args.titin_off or args.hold_mechanism):
+        raise ValueError("nothing to change: give --ce-law, --titin-off and/or --hold-mechanism")
+    save_parameter_set(control_start(load_parameter_set(args.source), args.ce_law, args.titin_off,
+                                     args.hold_mechanism), args.out)
     load_parameter_set(args.out)  # what we write must read back
     print(f"wrote {args.out}")
     return 0
@@ -370,7 +371,7 @@ def cmd_control_start(args: argparse.Namespace) -> int:
 def cmd_validation_tables(args: argparse.Namespace) -> int:
     from wfm_core.validation import print_tables
 
-    print_tables(Path(args.results), Path(args.data_dir))
+    print_tables(Path(args.results), Path(args.data_dir), Path(args.fitted))
     return 0
 
 
@@ -574,10 +575,15 @@ def build_parser() -> argparse.ArgumentParser:
     cs.add_argument("--ce-law", choices=CE_LAWS, help="the WFM's CE law (options.wfm_ce_law), nothing else changed")
     cs.add_argument("--titin-off", action="store_true",
                     help="titin's spring constants held at their lower bounds and, with its release time, not fitted")
+    cs.add_argument("--hold-mechanism", choices=[m for m in HOLD_MECHANISMS if m != "none"],
+                    help="a candidate hold mechanism (options.wfm_hold_mechanism, docs/models.md), its parameters "
+                         "fitted as the source marks them")
     cs.set_defaults(func=cmd_control_start)
     vt = sub.add_parser("validation-tables", help="the tables of docs/validation.md from scripts/validate.sh's results")
     vt.add_argument("--results", default=str(PACKAGE_ROOT / "docs" / "validation"),
                     help="folder scripts/validate.sh wrote (default docs/validation)")
+    vt.add_argument("--fitted", default=str(PACKAGE_ROOT / "config" / "parameter_sets" / "fitted"),
+                    help="folder of the in-sample fitted sets (default config/parameter_sets/fitted)")
     vt.add_argument("--data-dir", default=str(HERZOG_LEONARD_DIR),
                     help="the Herzog & Leonard recordings, for the reproducibility tables")
     vt.set_defaults(func=cmd_validation_tables)

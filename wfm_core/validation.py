@@ -1,11 +1,12 @@
 """The validation study's own code (scripts/validate.sh runs it; docs/validation.md
 shows what it printed):
 
-control_start      a variant of a starting parameter set for the study's controls: the
-                   WFM's CE law changed, or titin switched off (every titin spring
-                   constant held at its lower bound and not fitted, titin's release time
-                   not fitted: at its bounds the spring carries at most about 0.01 N over
-                   a 9 mm stretch), to show what titin adds to the scores.
+control_start      a variant of a starting parameter set for the study's controls and
+                   candidates: the WFM's CE law changed, a hold mechanism chosen, or
+                   titin switched off (every titin spring constant held at its lower
+                   bound and not fitted, titin's release time not fitted: at its bounds
+                   the spring carries at most about 0.01 N over a 9 mm stretch), to show
+                   what titin, or the mechanism, adds to the scores.
 print_tables       the tables of docs/validation.md from what scripts/validate.sh wrote
                    (in-sample_*.json and loso/*_on-*.json, each the JSON of `wfm evaluate
                    --json`), and the reproducibility of the recordings themselves, which
@@ -42,19 +43,27 @@ from wfm_core.metrics import (
     trial_windows,
 )
 from wfm_core.models.base import MuscleModel
-from wfm_core.parameters import ParameterSet
+from wfm_core.models.wfm import HOLD_MECHANISMS
+from wfm_core.parameters import Parameter, ParameterSet, load_parameter_set
 from wfm_core.protocols import Protocol
+from wfm_core.units import from_si
 
 TITIN_SPRING = ("titin_exp_force_scale", "titin_exp_rate", "titin_linear_stiffness")
+# The hold mechanisms scored as candidates (options.wfm_hold_mechanism), on wfm-exp parallel.
+HOLD_CANDIDATES = ("titin_slip", "titin_activation", "ce_memory", "nonuniformity")
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
 
-def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool = False) -> ParameterSet:
+def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool = False,
+                  hold_mechanism: str | None = None) -> ParameterSet:
     """`pset` with only the asked-for change (ValueError when none is asked for)."""
     changes = []
     if ce_law:
         pset = pset.with_options(wfm_ce_law=ce_law)
         changes.append(f"options.wfm_ce_law = {ce_law}")
+    if hold_mechanism:
+        pset = pset.with_options(wfm_hold_mechanism=hold_mechanism)
+        changes.append(f"options.wfm_hold_mechanism = {hold_mechanism}")
     if titin_off:
         params = dict(pset.parameters)
         for name in TITIN_SPRING:
@@ -103,7 +112,7 @@ def hold_predictions(model: MuscleModel, protocol: Protocol, hold_s: float, time
 
 # ---- the tables ------------------------------------------------------------------------
 MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-linear_parallel_no-titin",
-          "wfm-exp_literal", "series-titin", "hill"]
+          "wfm-exp_literal", "series-titin", "hill", *(f"wfm-exp_parallel_{m}" for m in HOLD_CANDIDATES)]
 
 
 def _load(path: Path) -> dict | None:
@@ -136,12 +145,24 @@ RECORDINGS_ALONE = {"fit 3 mm/s, score 27 mm/s": "recordings-alone_on-27mm_s.jso
                     "fit 27 mm/s, score 3 mm/s": "recordings-alone_on-3mm_s.json"}
 
 
+# The targets (issue "Hold-window dynamics"): (key in `mean` or `worst`, which, test).
+TARGETS = (("r2_stimulated", "mean", lambda x: x >= 0.97), ("r2_hold", "mean", lambda x: x >= 0.9),
+           ("hold_rmse_N", "mean", lambda x: x <= 0.5), ("fe_error_N", "worst", lambda x: x <= 0.5),
+           ("pfe_error_N", "worst", lambda x: x <= 0.8))
+
+
+def targets_met(result: dict) -> int:
+    """How many of the TARGETS a `wfm evaluate --json` result meets."""
+    return sum(1 for key, which, ok in TARGETS if result[which].get(key) is not None and ok(result[which][key]))
+
+
 def hold_table(results: Path, emit: Callable[..., None]) -> None:
-    """Held out, per direction: the hold window's error and shape, and the worst force
-    enhancement errors, of every model and of the recordings-alone predictor."""
-    emit("| model | fit / score | hold R^2 | hold R^2, offset removed | hold RMSE [N] (worst) | "
-         "max abs FE error [N] | max abs PFE error [N] |")
-    emit("|---|---|---|---|---|---|---|")
+    """Held out, per direction: the stimulated score, the hold window's error and shape,
+    the worst force enhancement errors and how many TARGETS are met, of every model and
+    of the recordings-alone predictor."""
+    emit("| model | fit / score | stimulated R^2 | hold R^2 | hold R^2, offset removed | hold RMSE [N] (worst) | "
+         "max abs FE error [N] | max abs PFE error [N] | targets met |")
+    emit("|---|---|---|---|---|---|---|---|---|")
     rows = [(name, _runs(results, name, in_sample=False)) for name in MODELS]
     rows.append(("recordings alone", {label: r for label, pattern in RECORDINGS_ALONE.items()
                                       if (r := _load(results / "loso" / pattern)) is not None}))
@@ -151,9 +172,55 @@ def hold_table(results: Path, emit: Callable[..., None]) -> None:
             if r is None or "worst" not in r:
                 continue
             m, w = r["mean"], r["worst"]
-            emit(f"| {name} | {label} | {_f(m['r2_hold'])} | {_f(m['r2_hold_offset_removed'])} | "
-                 f"{_f(m['hold_rmse_N'], '.2f')} ({_f(w['hold_rmse_N'], '.2f')}) | {_f(w['fe_error_N'], '.2f')} | "
-                 f"{_f(w['pfe_error_N'], '.2f')} |")
+            emit(f"| {name} | {label} | {_f(m['r2_stimulated'])} | {_f(m['r2_hold'])} | "
+                 f"{_f(m['r2_hold_offset_removed'])} | {_f(m['hold_rmse_N'], '.2f')} ({_f(w['hold_rmse_N'], '.2f')}) "
+                 f"| {_f(w['fe_error_N'], '.2f')} | {_f(w['pfe_error_N'], '.2f')} | {targets_met(r)} of "
+                 f"{len(TARGETS)} |")
+    emit()
+
+
+# What a candidate is compared with: the same model without a hold mechanism.
+CANDIDATE_CONTROL = "wfm-exp_parallel"
+GAINS = (("r2_stimulated", "mean", "stimulated R^2"), ("r2_hold", "mean", "hold R^2"),
+         ("r2_hold_offset_removed", "mean", "hold R^2, offset removed"), ("hold_rmse_N", "mean", "hold RMSE [N]"),
+         ("fe_error_N", "worst", "max abs FE error [N]"), ("pfe_error_N", "worst", "max abs PFE error [N]"))
+
+
+def _fitted(p: Parameter) -> str:
+    """A fitted value in its file's unit, flagged where it sits at a bound (within 0.1 %
+    of the bounds' span: the data pushed it there)."""
+    at_bound = min(p.value - p.lower, p.upper - p.value) <= 1e-3 * (p.upper - p.lower)
+    unit = "" if p.unit == "1" else f" {p.unit}"
+    return f"{p.name} {from_si(p.value, p.unit, p.quantity):.4g}{unit}" + (" (at a bound)" if at_bound else "")
+
+
+def candidates_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) -> None:
+    """Each hold mechanism against its control (CANDIDATE_CONTROL), in-sample and held
+    out: every score as the candidate minus the control, and the mechanism's fitted
+    parameters (in-sample fit)."""
+    control = _runs(results, CANDIDATE_CONTROL)
+    emit("| mechanism | fit / score | " + " | ".join(f"{label} (change)" for *_, label in GAINS) + " |")
+    emit("|---|---|" + "---|" * len(GAINS))
+    fitted_values = []
+    for mechanism in HOLD_CANDIDATES:
+        name = f"{CANDIDATE_CONTROL}_{mechanism}"
+        for label, r in _runs(results, name).items():
+            base = control.get(label)
+            if base is None:
+                continue
+            cells = []
+            for key, which, _ in GAINS:
+                value, before = r[which].get(key), base[which].get(key)
+                cells.append("-" if value is None or before is None else f"{value:.3f} ({value - before:+.3f})")
+            emit(f"| {mechanism} | {label} | " + " | ".join(cells) + " |")
+        path = fitted_dir / f"{name}.yaml"
+        if path.exists():
+            pset = load_parameter_set(path)
+            fitted_values.append(f"{mechanism}: " + ", ".join(_fitted(pset[spec.name])
+                                                              for spec in HOLD_MECHANISMS[mechanism][1]))
+    emit()
+    for line in fitted_values:
+        emit(f"- {line}")
     emit()
 
 
@@ -174,7 +241,7 @@ def session_table(results: Path, emit: Callable[..., None]) -> None:
     emit()
 
 
-def print_tables(results_dir: Path, data_dir: Path, out: TextIO | None = None) -> None:
+def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextIO | None = None) -> None:
     """Every table, in the order of docs/validation.md; FileNotFoundError when
     `results_dir` holds no results."""
     emit = functools.partial(print, file=out or sys.stdout)  # stdout as it is at the call
@@ -215,6 +282,7 @@ def print_tables(results_dir: Path, data_dir: Path, out: TextIO | None = None) -
     emit()
     session_table(Path(results_dir), emit)
     hold_table(Path(results_dir), emit)
+    candidates_table(Path(results_dir), Path(fitted_dir), emit)
     reproducibility(Path(data_dir), emit)
 
 

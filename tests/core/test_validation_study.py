@@ -42,6 +42,29 @@ def test_titin_off_variant_holds_titin_at_its_lower_bound_and_leaves_it_out_of_t
         assert titin_force(1.0, 9e-3, model.records[0], model.variant[0])[0] <= 0.0091
 
 
+@pytest.mark.parametrize("mechanism", ["titin_slip", "titin_activation", "ce_memory", "nonuniformity"])
+def test_hold_mechanism_candidate_sets_the_option_and_frees_its_parameters(tmp_path, mechanism):
+    base, variant = load_parameter_set(CAT), _variant(tmp_path, "--hold-mechanism", mechanism)
+    assert variant.options == {**base.options, "wfm_hold_mechanism": mechanism}
+    assert {k: (p.value, p.fit) for k, p in variant.parameters.items()} == {
+        k: (p.value, p.fit) for k, p in base.parameters.items()}
+    plain, candidate = make_model("wfm-exp", base), make_model("wfm-exp", variant)
+    added = set(variant.free_parameters(candidate.required_parameters)) - set(
+        base.free_parameters(plain.required_parameters))
+    assert added and all(name.startswith(mechanism) for name in added)
+
+
+def test_targets_are_counted_at_their_limits():
+    from wfm_core.validation import TARGETS, targets_met
+
+    at_limits = {"mean": {"r2_stimulated": 0.97, "r2_hold": 0.9, "hold_rmse_N": 0.5},
+                 "worst": {"fe_error_N": 0.5, "pfe_error_N": 0.8}}
+    assert targets_met(at_limits) == len(TARGETS) == 5
+    just_out = {"mean": {"r2_stimulated": 0.9699, "r2_hold": 0.8999, "hold_rmse_N": 0.5001},
+                "worst": {"fe_error_N": 0.5001, "pfe_error_N": None}}
+    assert targets_met(just_out) == 0
+
+
 def test_a_control_without_a_change_is_refused(tmp_path, capsys):
     assert wfm(["control-start", str(CAT), str(tmp_path / "same.yaml")]) == 2
     assert "nothing to change" in capsys.readouterr().err
@@ -64,7 +87,7 @@ def test_tables_without_results_say_so(tmp_path, capsys):
     assert "no results" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("flag", ["--titin-off", "--ce-law=damper"])
+@pytest.mark.parametrize("flag", ["--titin-off", "--ce-law=damper", "--hold-mechanism=ce_memory"])
 def test_the_description_names_the_command(tmp_path, flag):
     assert "(wfm control-start)" in _variant(tmp_path, flag).description
 

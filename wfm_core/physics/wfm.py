@@ -104,30 +104,54 @@ LINEAR_SPRING = (_S("titin_linear_stiffness", "stiffness", "K_ts of the linear t
 FORCE_VELOCITY_CE = (*muscle.FORCE_VELOCITY, _S(
     "fv_eccentric_max", "dimensionless", "norm. force the lengthening side levels off at (WFM force_velocity CE)",
     1.0))
+# Hold mechanisms (options.wfm_hold_mechanism, parallel topology only): candidates for
+# what the plain model gets wrong in the hold after a stretch (docs/models.md).
+TITIN_SLIP = (_S("titin_slip_force", "force", "force of fully bound titin above which its actin attachment "
+                 "slips (WFM titin_slip)"),)
+TITIN_ACTIVATION = (_S("titin_activation_stiffening", "dimensionless", "titin force gained at full activation, "
+                       "F_ts (1 + g a) (WFM titin_activation)", 0.0, math.inf, True),)
+CE_MEMORY = (
+    _S("ce_memory_gain", "dimensionless", "norm. CE force gained per optimal length of active lengthening "
+       "(WFM ce_memory)"),
+    _S("ce_memory_max", "dimensionless", "norm. CE force the stretch memory saturates at (WFM ce_memory)"),
+    _S("ce_memory_time_constant", "time", "time constant of the stretch memory's relaxation (WFM ce_memory)"),
+)
+NONUNIFORMITY = (
+    _S("nonuniformity_gain", "dimensionless", "share of active lengthening on the descending limb taken up by "
+       "overstretched sarcomeres (WFM nonuniformity)", 0.0, 1.0),
+    _S("nonuniformity_max", "dimensionless", "largest shortening of the still-overlapping sarcomeres, in "
+       "optimal lengths (WFM nonuniformity)"),
+    _S("nonuniformity_recovery_time_constant", "time", "time constant over which relaxed sarcomeres even out "
+       "(WFM nonuniformity)"),
+)
 DERIVED = (
     *muscle.DERIVED,
     Derived("f_ce_max", "the CE's peak force [N]: max_isometric_force rho / (1 + rho) literal, itself parallel"),
     Derived("titin_binding_time_constant", "time constant of titin binding [s] (TITIN_BINDING_TIME_CONSTANT)"),
+    Derived("titin_slip_stretch", "titin stretch [m] at which the spring's force is titin_slip_force (NaN "
+            "without titin_slip)"),
 )
 # Every group any variant reads (a variant's parameter set gives those it uses), and
 # the record's fields.
-PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, EXPONENTIAL_SPRING, LINEAR_SPRING, FORCE_VELOCITY_CE)
+PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, EXPONENTIAL_SPRING, LINEAR_SPRING, FORCE_VELOCITY_CE, TITIN_SLIP,
+                    TITIN_ACTIVATION, CE_MEMORY, NONUNIFORMITY)
 LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
 DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "titin_release_time_constant",
           "passive_relaxation_time_constant")
 
 STATES = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound", "passive_relaxation",
-          "ce_velocity")
+          "ce_velocity", "ce_memory", "sarcomere_shift")
 # The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form
 # dX_ce/dt itself; the step reads it only as its first guess.
 ALGEBRAIC = ("titin_stretch", "ce_velocity")
 OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
            "ce_force_active", "ce_force_damping", "passive_force", "series_force")
 
-# The variant, a tuple of three flags (spring law, topology, CE law):
+# The variant, a tuple of four flags (spring law, topology, CE law, hold mechanism):
 EXPONENTIAL, LINEAR = 0, 1
 PARALLEL, LITERAL = 0, 1
 DAMPER, FORCE_VELOCITY = 0, 1
+NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM = 0, 1, 2, 3, 4
 
 # Titin's N2A region binds actin whenever activation exceeds this fraction; below it
 # the bound fraction's target falls smoothly to 0 at zero activation.
@@ -147,11 +171,19 @@ TITIN_BINDING_TIME_CONSTANT = 0.01
 REFERENCE_XTOL = 1e-13
 
 
-def derived(p: Mapping[str, float | np.ndarray], variant: tuple[int, int, int]) -> dict[str, float | np.ndarray]:
+def derived(p: Mapping[str, float | np.ndarray], variant: tuple[int, int, int, int]) -> dict[str, float | np.ndarray]:
     rho = p["titin_radius_ratio"]
     literal = variant[1] == LITERAL
     return {**muscle.derived(p), "f_ce_max": p["max_isometric_force"] * (rho / (1.0 + rho) if literal else 1.0),
-            "titin_binding_time_constant": TITIN_BINDING_TIME_CONSTANT}
+            "titin_binding_time_constant": TITIN_BINDING_TIME_CONSTANT,
+            "titin_slip_stretch": _slip_stretch(p, variant[0]) if variant[3] == SLIP else math.nan}
+
+
+def _slip_stretch(p: Mapping[str, float | np.ndarray], spring_law: int) -> float | np.ndarray:
+    """The titin stretch [m] at which the spring's force reaches titin_slip_force."""
+    if spring_law == EXPONENTIAL:
+        return np.log1p(p["titin_slip_force"] / p["titin_exp_force_scale"]) / p["titin_exp_rate"]
+    return p["titin_slip_force"] / p["titin_linear_stiffness"]
 
 
 # ---- elements ------------------------------------------------------------------------
@@ -183,6 +215,73 @@ def titin_force(bound, stretch, q, spring_law):
 
 
 @jit
+def bound_titin_force(bound, stretch, a, q, variant):
+    """titin_force with the hold mechanism's change to it, at activation a: held at
+    the slip force beyond the slip stretch (titin_slip: the step then moves the
+    attachment, so the stretch never stays beyond it), or stiffened by activation
+    (titin_activation)."""
+    f, df = titin_force(bound, stretch, q, variant[0])
+    if variant[3] == SLIP:
+        if stretch > q["titin_slip_stretch"]:
+            return bound * q["titin_slip_force"], 0.0
+    elif variant[3] == ACTIVATION_STIFFENING:
+        gain = 1.0 + q["titin_activation_stiffening"] * a
+        return f * gain, df * gain
+    return f, df
+
+
+@jit
+def saturating_memory_step(m_old, drive, m_max, recovery_rate, dt):
+    """Exact step over dt of dm/dt = drive (1 - m / m_max) - recovery_rate m, drive
+    and recovery rate [1/s] held: the CE's stretch memory and the sarcomere shift."""
+    rate = drive / m_max + recovery_rate
+    if rate <= 0.0:
+        return m_old
+    settled = drive / rate
+    return settled + (m_old - settled) * math.exp(-rate * dt)
+
+
+@jit
+def _lengthening_drive(gain, a, ce, ce_velocity, shift, q, variant):
+    """What active CE lengthening [m/s] adds per second, before saturation, to the
+    stretch memory (ce_memory) or to the sarcomere shift (nonuniformity: only where the
+    overlapping sarcomeres are on the descending limb, where stretch makes them
+    unstable) [1/s]."""
+    l_opt = q["optimal_fiber_length"]
+    if variant[3] == NONUNIFORM and active_force_length(ce / l_opt - shift, q)[1] >= 0.0:
+        return 0.0
+    return gain * a * max(ce_velocity, 0.0) / l_opt
+
+
+@jit
+def hold_states_step(memory, shift, a, ce, ce_velocity, dt, q, variant):
+    """The stretch memory and sarcomere shift after dt, driven by the last step's CE
+    velocity: the memory relaxes with its time constant, the shift only as activation
+    falls (relaxed sarcomeres even out)."""
+    if variant[3] == MEMORY:
+        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, variant)
+        memory = saturating_memory_step(memory, drive, q["ce_memory_max"], 1.0 / q["ce_memory_time_constant"], dt)
+    elif variant[3] == NONUNIFORM:
+        drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, variant)
+        shift = saturating_memory_step(shift, drive, q["nonuniformity_max"],
+                                       (1.0 - a) / q["nonuniformity_recovery_time_constant"], dt)
+    return memory, shift
+
+
+@jit
+def hold_states_rates(memory, shift, a, ce, ce_velocity, q, variant):
+    """d/dt of the stretch memory and the sarcomere shift (continuous form)."""
+    if variant[3] == MEMORY:
+        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, variant)
+        return drive * (1.0 - memory / q["ce_memory_max"]) - memory / q["ce_memory_time_constant"], 0.0
+    if variant[3] == NONUNIFORM:
+        drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, variant)
+        return 0.0, drive * (1.0 - shift / q["nonuniformity_max"]) - \
+            (1.0 - a) * shift / q["nonuniformity_recovery_time_constant"]
+    return 0.0, 0.0
+
+
+@jit
 def passive_elastic(length, q):
     """F_pe [N], the parallel element's elastic (unrelaxed) force, at musculotendon
     length `length` [m] (its fiber length is L - l_ss)."""
@@ -199,25 +298,25 @@ def force_velocity(v_norm, q, ce_law):
 
 
 @jit
-def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, q, ce_law):
-    """a F f_L f_V at CE length ce in the step, and its derivative in ce; inv_v_dt is
-    1 / (dt v_max l_opt)."""
+def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, ce_law):
+    """a F f_L (f_V + m) at CE length ce in the step, and its derivative in ce; inv_v_dt
+    is 1 / (dt v_max l_opt), m the stretch memory (0 but with ce_memory)."""
     l_opt = q["optimal_fiber_length"]
     fl, dfl = rising_part_implicit(fl_old, dfl_old, (ce - ce_old) / l_opt)
     if ce_law == DAMPER:
-        return a_f * fl, a_f * dfl / l_opt
+        return a_f * fl * (1.0 + memory), a_f * dfl / l_opt * (1.0 + memory)
     fv, dfv = force_velocity((ce - ce_old) * inv_v_dt, q, ce_law)
-    return a_f * fl * fv, a_f * (dfl / l_opt * fv + fl * dfv * inv_v_dt)
+    return a_f * fl * (fv + memory), a_f * (dfl / l_opt * (fv + memory) + fl * dfv * inv_v_dt)
 
 
 # ---- the implicit step ---------------------------------------------------------------
 @jit
 def _parallel_residual(x, args):
     """Force balance on the CE at CE length x (parallel)."""
-    bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant = args
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant = args
     rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
-    f, df = titin_force(bound, rho * (x - rest), q, variant[0])
-    active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, q, variant[2])
+    f, df = bound_titin_force(bound, rho * (x - rest), a, q, variant)
+    active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
     g = c_dt * (x - ce_old) + active + f - k_ss * (length - x - q["series_slack_length"])
     return g, c_dt + d_active + rho * df + k_ss
 
@@ -226,13 +325,13 @@ def _parallel_residual(x, args):
 def _literal_residual(u, args):
     """Torque balance on the pulley at titin length u (literal): the pin's force balance
     gives X_p, the kinematics X_ce."""
-    bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant = args
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant = args
     rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
     f, df = titin_force(bound, u - rest, q, variant[0])
     x_p = length - q["series_slack_length"] - (1.0 + rho) * f / k_ss
     ce = ((1.0 + rho) * x_p - u) / rho
     d_ce = -(1.0 + (1.0 + rho) ** 2 * df / k_ss) / rho  # d(ce)/du < 0
-    active, d_active = _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, q, variant[2])
+    active, d_active = _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
     g = rho * f - active - c_dt * (ce - ce_old)
     return g, rho * df - (d_active + c_dt) * d_ce
 
@@ -280,13 +379,14 @@ def step_one(s, activation, length, dt, q, decay, variant):
     """One muscle's state after dt [s] of `activation` [1] at musculotendon length
     `length` [m], from state s (STATES); decay holds exp(-dt / tau) of DECAYS."""
     length = clip_length(length, q)
-    a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old = s[0], s[1], s[2], s[3], s[4], \
-        s[5], s[6]
+    a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old, memory_old, shift_old = s
     l_opt = q["optimal_fiber_length"]
     a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
                          decay["deactivation_time_constant"])
-    # f_L: rising part of its slope implicit, falling part lagged (keeps the residual monotone).
-    fl_old, dfl_old = active_force_length(ce_old / l_opt, q)
+    memory, shift = hold_states_step(memory_old, shift_old, a, ce_old, velocity_old, dt, q, variant)
+    # f_L (of the still-overlapping sarcomeres, `shift` shorter than the CE's mean): rising
+    # part of its slope implicit, falling part lagged (keeps the residual monotone).
+    fl_old, dfl_old = active_force_length(ce_old / l_opt - shift, q)
     a_f = a * q["f_ce_max"]
     c_dt = q["ce_damping"] / dt
     bound = first_order_step(bound_old, binding_target(a), decay["titin_binding_time_constant"],
@@ -297,7 +397,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
     inv_v_dt = 1.0 / (dt * q["max_contraction_velocity"] * l_opt)
     if variant[1] == LITERAL:
         rest = rest_old + stretch_old * uptake
-        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant)
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant)
         # First guess: the CE keeps its velocity, and the pin's balance at the new length
         # with titin's force linearised about its last length gives the titin length.
         guess = literal_guess(bound, rest, rest_old + stretch_old, ce_old + velocity_old * dt, length, q, variant[0])
@@ -308,19 +408,23 @@ def step_one(s, activation, length, dt, q, decay, variant):
         stretch = u - rest
     else:
         rest = rest_old + (ce_old - rest_old) * uptake
-        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a_f, inv_v_dt, length, q, variant)
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant)
         # The CE keeps its last velocity to first order: the guess that saves Newton the
         # walk along f_V's steep lengthening branch (half the residual evaluations).
         ce = _solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt)
         stretch = q["titin_radius_ratio"] * (ce - rest)
-    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt
+        if variant[3] == SLIP and stretch > q["titin_slip_stretch"]:
+            # The attachment slips along actin: the bound titin keeps the slip stretch.
+            stretch = q["titin_slip_stretch"]
+            rest = ce - stretch / q["titin_radius_ratio"]
+    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift
 
 
 # ---- forces ----------------------------------------------------------------------------
 @jit
-def _series_and_titin(ce, stretch, bound, length, q, variant):
+def _series_and_titin(ce, stretch, bound, a, length, q, variant):
     """Series (pin) force and titin force [N]."""
-    titin = titin_force(bound, stretch, q, variant[0])[0]
+    titin = bound_titin_force(bound, stretch, a, q, variant)[0]
     if variant[1] == LITERAL:
         return (1.0 + q["titin_radius_ratio"]) * titin, titin
     return q["series_stiffness"] * (length - ce - q["series_slack_length"]), titin
@@ -330,10 +434,10 @@ def _series_and_titin(ce, stretch, bound, length, q, variant):
 def outputs_one(s, length, q, variant):
     """OUTPUTS [N] of one muscle in state s at musculotendon length `length` [m]."""
     length = clip_length(length, q)
-    a, ce, stretch, bound = s[0], s[1], s[3], s[4]
-    active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"], q)[0]
+    a, ce, stretch, bound, memory, shift = s[0], s[1], s[3], s[4], s[7], s[8]
+    active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"] - shift, q)[0] * (1.0 + memory)
     passive = passive_elastic(length, q) - q["passive_relaxation_fraction"] * s[5]
-    series, titin = _series_and_titin(ce, stretch, bound, length, q, variant)
+    series, titin = _series_and_titin(ce, stretch, bound, a, length, q, variant)
     ce_force = q["titin_radius_ratio"] * titin if variant[1] == LITERAL else series - titin
     return series + passive, titin, titin, 0.0, ce_force, active, ce_force - active, passive, series
 
@@ -342,7 +446,7 @@ def outputs_one(s, length, q, variant):
 def total_force_one(s, length, q, variant):
     """outputs_one's total force alone."""
     length = clip_length(length, q)
-    series = _series_and_titin(s[1], s[3], s[4], length, q, variant)[0]
+    series = _series_and_titin(s[1], s[3], s[4], s[0], length, q, variant)[0]
     return series + passive_elastic(length, q) - q["passive_relaxation_fraction"] * s[5]
 
 
@@ -353,7 +457,7 @@ def rest_one(a, length, q, variant):
     (X_ts = X_ce when theta = 0) and a CE length in `parallel`."""
     length = clip_length(length, q)
     ce = length - q["series_slack_length"]
-    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0
+    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0
 
 
 # ---- the continuous model, for the reference integration (wfm_core.reference) --------
@@ -400,21 +504,22 @@ def _solve_ce(args, guess, step, xtol):
 
 
 @jit
-def _ce_velocity(path_force, ce, a, q, ce_law):
-    """CE velocity [m/s] at which a F f_L f_V(v) + C_pd v equals `path_force` [N], the
-    force the CE path carries; closed form under the damper law."""
-    active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"], q)[0]
+def _ce_velocity(path_force, ce, a, memory, shift, q, ce_law):
+    """CE velocity [m/s] at which a F f_L (f_V(v) + m) + C_pd v equals `path_force`
+    [N], the force the CE path carries; closed form under the damper law."""
+    active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"] - shift, q)[0]
     if ce_law == DAMPER:
-        return (path_force - active) / q["ce_damping"]
+        return (path_force - active * (1.0 + memory)) / q["ce_damping"]
     v_scale = q["max_contraction_velocity"] * q["optimal_fiber_length"]
-    return _solve_ce((active, path_force, v_scale, q, ce_law), 0.0, 1e-3 * v_scale, REFERENCE_XTOL * v_scale)
+    return _solve_ce((active, path_force - active * memory, v_scale, q, ce_law), 0.0, 1e-3 * v_scale,
+                     REFERENCE_XTOL * v_scale)
 
 
 @jit
 def consistent_one(s, activation, length, q, variant):
     """State s with its ALGEBRAIC rows (titin stretch, CE velocity) recomputed."""
     length = clip_length(length, q)
-    a, ce, rest, bound = s[0], s[1], s[2], s[4]
+    a, ce, rest, bound, memory, shift = s[0], s[1], s[2], s[4], s[7], s[8]
     if variant[1] == LITERAL:
         guess = (1.0 + q["titin_radius_ratio"]) * (length - q["series_slack_length"]) - q["titin_radius_ratio"] * ce
         l_opt = q["optimal_fiber_length"]
@@ -424,29 +529,35 @@ def consistent_one(s, activation, length, q, variant):
     else:
         stretch = q["titin_radius_ratio"] * (ce - rest)
         series = q["series_stiffness"] * (length - ce - q["series_slack_length"])
-        path_force = series - titin_force(bound, stretch, q, variant[0])[0]
-    return a, ce, rest, stretch, bound, s[5], _ce_velocity(path_force, ce, a, q, variant[2])
+        path_force = series - bound_titin_force(bound, stretch, a, q, variant)[0]
+    return a, ce, rest, stretch, bound, s[5], _ce_velocity(path_force, ce, a, memory, shift, q, variant[2]), \
+        memory, shift
 
 
 @jit
 def rates_one(s, activation, length, q, variant):
     """d(state)/dt of the continuous model (0 for the ALGEBRAIC rows)."""
-    a, ce, rest, stretch, bound, relaxation, velocity = consistent_one(s, activation, length, q, variant)
+    a, ce, rest, stretch, bound, relaxation, velocity, memory, shift = consistent_one(s, activation, length, q,
+                                                                                      variant)
     length = clip_length(length, q)
     target = binding_target(a)
     tau = TITIN_BINDING_TIME_CONSTANT if target > bound else q["titin_release_time_constant"]
     d_bound = (target - bound) / tau
     rate = max(d_bound, 0.0) / bound if bound > UNBOUND_FRACTION else 1.0 / UNBOUND_FOLLOW_TIME_CONSTANT
     d_rest = rate * (stretch if variant[1] == LITERAL else ce - rest)
+    if variant[3] == SLIP and stretch >= q["titin_slip_stretch"] and velocity > 0.0:
+        d_rest += velocity  # slipping: the attachment moves with the filament
     d_relaxation = (passive_elastic(length, q) - relaxation) / q["passive_relaxation_time_constant"]
-    return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0
+    d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, q, variant)
+    return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0, d_memory, d_shift
 
 
 # ---- over muscles: records repeat every m muscles (declare.next_record) -------------
 @jit
 def _column(state, i):
     """Muscle i's state as a tuple (faster to pass than a column view)."""
-    return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i], state[5, i], state[6, i]
+    return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i], state[5, i], state[6, i], state[7, i], \
+        state[8, i]
 
 
 @jit

@@ -284,6 +284,70 @@ parameters:
     - 100.0
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  titin_slip_force:
+    value: 10.0
+    unit: N
+    bounds:
+    - 0.5
+    - 60.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  titin_activation_stiffening:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.0
+    - 10.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  ce_memory_gain:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  ce_memory_max:
+    value: 0.2
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  ce_memory_time_constant:
+    value: 2.0
+    unit: s
+    bounds:
+    - 0.1
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  nonuniformity_gain:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  nonuniformity_max:
+    value: 0.1
+    unit: '1'
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
+  nonuniformity_recovery_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   titin_slack_length:
     value: 8.57
     unit: mm

@@ -36,3 +36,39 @@ def test_fixed_step_converges_to_reference(cat_params, kind, topology):
     assert errors[1e-4] < 0.002 * f_max
     # Backward Euler is first order: ten times smaller step, about ten times smaller error.
     assert 5.0 < errors[1e-3] / errors[1e-4] < 20.0
+
+
+# Each hold mechanism engaged on the ramp_stretch protocol (its 2 mm stretch loads
+# titin to about 0.4 N; the slip force is below that), the muscle started 6 mm longer
+# than the cat set's reference so that the stretch is on the descending limb.
+ENGAGED = {"titin_slip": {"titin_slip_force": 0.2}, "titin_activation": {"titin_activation_stiffening": 2.0},
+           "ce_memory": {"ce_memory_gain": 2.0, "ce_memory_max": 0.3, "ce_memory_time_constant": 1.0},
+           "nonuniformity": {"nonuniformity_gain": 0.5, "nonuniformity_max": 0.05,
+                             "nonuniformity_recovery_time_constant": 0.3}}
+DESCENDING_LIMB_OFFSET = 6e-3  # m
+
+
+@pytest.mark.parametrize("mechanism", ENGAGED)
+def test_fixed_step_with_a_hold_mechanism_converges_to_reference(cat_params, mechanism):
+    """The step and the continuous form (`rates`) of each hold mechanism agree, from the
+    ramp's start on (where the mechanism acts, and differs from the plain model)."""
+    longer = {"reference_length": cat_params.si("reference_length") + DESCENDING_LIMB_OFFSET}
+    model = make_model("wfm-exp", cat_params.with_options(wfm_hold_mechanism=mechanism),
+                       overrides={**ENGAGED[mechanism], **longer})
+    plain = make_model("wfm-exp", cat_params, overrides=longer)
+    trial = PROTOCOL.trial("stretch")
+    t_eval = np.arange(0.0, trial.duration + 1e-9, 0.01)
+    window = t_eval >= trial.ramp_intervals()[0][0]
+    reference = reference_trial(model, trial, t_eval, rtol=1e-7)["total_force"]
+    assert np.abs(reference - reference_trial(plain, trial, t_eval, rtol=1e-7)["total_force"]).max() > 0.05
+    errors = {}
+    for dt in (1e-3, 1e-4):
+        run = run_protocol(model, PROTOCOL, dt=dt, trial_ids=["stretch"])[0]
+        sampled = run.outputs["total_force"][np.round(t_eval / dt).astype(int)]
+        errors[dt] = float(np.abs(sampled - reference)[window].max())
+    print(f"\nwfm-exp parallel {mechanism}: max error from the ramp on {errors[1e-3]:.4f} N at 1 ms, "
+          f"{errors[1e-4]:.5f} N at 0.1 ms")
+    f_max = model.p["max_isometric_force"]
+    assert errors[1e-3] < 0.02 * f_max
+    assert errors[1e-4] < 0.002 * f_max
+    assert 5.0 < errors[1e-3] / errors[1e-4] < 20.0

@@ -1,0 +1,141 @@
+"""The WFM's hold mechanisms (options.wfm_hold_mechanism, docs/models.md): each does what
+its description says, vanishes when its parameters make it vanish, and is refused where
+it is not defined."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tests.helpers.protocols import RAMP_END, RAMP_START, STIM_END, cached_protocol, protocol_for
+from wfm_core.driver import run_protocol
+from wfm_core.models import make_model
+from wfm_core.physics.wfm import titin_force
+
+DT = 1e-3
+MECHANISMS = ("titin_slip", "titin_activation", "ce_memory", "nonuniformity")
+# Values at which each mechanism does nothing (the slip force far above any titin force
+# of the harness's 6 mm stretch).
+NEUTRAL = {"titin_slip": {"titin_slip_force": 1e6}, "titin_activation": {"titin_activation_stiffening": 0.0},
+           "ce_memory": {"ce_memory_gain": 0.0}, "nonuniformity": {"nonuniformity_gain": 0.0}}
+
+
+def _model(cat_params, mechanism="none", **overrides):
+    return make_model("wfm-exp", cat_params.with_options(wfm_hold_mechanism=mechanism), overrides=overrides or None)
+
+
+def _runs(model, protocol=None):
+    return {r.trial.id: r for r in run_protocol(model, protocol or protocol_for(model), dt=DT)}
+
+
+@pytest.fixture(scope="module")
+def plain(cat_params):
+    return _runs(_model(cat_params))
+
+
+def _k(t):
+    return int(round(t / DT))
+
+
+@pytest.mark.parametrize("mechanism", MECHANISMS)
+def test_a_mechanism_at_its_neutral_values_is_the_plain_model_to_the_last_bit(cat_params, plain, mechanism):
+    runs = _runs(_model(cat_params, mechanism, **NEUTRAL[mechanism]))
+    for trial, run in runs.items():
+        for name, force in run.outputs.items():
+            np.testing.assert_array_equal(force, plain[trial].outputs[name], err_msg=f"{trial} {name}")
+
+
+def test_titin_slips_at_its_slip_force_and_keeps_what_it_slipped(cat_params, plain):
+    slip_force = 0.8  # N, well below the plain model's titin force after the stretch
+    model = _model(cat_params, "titin_slip", titin_slip_force=slip_force)
+    stretch = _runs(model)["stretch"]
+    assert plain["stretch"].outputs["titin_force"].max() > 2.0 * slip_force
+    titin = stretch.outputs["titin_force"]
+    bound = stretch.state_of(model, "titin_bound")
+    assert np.all(titin <= bound * slip_force * (1.0 + 1e-9))
+    assert titin.max() > 0.99 * slip_force
+    assert np.all(stretch.state_of(model, "titin_stretch") <= model.records[0]["titin_slip_stretch"] * (1 + 1e-12))
+    # Once titin is bound, the attachment moves only forward and only while titin is at
+    # its slip stretch (in the ramp, and as the CE creeps longer in the hold).
+    rest, titin_stretch = stretch.state_of(model, "titin_rest"), stretch.state_of(model, "titin_stretch")
+    assert rest[_k(RAMP_END)] - rest[_k(RAMP_START)] > 1e-3
+    bound_from = _k(RAMP_START - 0.5)
+    moves = np.diff(rest[bound_from:])
+    assert np.all(moves >= 0.0)
+    moving = np.flatnonzero(moves > 0.0) + bound_from + 1
+    np.testing.assert_allclose(titin_stretch[moving], model.records[0]["titin_slip_stretch"], rtol=1e-12)
+    # What slipped is lost to passive force enhancement: less force after deactivation.
+    after = _k(STIM_END + 0.4)
+    assert stretch.outputs["total_force"][after] < plain["stretch"].outputs["total_force"][after] - 0.5
+
+
+def test_activated_titin_is_stiffer_by_its_gain_and_relaxes_to_the_spring_at_rest(cat_params):
+    gain = 2.0
+    model = _model(cat_params, "titin_activation", titin_activation_stiffening=gain)
+    run = _runs(model)["stretch"]
+    a, bound, stretch = (run.state_of(model, n) for n in ("activation", "titin_bound", "titin_stretch"))
+    spring = np.array([titin_force(b, x, model.records[0], model.variant[0])[0] for b, x in zip(bound, stretch)])
+    np.testing.assert_allclose(run.outputs["titin_force"], (1.0 + gain * a) * spring, rtol=1e-12, atol=1e-15)
+    k_hold = _k(STIM_END - 0.1)
+    assert a[k_hold] > 0.99 and a[-1] < 0.1  # the check spans activation and rest
+    assert spring[k_hold] > 0.1  # titin is stretched in the hold [N]
+
+
+def test_the_ce_memory_builds_with_active_stretch_saturates_and_relaxes_with_its_time_constant(cat_params, plain):
+    tau, m_max = 1.5, 0.3
+    model = _model(cat_params, "ce_memory", ce_memory_gain=2.0, ce_memory_max=m_max, ce_memory_time_constant=tau)
+    runs = _runs(model)
+    memory = runs["stretch"].state_of(model, "ce_memory")
+    assert np.all(memory <= m_max)
+    # Isometric contractions are not stretches: at most what the CE's creep gives.
+    assert runs["iso_long"].state_of(model, "ce_memory")[: _k(STIM_END)].max() < 0.02 * memory.max()
+    # Built during the ramp: a 0.14 l_opt stretch at gain 2 gives at most 0.28.
+    k_end = _k(RAMP_END)
+    assert 0.1 < memory[k_end] <= 2.0 * 0.14
+    # In the hold the CE stands nearly still, so the memory decays at its time constant.
+    k0, k1 = _k(RAMP_END + 0.2), _k(STIM_END - 0.05)
+    measured_tau = (k1 - k0) * DT / np.log(memory[k0] / memory[k1])
+    assert measured_tau == pytest.approx(tau, rel=0.05)
+    # It adds force in the hold, and less and less of it.
+    extra = runs["stretch"].outputs["total_force"] - plain["stretch"].outputs["total_force"]
+    assert extra[k0] > 0.5 and 0.0 < extra[k1] < extra[k0]
+    # Gone with activation: after deactivation the force is nearly the plain model's.
+    assert abs(extra[-1]) < 0.1 * extra[k0]
+
+
+def test_the_sarcomere_shift_grows_on_the_descending_limb_alone_and_evens_out_at_rest(cat_params, plain):
+    model = _model(cat_params, "nonuniformity", nonuniformity_gain=0.5, nonuniformity_max=0.05,
+                   nonuniformity_recovery_time_constant=0.3)
+    runs = _runs(model)
+    shift = runs["stretch"].state_of(model, "sarcomere_shift")
+    k_end = _k(RAMP_END)
+    assert 0.0 < shift[k_end] <= 0.05
+    # While fully active the shift stays (the sarcomeres do not even out when stimulated).
+    hold = shift[_k(RAMP_END + 0.1): _k(STIM_END)]
+    assert np.ptp(hold) < 0.02 * hold[0]
+    # It evens out once the muscle relaxes.
+    relaxing = shift[_k(STIM_END + 0.1):]
+    assert np.all(np.diff(relaxing) < 0.0) and relaxing[-1] < 0.5 * shift[_k(STIM_END)]
+    # The overlapping sarcomeres are shorter: more active force on the descending limb.
+    k = _k(STIM_END - 0.1)
+    assert runs["stretch"].outputs["ce_force_active"][k] > plain["stretch"].outputs["ce_force_active"][k] + 0.2
+    # A stretch wholly on the ascending limb (0.65 -> 0.79 l_opt) moves nothing.
+    l_opt_mm = float(model.p["optimal_fiber_length"]) * 1e3
+    ascending = cached_protocol(-0.35 * l_opt_mm, 6.0, round(l_opt_mm, 6))
+    short = _runs(model, ascending)["stretch"]
+    assert np.all(short.state_of(model, "sarcomere_shift") == 0.0)
+
+
+def test_a_hold_mechanism_outside_the_parallel_topology_or_unknown_is_refused(cat_params):
+    with pytest.raises(ValueError, match="options.wfm_hold_mechanism: 'ce_memory' needs the parallel topology"):
+        make_model("wfm-exp", cat_params.with_options(wfm_hold_mechanism="ce_memory"), topology="literal")
+    with pytest.raises(ValueError, match="options.wfm_hold_mechanism: 'glue' is not one of"):
+        _model(cat_params, "glue")
+
+
+@pytest.mark.parametrize("mechanism", MECHANISMS)
+def test_a_mechanism_adds_its_parameters_and_nothing_else(cat_params, mechanism):
+    plain_names = set(_model(cat_params).required_parameters)
+    added = set(_model(cat_params, mechanism).required_parameters) - plain_names
+    assert added and all(name.startswith(mechanism) for name in added)
+    assert all(cat_params[name].fit for name in added)  # the cat set frees them for the fit
