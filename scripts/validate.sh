@@ -5,8 +5,10 @@
 #     strength calibrated to the scored file's isometric trials; and each of those fits
 #     scored on its own file (one session in-sample) -> docs/validation/loso/
 #  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-# Takes about 7 min on 2 cores for the eleven models below, three fits and seven
-# scorings each; a second run reproduces the committed fitted sets and scores exactly.
+#  4. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips)
+# Takes about 13 min on 2 cores: 8 for the twelve models below, three fits and seven
+# scorings each, and 5 for the three joint fits at the end; a second run
+# reproduces the committed fitted sets and scores exactly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -24,9 +26,10 @@ mkdir -p "$out/loso" "$out/traces"
 # model:topology[:control]. A control or candidate is fitted from a variant of the
 # starting set, kept beside the results (`wfm control-start`): `damper`, the WFM with
 # the paper's CE law; `no-titin`, the WFM with titin switched off; any other, that hold
-# mechanism (options.wfm_hold_mechanism, docs/models.md) with its parameters fitted.
+# mechanism (options.wfm_hold_mechanism, docs/models.md) with its parameters fitted;
+# `pevk_binding`, the series-titin model's variant (options.series_titin_variant).
 for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
-    wfm-linear:parallel:no-titin series-titin: hill: wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation \
+    wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation \
     wfm-exp:parallel:ce_memory wfm-exp:parallel:nonuniformity}; do
   IFS=: read -r model topology control <<< "$spec"
   name=$model${topology:+_$topology}${control:+_$control}
@@ -37,6 +40,7 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
     case $control in
       no-titin) variant=(--titin-off) ;;
       damper|force_velocity) variant=(--ce-law "$control") ;;
+      pevk_binding) variant=(--series-titin-variant "$control") ;;
       *) variant=(--hold-mechanism "$control") ;;
     esac
     .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
@@ -62,4 +66,24 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${fit_speed}mm_s.json"
   done
 done
+# The series-titin model fitted jointly to both files and Kirsch et al. 1994 Fig. 12 (K
+# and B at 1-11 N: wfm_core.fitting), variant:weight: as written and with PEVK binding
+# at weight 1, and with PEVK binding at weight 4; in-sample, beside its ramp-only fits
+# above. 1.5-2.5 min each.
+if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
+  for joint in as_written:1 pevk_binding:1 pevk_binding:4; do
+    IFS=: read -r variant weight <<< "$joint"
+    if [[ $variant == as_written ]]; then name=series-titin_impedance; start=$default_start
+    else
+      name=series-titin_${variant}_impedance; start=$out/start_$variant.yaml
+      .venv/bin/wfm control-start "$default_start" "$start" --series-titin-variant "$variant"
+    fi
+    [[ $weight != 1 ]] && name=${name}_w$weight
+    echo "[validate] $name: in-sample fit on both speeds and Kirsch 1994 Fig. 12, weight $weight"
+    .venv/bin/wfm fit --model series-titin --params "$start" --data "$slow" "$fast" \
+      --impedance-targets data/kirsch_1994 --impedance-weight "$weight" --out "config/parameter_sets/fitted/$name.yaml"
+    .venv/bin/wfm evaluate --model series-titin --params "config/parameter_sets/fitted/$name.yaml" \
+      --data "$slow" "$fast" --json > "$out/in-sample_$name.json"
+  done
+fi
 echo "[validate] done: config/parameter_sets/fitted/, $out/"

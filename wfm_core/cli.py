@@ -17,6 +17,7 @@ from wfm_core.driver import REALTIME_DT, TrialRun, run_protocol
 from wfm_core.experiments import ExperimentFileError, protocol_document_from_data
 from wfm_core.io import write_runs_csv
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
+from wfm_core.models.series_titin import VARIANTS as SERIES_TITIN_VARIANTS
 from wfm_core.models.wfm import CE_LAWS, HOLD_MECHANISMS
 from wfm_core.parameters import ParameterFileError, load_parameter_set
 from wfm_core.protocols import ProtocolFileError, load_protocol, protocol_from_document
@@ -142,18 +143,33 @@ def cmd_fit(args: argparse.Namespace) -> int:
 
     params = load_parameter_set(args.params)
     experiments = load_experiments(args.data, args.stim_on, args.stim_off)
+    targets = None
+    if args.impedance_targets:
+        from wfm_core.impedance import kirsch_targets
+
+        targets = kirsch_targets(args.impedance_targets, args.impedance_forces)
     result = fit(args.model, params, experiments, topology=args.topology, dt=args.dt,
-                 max_evaluations=args.max_evals)
+                 max_evaluations=args.max_evals, impedance_targets=targets, impedance_weight=args.impedance_weight)
     model = make_model(args.model, result.params, topology=args.topology)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     scores = evaluate(name, experiments, simulate_experiments(model, experiments, dt=args.dt))
     topology = f" --topology {args.topology}" if args.topology else ""
+    joint = (f" --impedance-targets {os.path.relpath(args.impedance_targets)} --impedance-weight "
+             f"{args.impedance_weight:g} --impedance-forces {' '.join(f'{f:g}' for f in args.impedance_forces)}"
+             if targets else "")
     command = (f"wfm fit --model {args.model}{topology} --params {os.path.relpath(args.params)} "
-               f"--data {' '.join(args.data)} --max-evals {args.max_evals}")
+               f"--data {' '.join(args.data)} --max-evals {args.max_evals}{joint}")
     fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores, command)
     save_parameter_set(fitted, args.out)
     load_parameter_set(args.out)  # what we write must read back
     print(format_table(scores))
+    if result.impedance is not None:
+        i = result.impedance
+        print(f"impedance ({i['amplitude_mm']:g} mm, {i['bandwidth_hz']:g} Hz; weight {i['weight']:g}):")
+        print(f"{'force [N]':>9} {'K [N/mm]':>9} {'target K':>9} {'B [N s/mm]':>11} {'target B':>9}")
+        for row in zip(i["forces_N"], i["stiffness_N_per_mm"], i["stiffness_target_N_per_mm"],
+                       i["damping_Ns_per_mm"], i["damping_target_Ns_per_mm"]):
+            print(f"{row[0]:9.2f} {row[1]:9.3f} {row[2]:9.3f} {row[3]:11.4f} {row[4]:9.4f}")
     print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N after {result.evaluations} residual evaluations "
           f"of a budget of {args.max_evals}, and {result.jacobians} Jacobians: {result.message})")
     return 0
@@ -286,6 +302,30 @@ def cmd_impedance_table(args: argparse.Namespace) -> int:
     return 0
 
 
+# Kirsch 1994 Fig. 3's two series (data/README.md), and the frequencies [Hz] compared.
+FIG3_SERIES = (("Curve2", 15.0, (2.0, 5.0, 10.0, 15.0)), ("Curve1", 90.0, (2.0, 10.0, 30.0, 60.0, 90.0)))
+
+
+def cmd_frequency_response(args: argparse.Namespace) -> int:
+    from wfm_core.impedance import frequency_response, impedance, read_kirsch_curves
+
+    model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
+    gain = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig3_gain.csv")
+    print(f"{args.model} ({Path(args.params).stem}), {args.amplitude:g} mm at {args.force:g} N; Kirsch 1994 Fig. 3 "
+          f"soleus gain (digitised, interpolated)")
+    print(f"{'band [Hz]':>9} {'f [Hz]':>7} {'gain [N/mm]':>12} {'Kirsch':>8} {'ratio':>6}")
+    for curve, band, freqs in FIG3_SERIES:
+        f_model, g_model = frequency_response(model, args.force, args.amplitude * 1e-3, band, seed=args.seed)
+        kirsch = gain[curve][np.argsort(gain[curve][:, 0])]
+        for f in freqs:
+            g, k = float(np.interp(f, f_model, g_model)), float(np.interp(f, kirsch[:, 0], kirsch[:, 1]))
+            print(f"{band:9g} {f:7g} {g:12.3f} {k:8.3f} {g / k:6.2f}")
+        r = impedance(model, args.force, args.amplitude * 1e-3, band, seed=args.seed)
+        print(f"{band:9g} {'K':>7} {r.stiffness_N_per_mm:12.3f} {'':>8} {'':>6}  (spring-damper fit, "
+              f"B {r.damping_Ns_per_mm:.4f} N s/mm)")
+    return 0
+
+
 def cmd_protocol_from_data(args: argparse.Namespace) -> int:
     doc = protocol_document_from_data(args.data, args.name, args.sample_rate, args.rest)
     protocol_from_document(doc, f"{args.out} (as derived)")  # validated before anything is written
@@ -359,10 +399,11 @@ def cmd_control_start(args: argparse.Namespace) -> int:
     from wfm_core.parameters import save_parameter_set
     from wfm_core.validation import control_start
 
-    if not (args.ce_law or args.titin_off or args.hold_mechanism):
-        raise ValueError("nothing to change: give --ce-law, --titin-off and/or --hold-mechanism")
+    if not (args.ce_law or args.titin_off or args.hold_mechanism or args.series_titin_variant):
+        raise ValueError("nothing to change: give --ce-law, --titin-off, --hold-mechanism and/or "
+                         "--series-titin-variant")
     save_parameter_set(control_start(load_parameter_set(args.source), args.ce_law, args.titin_off,
-                                     args.hold_mechanism), args.out)
+                                     args.hold_mechanism, args.series_titin_variant), args.out)
     load_parameter_set(args.out)  # what we write must read back
     print(f"wrote {args.out}")
     return 0
@@ -504,6 +545,14 @@ def build_parser() -> argparse.ArgumentParser:
     ft.add_argument("--out", required=True, help="fitted parameter set to write")
     ft.add_argument("--max-evals", type=int, default=40,
                     help="budget of residual evaluations, Jacobians not counted (default 40)")
+    ft.add_argument("--impedance-targets", metavar="DIR",
+                    help="also fit K and B to Kirsch et al. 1994 Fig. 12 in DIR (data/kirsch_1994): a joint objective "
+                         "(wfm_core.fitting)")
+    ft.add_argument("--impedance-weight", type=_positive_float, default=1.0,
+                    help="weight of the impedance errors against the force residuals (default 1: a relative error e "
+                         "on every target costs as much as e newtons RMS on every force sample)")
+    ft.add_argument("--impedance-forces", type=_positive_float, nargs="+", default=[1.0, 3.0, 5.0, 9.0, 11.0],
+                    help="mean forces [N] of the impedance targets (default 1 3 5 9 11)")
     _step_option(ft)
     ft.set_defaults(func=cmd_fit)
 
@@ -530,18 +579,25 @@ def build_parser() -> argparse.ArgumentParser:
     impedance_commands = (
         ("impedance", cmd_impedance, "stiffness and damping under Kirsch 1994 random perturbations"),
         ("impedance-table", cmd_impedance_table, "K and B against mean force, next to Kirsch 1994 Fig. 12"),
+        ("frequency-response", cmd_frequency_response, "gain against frequency, next to Kirsch 1994 Fig. 3"),
     )
     for name, func, text in impedance_commands:
         im = sub.add_parser(name, help=text)
         _model_options(im)
         if name == "impedance":
             im.add_argument("--force", type=_positive_float, required=True, help="mean force [N]")
+        elif name == "frequency-response":
+            im.add_argument("--force", type=_positive_float, default=5.0, help="mean force [N] (default 5, as Fig. 3)")
+            im.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
         else:
             im.add_argument("--forces", type=_positive_float, nargs="+", default=[1.0, 2.0, 3.0, 5.0, 7.0, 9.0, 11.0],
                             help="mean forces [N]")
             im.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
-        im.add_argument("--amplitude", type=_positive_float, default=0.8, help="peak length change [mm] (default 0.8)")
-        im.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz] (default 35)")
+        amplitude = 1.6 if name == "frequency-response" else 0.8  # Kirsch's Fig. 3 and Fig. 12
+        im.add_argument("--amplitude", type=_positive_float, default=amplitude,
+                        help=f"peak length change [mm] (default {amplitude:g})")
+        if name != "frequency-response":  # which runs both of Fig. 3's bands, 15 and 90 Hz
+            im.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz] (default 35)")
         im.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
         im.set_defaults(func=func)
 
@@ -578,6 +634,8 @@ def build_parser() -> argparse.ArgumentParser:
     cs.add_argument("--hold-mechanism", choices=[m for m in HOLD_MECHANISMS if m != "none"],
                     help="a candidate hold mechanism (options.wfm_hold_mechanism, docs/models.md), its parameters "
                          "fitted as the source marks them")
+    cs.add_argument("--series-titin-variant", choices=[v for v in SERIES_TITIN_VARIANTS if v != "as_written"],
+                    help="the series-titin model's variant (options.series_titin_variant, docs/models.md)")
     cs.set_defaults(func=cmd_control_start)
     vt = sub.add_parser("validation-tables", help="the tables of docs/validation.md from scripts/validate.sh's results")
     vt.add_argument("--results", default=str(PACKAGE_ROOT / "docs" / "validation"),

@@ -2,7 +2,17 @@
 their bounds) to measured trials, all at once, with scipy.optimize.least_squares.
 
 Residuals are simulated minus measured force [N] at every measured sample of every
-trial (active stretches, isometric and passive trials alike). Parameters are searched
+trial (active stretches, isometric and passive trials alike). With impedance targets
+(`impedance.ImpedanceTargets`, Kirsch 1994 Fig. 12) the objective is joint: beside
+them, for each target force, the relative errors of the model's stiffness K and
+damping B under the targets' perturbation, each multiplied by w sqrt(n / (2 m)) N, with
+n the number of force samples, m the number of target forces and w the weight. So at
+weight 1, a relative impedance error e on every target costs as much as an RMS force
+error of e newtons on every sample (25 % as much as 0.25 N, about a quarter of what a
+fitted WFM leaves on these recordings). A target force the muscle cannot hold at
+optimal length (below its passive force there, or above its peak) is measured at the
+nearest force it can hold, and the relative shortfall is a third error of that target,
+scaled alike: the fit is pushed towards muscles that reach every target. Parameters are searched
 in [0, 1] per parameter (log-scaled where the bounds span more than a factor of 20), so
 one step size suits them all. The finite-difference Jacobian is evaluated in one
 vectorised simulation: every perturbed parameter set is a muscle of its own, next to
@@ -22,6 +32,7 @@ from scipy.optimize import least_squares
 
 from wfm_core.driver import REALTIME_DT, sample_count, simulate_total_force
 from wfm_core.evaluation import Experiment, measured_length_change
+from wfm_core.impedance import ImpedanceTargets, impedance, isometric_force_curve, optimal_length
 from wfm_core.models import make_model
 from wfm_core.parameters import Parameter, ParameterSet
 from wfm_core.progress import progress as progress_bar
@@ -60,6 +71,8 @@ class FitResult:
     evaluations: int  # residual evaluations (the budget `max_evaluations` counts these)
     message: str
     jacobians: int = 0  # finite-difference Jacobians (one batched simulation each, not budgeted)
+    # With impedance targets: per target force, the fitted model's K [N/mm] and B [N s/mm].
+    impedance: dict | None = None
 
 
 class BatchedSimulator:
@@ -131,12 +144,59 @@ class BatchedSimulator:
         return [samples[a:b] for a, b in zip(edges[:-1], edges[1:])]
 
 
+class ImpedanceObjective:
+    """The impedance part of a joint objective: for each parameter vector, the relative
+    errors of K and B against the targets, scaled (module docstring)."""
+
+    def __init__(self, sim: BatchedSimulator, targets: ImpedanceTargets, weight: float):
+        if not weight > 0.0:
+            raise ValueError(f"impedance weight: must be positive, got {weight:g}")
+        self.sim, self.targets, self.weight = sim, targets, weight
+        self.scale = weight * np.sqrt(sim.measured.size / (2 * len(targets.forces_N)))  # [N]
+
+    def measure(self, values: dict[str, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """K [N/mm], B [N s/mm] and the relative force shortfall at each target force, for
+        one parameter vector (SI)."""
+        sim, t = self.sim, self.targets
+        model = make_model(sim.kind, sim.params, topology=sim.topology, overrides=values)
+        length = optimal_length(model)
+        _, forces = isometric_force_curve(model, length)
+        held = np.clip(t.forces_N, forces[0], forces[-1])
+        found = [impedance(model, float(force), t.amplitude_m, t.bandwidth_hz, length_m=length) for force in held]
+        return (np.array([r.stiffness_N_per_mm for r in found]), np.array([r.damping_Ns_per_mm for r in found]),
+                np.abs(held - t.forces_N) / np.array(t.forces_N))
+
+    def residuals(self, x: np.ndarray) -> np.ndarray:
+        """Shape (K, 3 m) for the rows of x: K errors, B errors, force shortfalls."""
+        x = np.atleast_2d(x)
+        out = np.empty((x.shape[0], 3 * len(self.targets.forces_N)))
+        for row in range(x.shape[0]):
+            values = {n: float(v[0]) for n, v in self.sim.values(x[row:row + 1]).items()}
+            k, b, shortfall = self.measure(values)
+            out[row] = self.scale * np.concatenate([k / np.array(self.targets.stiffness_N_per_mm) - 1.0,
+                                                    b / np.array(self.targets.damping_Ns_per_mm) - 1.0, shortfall])
+        return out
+
+    def report(self, values: dict[str, float]) -> dict:
+        k, b, shortfall = self.measure(values)
+        t = self.targets
+        return {"weight": self.weight, "source": t.source, "amplitude_mm": t.amplitude_m * 1e3,
+                "bandwidth_hz": t.bandwidth_hz, "forces_N": list(t.forces_N),
+                "stiffness_N_per_mm": [round(float(v), 6) for v in k],
+                "stiffness_target_N_per_mm": [round(v, 6) for v in t.stiffness_N_per_mm],
+                "damping_Ns_per_mm": [round(float(v), 6) for v in b],
+                "damping_target_Ns_per_mm": [round(v, 6) for v in t.damping_Ns_per_mm],
+                "force_shortfall": [round(float(v), 6) for v in shortfall]}
+
+
 def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topology: str | None = None,
-        dt: float = REALTIME_DT, max_evaluations: int = 40, progress: TextIO | None = sys.stderr) -> FitResult:
+        dt: float = REALTIME_DT, max_evaluations: int = 40, progress: TextIO | None = sys.stderr,
+        impedance_targets: ImpedanceTargets | None = None, impedance_weight: float = 1.0) -> FitResult:
     """Least-squares fit of `params`' free parameters for model `kind` to `experiments`,
     within `max_evaluations` residual evaluations (scipy's max_nfev; the Jacobians, each
-    one batched simulation, are counted apart). `progress`: a stream for a bar with an
-    ETA over the budget, or None."""
+    one batched simulation, are counted apart), jointly with `impedance_targets` at
+    `impedance_weight` when given (module docstring). `progress`: a stream for a bar
+    with an ETA over the budget, or None."""
     if max_evaluations < 1:
         raise ValueError(f"max_evaluations: need at least 1, got {max_evaluations}")
     model = make_model(kind, params, topology=topology)
@@ -144,6 +204,12 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     if not names:
         raise ValueError(f"{params.source_path}: no parameter of model {kind!r} is marked fit: true")
     sim = BatchedSimulator(kind, params, names, experiments, topology, dt)
+    joint = None if impedance_targets is None else ImpedanceObjective(sim, impedance_targets, impedance_weight)
+
+    def residuals(xs: np.ndarray) -> np.ndarray:
+        r = sim.residuals(xs)
+        return r if joint is None else np.hstack([r, joint.residuals(xs)])
+
     x0 = np.array([c.to_unit(params.si(n)) for n, c in zip(names, sim.coords)])
     cache: dict[bytes, np.ndarray] = {}
     counts = {"residuals": 0, "jacobians": 0}
@@ -152,17 +218,18 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     def fun(x):
         key = x.tobytes()
         if key not in cache:
-            cache[key] = sim.residuals(x[None, :])[0]
+            cache[key] = residuals(x[None, :])[0]
             counts["residuals"] += 1
             bar.update(1)
-            bar.set_postfix_str(f"rms {float(np.sqrt(np.mean(cache[key] ** 2))):.4f} N, "
+            force_part = cache[key][:sim.measured.size]
+            bar.set_postfix_str(f"rms {float(np.sqrt(np.mean(force_part ** 2))):.4f} N, "
                                 f"{counts['jacobians']} Jacobians")
         return cache[key]
 
     def jac(x):
         steps = np.where(x + JACOBIAN_STEP <= 1.0, JACOBIAN_STEP, -JACOBIAN_STEP)
         xs = np.vstack([x] + [x + np.eye(x.size)[i] * steps[i] for i in range(x.size)])
-        r = sim.residuals(xs)
+        r = residuals(xs)
         counts["jacobians"] += 1
         cache[x.tobytes()] = r[0]
         return ((r[1:] - r[0]) / steps[:, None]).T
@@ -175,8 +242,9 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     values = {n: float(v[0]) for n, v in sim.values(result.x[None, :]).items()}
     fitted = params.with_values(**values)
     r = fun(result.x)
-    return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(r**2))), counts["residuals"],
-                     str(result.message), counts["jacobians"])
+    force_part = r[:sim.measured.size]
+    return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(force_part**2))), counts["residuals"],
+                     str(result.message), counts["jacobians"], None if joint is None else joint.report(values))
 
 
 # The one parameter a session calibration refits: the preparation's force capacity.
@@ -221,5 +289,7 @@ def record_fit(result: FitResult, kind: str, topology: str | None, data: list[st
         "optimizer": result.message,
         "mean_r2": {k: (None if v is None else round(v, 6)) for k, v in scores["mean"].items()},
     }
+    if result.impedance is not None:
+        extra["fitted"]["impedance"] = result.impedance
     return replace(fitted, name=f"{fitted.name}_fitted_{kind}", parameters=MappingProxyType(params),
                    options=MappingProxyType(options), extra=MappingProxyType(extra))

@@ -12,11 +12,12 @@ first second of the response (the model settling onto the perturbation) is disca
 from __future__ import annotations
 
 import csv
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.signal import butter, lfilter
+from scipy.signal import butter, csd, lfilter, welch
 
 from wfm_core.driver import simulate
 from wfm_core.models.base import MuscleModel
@@ -89,10 +90,23 @@ def activation_for_force(model: MuscleModel, length: float, force: float) -> flo
     return float(np.interp(force, f, a))
 
 
-def impedance(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0
-              ) -> Impedance:
-    """K, B and VAF of `model` about a mean force `force` [N] at optimal length."""
-    length0 = optimal_length(model)
+@dataclass(frozen=True)
+class Response:
+    """A perturbed run after its first SETTLE_S: time [s], length change [m], force [N]."""
+
+    time: np.ndarray
+    displacement: np.ndarray
+    velocity: np.ndarray
+    force: np.ndarray
+    activation: float
+    length_m: float
+
+
+def perturbed_response(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0,
+                       length_m: float | None = None) -> Response:
+    """`model` held at optimal length (or `length_m` [m]) with the activation that makes
+    a mean force of `force` [N] under the perturbation, and its response."""
+    length0 = optimal_length(model) if length_m is None else length_m
     act = activation_for_force(model, length0, force)
     t_noise, x_noise = perturbation(amplitude_m, bandwidth_hz, seed)
     t = np.arange(int(round(t_noise[-1] / DT)) + 1) * DT
@@ -108,8 +122,40 @@ def impedance(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz
             break
         slope = np.interp(act, grid_a, np.gradient(grid_f, grid_a))  # N per unit activation
         act = float(np.clip(act + error / max(slope, 1e-9), 0.0, 1.0))
-    k, b, vaf = identify_spring_damper(x[keep], np.gradient(x, t)[keep], f[keep])
-    return Impedance(k * 1e-3, b * 1e-3, vaf, float(f[keep].mean()), act, length0)
+    return Response(t[keep], x[keep], np.gradient(x, t)[keep], f[keep], act, length0)
+
+
+def impedance(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0,
+              length_m: float | None = None) -> Impedance:
+    """K, B and VAF of `model` about a mean force `force` [N] at optimal length (or at
+    `length_m` [m], the optimal length found already)."""
+    r = perturbed_response(model, force, amplitude_m, bandwidth_hz, seed, length_m)
+    k, b, vaf = identify_spring_damper(r.displacement, r.velocity, r.force)
+    return Impedance(k * 1e-3, b * 1e-3, vaf, float(r.force.mean()), r.activation, r.length_m)
+
+
+SEGMENT_S = 1.0  # Welch segments of the frequency response: 1 Hz resolution
+
+
+def frequency_response(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float,
+                       seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies [Hz] and gain [N/mm] of force over length, |P_xf / P_xx| (Welch
+    estimates over SEGMENT_S segments), as Kirsch et al. 1994 Fig. 3 shows it."""
+    r = perturbed_response(model, force, amplitude_m, bandwidth_hz, seed)
+    freqs, gain = gain_spectrum(r.displacement, r.force, DT)
+    band = freqs <= bandwidth_hz * 1.2
+    return freqs[band], gain[band]
+
+
+def gain_spectrum(displacement: np.ndarray, force: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies [Hz] above 0 and |P_xf / P_xx| [N/mm] of force [N] over displacement
+    [m] sampled every dt [s] (Welch estimates over SEGMENT_S segments)."""
+    fs = 1.0 / dt
+    n = int(round(SEGMENT_S * fs))
+    freqs, p_xf = csd(displacement, force, fs=fs, nperseg=n)
+    _, p_xx = welch(displacement, fs=fs, nperseg=n)
+    keep = freqs > 0.0
+    return freqs[keep], np.abs(p_xf[keep] / p_xx[keep]) * 1e-3
 
 
 def read_kirsch_curves(path: str | Path) -> dict[str, np.ndarray]:
@@ -131,6 +177,46 @@ def read_kirsch_curves(path: str | Path) -> dict[str, np.ndarray]:
 
 
 KIRSCH_WINDOW_N = 0.75  # digitised points within this of a force are averaged [N]
+KIRSCH_STIFFNESS = "fig_KirschBoskovRymer1994_Fig12_K.csv"
+KIRSCH_DAMPING = "fig_KirschBoskovRymer1994_Fig12_D.csv"
+# Kirsch et al. 1994 Fig. 12's perturbation (data/README.md).
+KIRSCH_AMPLITUDE_M = 0.8e-3
+KIRSCH_BANDWIDTH_HZ = 35.0
+
+
+@dataclass(frozen=True)
+class ImpedanceTargets:
+    """Stiffness [N/mm] and damping [N s/mm] a model should show under a perturbation
+    (amplitude [m], bandwidth [Hz]) at each mean force [N]: what `wfm fit` weighs beside
+    the ramps (wfm_core.fitting)."""
+
+    forces_N: tuple[float, ...]
+    stiffness_N_per_mm: tuple[float, ...]
+    damping_Ns_per_mm: tuple[float, ...]
+    amplitude_m: float = KIRSCH_AMPLITUDE_M
+    bandwidth_hz: float = KIRSCH_BANDWIDTH_HZ
+    source: str = ""
+
+
+def kirsch_targets(directory: str | Path, forces_N: Sequence[float]) -> ImpedanceTargets:
+    """Kirsch et al. 1994 Fig. 12 (soleus) at `forces_N`: the mean of the digitised K and
+    B points within KIRSCH_WINDOW_N of each force; a force with no point near it is an
+    error naming it."""
+    directory = Path(directory)
+    k_data = read_kirsch_curves(directory / KIRSCH_STIFFNESS)["Curve1"]
+    b_data = read_kirsch_curves(directory / KIRSCH_DAMPING)["Curve1"]
+    if not forces_N:
+        raise ValueError("impedance targets: give at least one force")
+    stiffness, damping = [], []
+    for force in forces_N:
+        k, b = mean_near_force(k_data, force), mean_near_force(b_data, force)
+        if k is None or b is None:
+            raise ValueError(f"impedance targets: Kirsch 1994 Fig. 12 has no point within {KIRSCH_WINDOW_N:g} N "
+                             f"of {force:g} N")
+        stiffness.append(k)
+        damping.append(b)
+    return ImpedanceTargets(tuple(float(f) for f in forces_N), tuple(stiffness), tuple(damping),
+                            source=f"Kirsch et al. 1994 Fig. 12 ({directory})")
 
 
 def mean_near_force(points: np.ndarray, force_N: float, window_N: float = KIRSCH_WINDOW_N) -> float | None:

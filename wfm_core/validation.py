@@ -2,15 +2,17 @@
 shows what it printed):
 
 control_start      a variant of a starting parameter set for the study's controls and
-                   candidates: the WFM's CE law changed, a hold mechanism chosen, or
-                   titin switched off (every titin spring constant held at its lower
-                   bound and not fitted, titin's release time not fitted: at its bounds
-                   the spring carries at most about 0.01 N over a 9 mm stretch), to show
-                   what titin, or the mechanism, adds to the scores.
+                   candidates: the WFM's CE law changed, a hold mechanism or a
+                   series-titin variant chosen, or titin switched off (every titin
+                   spring constant held at its lower bound and not fitted, titin's
+                   release time not fitted: at its bounds the spring carries at most
+                   about 0.01 N over a 9 mm stretch), to show what titin, or the
+                   mechanism, adds to the scores.
 print_tables       the tables of docs/validation.md from what scripts/validate.sh wrote
                    (in-sample_*.json and loso/*_on-*.json, each the JSON of `wfm evaluate
-                   --json`), and the reproducibility of the recordings themselves, which
-                   bounds what any model can score in the hold window.
+                   --json`; the joint impedance fits' from their fitted sets), and the
+                   reproducibility of the recordings themselves, which bounds what any
+                   model can score in the hold window.
 
 hold_predictions   what each fitted model predicts for force enhancement over a hold
                    longer than the recordings' 5 s: trial 7A/50 (0 -> 9 mm at 3 mm/s)
@@ -55,7 +57,7 @@ TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
 
 def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool = False,
-                  hold_mechanism: str | None = None) -> ParameterSet:
+                  hold_mechanism: str | None = None, series_titin_variant: str | None = None) -> ParameterSet:
     """`pset` with only the asked-for change (ValueError when none is asked for)."""
     changes = []
     if ce_law:
@@ -64,6 +66,9 @@ def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool
     if hold_mechanism:
         pset = pset.with_options(wfm_hold_mechanism=hold_mechanism)
         changes.append(f"options.wfm_hold_mechanism = {hold_mechanism}")
+    if series_titin_variant:
+        pset = pset.with_options(series_titin_variant=series_titin_variant)
+        changes.append(f"options.series_titin_variant = {series_titin_variant}")
     if titin_off:
         params = dict(pset.parameters)
         for name in TITIN_SPRING:
@@ -112,7 +117,8 @@ def hold_predictions(model: MuscleModel, protocol: Protocol, hold_s: float, time
 
 # ---- the tables ------------------------------------------------------------------------
 MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-linear_parallel_no-titin",
-          "wfm-exp_literal", "series-titin", "hill", *(f"wfm-exp_parallel_{m}" for m in HOLD_CANDIDATES)]
+          "wfm-exp_literal", "series-titin", "series-titin_pevk_binding", "hill",
+          *(f"wfm-exp_parallel_{m}" for m in HOLD_CANDIDATES)]
 
 
 def _load(path: Path) -> dict | None:
@@ -224,6 +230,44 @@ def candidates_table(results: Path, fitted_dir: Path, emit: Callable[..., None])
     emit()
 
 
+# The series-titin sets fitted jointly to the ramps and Kirsch 1994 Fig. 12 (scripts/
+# validate.sh), each beside its ramp-only fit; the target is K and B within 25 %.
+JOINT_FITS = {"series-titin_impedance": "series-titin",
+              "series-titin_pevk_binding_impedance": "series-titin_pevk_binding",
+              "series-titin_pevk_binding_impedance_w4": "series-titin_pevk_binding"}
+IMPEDANCE_TOLERANCE = 0.25
+
+
+def joint_fit_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) -> None:
+    """Per joint fit and target force: K and B against Kirsch's, and the in-sample ramp
+    scores beside the ramp-only fit's."""
+    present = [(name, alone) for name, alone in JOINT_FITS.items() if (fitted_dir / f"{name}.yaml").exists()]
+    if not present:
+        return
+    emit("| parameter set | force [N] | K [N/mm] | Kirsch K [N/mm] | K / Kirsch | B [N s/mm] | Kirsch B [N s/mm] | "
+         "B / Kirsch |")
+    emit("|---|---|---|---|---|---|---|---|")
+    for name, _ in present:
+        i = load_parameter_set(fitted_dir / f"{name}.yaml").extra["fitted"]["impedance"]
+        for f, k, kt, b, bt in zip(i["forces_N"], i["stiffness_N_per_mm"], i["stiffness_target_N_per_mm"],
+                                   i["damping_Ns_per_mm"], i["damping_target_Ns_per_mm"]):
+            emit(f"| {name} | {f:g} | {k:.3f} | {kt:.3f} | {k / kt:.2f} | {b:.4f} | {bt:.4f} | {b / bt:.2f} |")
+    emit()
+    emit("| parameter set | K within 25 % | B within 25 % | in-sample stimulated R^2 | hold R^2 | "
+         "ramp-only fit: stimulated R^2 | hold R^2 |")
+    emit("|---|---|---|---|---|---|---|")
+    for name, alone in present:
+        i = load_parameter_set(fitted_dir / f"{name}.yaml").extra["fitted"]["impedance"]
+        within = [sum(abs(m / t - 1.0) <= IMPEDANCE_TOLERANCE for m, t in zip(i[key], i[target]))
+                  for key, target in (("stiffness_N_per_mm", "stiffness_target_N_per_mm"),
+                                      ("damping_Ns_per_mm", "damping_target_Ns_per_mm"))]
+        joint, ramps = _load(results / f"in-sample_{name}.json"), _load(results / f"in-sample_{alone}.json")
+        cells = [_f(r["mean"][key]) if r else "-" for r in (joint, ramps) for key in ("r2_stimulated", "r2_hold")]
+        n = len(i["forces_N"])
+        emit(f"| {name} | {within[0]} of {n} | {within[1]} of {n} | " + " | ".join(cells) + " |")
+    emit()
+
+
 def session_table(results: Path, emit: Callable[..., None]) -> None:
     """Per held-out direction: the held-out score as fitted, with the strength calibrated
     to the scored session, and the same fit on its own session (what one parameter set
@@ -283,6 +327,7 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
     session_table(Path(results_dir), emit)
     hold_table(Path(results_dir), emit)
     candidates_table(Path(results_dir), Path(fitted_dir), emit)
+    joint_fit_table(Path(results_dir), Path(fitted_dir), emit)
     reproducibility(Path(data_dir), emit)
 
 

@@ -132,6 +132,13 @@ parameters:
     {value: 0.5, unit: "1", bounds: [0.0, 5.0], fit: false, source: "assumed: f^D centre"}
   titin_damping_step_width:
     {value: 1.0, unit: "1", bounds: [0.05, 5.0], fit: false, source: "assumed: f^D width"}
+  # The series-titin model's pevk_binding variant (options.series_titin_variant).
+  pevk_stiffness:
+    {value: 0.5, unit: "1", bounds: [0.01, 20.0], fit: true,
+     source: "starting point, assumed: half the peak isometric force per optimal length of sliding; fitted (pevk_binding)"}
+  pevk_release_time_constant:
+    {value: 5.0, unit: s, bounds: [0.01, 100.0], fit: true,
+     source: "starting point: as titin_release_time_constant (passive force enhancement lasts seconds); fitted (pevk_binding)"}
   myosin_mass:
     {value: 1.0e-4, unit: kg, bounds: [1.0e-7, 0.1], fit: false, source: "assumed small mass (series-titin paper: 'small masses')"}
   titin_actin_mass:

@@ -387,6 +387,24 @@ parameters:
     - 5.0
     fit: false
     source: 'assumed: f^D width'
+  pevk_stiffness:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: 'starting point, assumed: half the peak isometric force per optimal length
+      of sliding; fitted (pevk_binding)'
+  pevk_release_time_constant:
+    value: 5.0
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: 'starting point: as titin_release_time_constant (passive force enhancement
+      lasts seconds); fitted (pevk_binding)'
   myosin_mass:
     value: 0.0001
     unit: kg

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from wfm_core.impedance import identify_spring_damper, impedance, perturbation, read_kirsch_curves
+from wfm_core.impedance import gain_spectrum, identify_spring_damper, impedance, perturbation, read_kirsch_curves
 from wfm_core.models import make_model
 from wfm_core.resources import KIRSCH_DIR
 
@@ -58,3 +58,27 @@ def test_impedance_command(capsys):
     out = capsys.readouterr().out
     assert "K = " in out and "B = " in out and "VAF = " in out
     assert main(["impedance", "--model", "hill", "--params", str(CAT), "--force", "500"]) == 2
+
+
+def test_the_gain_spectrum_of_a_spring_damper_is_its_impedance_modulus():
+    """|F / X| of F = K x + B v is sqrt(K^2 + (2 pi f B)^2), in the perturbation's band."""
+    t, x = perturbation(1.6e-3, 90.0, seed=1)
+    dt = 5e-4
+    t_fine = np.arange(0, t[-1], dt)
+    x_fine = np.interp(t_fine, t, x)
+    k, b = 2470.0, 20.0  # N/m, N s/m
+    force = 5.0 + k * x_fine + b * np.gradient(x_fine, t_fine)
+    freqs, gain = gain_spectrum(x_fine, force, dt)
+    band = (freqs >= 2.0) & (freqs <= 60.0)
+    expected = np.hypot(k, 2 * np.pi * freqs[band] * b) * 1e-3
+    np.testing.assert_allclose(gain[band], expected, rtol=0.03)
+
+
+def test_frequency_response_command(capsys):
+    from tests.helpers import CAT
+    from wfm_core.cli import main
+
+    assert main(["frequency-response", "--model", "hill", "--params", str(CAT)]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()[2:]]
+    assert [r[0] for r in rows].count("15") == 5 and [r[0] for r in rows].count("90") == 6
+    assert all(float(r[2]) > 0 for r in rows)

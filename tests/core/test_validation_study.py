@@ -54,6 +54,15 @@ def test_hold_mechanism_candidate_sets_the_option_and_frees_its_parameters(tmp_p
     assert added and all(name.startswith(mechanism) for name in added)
 
 
+def test_series_titin_variant_candidate_sets_the_option_and_frees_the_pevk_parameters(tmp_path):
+    base, variant = load_parameter_set(CAT), _variant(tmp_path, "--series-titin-variant", "pevk_binding")
+    assert variant.options == {**base.options, "series_titin_variant": "pevk_binding"}
+    free = set(variant.free_parameters(make_model("series-titin", variant).required_parameters))
+    assert {"pevk_stiffness", "pevk_release_time_constant"} <= free
+    assert not {"pevk_stiffness", "pevk_release_time_constant"} & set(
+        base.free_parameters(make_model("series-titin", base).required_parameters))
+
+
 def test_targets_are_counted_at_their_limits():
     from wfm_core.validation import TARGETS, targets_met
 

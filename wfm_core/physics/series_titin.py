@@ -23,6 +23,25 @@ f^Z = f_o k_Z max(0, l_z - x_M / l_o)^2. Titin is a filament, so (1) is floored 
 In eq. 4 the paper's f^N2 (titin of the neighbouring half-sarcomere) is absorbed by the
 symmetry assumption of its Fig. 2C; this model scales one half-sarcomere to the fiber.
 
+Variant (options.series_titin_variant): `as_written`, the equations above; its unique
+equilibrium at each length and activation leaves no force enhancement once a stretch's
+transient has passed. `pevk_binding`, the same authors' later mechanism (Millard,
+Franklin & Herzog 2023, the VEXAT model): when activated, titin's PEVK segment binds
+actin, so titin's distal part, from the bond to the myosin, is stretched by the
+filaments' sliding from where it bound, in parallel with the cross-bridges:
+
+    f^P = b f_o k_P max(x_M - x_N - r, 0) / l_opt
+
+with b the bound fraction (binding.binding_target of activation, bound within
+binding.TITIN_BINDING_TIME_CONSTANT, released with pevk_release_time_constant) and r
+the sliding coordinate x_M - x_N at which the bound titin is unstretched (the newly
+bound share binds unstretched, as in the WFM). Bound titin does not push: where the
+filaments slide back past r (the CE shortening as force develops) it is slack and r
+follows them, the PEVK binding anew where it finds actin; so titin is stretched by
+sliding beyond the shortest the filaments reached while bound. f^P joins f^CE in eqs.
+(3) and (4). It depends on the sliding alone and rises with it, so the step keeps its
+M-matrix.
+
 Implicit step: backward Euler on (x, v) for both masses, cos(alpha) and the falling
 part of f^L's slope lagged (`rising_part_implicit`), so f^CE increases with sliding.
 Eq. 4 is strictly increasing in v_N and decreasing in v_M, so v_N*(v_M) is unique; eq.
@@ -41,6 +60,13 @@ from collections.abc import Mapping
 import numpy as np
 
 from wfm_core.physics import muscle, musculotendon
+from wfm_core.physics.binding import (
+    TITIN_BINDING_TIME_CONSTANT,
+    UNBOUND_FOLLOW_TIME_CONSTANT,
+    UNBOUND_FRACTION,
+    binding_target,
+    newly_bound_share,
+)
 from wfm_core.physics.curves import (
     clip,
     exponential_force_length,
@@ -68,19 +94,32 @@ TITIN = (
     _S("titin_actin_mass", "mass", "mass m^N1 between titin and the neighbouring actin"),
     _S("zline_contact_stiffness", "dimensionless", "Z-line contact stiffness, norm. force per norm. length squared"),
 )
-PARAMETER_GROUPS = (muscle.MUSCLE, muscle.FORCE_VELOCITY, musculotendon.TENDON, TITIN)
+PEVK_BINDING = (
+    _S("pevk_stiffness", "dimensionless", "stiffness k_P of titin's distal part once its PEVK segment binds actin, "
+       "norm. force per optimal length of sliding (series-titin pevk_binding)"),
+    _S("pevk_release_time_constant", "time", "time constant of the PEVK-actin bond's release after deactivation "
+       "(series-titin pevk_binding)"),
+)
+# What the paper's equations read; pevk_binding adds its group.
+AS_WRITTEN_GROUPS = (muscle.MUSCLE, muscle.FORCE_VELOCITY, musculotendon.TENDON, TITIN)
+PARAMETER_GROUPS = (*AS_WRITTEN_GROUPS, PEVK_BINDING)
 DERIVED = (*muscle.DERIVED, *musculotendon.DERIVED,
+           Derived("titin_binding_time_constant", "time constant of the PEVK-actin binding [s] "
+                   "(binding.TITIN_BINDING_TIME_CONSTANT)"),
            Derived("velocity_scale", "v_max l_opt [m/s], the velocity that normalises f^V"),
            Derived("titin_denominator", "expm1(titin_shape) [1], f^K's normalisation"),
            Derived("zline_length", "normalised fiber length l_z at which myosin meets the Z-line [1] "
                    "(active_fl_zero_short)"))
 LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
-DECAYS = muscle.ACTIVATION_TIME_CONSTANTS
+DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "pevk_release_time_constant")
 
-STATES = ("activation", "fiber_length", "fiber_velocity", "titin_length", "titin_velocity")
+STATES = ("activation", "fiber_length", "fiber_velocity", "titin_length", "titin_velocity", "pevk_bound",
+          "pevk_rest")
 ALGEBRAIC = ()
 OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
            "ce_force_active", "ce_force_damping", "passive_force", "series_force")
+# The variant (a tuple of one flag):
+AS_WRITTEN, PEVK_BOUND = 0, 1
 NEWTON_2D_ITERATIONS = 12
 # The velocity solves' tolerance, relative to v_max l_opt.
 VELOCITY_XTOL = 1e-12
@@ -88,6 +127,7 @@ VELOCITY_XTOL = 1e-12
 
 def derived(p: Mapping[str, float | np.ndarray], variant: tuple = ()) -> dict[str, float | np.ndarray]:
     return {**muscle.derived(p), **musculotendon.derived(p),
+            "titin_binding_time_constant": TITIN_BINDING_TIME_CONSTANT,
             "velocity_scale": p["max_contraction_velocity"] * p["optimal_fiber_length"],
             "titin_denominator": np.expm1(p["titin_shape"]), "zline_length": p["active_fl_zero_short"]}
 
@@ -122,20 +162,37 @@ def fiber_parallel(x_m, q):
 
 
 @jit
-def _cross_bridges(v_m, v_n, q, fl_old, dfl_old, a_f, dt):
-    """f^CE [N] (eq. 2) in the step and its derivative with the sliding velocity v_m - v_n."""
+def pevk_force(k_p, gap):
+    """f^P [N] of bound titin's distal part at `gap` = x_M - x_N - r [m], stiffness k_p
+    = b f_o k_P / l_opt [N/m] (a filament: no push), and d/d(gap)."""
+    if gap > 0.0:
+        return k_p * gap, k_p
+    return 0.0, 0.0
+
+
+@jit
+def _sliding_forces(v_m, v_n, q, fl_old, dfl_old, xb, dt):
+    """What acts between actin and myosin in the step: f^CE [N] (eq. 2), plus f^P with
+    pevk_binding, and its derivative with the sliding velocity v_m - v_n. xb is (a f_o,
+    k_p, x_M - x_N - r at the step's start)."""
+    a_f, k_p, gap_old = xb
     l_opt, vs = q["optimal_fiber_length"], q["velocity_scale"]
     sliding = v_m - v_n
     fl, dfl = rising_part_implicit(fl_old, dfl_old, dt * sliding / l_opt)
     fv, dfv = force_velocity(sliding / vs, q["fv_curvature"], q["fv_eccentric_slope"])
-    return a_f * fl * fv, a_f * (dfl * dt / l_opt * fv + fl * dfv / vs)
+    f, df = a_f * fl * fv, a_f * (dfl * dt / l_opt * fv + fl * dfv / vs)
+    if k_p > 0.0:
+        f_p, df_p = pevk_force(k_p, gap_old + dt * sliding)
+        return f + f_p, df + df_p * dt
+    return f, df
 
 
 # ---- the implicit step ---------------------------------------------------------------
 @jit
-def _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old):
-    """Eq. 4's residual, its derivative with v_n, f^CE and d(f^CE)/d(sliding)."""
-    f_ce, c_ce = _cross_bridges(v_m, v_n, q, fl_old, dfl_old, a_f, dt)
+def _titin_balance(v_n, v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old):
+    """Eq. 4's residual, its derivative with v_n, and the sliding forces (f^CE, with
+    f^P) and their derivative with the sliding."""
+    f_ce, c_ce = _sliding_forces(v_m, v_n, q, fl_old, dfl_old, xb, dt)
     _, _, force, d_dx, d_dv = titin(xn_old + dt * v_n, v_n, q)
     m_n_dt = q["titin_actin_mass"] / dt
     return m_n_dt * (v_n - vn_old) - f_ce + force, m_n_dt + c_ce + dt * d_dx + d_dv, f_ce, c_ce
@@ -143,8 +200,8 @@ def _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old):
 
 @jit
 def _titin_residual(v_n, args):
-    v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old = args
-    g, dg, _, _ = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+    v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old = args
+    g, dg, _, _ = _titin_balance(v_n, v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old)
     return g, dg
 
 
@@ -161,18 +218,18 @@ def _solve_titin(args, guess, step, xtol):
 
 
 @jit
-def _titin_velocity(v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old):
+def _titin_velocity(v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old):
     """v_N solving eq. 4 at myosin velocity v_m."""
     vs = q["velocity_scale"]
-    return _solve_titin((v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old), vn_old, vs, VELOCITY_XTOL * vs)
+    return _solve_titin((v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old), vn_old, vs, VELOCITY_XTOL * vs)
 
 
 @jit
 def _myosin_residual(v_m, args):
     """Eq. 3 along v_N*(v_m), with its total derivative."""
-    q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length = args
-    v_n = _titin_velocity(v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
-    _, g2_dvn, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+    q, fl_old, dfl_old, xb, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length = args
+    v_n = _titin_velocity(v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old)
+    _, g2_dvn, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old)
     x_m = xm_old + dt * v_m
     force, d_tendon = tendon_force(length, x_m, q)
     ecm, zline, d_par = fiber_parallel(x_m, q)
@@ -194,13 +251,13 @@ def _solve_myosin(args, guess, step, xtol):
 
 
 @jit
-def _newton_2d(q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length):
+def _newton_2d(q, fl_old, dfl_old, xb, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length):
     """(v_M, v_N, converged) by Newton's method on eqs. (3) and (4) from the old velocities."""
     xtol = VELOCITY_XTOL * q["velocity_scale"]
     v_m, v_n = vm_old, vn_old
     m_m_dt = q["myosin_mass"] / dt
     for _ in range(NEWTON_2D_ITERATIONS):
-        g2, b, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
+        g2, b, f_ce, c_ce = _titin_balance(v_n, v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old)
         x_m = xm_old + dt * v_m
         force, d_tendon = tendon_force(length, x_m, q)
         ecm, zline, d_par = fiber_parallel(x_m, q)
@@ -222,20 +279,32 @@ def _newton_2d(q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_
 def step_one(s, activation, length, dt, q, decay, variant):
     """One muscle's state after dt [s] (STATES); decay holds exp(-dt / tau) of DECAYS."""
     length = clip_length(length, q)
-    a_old, xm_old, vm_old, xn_old, vn_old = s[0], s[1], s[2], s[3], s[4]
+    a_old, xm_old, vm_old, xn_old, vn_old, bound_old, rest_old = s
     a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
                          decay["deactivation_time_constant"])
     l_eq = xm_old - (xn_old - q["titin_slack_length"])
     fl_old, dfl_old = active_force_length(l_eq / q["optimal_fiber_length"], q)
     a_f = a * q["max_isometric_force"]
+    bound, rest = bound_old, rest_old
+    k_p = 0.0
+    if variant[0] == PEVK_BOUND:
+        bound = first_order_step(bound_old, binding_target(a), decay["titin_binding_time_constant"],
+                                 decay["pevk_release_time_constant"])
+        # The newly bound share binds unstretched, at the sliding coordinate it finds.
+        rest = rest_old + (xm_old - xn_old - rest_old) * newly_bound_share(bound_old, bound)
+        k_p = bound * q["max_isometric_force"] * q["pevk_stiffness"] / q["optimal_fiber_length"]
+    xb = (a_f, k_p, xm_old - xn_old - rest)
     cos_a = cos_pennation(xm_old, q)
-    v_m, v_n, converged = _newton_2d(q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length)
+    v_m, v_n, converged = _newton_2d(q, fl_old, dfl_old, xb, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length)
     if not converged:
         vs = q["velocity_scale"]
-        args = (q, fl_old, dfl_old, a_f, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length)
+        args = (q, fl_old, dfl_old, xb, dt, xn_old, vn_old, xm_old, vm_old, cos_a, length)
         v_m = _solve_myosin(args, vm_old, vs, VELOCITY_XTOL * vs)
-        v_n = _titin_velocity(v_m, q, fl_old, dfl_old, a_f, dt, xn_old, vn_old)
-    return a, xm_old + dt * v_m, v_m, xn_old + dt * v_n, v_n
+        v_n = _titin_velocity(v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old)
+    x_m, x_n = xm_old + dt * v_m, xn_old + dt * v_n
+    if x_m - x_n < rest:
+        rest = x_m - x_n  # slack bound titin takes up its slack: the PEVK binds anew where it is
+    return a, x_m, v_m, x_n, v_n, bound, rest
 
 
 # ---- forces ----------------------------------------------------------------------------
@@ -247,6 +316,7 @@ def outputs_one(s, length, q, variant):
     l_eq = x_m - (x_n - q["titin_slack_length"])
     active = a * q["max_isometric_force"] * active_force_length(l_eq / q["optimal_fiber_length"], q)[0]
     ce = active * force_velocity((v_m - v_n) / q["velocity_scale"], q["fv_curvature"], q["fv_eccentric_slope"])[0]
+    # Titin's force is its series part's, f^N: with pevk_binding that carries f^P too.
     elastic, damping, force, _, _ = titin(x_n, v_n, q)
     ecm = fiber_parallel(x_m, q)[0]
     tendon = tendon_force(length, x_m, q)[0]
@@ -261,38 +331,53 @@ def total_force_one(s, length, q, variant):
 
 @jit
 def rest_one(a, length, q, variant):
-    """A cheap state near equilibrium: the fiber at a slack tendon, titin slack, at rest."""
-    return a, fiber_length_at_slack_tendon(clip_length(length, q), q), 0.0, q["titin_slack_length"], 0.0
+    """A cheap state near equilibrium: the fiber at a slack tendon, titin slack, at rest
+    (with pevk_binding: bound as activation asks, unstretched)."""
+    x_m = fiber_length_at_slack_tendon(clip_length(length, q), q)
+    bound = binding_target(a) if variant[0] == PEVK_BOUND else 0.0
+    return a, x_m, 0.0, q["titin_slack_length"], 0.0, bound, x_m - q["titin_slack_length"]
 
 
 # ---- the continuous model, for the reference integration (wfm_core.reference) --------
 @jit
 def consistent_one(s, activation, length, q, variant):
     """Every row is integrated: the state as it is."""
-    return s[0], s[1], s[2], s[3], s[4]
+    return s[0], s[1], s[2], s[3], s[4], s[5], s[6]
 
 
 @jit
 def rates_one(s, activation, length, q, variant):
     """Eqs. (3) and (4) with the activation dynamics."""
     length = clip_length(length, q)
-    a, x_m, v_m, x_n, v_n = s[0], s[1], s[2], s[3], s[4]
+    a, x_m, v_m, x_n, v_n, bound, rest = s
     l_eq = x_m - (x_n - q["titin_slack_length"])
     f_ce = a * q["max_isometric_force"] * active_force_length(l_eq / q["optimal_fiber_length"], q)[0] * \
         force_velocity((v_m - v_n) / q["velocity_scale"], q["fv_curvature"], q["fv_eccentric_slope"])[0]
+    d_bound = d_rest = 0.0
+    if variant[0] == PEVK_BOUND:
+        target = binding_target(a)
+        tau = TITIN_BINDING_TIME_CONSTANT if target > bound else q["pevk_release_time_constant"]
+        d_bound = (target - bound) / tau
+        gap = x_m - x_n - rest
+        rate = max(d_bound, 0.0) / bound if bound > UNBOUND_FRACTION else 1.0 / UNBOUND_FOLLOW_TIME_CONSTANT
+        d_rest = rate * gap
+        if gap < 0.0:
+            d_rest += gap / UNBOUND_FOLLOW_TIME_CONSTANT  # slack: the attachment follows (the step: at once)
+        f_ce += pevk_force(bound * q["max_isometric_force"] * q["pevk_stiffness"] / q["optimal_fiber_length"],
+                           gap)[0]
     force = titin(x_n, v_n, q)[2]
     ecm, zline, _ = fiber_parallel(x_m, q)
     tendon = tendon_force(length, x_m, q)[0]
     dv_m = (tendon * cos_pennation(x_m, q) - f_ce - ecm + zline) / q["myosin_mass"]
     dv_n = (f_ce - force) / q["titin_actin_mass"]
-    return activation_rate(a, activation, q), v_m, dv_m, v_n, dv_n
+    return activation_rate(a, activation, q), v_m, dv_m, v_n, dv_n, d_bound, d_rest
 
 
 # ---- over muscles: records repeat every m muscles (declare.next_record) -------------
 @jit
 def _column(state, i):
     """Muscle i's state as a tuple (faster to pass than a column view)."""
-    return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i]
+    return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i], state[5, i], state[6, i]
 
 
 @jit

@@ -14,7 +14,7 @@ theta gives X_ce = X_p - r_ce theta and X_ts = X_p + r_ts theta, that is
     X_ts = (1 + rho) X_p - rho X_ce.                                   (kinematics)
 
 Titin engages at activation (winding filament hypothesis: Ca2+ makes titin's N2A region
-bind the thin filament). A bound fraction b follows activation (target 1 above
+bind the thin filament; physics.binding). A bound fraction b follows activation (target 1 above
 TITIN_BINDING_ACTIVATION, 0 at rest) with TITIN_BINDING_TIME_CONSTANT as it rises and
 titin_release_time_constant as it falls; titin's force is b F_ts(x). Unbound titin
 carries no force. X_b is the mean rest coordinate of the bound titin: titin binds
@@ -72,6 +72,13 @@ from collections.abc import Mapping
 import numpy as np
 
 from wfm_core.physics import muscle
+from wfm_core.physics.binding import (
+    TITIN_BINDING_TIME_CONSTANT,
+    UNBOUND_FOLLOW_TIME_CONSTANT,
+    UNBOUND_FRACTION,
+    binding_target,
+    newly_bound_share,
+)
 from wfm_core.physics.curves import (
     clip,
     exponential_titin,
@@ -153,19 +160,6 @@ PARALLEL, LITERAL = 0, 1
 DAMPER, FORCE_VELOCITY = 0, 1
 NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM = 0, 1, 2, 3, 4
 
-# Titin's N2A region binds actin whenever activation exceeds this fraction; below it
-# the bound fraction's target falls smoothly to 0 at zero activation.
-TITIN_BINDING_ACTIVATION = 0.1
-# Below this bound fraction titin counts as unbound: its rest coordinate follows the
-# filament (its force, b F_ts, is below 1e-12 of F_ts anyway).
-UNBOUND_FRACTION = 1e-12
-# In the continuous form (`rates`), unbound titin's rest coordinate follows the
-# filament within this time [s]: the step does it at once.
-UNBOUND_FOLLOW_TIME_CONSTANT = 1e-3
-# Ca2+-triggered binding is fast against force development (s). It must be: in the
-# literal topology nothing but titin resists the CE, which would shorten freely
-# while titin is still unbound.
-TITIN_BINDING_TIME_CONSTANT = 0.01
 # Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
 # v_max l_opt for velocities): far below the step's, as a reference should be.
 REFERENCE_XTOL = 1e-13
@@ -187,23 +181,6 @@ def _slip_stretch(p: Mapping[str, float | np.ndarray], spring_law: int) -> float
 
 
 # ---- elements ------------------------------------------------------------------------
-@jit
-def binding_target(a):
-    """Bound fraction titin tends to: 0 at zero activation, 1 at and above
-    TITIN_BINDING_ACTIVATION, C1 in between."""
-    t = clip(a / TITIN_BINDING_ACTIVATION, 0.0, 1.0)
-    return t * t * (3.0 - 2.0 * t)
-
-
-@jit
-def newly_bound_share(bound_old, bound):
-    """The share of the bound titin that bound during the step (it binds unstretched):
-    1 when nothing is bound, so that the rest coordinate then follows the filament."""
-    if bound > UNBOUND_FRACTION:
-        return max(bound - bound_old, 0.0) / bound
-    return 1.0
-
-
 @jit
 def titin_force(bound, stretch, q, spring_law):
     """Force [N] of the bound fraction of titin at `stretch` [m], and d/d(stretch)."""

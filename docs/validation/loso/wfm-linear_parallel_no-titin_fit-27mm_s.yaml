@@ -396,6 +396,22 @@ parameters:
     - 5.0
     fit: false
     source: 'assumed: f^D width'
+  pevk_stiffness:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  pevk_release_time_constant:
+    value: 5.0
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   myosin_mass:
     value: 0.0001
     unit: kg

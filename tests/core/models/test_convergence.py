@@ -18,24 +18,36 @@ from wfm_core.reference import reference_trial
 PROTOCOL = load_protocol(CONFIG / "protocols" / "ramp_stretch.yaml")
 
 
-@pytest.mark.parametrize(("kind", "topology"), VARIANTS, ids=VARIANT_IDS)
-def test_fixed_step_converges_to_reference(cat_params, kind, topology):
-    model = make_model(kind, cat_params, topology=topology)
-    trial = PROTOCOL.trial("stretch")
-    t_eval = np.arange(0.0, trial.duration + 1e-9, 0.01)
-    reference = reference_trial(model, trial, t_eval, rtol=1e-7)["total_force"]
+TRIAL = PROTOCOL.trial("stretch")
+T_EVAL = np.arange(0.0, TRIAL.duration + 1e-9, 0.01)
+FROM_THE_RAMP = T_EVAL >= TRIAL.ramp_intervals()[0][0]
+
+
+def _reference(model):
+    return reference_trial(model, TRIAL, T_EVAL, rtol=1e-7)["total_force"]
+
+
+def _check_first_order(model, label, window=slice(None)):
+    """The step's largest error against the reference within `window` of T_EVAL, at 1
+    and 0.1 ms: small against f_o, and ten times smaller at the ten times smaller step
+    (backward Euler is first order)."""
+    reference = _reference(model)
     errors = {}
     for dt in (1e-3, 1e-4):
         run = run_protocol(model, PROTOCOL, dt=dt, trial_ids=["stretch"])[0]
-        sampled = run.outputs["total_force"][np.round(t_eval / dt).astype(int)]
-        errors[dt] = float(np.abs(sampled - reference).max())
+        sampled = run.outputs["total_force"][np.round(T_EVAL / dt).astype(int)]
+        errors[dt] = float(np.abs(sampled - reference)[window].max())
     f_max = model.p["max_isometric_force"]
-    print(f"\n{kind} {topology or ''}: max error {errors[1e-3]:.4f} N at 1 ms, {errors[1e-4]:.5f} N at 0.1 ms "
-          f"(f_o {f_max:g} N)")
+    print(f"\n{label}: max error {errors[1e-3]:.4f} N at 1 ms, {errors[1e-4]:.5f} N at 0.1 ms (f_o {f_max:g} N)")
     assert errors[1e-3] < 0.02 * f_max
     assert errors[1e-4] < 0.002 * f_max
-    # Backward Euler is first order: ten times smaller step, about ten times smaller error.
     assert 5.0 < errors[1e-3] / errors[1e-4] < 20.0
+    return reference
+
+
+@pytest.mark.parametrize(("kind", "topology"), VARIANTS, ids=VARIANT_IDS)
+def test_fixed_step_converges_to_reference(cat_params, kind, topology):
+    _check_first_order(make_model(kind, cat_params, topology=topology), f"{kind} {topology or ''}")
 
 
 # Each hold mechanism engaged on the ramp_stretch protocol (its 2 mm stretch loads
@@ -55,20 +67,15 @@ def test_fixed_step_with_a_hold_mechanism_converges_to_reference(cat_params, mec
     longer = {"reference_length": cat_params.si("reference_length") + DESCENDING_LIMB_OFFSET}
     model = make_model("wfm-exp", cat_params.with_options(wfm_hold_mechanism=mechanism),
                        overrides={**ENGAGED[mechanism], **longer})
-    plain = make_model("wfm-exp", cat_params, overrides=longer)
-    trial = PROTOCOL.trial("stretch")
-    t_eval = np.arange(0.0, trial.duration + 1e-9, 0.01)
-    window = t_eval >= trial.ramp_intervals()[0][0]
-    reference = reference_trial(model, trial, t_eval, rtol=1e-7)["total_force"]
-    assert np.abs(reference - reference_trial(plain, trial, t_eval, rtol=1e-7)["total_force"]).max() > 0.05
-    errors = {}
-    for dt in (1e-3, 1e-4):
-        run = run_protocol(model, PROTOCOL, dt=dt, trial_ids=["stretch"])[0]
-        sampled = run.outputs["total_force"][np.round(t_eval / dt).astype(int)]
-        errors[dt] = float(np.abs(sampled - reference)[window].max())
-    print(f"\nwfm-exp parallel {mechanism}: max error from the ramp on {errors[1e-3]:.4f} N at 1 ms, "
-          f"{errors[1e-4]:.5f} N at 0.1 ms")
-    f_max = model.p["max_isometric_force"]
-    assert errors[1e-3] < 0.02 * f_max
-    assert errors[1e-4] < 0.002 * f_max
-    assert 5.0 < errors[1e-3] / errors[1e-4] < 20.0
+    reference = _check_first_order(model, f"wfm-exp parallel {mechanism}, from the ramp on", FROM_THE_RAMP)
+    plain = _reference(make_model("wfm-exp", cat_params, overrides=longer))
+    assert np.abs(reference - plain).max() > 0.05
+
+
+def test_fixed_step_of_the_pevk_binding_series_titin_converges_to_reference(cat_params):
+    """The series-titin model's pevk_binding variant: the step and its continuous form
+    agree from the ramp's start on (the stretch loads the bound titin: it differs from
+    the paper's model)."""
+    model = make_model("series-titin", cat_params.with_options(series_titin_variant="pevk_binding"))
+    reference = _check_first_order(model, "series-titin pevk_binding, from the ramp on", FROM_THE_RAMP)
+    assert np.abs(reference - _reference(make_model("series-titin", cat_params))).max() > 0.05
