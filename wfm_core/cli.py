@@ -307,7 +307,7 @@ FIG3_SERIES = (("Curve2", 15.0, (2.0, 5.0, 10.0, 15.0)), ("Curve1", 90.0, (2.0, 
 
 
 def cmd_frequency_response(args: argparse.Namespace) -> int:
-    from wfm_core.impedance import frequency_response, impedance, read_kirsch_curves
+    from wfm_core.impedance import frequency_response, perturbed_response, read_kirsch_curves, spring_damper
 
     model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
     gain = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig3_gain.csv")
@@ -315,12 +315,13 @@ def cmd_frequency_response(args: argparse.Namespace) -> int:
           f"soleus gain (digitised, interpolated)")
     print(f"{'band [Hz]':>9} {'f [Hz]':>7} {'gain [N/mm]':>12} {'Kirsch':>8} {'ratio':>6}")
     for curve, band, freqs in FIG3_SERIES:
-        f_model, g_model = frequency_response(model, args.force, args.amplitude * 1e-3, band, seed=args.seed)
+        response = perturbed_response(model, args.force, args.amplitude * 1e-3, band, seed=args.seed)
+        f_model, g_model = frequency_response(response, band)
         kirsch = gain[curve][np.argsort(gain[curve][:, 0])]
         for f in freqs:
             g, k = float(np.interp(f, f_model, g_model)), float(np.interp(f, kirsch[:, 0], kirsch[:, 1]))
             print(f"{band:9g} {f:7g} {g:12.3f} {k:8.3f} {g / k:6.2f}")
-        r = impedance(model, args.force, args.amplitude * 1e-3, band, seed=args.seed)
+        r = spring_damper(response)
         print(f"{band:9g} {'K':>7} {r.stiffness_N_per_mm:12.3f} {'':>8} {'':>6}  (spring-damper fit, "
               f"B {r.damping_Ns_per_mm:.4f} N s/mm)")
     return 0

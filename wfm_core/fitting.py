@@ -160,9 +160,11 @@ class ImpedanceObjective:
         sim, t = self.sim, self.targets
         model = make_model(sim.kind, sim.params, topology=sim.topology, overrides=values)
         length = optimal_length(model)
-        _, forces = isometric_force_curve(model, length)
+        curve = isometric_force_curve(model, length)
+        forces = curve[1]
         held = np.clip(t.forces_N, forces[0], forces[-1])
-        found = [impedance(model, float(force), t.amplitude_m, t.bandwidth_hz, length_m=length) for force in held]
+        found = [impedance(model, float(force), t.amplitude_m, t.bandwidth_hz, length_m=length, curve=curve)
+                 for force in held]
         return (np.array([r.stiffness_N_per_mm for r in found]), np.array([r.damping_Ns_per_mm for r in found]),
                 np.abs(held - t.forces_N) / np.array(t.forces_N))
 

@@ -81,9 +81,11 @@ def isometric_force_curve(model: MuscleModel, length: float) -> tuple[np.ndarray
     return a, model.outputs(model.initial_state(a, lengths), lengths)["total_force"]
 
 
-def activation_for_force(model: MuscleModel, length: float, force: float) -> float:
-    """Activation [1] whose isometric force at `length` is `force` [N] (interpolated scan)."""
-    a, f = isometric_force_curve(model, length)
+def activation_for_force(model: MuscleModel, length: float, force: float,
+                         curve: tuple[np.ndarray, np.ndarray] | None = None) -> float:
+    """Activation [1] whose isometric force at `length` is `force` [N] (interpolated scan;
+    `curve`, isometric_force_curve at that length, when it is known already)."""
+    a, f = isometric_force_curve(model, length) if curve is None else curve
     if not f[0] <= force <= f[-1]:
         raise ValueError(f"--force: {force:g} N is outside what the muscle makes at optimal length "
                          f"({f[0]:.3g} to {f[-1]:.3g} N)")
@@ -103,18 +105,20 @@ class Response:
 
 
 def perturbed_response(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0,
-                       length_m: float | None = None) -> Response:
-    """`model` held at optimal length (or `length_m` [m]) with the activation that makes
-    a mean force of `force` [N] under the perturbation, and its response."""
+                       length_m: float | None = None,
+                       curve: tuple[np.ndarray, np.ndarray] | None = None) -> Response:
+    """`model` held at optimal length (or `length_m` [m], with `curve` its isometric
+    force curve there, when they are known already) with the activation that makes a
+    mean force of `force` [N] under the perturbation, and its response."""
     length0 = optimal_length(model) if length_m is None else length_m
-    act = activation_for_force(model, length0, force)
+    grid_a, grid_f = isometric_force_curve(model, length0) if curve is None else curve
+    act = activation_for_force(model, length0, force, (grid_a, grid_f))
     t_noise, x_noise = perturbation(amplitude_m, bandwidth_hz, seed)
     t = np.arange(int(round(t_noise[-1] / DT)) + 1) * DT
     x = np.interp(t, t_noise, x_noise)  # the servo follows the 333 Hz samples linearly
     keep = t >= SETTLE_S
     # The perturbation shifts the mean force (the force-velocity and tendon curves are not
     # symmetric), so the activation is corrected until the perturbed mean is the target.
-    grid_a, grid_f = isometric_force_curve(model, length0)
     for _ in range(MEAN_FORCE_ITERATIONS):
         f = simulate(model, t, np.full(t.size, act), length0 + x).outputs["total_force"][:, 0]
         error = force - f[keep].mean()
@@ -125,23 +129,26 @@ def perturbed_response(model: MuscleModel, force: float, amplitude_m: float, ban
     return Response(t[keep], x[keep], np.gradient(x, t)[keep], f[keep], act, length0)
 
 
-def impedance(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0,
-              length_m: float | None = None) -> Impedance:
-    """K, B and VAF of `model` about a mean force `force` [N] at optimal length (or at
-    `length_m` [m], the optimal length found already)."""
-    r = perturbed_response(model, force, amplitude_m, bandwidth_hz, seed, length_m)
+def spring_damper(r: Response) -> Impedance:
+    """K, B and VAF of the spring-damper that best explains a perturbed response."""
     k, b, vaf = identify_spring_damper(r.displacement, r.velocity, r.force)
     return Impedance(k * 1e-3, b * 1e-3, vaf, float(r.force.mean()), r.activation, r.length_m)
+
+
+def impedance(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0,
+              length_m: float | None = None, curve: tuple[np.ndarray, np.ndarray] | None = None) -> Impedance:
+    """K, B and VAF of `model` about a mean force `force` [N] at optimal length (or at
+    `length_m` [m] with its isometric force curve `curve`, found already)."""
+    return spring_damper(perturbed_response(model, force, amplitude_m, bandwidth_hz, seed, length_m, curve))
 
 
 SEGMENT_S = 1.0  # Welch segments of the frequency response: 1 Hz resolution
 
 
-def frequency_response(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float,
-                       seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Frequencies [Hz] and gain [N/mm] of force over length, |P_xf / P_xx| (Welch
-    estimates over SEGMENT_S segments), as Kirsch et al. 1994 Fig. 3 shows it."""
-    r = perturbed_response(model, force, amplitude_m, bandwidth_hz, seed)
+def frequency_response(r: Response, bandwidth_hz: float) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies [Hz] up to 1.2 x the perturbation's bandwidth and gain [N/mm] of force
+    over length, |P_xf / P_xx| (Welch estimates over SEGMENT_S segments), of a perturbed
+    response, as Kirsch et al. 1994 Fig. 3 shows it."""
     freqs, gain = gain_spectrum(r.displacement, r.force, DT)
     band = freqs <= bandwidth_hz * 1.2
     return freqs[band], gain[band]

@@ -241,14 +241,14 @@ IMPEDANCE_TOLERANCE = 0.25
 def joint_fit_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) -> None:
     """Per joint fit and target force: K and B against Kirsch's, and the in-sample ramp
     scores beside the ramp-only fit's."""
-    present = [(name, alone) for name, alone in JOINT_FITS.items() if (fitted_dir / f"{name}.yaml").exists()]
+    present = {name: load_parameter_set(fitted_dir / f"{name}.yaml").extra["fitted"]["impedance"]
+               for name in JOINT_FITS if (fitted_dir / f"{name}.yaml").exists()}
     if not present:
         return
     emit("| parameter set | force [N] | K [N/mm] | Kirsch K [N/mm] | K / Kirsch | B [N s/mm] | Kirsch B [N s/mm] | "
          "B / Kirsch |")
     emit("|---|---|---|---|---|---|---|---|")
-    for name, _ in present:
-        i = load_parameter_set(fitted_dir / f"{name}.yaml").extra["fitted"]["impedance"]
+    for name, i in present.items():
         for f, k, kt, b, bt in zip(i["forces_N"], i["stiffness_N_per_mm"], i["stiffness_target_N_per_mm"],
                                    i["damping_Ns_per_mm"], i["damping_target_Ns_per_mm"]):
             emit(f"| {name} | {f:g} | {k:.3f} | {kt:.3f} | {k / kt:.2f} | {b:.4f} | {bt:.4f} | {b / bt:.2f} |")
@@ -256,8 +256,8 @@ def joint_fit_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) 
     emit("| parameter set | K within 25 % | B within 25 % | in-sample stimulated R^2 | hold R^2 | "
          "ramp-only fit: stimulated R^2 | hold R^2 |")
     emit("|---|---|---|---|---|---|---|")
-    for name, alone in present:
-        i = load_parameter_set(fitted_dir / f"{name}.yaml").extra["fitted"]["impedance"]
+    for name, i in present.items():
+        alone = JOINT_FITS[name]
         within = [sum(abs(m / t - 1.0) <= IMPEDANCE_TOLERANCE for m, t in zip(i[key], i[target]))
                   for key, target in (("stiffness_N_per_mm", "stiffness_target_N_per_mm"),
                                       ("damping_Ns_per_mm", "damping_target_Ns_per_mm"))]

@@ -302,7 +302,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
         v_m = _solve_myosin(args, vm_old, vs, VELOCITY_XTOL * vs)
         v_n = _titin_velocity(v_m, q, fl_old, dfl_old, xb, dt, xn_old, vn_old)
     x_m, x_n = xm_old + dt * v_m, xn_old + dt * v_n
-    if x_m - x_n < rest:
+    if variant[0] == PEVK_BOUND and x_m - x_n < rest:
         rest = x_m - x_n  # slack bound titin takes up its slack: the PEVK binds anew where it is
     return a, x_m, v_m, x_n, v_n, bound, rest
 
