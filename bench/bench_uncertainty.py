@@ -23,6 +23,7 @@ from pathlib import Path
 import yaml
 
 from wfm_core import uncertainty as u
+from wfm_core.cluster import connect, warm_model
 from wfm_core.evaluation import load_experiments
 from wfm_core.parameters import parameter_set_from_document
 from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_FILES
@@ -55,8 +56,8 @@ def main() -> None:
 
     for label, workers in (("serial loop, this process", None), ("LocalCluster, 1 worker", 1),
                            ("LocalCluster, 2 workers", 2)):
-        client = None if workers is None else u.connect(
-            None, workers, warm=lambda: u.warm_model("wfm-exp", params, "parallel"))
+        client = None if workers is None else connect(
+            None, workers, warm=lambda: warm_model("wfm-exp", params, "parallel"))
         try:
             j = job()
             t0 = time.perf_counter()
@@ -72,7 +73,7 @@ def main() -> None:
         r["speed_up"] = serial / r["wall_s"]
     same = all(s == summaries[rows[0]["configuration"]] for s in summaries.values())
 
-    client = u.connect(None, 2)
+    client = connect(None, 2)
     try:
         t0 = time.perf_counter()
         futures = [client.submit(empty_task, i, pure=False) for i in range(args.n)]

@@ -7,12 +7,13 @@ import argparse
 import json
 import os
 import sys
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 
 from wfm_core import __version__
-from wfm_core.atomic import atomic_write, outputs_together
+from wfm_core.atomic import atomic_write, check_output, outputs_together
 from wfm_core.driver import REALTIME_DT, TrialRun, run_protocol
 from wfm_core.experiments import ExperimentFileError, protocol_document_from_data
 from wfm_core.io import write_runs_csv
@@ -25,6 +26,8 @@ from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_DIR, HERZOG_LEONAR
 from wfm_core.safe_io import dump_yaml
 
 DEFAULT_START = CAT_SOLEUS_SET
+# wfm_core.fitting's defaults, spelt here so that `wfm --help` need not import scipy.
+DEFAULT_MAX_EVALUATIONS, DEFAULT_STARTS = 500, 16
 DEFAULT_KIRSCH = KIRSCH_DIR
 USER_ERRORS = (ParameterFileError, ProtocolFileError, ExperimentFileError, ValueError, KeyError, OSError)
 # BagError and InputFileError are ValueErrors: one line, exit 2, like every other bad input.
@@ -40,8 +43,19 @@ def _positive_float(text: str) -> float:
     return value
 
 
-def cmd_simulate(args: argparse.Namespace) -> int:
+def load_set_for(args: argparse.Namespace):
+    """The parameter set of --params, refused when it is a fitted set of another model
+    than --model (its `fitted.model`): its fitted values mean nothing to that model."""
     params = load_parameter_set(args.params)
+    fitted_for = (params.extra.get("fitted") or {}).get("model")
+    if isinstance(fitted_for, str) and fitted_for != args.model:
+        raise ValueError(f"{args.params}: fitted.model: the set was fitted for {fitted_for}, not {args.model}; give "
+                         f"--model {fitted_for}, or a starting set (config/parameter_sets/) to use another model")
+    return params
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    params = load_set_for(args)
     protocol = load_protocol(args.protocol)
     model = make_model(args.model, params, topology=args.topology)
     with outputs_together(args.out, args.plot) as (csv_tmp, plot_tmp):  # both replaced, or neither
@@ -66,11 +80,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from wfm_core.evaluation import evaluate, load_experiments, simulate_experiments
+    from wfm_core.evaluation import evaluate, load_experiments, simulate_experiments, stretch_indices
 
-    params = load_parameter_set(args.params)
+    params = load_set_for(args)
     model = make_model(args.model, params, topology=args.topology)
     experiments = load_experiments(args.data, args.stim_on, args.stim_off)
+    scored = stretch_indices(experiments, args.score_stretch) if args.score_stretch else None
     protocol = load_protocol(args.protocol) if args.protocol else None
     calibration = None
     if args.calibrate_strength:
@@ -78,8 +93,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     else:
         runs = simulate_experiments(model, experiments, dt=args.dt, protocol=protocol)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
-    result = evaluate(name, experiments, runs)
+    result = evaluate(name, experiments, runs, scored)
     result["params"] = str(args.params)
+    fitted = params.extra.get("fitted") or {}
+    if "convergence" in fitted:  # how the set's fit ended, and on what
+        result["fit"] = {**fitted["convergence"], **({"trials": fitted["trials"]} if "trials" in fitted else {})}
     if calibration is not None:
         result["calibration"] = calibration
         if not args.json:
@@ -137,19 +155,26 @@ def cmd_baseline(args: argparse.Namespace) -> int:
 
 
 def cmd_fit(args: argparse.Namespace) -> int:
-    from wfm_core.evaluation import evaluate, format_table, load_experiments, simulate_experiments
-    from wfm_core.fitting import fit, record_fit
+    from wfm_core.cluster import client_for, warm_model
+    from wfm_core.evaluation import evaluate, format_table, load_experiments, select_experiments, simulate_experiments
+    from wfm_core.fitting import FitProblem, multistart_fit, record_fit
     from wfm_core.parameters import save_parameter_set
 
-    params = load_parameter_set(args.params)
-    experiments = load_experiments(args.data, args.stim_on, args.stim_off)
+    check_output(args.out)
+    _check_fit_options(args)
+    params = load_set_for(args)
+    experiments = select_experiments(load_experiments(args.data, args.stim_on, args.stim_off),
+                                     exclude_stretch_mm=args.leave_out_stretch)
     targets = None
     if args.impedance_targets:
         from wfm_core.impedance import kirsch_targets
 
         targets = kirsch_targets(args.impedance_targets, args.impedance_forces)
-    result = fit(args.model, params, experiments, topology=args.topology, dt=args.dt,
-                 max_evaluations=args.max_evals, impedance_targets=targets, impedance_weight=args.impedance_weight)
+    problem = FitProblem(args.model, params, experiments, args.topology, args.dt, args.max_evals, targets,
+                         args.impedance_weight)
+    workers = 1 if args.starts == 1 else args.workers
+    with client_for(args.scheduler, workers, warm=partial(warm_model, args.model, params, args.topology)) as client:
+        result = multistart_fit(problem, args.starts, args.seed, client)
     model = make_model(args.model, result.params, topology=args.topology)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     scores = evaluate(name, experiments, simulate_experiments(model, experiments, dt=args.dt))
@@ -157,9 +182,12 @@ def cmd_fit(args: argparse.Namespace) -> int:
     joint = (f" --impedance-targets {os.path.relpath(args.impedance_targets)} --impedance-weight "
              f"{args.impedance_weight:g} --impedance-forces {' '.join(f'{f:g}' for f in args.impedance_forces)}"
              if targets else "")
+    left_out = "".join(f" --leave-out-stretch {mm:g}" for mm in args.leave_out_stretch)
     command = (f"wfm fit --model {args.model}{topology} --params {os.path.relpath(args.params)} "
-               f"--data {' '.join(args.data)} --max-evals {args.max_evals}{joint}")
-    fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores, command)
+               f"--data {' '.join(args.data)}{left_out} --max-evals {args.max_evals} --starts {args.starts} "
+               f"--seed {args.seed}{joint}")
+    fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores, command,
+                        trials=[e.trial.id for e in experiments])
     save_parameter_set(fitted, args.out)
     load_parameter_set(args.out)  # what we write must read back
     print(format_table(scores))
@@ -170,20 +198,38 @@ def cmd_fit(args: argparse.Namespace) -> int:
         for row in zip(i["forces_N"], i["stiffness_N_per_mm"], i["stiffness_target_N_per_mm"],
                        i["damping_Ns_per_mm"], i["damping_target_Ns_per_mm"]):
             print(f"{row[0]:9.2f} {row[1]:9.3f} {row[2]:9.3f} {row[3]:11.4f} {row[4]:9.4f}")
-    print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N after {result.evaluations} residual evaluations "
-          f"of a budget of {args.max_evals}, and {result.jacobians} Jacobians: {result.message})")
+    print(format_convergence(result.record()))
+    print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N)")
     return 0
 
 
-def cmd_uncertainty(args: argparse.Namespace) -> int:
-    from functools import partial
+def _check_fit_options(args: argparse.Namespace) -> None:
+    for option, value, least in (("--starts", args.starts, 1), ("--max-evals", args.max_evals, 1),
+                                 ("--workers", args.workers, 1)):
+        if value is not None and value < least:
+            raise ValueError(f"{option}: need at least {least}, got {value}")
 
+
+def format_convergence(record: dict) -> str:
+    """One line on how a fit ended (`FitResult.record`)."""
+    bounds = ", ".join(f"{n} ({side})" for n, side in record.get("at_bounds", {}).items()) or "none"
+    starts = record.get("starts", 1)
+    many = (f"; {starts} starts: {record['starts_converged']} converged, {record['starts_at_best']} at the best "
+            f"cost, {record['starts_failed']} failed, best was start {record['best_start']}" if starts > 1 else "")
+    return (f"{'converged' if record.get('converged') else 'NOT converged'} ({record.get('message', '?')}; "
+            f"first-order optimality {record.get('first_order_optimality', float('nan')):.3g}; "
+            f"{record['evaluations']} residual evaluations, {record['jacobians']} Jacobians{many}); "
+            f"at a bound: {bounds}")
+
+
+def cmd_uncertainty(args: argparse.Namespace) -> int:
     from wfm_core import uncertainty as u
+    from wfm_core.cluster import connect, warm_model
     from wfm_core.evaluation import load_experiments
 
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers: need at least 1, got {args.workers}")
-    params = load_parameter_set(args.params)
+    params = load_set_for(args)
     experiments = load_experiments(args.data, args.stim_on, args.stim_off)
     if args.without_pfe_windows:
         experiments = u.without_pfe_windows(experiments)
@@ -203,7 +249,7 @@ def cmd_uncertainty(args: argparse.Namespace) -> int:
         "method": args.method, "seed": args.seed,
         **({"n": args.n} if args.method == "bootstrap" else {"parameters": parameters, "points": args.points}),
     }
-    client = u.connect(args.scheduler, args.workers, warm=partial(u.warm_model, args.model, params, args.topology))
+    client = connect(args.scheduler, args.workers, warm=partial(warm_model, args.model, params, args.topology))
     try:
         summary = u.study(problem, args.method, args.n, args.seed, parameters, args.points, description, out, client)
     finally:
@@ -224,7 +270,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     if args.n < 2:
         raise ValueError("--n: need at least 2 values")
-    params = load_parameter_set(args.params)
+    params = load_set_for(args)
     experiments = load_experiments(args.data)
     values = np.linspace(args.start, args.stop, args.n)
     result = sweep(args.model, params, args.param, values, experiments, topology=args.topology,
@@ -273,7 +319,7 @@ def cmd_anova(args: argparse.Namespace) -> int:
 def cmd_impedance(args: argparse.Namespace) -> int:
     from wfm_core.impedance import impedance
 
-    model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
+    model = make_model(args.model, load_set_for(args), topology=args.topology)
     r = impedance(model, args.force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
     print(f"{args.model}: mean force {r.mean_force_N:.3f} N (activation {r.activation:.4f}, length "
           f"{r.length_m * 1e3:.2f} mm), {args.amplitude:g} mm, {args.bandwidth:g} Hz: "
@@ -284,7 +330,7 @@ def cmd_impedance(args: argparse.Namespace) -> int:
 def cmd_impedance_table(args: argparse.Namespace) -> int:
     from wfm_core.impedance import KIRSCH_WINDOW_N, impedance, mean_near_force, read_kirsch_curves
 
-    model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
+    model = make_model(args.model, load_set_for(args), topology=args.topology)
     k_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_K.csv")["Curve1"]
     b_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_D.csv")["Curve1"]
 
@@ -309,7 +355,7 @@ FIG3_SERIES = (("Curve2", 15.0, (2.0, 5.0, 10.0, 15.0)), ("Curve1", 90.0, (2.0, 
 def cmd_frequency_response(args: argparse.Namespace) -> int:
     from wfm_core.impedance import frequency_response, perturbed_response, read_kirsch_curves, spring_damper
 
-    model = make_model(args.model, load_parameter_set(args.params), topology=args.topology)
+    model = make_model(args.model, load_set_for(args), topology=args.topology)
     gain = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig3_gain.csv")
     print(f"{args.model} ({Path(args.params).stem}), {args.amplitude:g} mm at {args.force:g} N; Kirsch 1994 Fig. 3 "
           f"soleus gain (digitised, interpolated)")
@@ -499,6 +545,9 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--plot", metavar="DIR", help="write measured vs simulated plots to DIR")
     ev.add_argument("--protocol", help="drive the model with this protocol's trials (same ids as the data's) "
                     "instead of the measured length records: what a ROS replay of the protocol does")
+    ev.add_argument("--score-stretch", type=_positive_float, nargs="+", metavar="MM",
+                    help="score only the active stretches of this amplitude [mm] (the other trials are simulated as "
+                         "their references): the held-out trials of `fit --leave-out-stretch`")
     ev.add_argument("--calibrate-strength", action="store_true",
                     help="first refit max_isometric_force alone, per file, to that file's isometric trials "
                     "(the session's strength), then score every trial with its file's value")
@@ -518,7 +567,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="profile: the parameters to profile (default: titin's stiffness and rate)")
     un.add_argument("--points", type=int, default=9, help="profile: values per parameter (default 9)")
     un.add_argument("--seed", type=int, default=0, help="the job's seed; each task's comes from it and its index")
-    un.add_argument("--max-evals", type=int, default=40, help="each fit's budget, as `fit` (default 40)")
+    un.add_argument("--max-evals", type=int, default=DEFAULT_MAX_EVALUATIONS,
+                    help=f"each refit's budget, as `fit` (default {DEFAULT_MAX_EVALUATIONS})")
     un.add_argument("--scheduler", metavar="ADDRESS",
                     help="an existing Dask scheduler (tcp://host:8786); default: a LocalCluster here")
     un.add_argument("--workers", type=int, help="LocalCluster worker processes (default: the cores)")
@@ -544,8 +594,20 @@ def build_parser() -> argparse.ArgumentParser:
                    params_help="starting parameter set YAML; its `fit: true` entries are fitted")
     _data_options(ft)
     ft.add_argument("--out", required=True, help="fitted parameter set to write")
-    ft.add_argument("--max-evals", type=int, default=40,
-                    help="budget of residual evaluations, Jacobians not counted (default 40)")
+    ft.add_argument("--max-evals", type=int, default=DEFAULT_MAX_EVALUATIONS,
+                    help="budget of residual evaluations per start, Jacobians not counted; a start stops at scipy's "
+                         f"own rule well before it (default {DEFAULT_MAX_EVALUATIONS})")
+    ft.add_argument("--starts", type=int, default=DEFAULT_STARTS,
+                    help="starting points: the set's own values, then a Latin hypercube over the declared bounds; "
+                         f"the lowest cost wins (default {DEFAULT_STARTS}; 1: the set's own values alone, no cluster)")
+    ft.add_argument("--seed", type=int, default=0, help="seed of the starts' Latin hypercube (default 0)")
+    ft.add_argument("--scheduler", metavar="ADDRESS",
+                    help="an existing Dask scheduler (tcp://host:8786) to run the starts on; default: a LocalCluster "
+                         "here")
+    ft.add_argument("--workers", type=int, help="LocalCluster worker processes (default: the cores; 1: inline)")
+    ft.add_argument("--leave-out-stretch", type=_positive_float, nargs="+", default=[], metavar="MM",
+                    help="leave the active stretches of this amplitude [mm] out of the fit (leave-one-amplitude-out: "
+                         "score them with `evaluate --score-stretch`)")
     ft.add_argument("--impedance-targets", metavar="DIR",
                     help="also fit K and B to Kirsch et al. 1994 Fig. 12 in DIR (data/kirsch_1994): a joint objective "
                          "(wfm_core.fitting)")

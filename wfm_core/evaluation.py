@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -73,6 +74,41 @@ def load_experiments(paths: list[str], stim_on: float | None = None, stim_off: f
     return experiments
 
 
+def stretch_amplitude_mm(exp: Experiment) -> float | None:
+    """An active stretch's amplitude [mm] (final minus starting length); None for any
+    other trial."""
+    if exp.trial.kind != "active_stretch":
+        return None
+    return (exp.trial.final_length_change - exp.trial.start_length_change) * 1e3
+
+
+def _amplitude_matches(exp: Experiment, amplitudes_mm: list[float]) -> bool:
+    amplitude = stretch_amplitude_mm(exp)
+    return amplitude is not None and any(abs(amplitude - a) <= SAME_LENGTH_M * 1e3 for a in amplitudes_mm)
+
+
+def select_experiments(experiments: list[Experiment], exclude_stretch_mm: Sequence[float] = ()) -> list[Experiment]:
+    """The experiments without the active stretches of the amplitudes [mm] given (within
+    SAME_LENGTH_M): what a leave-one-amplitude-out fit sees. An amplitude no stretch has
+    is an error naming it."""
+    for amplitude in exclude_stretch_mm:
+        if not any(_amplitude_matches(e, [amplitude]) for e in experiments):
+            raise ValueError(f"--leave-out-stretch {amplitude:g}: no active stretch of {amplitude:g} mm in the data")
+    kept = [e for e in experiments if not _amplitude_matches(e, list(exclude_stretch_mm))]
+    if not kept:
+        raise ValueError("--leave-out-stretch: no trial would be left to fit")
+    return kept
+
+
+def stretch_indices(experiments: list[Experiment], amplitudes_mm: list[float]) -> list[int]:
+    """Indices of the active stretches of these amplitudes [mm] (`evaluate
+    --score-stretch`); an amplitude no stretch has is an error naming it."""
+    for amplitude in amplitudes_mm:
+        if not any(_amplitude_matches(e, [amplitude]) for e in experiments):
+            raise ValueError(f"--score-stretch {amplitude:g}: no active stretch of {amplitude:g} mm in the data")
+    return [i for i, e in enumerate(experiments) if _amplitude_matches(e, amplitudes_mm)]
+
+
 def measured_length_change(exp: Experiment, t: np.ndarray) -> np.ndarray:
     """The length change [m] that drives the model at trial times t [s]: the measured
     record, low-passed (experiments.LENGTH_CUTOFF_HZ) and interpolated. Evaluation and
@@ -134,20 +170,26 @@ def _none_if_nan(x: float) -> float | None:
     return None if x is None or (isinstance(x, float) and math.isnan(x)) else float(x)
 
 
-def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun]) -> dict:
-    """The evaluation as one JSON-ready object (NaN as None): per trial, mean and worst."""
+def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun],
+             scored: list[int] | None = None) -> dict:
+    """The evaluation as one JSON-ready object (NaN as None): per trial, mean and worst;
+    only the experiments of index `scored` when given (the others are simulated as
+    their references: an isometric or passive partner)."""
     simulated = []
     for exp, run in zip(experiments, runs):
         t = exp.measured.time - exp.measured.time[0]
         simulated.append(np.interp(t, run.time, run.outputs["total_force"]))
-    return evaluate_forces(model_name, experiments, simulated)
+    return evaluate_forces(model_name, experiments, simulated, scored)
 
 
-def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: list[np.ndarray]) -> dict:
+def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: list[np.ndarray],
+                    scored: list[int] | None = None) -> dict:
     """`evaluate` of forces [N] given on each experiment's own sample times (a NaN trace
-    scores None)."""
+    scores None), of the experiments of index `scored` (default all)."""
     rows: list[dict[str, Any]] = []
     for i, exp in enumerate(experiments):
+        if scored is not None and i not in scored:
+            continue
         t = exp.measured.time - exp.measured.time[0]
         measured = exp.measured.force
         row: dict[str, Any] = {"file": exp.file, "trial": exp.trial.id, "kind": exp.trial.kind,

@@ -16,7 +16,16 @@ scaled alike: the fit is pushed towards muscles that reach every target. Paramet
 in [0, 1] per parameter (log-scaled where the bounds span more than a factor of 20), so
 one step size suits them all. The finite-difference Jacobian is evaluated in one
 vectorised simulation: every perturbed parameter set is a muscle of its own, next to
-the others (`overrides` arrays). Deterministic: no random starts, fixed step sizes.
+the others (`overrides` arrays).
+
+Every fit runs to scipy's own stopping rule (FTOL, XTOL, GTOL) within a budget of
+residual evaluations far beyond what a start needs here (DEFAULT_MAX_EVALUATIONS), and
+says whether it got there (`Convergence`: scipy's status, the first-order optimality,
+the parameters that end on a bound). `multistart_fit` runs it from several starts (the
+set's own values, then a Latin hypercube over the declared bounds in the search
+coordinates, `start_points`) as tasks on the Dask cluster of wfm_core.cluster; the
+lowest cost wins, ties to the earlier start, so the result is the same on any number of
+workers. Deterministic throughout: seeded starts, fixed step sizes.
 """
 
 from __future__ import annotations
@@ -39,6 +48,18 @@ from wfm_core.progress import progress as progress_bar
 
 JACOBIAN_STEP = 1e-3  # in the [0, 1] search coordinates
 LOG_SCALE_RATIO = 20.0
+# scipy.optimize.least_squares' stopping rule: relative change of the cost (ftol), step
+# size in the [0, 1] coordinates (xtol), scaled gradient (gtol).
+FTOL, XTOL, GTOL = 1e-8, 1e-6, 1e-8
+# Residual evaluations a start may take. Starts on the Herzog & Leonard recordings reach
+# the stopping rule within 15-60 (docs/validation.md); a fit that uses this budget up
+# has not converged, and says so.
+DEFAULT_MAX_EVALUATIONS = 500
+DEFAULT_STARTS = 16
+# A parameter whose search coordinate ends within this of 0 or 1 sits on its bound.
+AT_BOUND = 1e-4
+# Starts whose cost is within this share of the best reached the same minimum.
+SAME_MINIMUM = 1e-4
 
 
 @dataclass(frozen=True)
@@ -64,6 +85,42 @@ class Coordinate:
 
 
 @dataclass(frozen=True)
+class Convergence:
+    """How one start of a fit ended."""
+
+    converged: bool  # scipy's stopping rule was met (not the budget)
+    status: int  # least_squares' status: 0 budget used up, 1 gtol, 2 ftol, 3 xtol, 4 ftol and xtol
+    message: str
+    optimality: float  # first-order optimality (scaled gradient, inf-norm) in the search coordinates
+    at_bounds: dict[str, str]  # parameter -> "lower" or "upper", those that end on a bound
+
+    def record(self) -> dict:
+        return {"converged": self.converged, "status": self.status, "message": self.message,
+                "first_order_optimality": float(f"{self.optimality:.6g}"), "at_bounds": dict(self.at_bounds)}
+
+
+@dataclass(frozen=True)
+class Starts:
+    """A multi-start fit: where each start ended."""
+
+    design: str
+    seed: int
+    costs: tuple[float | None, ...]  # 0.5 * sum of squares [N^2] per start; None: the start failed
+    converged: tuple[bool, ...]
+    failures: tuple[str, ...]  # why each failed start failed ("" for the others)
+    best: int  # index of the start that won
+
+    def record(self) -> dict:
+        best = self.costs[self.best]
+        same = sum(1 for c in self.costs if c is not None and best is not None and c <= best * (1 + SAME_MINIMUM))
+        return {"starts": len(self.costs), "design": self.design, "seed": self.seed, "best_start": self.best,
+                "starts_converged": sum(self.converged), "starts_failed": sum(1 for c in self.costs if c is None),
+                "starts_at_best": same,
+                "start_costs_N2": [None if c is None else float(f"{c:.9g}") for c in self.costs],
+                **({"failures": {str(i): f for i, f in enumerate(self.failures) if f}} if any(self.failures) else {})}
+
+
+@dataclass(frozen=True)
 class FitResult:
     params: ParameterSet
     cost: float  # 0.5 * sum of squared residuals [N^2]
@@ -73,6 +130,20 @@ class FitResult:
     jacobians: int = 0  # finite-difference Jacobians (one batched simulation each, not budgeted)
     # With impedance targets: per target force, the fitted model's K [N/mm] and B [N s/mm].
     impedance: dict | None = None
+    convergence: Convergence | None = None
+    starts: Starts | None = None
+
+    @property
+    def converged(self) -> bool:
+        return self.convergence is not None and self.convergence.converged
+
+    def record(self) -> dict:
+        """The convergence record a fitted set and `evaluate --json` carry."""
+        out = {"evaluations": self.evaluations, "jacobians": self.jacobians}
+        if self.convergence is not None:
+            out = {**self.convergence.record(), **out}
+        out.update(self.starts.record() if self.starts is not None else {"starts": 1})
+        return out
 
 
 class BatchedSimulator:
@@ -192,13 +263,14 @@ class ImpedanceObjective:
 
 
 def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topology: str | None = None,
-        dt: float = REALTIME_DT, max_evaluations: int = 40, progress: TextIO | None = sys.stderr,
+        dt: float = REALTIME_DT, max_evaluations: int = DEFAULT_MAX_EVALUATIONS, progress: TextIO | None = sys.stderr,
         impedance_targets: ImpedanceTargets | None = None, impedance_weight: float = 1.0) -> FitResult:
     """Least-squares fit of `params`' free parameters for model `kind` to `experiments`,
-    within `max_evaluations` residual evaluations (scipy's max_nfev; the Jacobians, each
-    one batched simulation, are counted apart), jointly with `impedance_targets` at
-    `impedance_weight` when given (module docstring). `progress`: a stream for a bar
-    with an ETA over the budget, or None."""
+    from `params`' own values, to scipy's stopping rule or `max_evaluations` residual
+    evaluations (scipy's max_nfev; the Jacobians, each one batched simulation, are
+    counted apart), jointly with `impedance_targets` at `impedance_weight` when given
+    (module docstring). `progress`: a stream for a bar with an ETA over the budget, or
+    None."""
     if max_evaluations < 1:
         raise ValueError(f"max_evaluations: need at least 1, got {max_evaluations}")
     model = make_model(kind, params, topology=topology)
@@ -238,15 +310,117 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
 
     try:
         result = least_squares(fun, x0, jac=jac, bounds=(0.0, 1.0), method="trf", max_nfev=max_evaluations,
-                               x_scale=1.0, xtol=1e-6, ftol=1e-8)
+                               x_scale=1.0, xtol=XTOL, ftol=FTOL, gtol=GTOL)
     finally:
         bar.close()
     values = {n: float(v[0]) for n, v in sim.values(result.x[None, :]).items()}
     fitted = params.with_values(**values)
     r = fun(result.x)
     force_part = r[:sim.measured.size]
+    at_bounds = {n: ("lower" if x <= AT_BOUND else "upper") for n, x in zip(names, result.x)
+                 if x <= AT_BOUND or x >= 1.0 - AT_BOUND}
+    convergence = Convergence(int(result.status) > 0, int(result.status), str(result.message),
+                              float(result.optimality), at_bounds)
     return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(force_part**2))), counts["residuals"],
-                     str(result.message), counts["jacobians"], None if joint is None else joint.report(values))
+                     str(result.message), counts["jacobians"], None if joint is None else joint.report(values),
+                     convergence)
+
+
+# ---- multi-start ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class FitProblem:
+    """What every start of a multi-start fit shares (sent to each Dask worker once)."""
+
+    kind: str
+    params: ParameterSet
+    experiments: list[Experiment]
+    topology: str | None = None
+    dt: float = REALTIME_DT
+    max_evaluations: int = DEFAULT_MAX_EVALUATIONS
+    impedance_targets: ImpedanceTargets | None = None
+    impedance_weight: float = 1.0
+
+    def free(self) -> list[str]:
+        model = make_model(self.kind, self.params, topology=self.topology)
+        return self.params.free_parameters(model.required_parameters)
+
+
+def start_points(params: ParameterSet, names: list[str], starts: int, seed: int) -> np.ndarray:
+    """Starting points (SI values, one row per start, columns `names`): the set's own
+    values first, then a Latin hypercube of starts - 1 points over the declared bounds in
+    the fit's search coordinates (log-scaled where those are), from `seed`."""
+    from scipy.stats import qmc
+
+    if starts < 1:
+        raise ValueError(f"starts: need at least 1, got {starts}")
+    coords = [Coordinate(params[n]) for n in names]
+    own = np.array([[params.si(n) for n in names]])
+    if starts == 1:
+        return own
+    unit = qmc.LatinHypercube(d=len(names), rng=np.random.default_rng(seed)).random(starts - 1)
+    # Strictly inside the bounds: a start on a bound has a one-sided Jacobian there.
+    unit = np.clip(unit, 1e-3, 1.0 - 1e-3)
+    drawn = np.column_stack([c.from_unit(unit[:, i]) for i, c in enumerate(coords)])
+    return np.vstack([own, drawn])
+
+
+def fit_start(problem: FitProblem, index: int, values: dict[str, float]) -> dict:
+    """One start of a multi-start fit (a cluster task): the fit from `values` [SI], as a
+    plain record; a start whose simulation fails is a record saying why."""
+    try:
+        result = fit(problem.kind, problem.params.with_values(**values), problem.experiments,
+                     topology=problem.topology, dt=problem.dt, max_evaluations=problem.max_evaluations,
+                     progress=None, impedance_targets=problem.impedance_targets,
+                     impedance_weight=problem.impedance_weight)
+    except (FloatingPointError, ValueError) as exc:
+        return {"index": index, "failed": f"{type(exc).__name__}: {exc}"}
+    assert result.convergence is not None
+    return {"index": index, "values": {n: result.params.si(n) for n in problem.free()}, "cost": result.cost,
+            "rms_N": result.rms_N, "evaluations": result.evaluations, "jacobians": result.jacobians,
+            "message": result.message, "impedance": result.impedance, "convergence": result.convergence}
+
+
+def multistart_fit(problem: FitProblem, starts: int = DEFAULT_STARTS, seed: int = 0, client=None,
+                   progress: TextIO | None = sys.stderr) -> FitResult:
+    """`fit` from `starts` starting points (`start_points`), each a task on the Dask
+    cluster of `client` (inline, one after another, when None). The lowest cost wins,
+    ties to the earlier start: the same result on any number of workers. Failed starts
+    are recorded; all failing is an error."""
+    from wfm_core.cluster import Task, run_tasks
+
+    names = problem.free()
+    if not names:
+        raise ValueError(f"{problem.params.source_path}: no parameter of model {problem.kind!r} is marked fit: true")
+    points = start_points(problem.params, names, starts, seed)
+    tasks = [Task(f"start-{i}", fit_start, (problem, i, dict(zip(names, map(float, row)))))
+             for i, row in enumerate(points)]
+    results: dict[int, dict] = {}
+    bar = progress_bar(len(tasks), f"fit {problem.kind}", "start", enabled=progress is not None, stream=progress)
+
+    def done(task: Task, record: dict) -> None:
+        results[record["index"]] = record
+        bar.update(1)
+        ok = [r["rms_N"] for r in results.values() if "rms_N" in r]
+        if ok:
+            bar.set_postfix_str(f"best rms {min(ok):.4f} N")
+
+    key = f"wfm-fit-{problem.kind}-{seed}-{id(problem):x}"
+    try:
+        run_tasks(tasks, client, done, key_prefix=key, shared_types=(FitProblem,))
+    finally:
+        bar.close()
+    ordered = [results[i] for i in range(len(tasks))]
+    finished = [r for r in ordered if "cost" in r]
+    if not finished:
+        raise ValueError(f"{problem.params.source_path}: every one of {len(tasks)} starts failed; the first: "
+                         f"{ordered[0]['failed']}")
+    best = min(finished, key=lambda r: (r["cost"], r["index"]))
+    record = Starts("own values, then Latin hypercube" if starts > 1 else "own values", seed,
+                    tuple(r.get("cost") for r in ordered),
+                    tuple(bool("convergence" in r and r["convergence"].converged) for r in ordered),
+                    tuple(r.get("failed", "") for r in ordered), best["index"])
+    return FitResult(problem.params.with_values(**best["values"]), best["cost"], best["rms_N"], best["evaluations"],
+                     best["message"], best["jacobians"], best["impedance"], best["convergence"], record)
 
 
 # The one parameter a session calibration refits: the preparation's force capacity.
@@ -273,9 +447,10 @@ def calibrate_strength(kind: str, params: ParameterSet, experiments: list[Experi
 
 
 def record_fit(result: FitResult, kind: str, topology: str | None, data: list[str], scores: dict,
-               command: str) -> ParameterSet:
-    """The fitted set with its provenance: data files, scores and the command, and each
-    fitted parameter's source saying it was fitted."""
+               command: str, trials: list[str] | None = None) -> ParameterSet:
+    """The fitted set with its provenance: data files (and the trials fitted, when not
+    all of them), scores, the command and how the fit ended (`FitResult.record`), and
+    each fitted parameter's source saying it was fitted."""
     fitted = result.params
     params = dict(fitted.parameters)
     for name, p in params.items():
@@ -286,9 +461,9 @@ def record_fit(result: FitResult, kind: str, topology: str | None, data: list[st
         options["wfm_topology"] = topology
     extra = dict(fitted.extra)
     extra["fitted"] = {
-        "model": kind, "topology": topology, "data": [str(d) for d in data], "command": command,
-        "rms_residual_N": round(result.rms_N, 6), "evaluations": result.evaluations, "jacobians": result.jacobians,
-        "optimizer": result.message,
+        "model": kind, "topology": topology, "data": [str(d) for d in data],
+        **({"trials": list(trials)} if trials is not None else {}), "command": command,
+        "rms_residual_N": round(result.rms_N, 6), "convergence": result.record(),
         "mean_r2": {k: (None if v is None else round(v, 6)) for k, v in scores["mean"].items()},
     }
     if result.impedance is not None:

@@ -33,11 +33,9 @@ from __future__ import annotations
 
 import hashlib
 import json
-import logging
 import math
-import os
 import sys
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, TextIO
@@ -45,6 +43,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from wfm_core.atomic import atomic_write
+from wfm_core.cluster import Task, run_tasks
 from wfm_core.evaluation import Experiment, evaluate_forces
 from wfm_core.fitting import BatchedSimulator, fit
 from wfm_core.metrics import passive_reading_time
@@ -55,7 +54,6 @@ from wfm_core.progress import progress as progress_bar
 CHI2_1_95 = 3.841458820694124  # the 0.95 quantile of chi-square with one degree of freedom
 PERCENTILES = (2.5, 97.5)  # the bootstrap's 95 % percentile interval
 FORMAT = "wfm-uncertainty/1"
-TASK_RETRIES = 3  # a task whose worker died is run again this many times at most
 
 
 class UncertaintyError(ValueError):
@@ -93,6 +91,7 @@ class PointFit:
     residuals: list[np.ndarray]
     cost: float
     rms_N: float
+    converged: bool = True
 
 
 def point_fit(problem: Problem) -> PointFit:
@@ -100,7 +99,7 @@ def point_fit(problem: Problem) -> PointFit:
                  max_evaluations=problem.max_evaluations, progress=None)
     forces = simulated_forces(replace(problem, params=result.params), result.params)
     residuals = [e.measured.force - f for e, f in zip(problem.experiments, forces)]
-    return PointFit(result.params, forces, residuals, result.cost, result.rms_N)
+    return PointFit(result.params, forces, residuals, result.cost, result.rms_N, result.converged)
 
 
 def simulated_forces(problem: Problem, params: ParameterSet) -> list[np.ndarray]:
@@ -149,7 +148,7 @@ def bootstrap_replicate(problem: Problem, point: PointFit, blocks: list[int], se
                  max_evaluations=problem.max_evaluations, progress=None)
     scores = evaluate_forces(problem.kind, problem.experiments, simulated_forces(problem, result.params))
     return {"index": index, "values": {n: result.params.si(n) for n in problem.free()}, "rms_N": result.rms_N,
-            "scores": scores["mean"]}
+            "scores": scores["mean"], "converged": result.converged}
 
 
 def profile_point(problem: Problem, point: PointFit, name: str, value: float) -> dict[str, Any]:
@@ -159,12 +158,13 @@ def profile_point(problem: Problem, point: PointFit, name: str, value: float) ->
     if others:
         result = fit(problem.kind, held, problem.experiments, topology=problem.topology, dt=problem.dt,
                      max_evaluations=problem.max_evaluations, progress=None)
-        cost, params = result.cost, result.params
+        cost, params, converged = result.cost, result.params, result.converged
     else:
         forces = simulated_forces(replace(problem, params=held), held)
         r = np.concatenate([f - e.measured.force for f, e in zip(forces, problem.experiments)])
-        cost, params = float(0.5 * r @ r), held
-    return {"parameter": name, "value": value, "cost": cost, "values": {n: params.si(n) for n in problem.free()}}
+        cost, params, converged = float(0.5 * r @ r), held, True
+    return {"parameter": name, "value": value, "cost": cost, "values": {n: params.si(n) for n in problem.free()},
+            "converged": converged}
 
 
 def without_pfe_windows(experiments: list[Experiment]) -> list[Experiment]:
@@ -185,13 +185,6 @@ def without_pfe_windows(experiments: list[Experiment]) -> list[Experiment]:
 
 
 # ---- the job: tasks, engine, checkpoint ----------------------------------------------------
-
-@dataclass(frozen=True)
-class Task:
-    id: str
-    function: Callable[..., dict[str, Any]]
-    args: tuple
-
 
 @dataclass
 class Job:
@@ -247,89 +240,21 @@ def _task_order(task_id: str) -> tuple:
 
 
 def run_job(job: Job, client, out: Path, stream: TextIO | None = sys.stderr) -> None:
-    """Run the tasks not yet done: inline when `client` is None, else on the Dask
-    cluster, results streaming back into the checkpoint as they complete. A task whose
-    worker dies is retried elsewhere (TASK_RETRIES)."""
+    """Run the tasks not yet done (wfm_core.cluster.run_tasks: inline when `client` is
+    None, else on the Dask cluster), each result checkpointed into `out` as it comes."""
     pending = [t for t in job.tasks if t.id not in job.results]
     bar = progress_bar(len(job.tasks), "uncertainty", "fit", enabled=stream is not None, stream=stream)
     bar.update(len(job.tasks) - len(pending))
-    try:
-        if client is None:
-            for task in pending:
-                job.results[task.id] = task.function(*task.args)
-                write_checkpoint(out, job)
-                bar.update(1)
-            return
-        from distributed import as_completed
 
-        shared = {}  # each large argument sent to the workers once
-        futures = {}
-        for task in pending:
-            args = []
-            for arg in task.args:
-                if isinstance(arg, (Problem, PointFit)):
-                    if id(arg) not in shared:
-                        shared[id(arg)] = client.scatter(arg, broadcast=True, hash=False)
-                    arg = shared[id(arg)]
-                args.append(arg)
-            future = client.submit(task.function, *args, key=f"wfm-{job.key}-{task.id}", pure=False,
-                                   retries=TASK_RETRIES)
-            futures[future] = task.id
-        for future in as_completed(futures):
-            job.results[futures[future]] = future.result()
-            write_checkpoint(out, job)
-            bar.update(1)
+    def done(task: Task, result: dict[str, Any]) -> None:
+        job.results[task.id] = result
+        write_checkpoint(out, job)
+        bar.update(1)
+
+    try:
+        run_tasks(pending, client, done, key_prefix=f"wfm-{job.key}", shared_types=(Problem, PointFit))
     finally:
         bar.close()
-
-
-def connect(scheduler: str | None, workers: int | None, warm: Callable[[], None] | None = None):
-    """A Dask client: to `scheduler` (tcp://host:port) unchanged, else to a LocalCluster
-    of `workers` single-threaded processes (default: this machine's cores) on loopback.
-    `warm` runs once on each worker as it starts (compiling the physics there once)."""
-    from distributed import Client, LocalCluster
-
-    # The scheduler of a LocalCluster runs in this process: its INFO lines (every worker
-    # added and removed) would bury the progress bar. Warnings and errors still show.
-    logging.getLogger("distributed").setLevel(logging.WARNING)
-    if scheduler:
-        try:
-            client = Client(scheduler, timeout="10s")
-        except (OSError, TimeoutError) as exc:
-            raise UncertaintyError(f"--scheduler {scheduler}: cannot reach it ({exc})") from None
-    else:
-        n = workers or os.cpu_count() or 1
-        if n < 1:
-            raise UncertaintyError(f"--workers: need at least 1, got {n}")
-        # Everything on loopback, the dashboard on a free port (a second cluster on the
-        # machine would otherwise contend for 8787).
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                               dashboard_address="127.0.0.1:0", silence_logs=logging.WARNING)
-        client = Client(cluster)
-    if warm is not None:
-        client.register_plugin(warm_worker_plugin(warm))
-    return client
-
-
-def warm_model(kind: str, params: ParameterSet, topology: str | None) -> None:
-    """Compile (or load from the cache) what a fit of `kind` runs, once per worker."""
-    from wfm_core.models.warm import exercise
-
-    exercise(make_model(kind, params, topology=topology))
-
-
-def warm_worker_plugin(warm: Callable[[], None]):
-    """A Dask worker plugin that runs `warm` on every worker, those running and those
-    that start later (a worker restarted after a crash)."""
-    from distributed.diagnostics.plugin import WorkerPlugin
-
-    class WarmWorker(WorkerPlugin):
-        name = "wfm-warm-models"
-
-        def setup(self, worker) -> None:
-            warm()
-
-    return WarmWorker()
 
 
 # ---- summaries -----------------------------------------------------------------------------
@@ -347,6 +272,8 @@ def bootstrap_summary(problem: Problem, point: PointFit, results: list[dict[str,
                        "high": float(np.percentile(x, PERCENTILES[1]))}
     return {
         "method": "bootstrap", "replicates": len(results), "confidence": 0.95,
+        # A replicate whose refit stopped on its budget measures the optimiser, not the data.
+        "not_converged": sorted(r["index"] for r in results if not r.get("converged", False)),
         "parameters": {n: {"point": point.params.si(n), "unit": point.params[n].si_unit, "low": float(lo),
                            "high": float(hi), "median": float(np.median(values[:, i]))}
                        for i, (n, lo, hi) in enumerate(zip(names, low, high))},
@@ -394,7 +321,8 @@ def profile_summary(problem: Problem, point: PointFit, results: list[dict[str, A
         profiles[name] = {"values": values.tolist(), "cost_N2": cost.tolist(), "threshold_N2": threshold,
                           "minimum_N2": best, "interval": interval, "unit": point.params[name].si_unit,
                           "identified": not (lower_open or upper_open), "verdict": verdict}
-    return {"method": "profile", "effective_samples": n_eff, "confidence": 0.95, "profiles": profiles}
+    return {"method": "profile", "effective_samples": n_eff, "confidence": 0.95, "profiles": profiles,
+            "not_converged": [[r["parameter"], r["value"]] for r in results if not r.get("converged", False)]}
 
 
 LOCAL_SPAN = 0.05  # the profile's fine grid: this share of the fit's coordinate range either side
@@ -482,13 +410,18 @@ def summarise(problem: Problem, point: PointFit, job: Job, method: str) -> dict[
     results = list(job.results.values())
     summary = (bootstrap_summary(problem, point, results) if method == "bootstrap"
                else profile_summary(problem, point, results))
-    summary["point_fit"] = {"rms_N": point.rms_N, "cost_N2": point.cost,
+    summary["point_fit"] = {"rms_N": point.rms_N, "cost_N2": point.cost, "converged": point.converged,
                             "values": {n: point.params.si(n) for n in problem.free()}}
     return summary
 
 
 def format_summary(summary: dict[str, Any]) -> str:
     lines = []
+    if not summary.get("point_fit", {}).get("converged", True):
+        lines.append("warning: the point fit did not converge (its budget ran out): the intervals are the optimiser's")
+    if summary.get("not_converged"):
+        lines.append(f"warning: {len(summary['not_converged'])} refits did not converge (their budget ran out): "
+                     f"{summary['not_converged'][:10]}")
     if summary["method"] == "bootstrap":
         lines.append(f"{summary['replicates']} bootstrap replicates (residual blocks), 95 % percentile intervals:")
         lines.append(f"{'parameter':<34} {'point':>12} {'low':>12} {'high':>12}  unit")

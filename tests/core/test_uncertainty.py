@@ -19,6 +19,7 @@ from tests.helpers import CAT
 from tests.helpers.recordings import self_recorded_file
 from wfm_core import uncertainty as u
 from wfm_core.cli import main
+from wfm_core.cluster import connect
 from wfm_core.evaluation import load_experiments
 from wfm_core.models import make_model
 from wfm_core.parameters import parameter_set_from_document
@@ -108,7 +109,7 @@ def test_the_same_job_gives_the_same_result_on_one_or_two_workers_and_with_a_wor
 
     results = {}
     for workers in (1, 2):
-        client = u.connect(None, workers)
+        client = connect(None, workers)
         try:
             j = job()
             u.run_job(j, client, tmp_path / f"w{workers}.json", stream=None)
@@ -125,7 +126,7 @@ def test_the_same_job_gives_the_same_result_on_one_or_two_workers_and_with_a_wor
 
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address="127.0.0.1:0") as cluster:
-        client = u.connect(cluster.scheduler_address, None)
+        client = connect(cluster.scheduler_address, None)
         try:
             remote = job()
             u.run_job(remote, client, tmp_path / "remote.json", stream=None)
@@ -134,7 +135,7 @@ def test_the_same_job_gives_the_same_result_on_one_or_two_workers_and_with_a_wor
     assert u.summarise(problem, point, remote, "bootstrap") == results[1]
 
     # A worker killed (SIGKILL) once the first results are in: its tasks run again.
-    client = u.connect(None, 2)
+    client = connect(None, 2)
     try:
         killed = job()
         out = tmp_path / "killed.json"
