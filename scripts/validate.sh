@@ -1,42 +1,72 @@
 #!/usr/bin/env bash
 # The validation study (docs/validation.md), every number from the project's own code:
-#  1. in-sample fits of every model on both Herzog & Leonard files -> config/parameter_sets/fitted/
-#  2. leave-one-speed-out: fit on 3 mm/s, score on 27 mm/s, and the reverse, also with the
-#     strength calibrated to the scored file's isometric trials; and each of those fits
-#     scored on its own file (one session in-sample) -> docs/validation/loso/
-#  3. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
-#  4. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips)
-# Takes about 13 min on 2 cores: 8 for the twelve models below, three fits and seven
-# scorings each, and 5 for the three joint fits at the end; a second run
-# reproduces the committed fitted sets and scores exactly.
+#  1. in-sample fits of every model and candidate on both Herzog & Leonard files
+#     -> config/parameter_sets/fitted/
+#  2. leave-one-speed-out (extrapolation, 9x in speed): fit on 3 mm/s, score on 27 mm/s,
+#     and the reverse, also with the strength calibrated to the scored file's isometric
+#     trials, and on the fit's own session -> docs/validation/loso/
+#  3. leave-one-amplitude-out (interpolation): fit on every trial but the 6 mm stretches
+#     of both sessions, score those, as fitted and strength calibrated -> docs/validation/loao/
+#  4. the recordings-alone ceilings beside them: the other session's traces (across
+#     speeds, as they are and strength calibrated) and the same session's 3 and 9 mm
+#     stretches interpolated to 6 mm (`wfm baseline`)
+#  5. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
+#  6. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips)
+# Every fit is `wfm fit`'s default: 16 starts (the set's own values, then a Latin
+# hypercube over the bounds) each run to scipy's stopping rule, on a LocalCluster of
+# WFM_VALIDATE_WORKERS (default 2) workers; each fitted set records how it converged.
+# Takes about 3 h on 2 cores (docs/validation.md gives the last run's time). One-thread
+# BLAS everywhere, so a second run on the same machine reproduces every committed file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 source scripts/env.sh
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+began=$(date +%s)
+workers=${WFM_VALIDATE_WORKERS:-2}
 data_dir=data/herzog_leonard_2002
 slow=$data_dir/dataHerzogLeonard2002Figure7A.csv   # 3 mm/s
 fast=$data_dir/dataHerzogLeonard2002Figure7C.csv   # 27 mm/s
 default_start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
 out=docs/validation
-mkdir -p "$out/loso" "$out/traces"
-# The recordings-alone ceiling of the held-out scores: each file predicted by the other
-# file's traces of the same trials (`wfm baseline`).
-.venv/bin/wfm baseline --data "$fast" --from "$slow" --json > "$out/loso/recordings-alone_on-27mm_s.json"
-.venv/bin/wfm baseline --data "$slow" --from "$fast" --json > "$out/loso/recordings-alone_on-3mm_s.json"
+left_out=6   # mm: the stretch amplitude the interpolation check leaves out (3 -> 9 mm)
+mkdir -p "$out/loso" "$out/loao" "$out/traces"
+fit() { .venv/bin/wfm fit --workers "$workers" "$@"; }
+
+# The recordings-alone ceilings (`wfm baseline`): each file predicted by the other
+# file's traces of the same trials (a speed nine times different: extrapolation, so
+# --across-speeds), as they are and with the two sessions' strength ratio applied; and
+# each file's 6 mm stretches from its own 3 and 9 mm stretches.
+for direction in 27:3 3:27; do
+  scored_speed=${direction%%:*}
+  if [[ $scored_speed == 27 ]]; then scored=$fast; other=$slow; else scored=$slow; other=$fast; fi
+  .venv/bin/wfm baseline --data "$scored" --from "$other" --across-speeds --json \
+    > "$out/loso/recordings-alone_on-${scored_speed}mm_s.json"
+  .venv/bin/wfm baseline --data "$scored" --from "$other" --across-speeds --calibrate-strength --json \
+    > "$out/loso/recordings-alone_on-${scored_speed}mm_s_calibrated.json"
+done
+.venv/bin/wfm baseline --data "$slow" "$fast" --interpolate-stretch "$left_out" --json \
+  > "$out/loao/recordings-alone_on-${left_out}mm.json"
+
 # model:topology[:control]. A control or candidate is fitted from a variant of the
 # starting set, kept beside the results (`wfm control-start`): `damper`, the WFM with
-# the paper's CE law; `no-titin`, the WFM with titin switched off; any other, that hold
-# mechanism (options.wfm_hold_mechanism, docs/models.md) with its parameters fitted;
-# `pevk_binding`, the series-titin model's variant (options.series_titin_variant).
+# the paper's CE law; `no-titin`, the WFM with titin switched off; `pevk_binding`, the
+# series-titin model's variant (options.series_titin_variant); any other, that hold
+# mechanism, or several joined by '+' (options.wfm_hold_mechanism, docs/models.md),
+# with its parameters fitted. A '+' is spelt '_and_' in file names.
 for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
-    wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation \
-    wfm-exp:parallel:ce_memory wfm-exp:parallel:nonuniformity}; do
+    wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: \
+    wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation wfm-exp:parallel:ce_memory \
+    wfm-exp:parallel:nonuniformity wfm-linear:parallel:ce_memory wfm-linear:parallel:nonuniformity \
+    wfm-exp:parallel:ce_memory+nonuniformity wfm-linear:parallel:ce_memory+nonuniformity \
+    wfm-exp:parallel:ce_memory+titin_slip wfm-linear:parallel:ce_memory+titin_slip}; do
   IFS=: read -r model topology control <<< "$spec"
-  name=$model${topology:+_$topology}${control:+_$control}
+  label=${control//+/_and_}
+  name=$model${topology:+_$topology}${label:+_$label}
   topo_args=(); [[ -n $topology ]] && topo_args=(--topology "$topology")
   start=$default_start
   if [[ -n $control ]]; then
-    start=$out/start_$control.yaml
+    start=$out/start_$label.yaml
     case $control in
       no-titin) variant=(--titin-off) ;;
       damper|force_velocity) variant=(--ce-law "$control") ;;
@@ -46,7 +76,7 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
     .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
   fi
   echo "[validate] $name: in-sample fit on both speeds"
-  .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \
+  fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \
     --out "config/parameter_sets/fitted/$name.yaml"
   .venv/bin/wfm evaluate --model "$model" --params "config/parameter_sets/fitted/$name.yaml" \
     --data "$slow" "$fast" --json --plot "$out/traces/$name" > "$out/in-sample_$name.json"
@@ -55,7 +85,7 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
     if [[ $fit_speed == 3 ]]; then fit_file=$slow; score_file=$fast; else fit_file=$fast; score_file=$slow; fi
     set_file=$out/loso/${name}_fit-${fit_speed}mm_s.yaml
     echo "[validate] $name: fit on $fit_speed mm/s, score on $score_speed mm/s"
-    .venv/bin/wfm fit --model "$model" "${topo_args[@]}" --params "$start" --data "$fit_file" --out "$set_file"
+    fit --model "$model" "${topo_args[@]}" --params "$start" --data "$fit_file" --out "$set_file"
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json \
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${score_speed}mm_s.json"
     # The same, with the muscle's strength first refitted to the scored file's isometric
@@ -65,11 +95,19 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$fit_file" --json \
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${fit_speed}mm_s.json"
   done
+  echo "[validate] $name: fit without the $left_out mm stretches, score them"
+  set_file=$out/loao/${name}_without-${left_out}mm.yaml
+  fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" --leave-out-stretch "$left_out" \
+    --out "$set_file"
+  for calibration in "" --calibrate-strength; do
+    .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$slow" "$fast" --score-stretch "$left_out" \
+      --json $calibration > "$out/loao/${name}_without-${left_out}mm_on-${left_out}mm${calibration:+_calibrated}.json"
+  done
 done
 # The series-titin model fitted jointly to both files and Kirsch et al. 1994 Fig. 12 (K
 # and B at 1-11 N: wfm_core.fitting), variant:weight: as written and with PEVK binding
 # at weight 1, and with PEVK binding at weight 4; in-sample, beside its ramp-only fits
-# above. 1.5-2.5 min each.
+# above.
 if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
   for joint in as_written:1 pevk_binding:1 pevk_binding:4; do
     IFS=: read -r variant weight <<< "$joint"
@@ -80,10 +118,10 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
     fi
     [[ $weight != 1 ]] && name=${name}_w$weight
     echo "[validate] $name: in-sample fit on both speeds and Kirsch 1994 Fig. 12, weight $weight"
-    .venv/bin/wfm fit --model series-titin --params "$start" --data "$slow" "$fast" \
+    fit --model series-titin --params "$start" --data "$slow" "$fast" \
       --impedance-targets data/kirsch_1994 --impedance-weight "$weight" --out "config/parameter_sets/fitted/$name.yaml"
     .venv/bin/wfm evaluate --model series-titin --params "config/parameter_sets/fitted/$name.yaml" \
       --data "$slow" "$fast" --json > "$out/in-sample_$name.json"
   done
 fi
-echo "[validate] done: config/parameter_sets/fitted/, $out/"
+echo "[validate] done in $(( ($(date +%s) - began) / 60 )) min: config/parameter_sets/fitted/, $out/"

@@ -33,6 +33,17 @@ USER_ERRORS = (ParameterFileError, ProtocolFileError, ExperimentFileError, Value
 # BagError and InputFileError are ValueErrors: one line, exit 2, like every other bad input.
 
 
+def _hold_mechanism(text: str) -> str:
+    from wfm_core.models.wfm import hold_mechanisms
+
+    try:
+        if not hold_mechanisms(text, "--hold-mechanism"):
+            raise ValueError("--hold-mechanism: name a mechanism (none is the plain model)")
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc).removeprefix("--hold-mechanism: ")) from None
+    return text
+
+
 def _positive_float(text: str) -> float:
     try:
         value = float(text)
@@ -144,12 +155,34 @@ def _report_evaluation(args: argparse.Namespace, result: dict, experiments, runs
 
 
 def cmd_baseline(args: argparse.Namespace) -> int:
-    from wfm_core.evaluation import evaluate_forces, file_label, format_table, load_experiments, recordings_baseline
+    from wfm_core.evaluation import (
+        amplitude_interpolation,
+        evaluate_forces,
+        file_label,
+        format_table,
+        load_experiments,
+        recordings_baseline,
+        stretch_indices,
+    )
 
     scored = load_experiments(args.data)
-    pool = load_experiments(args.sessions)
-    name = f"recordings alone ({', '.join(file_label(p) for p in args.sessions)})"
-    result = evaluate_forces(name, scored, recordings_baseline(scored, pool))
+    if args.interpolate_stretch:
+        if args.sessions or args.calibrate_strength or args.across_speeds:
+            raise ValueError("--interpolate-stretch predicts from the same session: --from, --calibrate-strength "
+                             "and --across-speeds do not apply")
+        indices = stretch_indices(scored, args.interpolate_stretch)
+        name = "recordings alone (same session, stretch amplitudes interpolated)"
+        result = evaluate_forces(name, scored, amplitude_interpolation(scored, indices), indices)
+    else:
+        if not args.sessions:
+            raise ValueError("--from: give the other sessions' recordings (or --interpolate-stretch MM)")
+        pool = load_experiments(args.sessions)
+        scaled = ", strength calibrated" if args.calibrate_strength else ""
+        across = ", across speeds" if args.across_speeds else ""
+        name = f"recordings alone ({', '.join(file_label(p) for p in args.sessions)}{scaled}{across})"
+        predicted = recordings_baseline(scored, pool, strength_scaled=args.calibrate_strength,
+                                        across_speeds=args.across_speeds)
+        result = evaluate_forces(name, scored, predicted)
     print(json.dumps(result) if args.json else format_table(result))
     return 0
 
@@ -584,8 +617,17 @@ def build_parser() -> argparse.ArgumentParser:
     bl = sub.add_parser("baseline", help="score the recordings-alone predictor: the other sessions' traces of "
                         "each trial, as 'evaluate' scores a model (the ceiling for one muscle)")
     _data_options(bl, stimulation_override=False)
-    bl.add_argument("--from", dest="sessions", nargs="+", required=True, metavar="CSV",
+    bl.add_argument("--from", dest="sessions", nargs="+", metavar="CSV",
                     help="the other sessions' recordings whose traces of the same trials predict --data")
+    bl.add_argument("--calibrate-strength", action="store_true",
+                    help="scale each other session's traces by the two sessions' isometric force ratio at the lengths "
+                         "both have (one number per pair, as `evaluate --calibrate-strength` calibrates a model)")
+    bl.add_argument("--across-speeds", action="store_true",
+                    help=f"allow traces at stretch speeds more than {1.5:g} times apart (extrapolation in speed, "
+                         "not a ceiling: refused otherwise)")
+    bl.add_argument("--interpolate-stretch", type=_positive_float, nargs="+", metavar="MM",
+                    help="instead: predict each active stretch of this amplitude [mm] from the same session's "
+                         "stretches of the amplitudes either side (the ceiling of `fit --leave-out-stretch`)")
     bl.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     bl.set_defaults(func=cmd_baseline)
 
@@ -694,9 +736,10 @@ def build_parser() -> argparse.ArgumentParser:
     cs.add_argument("--ce-law", choices=CE_LAWS, help="the WFM's CE law (options.wfm_ce_law), nothing else changed")
     cs.add_argument("--titin-off", action="store_true",
                     help="titin's spring constants held at their lower bounds and, with its release time, not fitted")
-    cs.add_argument("--hold-mechanism", choices=[m for m in HOLD_MECHANISMS if m != "none"],
-                    help="a candidate hold mechanism (options.wfm_hold_mechanism, docs/models.md), its parameters "
-                         "fitted as the source marks them")
+    cs.add_argument("--hold-mechanism", type=_hold_mechanism, metavar="NAME[+NAME...]",
+                    help="a candidate hold mechanism (options.wfm_hold_mechanism, docs/models.md: "
+                         f"{', '.join(m for m in HOLD_MECHANISMS if m != 'none')}), or several joined by '+', their "
+                         "parameters fitted as the source marks them")
     cs.add_argument("--series-titin-variant", choices=[v for v in SERIES_TITIN_VARIANTS if v != "as_written"],
                     help="the series-titin model's variant (options.series_titin_variant, docs/models.md)")
     cs.set_defaults(func=cmd_control_start)

@@ -16,6 +16,7 @@ import numpy as np
 from wfm_core.driver import REALTIME_DT, TrialInputs, TrialRun, check_lengths, run_inputs, sample_count, trial_inputs
 from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard, smoothed_length_change
 from wfm_core.metrics import (
+    force_before_deactivation,
     force_enhancement,
     hold_scores,
     mean_force_from,
@@ -239,19 +240,39 @@ def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: l
     return {"model": model_name, "trials": rows, "mean": mean, "worst": worst}
 
 
-def landmarks(exp: Experiment) -> np.ndarray:
-    """A trial's events [s] in order: start, stimulation onset, each ramp's start and
-    end, deactivation, end (those the trial has)."""
-    events = [0.0]
+def events(exp: Experiment) -> list[tuple[float, str]]:
+    """A trial's events [s] in order (start, stimulation onset, each ramp's start and
+    end, deactivation, end: those the trial has), each with what it starts: "ramp" for a
+    ramp's start, "event" otherwise."""
+    marks = [(0.0, "event")]
     stim = exp.trial.stimulation
     if stim is not None:
-        events.append(stim.on)
-    if exp.trial.ramps:
-        events += [x for interval in exp.trial.ramp_intervals() for x in interval]
+        marks.append((stim.on, "event"))
+    for ramp_start, ramp_end in exp.trial.ramp_intervals() if exp.trial.ramps else ():
+        marks += [(ramp_start, "ramp"), (ramp_end, "event")]
     if stim is not None:
-        events.append(stim.off)
-    events.append(float(exp.measured.time[-1] - exp.measured.time[0]))
-    return np.sort(np.asarray(events))
+        marks.append((stim.off, "event"))
+    marks.append((float(exp.measured.time[-1] - exp.measured.time[0]), "event"))
+    return sorted(marks)
+
+
+def warp(t: np.ndarray, own: list[tuple[float, str]], theirs: list[tuple[float, str]]) -> np.ndarray:
+    """Times in the other trace that correspond to times t [s] of this one, event by
+    event. A ramp maps linearly onto the other's ramp (start to start, end to end: the
+    same stretch, however long it took). Any other span is timed from the event that
+    began it, as what follows an event (the rise after stimulation onset, the fall after a
+    ramp or after deactivation) runs on its own clock: t - a + b, held at the other's next
+    event when this span is the longer."""
+    out = np.empty_like(t)
+    for k, ((a0, what), (b0, _)) in enumerate(zip(own, theirs)):
+        a1 = own[k + 1][0] if k + 1 < len(own) else np.inf
+        b1 = theirs[k + 1][0] if k + 1 < len(theirs) else np.inf
+        span = (t >= a0) & (t < a1) if k + 1 < len(own) else t >= a0
+        if what == "ramp":
+            out[span] = b0 + (t[span] - a0) * (b1 - b0) / (a1 - a0)
+        else:
+            out[span] = np.minimum(b0 + (t[span] - a0), b1)
+    return out
 
 
 def same_trial(a: Experiment, b: Experiment) -> bool:
@@ -261,30 +282,123 @@ def same_trial(a: Experiment, b: Experiment) -> bool:
             and abs(a.trial.final_length_change - b.trial.final_length_change) <= SAME_LENGTH_M)
 
 
-def recordings_baseline(experiments: list[Experiment], pool: list[Experiment]) -> list[np.ndarray]:
+# A trace recorded at a stretch speed more than this many times the scored trial's (or
+# less than its inverse) predicts it by extrapolation in speed, not as a ceiling.
+SPEED_RATIO_LIMIT = 1.5
+
+
+def speed_ratio(a: Experiment, b: Experiment) -> float:
+    """b's stretch speed over a's (1 for trials without a ramp)."""
+    va, vb = a.trial.stretch_speed, b.trial.stretch_speed
+    return 1.0 if va == 0.0 and vb == 0.0 else (vb / va if va > 0.0 else math.inf)
+
+
+def isometric_strength(experiments: list[Experiment]) -> dict[float, float]:
+    """Each stimulated isometric trial's force just before deactivation [N], by its
+    length change [m]: what a session's strength is read from."""
+    out = {}
+    for e in experiments:
+        if e.trial.kind == "isometric" and e.trial.stimulation is not None:
+            t = e.measured.time - e.measured.time[0]
+            out[e.trial.final_length_change] = force_before_deactivation(t, e.measured.force, e.trial)
+    return out
+
+
+def strength_ratio(scored: list[Experiment], other: list[Experiment], what: str) -> float:
+    """How much stronger the scored session is than the other: the sum of its isometric
+    forces over the other's, at the lengths both sessions have an isometric trial at (one
+    number per pair of sessions, as `--calibrate-strength` refits one strength per file).
+    No shared length is an error naming the files."""
+    mine, theirs = isometric_strength(scored), isometric_strength(other)
+    pairs = [(f, g) for length, f in mine.items() for other_length, g in theirs.items()
+             if abs(length - other_length) <= SAME_LENGTH_M]
+    if not pairs:
+        raise ValueError(f"{what}: no stimulated isometric trial at a length both sessions have; the strength "
+                         "cannot be calibrated")
+    return sum(f for f, _ in pairs) / sum(g for _, g in pairs)
+
+
+def warped_trace(exp: Experiment, other: Experiment) -> np.ndarray | None:
+    """`other`'s measured force [N] on `exp`'s times, its events (`events`: stimulation
+    onset, ramp start and end, deactivation) put on `exp`'s (`warp`); None when the
+    events do not pair up."""
+    t = exp.measured.time - exp.measured.time[0]
+    own, theirs = events(exp), events(other)
+    if ([kind for _, kind in own] != [kind for _, kind in theirs]
+            or (np.diff([x for x, _ in own]) <= 0.0).any() or (np.diff([x for x, _ in theirs]) <= 0.0).any()):
+        return None
+    t_other = other.measured.time - other.measured.time[0]
+    return np.interp(warp(t, own, theirs), t_other, other.measured.force)
+
+
+def recordings_baseline(experiments: list[Experiment], pool: list[Experiment], *, strength_scaled: bool = False,
+                        across_speeds: bool = False) -> list[np.ndarray]:
     """The best predictor the recordings alone give: for each experiment, the mean of
     the same trial's measured force [N] in the other sessions (`pool`, other files),
-    each on a time axis warped piecewise linearly so that its events (`landmarks`:
-    stimulation onset, ramp start and end, deactivation) fall on the experiment's, and
-    sampled at the experiment's times; NaN where no other session has the trial. Scored
-    like a model (`evaluate_forces`), it is the ceiling a model of one muscle can be
-    held to: how far the muscle differs from itself between sessions."""
+    each warped onto the experiment's events (`warped_trace`) and, with
+    `strength_scaled`, multiplied by the two sessions' strength ratio (`strength_ratio`,
+    the calibration a model is given); NaN where no other session has the trial.
+
+    Scored like a model (`evaluate_forces`), it is the ceiling a model of one muscle can
+    be held to: how far the muscle differs from itself between sessions. A trace at a
+    stretch speed beyond SPEED_RATIO_LIMIT of the trial's predicts it by extrapolation,
+    not as a ceiling: refused (naming the trials) unless `across_speeds`."""
+    files = {e.file: [x for x in experiments if x.file == e.file] for e in experiments}
+    sessions = {o.file: [x for x in pool if x.file == o.file] for o in pool}
     out = []
     for exp in experiments:
         t = exp.measured.time - exp.measured.time[0]
         others = [o for o in pool if o.file != exp.file and same_trial(exp, o)]
-        if not others:
-            out.append(np.full(t.shape, math.nan))
-            continue
         traces = []
-        own = landmarks(exp)
         for o in others:
-            theirs = landmarks(o)
-            if theirs.shape != own.shape or (np.diff(own) <= 0.0).any() or (np.diff(theirs) <= 0.0).any():
-                continue  # events that do not pair up: no warp
-            t_other = o.measured.time - o.measured.time[0]
-            traces.append(np.interp(np.interp(t, own, theirs), t_other, o.measured.force))
+            ratio = speed_ratio(exp, o)
+            if not across_speeds and not 1.0 / SPEED_RATIO_LIMIT <= ratio <= SPEED_RATIO_LIMIT:
+                raise ValueError(f"{o.file}: trial {o.trial.id} was stretched at {o.trial.stretch_speed * 1e3:.3g} "
+                                 f"mm/s, {ratio:.3g} times trial {exp.trial.id}'s {exp.trial.stretch_speed * 1e3:.3g} "
+                                 "mm/s: a prediction across speeds is extrapolation, not a ceiling (--across-speeds "
+                                 "scores it as such)")
+            trace = warped_trace(exp, o)
+            if trace is None:
+                continue
+            if strength_scaled:
+                trace = trace * strength_ratio(files[exp.file], sessions[o.file], f"{exp.file} and {o.file}")
+            traces.append(trace)
         out.append(np.mean(traces, axis=0) if traces else np.full(t.shape, math.nan))
+    return out
+
+
+def amplitude_interpolation(experiments: list[Experiment], scored: list[int]) -> list[np.ndarray]:
+    """The data-alone predictor of a left-out stretch amplitude: each scored active
+    stretch predicted by the same session's stretches to the same final length at the
+    same speed (within SPEED_RATIO_LIMIT) whose amplitudes bracket its own, warped onto
+    its events and mixed linearly in amplitude (6 mm from 3 and 9 mm: half of each).
+    Every other trial is its own measured force (it was not left out: a model fitted
+    without the scored stretches saw it too). NaN for a scored stretch no pair brackets.
+    Scored with `evaluate_forces(..., scored)`, it is the ceiling of a leave-one-
+    amplitude-out fit."""
+    out = [e.measured.force.astype(float) for e in experiments]
+    held = set(scored)
+    for i in scored:
+        exp = experiments[i]
+        amplitude = stretch_amplitude_mm(exp)
+        if amplitude is None:
+            raise ValueError(f"{exp.file}: trial {exp.trial.id} is not an active stretch")
+        peers = [(a, o) for o, a in ((o, stretch_amplitude_mm(o)) for j, o in enumerate(experiments) if j not in held)
+                 if a is not None and o.file == exp.file
+                 and abs(o.trial.final_length_change - exp.trial.final_length_change) <= SAME_LENGTH_M
+                 and 1.0 / SPEED_RATIO_LIMIT <= speed_ratio(exp, o) <= SPEED_RATIO_LIMIT]
+        below = [p for p in peers if p[0] < amplitude]
+        above = [p for p in peers if p[0] > amplitude]
+        if not below or not above:
+            out[i] = np.full(exp.measured.time.shape, math.nan)
+            continue
+        (a_lo, lo), (a_hi, hi) = max(below, key=lambda p: p[0]), min(above, key=lambda p: p[0])
+        lo_trace, hi_trace = warped_trace(exp, lo), warped_trace(exp, hi)
+        if lo_trace is None or hi_trace is None:
+            out[i] = np.full(exp.measured.time.shape, math.nan)
+            continue
+        w = (amplitude - a_lo) / (a_hi - a_lo)
+        out[i] = (1.0 - w) * lo_trace + w * hi_trace
     return out
 
 

@@ -12,6 +12,7 @@ from tests.helpers import CAT
 from tests.helpers.recordings import self_recorded_file, synthetic_file, write_file
 from wfm_core.cli import main
 from wfm_core.evaluation import (
+    amplitude_interpolation,
     evaluate,
     evaluate_forces,
     load_experiments,
@@ -137,3 +138,72 @@ def test_the_baseline_warps_a_session_whose_events_come_later(tmp_path):
     predicted = recordings_baseline(here, there)[0]
     result = evaluate_forces("recordings alone", here, [predicted])
     assert result["trials"][0]["r2_hold"] > 0.99
+
+
+def _stretch_session(path, speed_mm_s, strength=1.0, amplitudes=(3.0, 6.0, 9.0)):
+    """A session of stretches to 9 mm at `speed_mm_s`, each ending together, whose
+    force is linear in the amplitude (an enhancement of 0.5 N per mm stretched, decaying
+    in the hold), with an isometric trial at 9 mm; every force times `strength`."""
+    t = np.arange(0.0, 12.0, 0.01)
+    on, off, ramp_end = 1.0, 8.0, 5.0
+    rise = np.where(t >= on, 1.0 - np.exp(-np.clip(t - on, 0.0, None) / 0.1), 0.0)
+    active = np.where(t < off, rise, rise * np.exp(-np.clip(t - off, 0.0, None) / 0.1))  # activation, 1
+    forces, lengths = {}, {}
+    for n, amplitude in enumerate(amplitudes, start=1):
+        start = 9.0 - amplitude
+        length = np.clip(start + (t - (ramp_end - amplitude / speed_mm_s)) * speed_mm_s, start, 9.0)
+        # Enhancement: 0.5 N per mm stretched so far, decaying in the hold.
+        extra = 0.5 * (length - start) * np.exp(-np.clip(t - ramp_end, 0.0, None) / 2.0)
+        forces[str(n)] = strength * (0.5 + active * (19.5 + extra) + 0.3 * length)
+        lengths[str(n)] = length * 1e-3
+    forces["9"] = strength * (0.5 + active * 19.5 + 0.3 * 9.0)
+    lengths["9"] = np.full(t.shape, 9e-3)
+    return write_file(path, t, forces, lengths)
+
+
+def test_the_baseline_refuses_traces_at_another_speed_unless_asked(tmp_path):
+    slow = load_experiments([str(_stretch_session(tmp_path / "slow.csv", 3.0))])
+    fast = load_experiments([str(_stretch_session(tmp_path / "fast.csv", 27.0))])
+    near = load_experiments([str(_stretch_session(tmp_path / "near.csv", 3.6))])
+    with pytest.raises(ValueError, match=r"fast.csv: trial fast/1 was stretched at 27 mm/s, 9 times trial slow/1's"
+                                         r" 3 mm/s: a prediction across speeds is extrapolation"):
+        recordings_baseline(slow, fast)
+    assert np.isfinite(recordings_baseline(slow, fast, across_speeds=True)[0]).all()
+    assert np.isfinite(recordings_baseline(slow, near)[0]).all()  # 1.2 times: the same condition
+
+
+def test_the_strength_scaled_baseline_scores_a_weaker_session_as_itself(tmp_path):
+    strong = load_experiments([str(_stretch_session(tmp_path / "strong.csv", 3.0))])
+    weak = load_experiments([str(_stretch_session(tmp_path / "weak.csv", 3.0, strength=0.9))])
+    plain = evaluate_forces("plain", strong, recordings_baseline(strong, weak))
+    scaled = evaluate_forces("scaled", strong, recordings_baseline(strong, weak, strength_scaled=True))
+    assert plain["worst"]["hold_rmse_N"] > 1.0
+    assert scaled["worst"]["hold_rmse_N"] == pytest.approx(0.0, abs=1e-6)  # the CSV keeps 9 digits of ~25 N
+    assert scaled["worst"]["r2_stimulated"] == pytest.approx(1.0, abs=1e-12)
+    no_isometric = [e for e in weak if e.trial.kind != "isometric"]
+    with pytest.raises(ValueError, match="no stimulated isometric trial at a length both sessions have"):
+        recordings_baseline(strong, no_isometric, strength_scaled=True)
+
+
+def test_amplitude_interpolation_predicts_a_force_linear_in_amplitude(tmp_path, capsys):
+    """Up to the time warp (each trace's events, read from its own record, fall within a
+    sample or two of the scored trial's), a force linear in amplitude is predicted."""
+    path = _stretch_session(tmp_path / "session.csv", 3.0)
+    experiments = load_experiments([str(path)])
+    held = [i for i, e in enumerate(experiments) if e.trial.id == "session/2"]  # the 6 mm stretch
+    result = evaluate_forces("interpolated", experiments, amplitude_interpolation(experiments, held), held)
+    (row,) = result["trials"]
+    assert row["trial"] == "session/2"
+    for key in ("r2_stretch", "r2_hold", "r2_stimulated"):
+        assert row[key] > 0.999, key
+    # Read from 100 Hz records, a ramp's end is known to a sample: 10 ms of a 2 s decay.
+    assert abs(row["fe_error_N"]) < 0.01 and row["fe_measured_N"] > 0.5
+    # Nothing brackets the smallest amplitude: no prediction, no score.
+    lowest = [i for i, e in enumerate(experiments) if e.trial.id == "session/1"]
+    assert np.isnan(amplitude_interpolation(experiments, lowest)[lowest[0]]).all()
+    # The command: the same, scored from the file alone.
+    assert main(["baseline", "--data", str(path), "--interpolate-stretch", "6", "--json"]) == 0
+    scored = json.loads(capsys.readouterr().out)
+    assert [r["trial"] for r in scored["trials"]] == ["session/2"]
+    assert main(["baseline", "--data", str(path), "--interpolate-stretch", "4"]) == 2
+    assert "no active stretch of 4 mm" in capsys.readouterr().err

@@ -13,7 +13,8 @@ from wfm_core.physics import wfm as physics
 TOPOLOGY_FLAGS = {"literal": physics.LITERAL, "parallel": physics.PARALLEL}
 CE_LAW_FLAGS = {"damper": physics.DAMPER, "force_velocity": physics.FORCE_VELOCITY}
 # Candidate mechanisms for the hold after a stretch (docs/models.md, "Hold mechanisms"),
-# each with the parameters it adds.
+# each with the parameters it adds; options.wfm_hold_mechanism names one, or several
+# joined by "+" (ce_memory+nonuniformity), which act together.
 HOLD_MECHANISMS = {
     "none": (physics.NO_HOLD_MECHANISM, ()),
     "titin_slip": (physics.SLIP, physics.TITIN_SLIP),
@@ -22,6 +23,20 @@ HOLD_MECHANISMS = {
     "nonuniformity": (physics.NONUNIFORM, physics.NONUNIFORMITY),
 }
 TOPOLOGIES, CE_LAWS = tuple(TOPOLOGY_FLAGS), tuple(CE_LAW_FLAGS)
+
+
+def hold_mechanisms(option: str, where: str) -> tuple[str, ...]:
+    """The mechanisms an options.wfm_hold_mechanism value names, in HOLD_MECHANISMS'
+    order ("none": none); an unknown or repeated name is an error naming `where`."""
+    names = option.split("+") if isinstance(option, str) else [option]
+    known = [m for m in HOLD_MECHANISMS if m != "none"]
+    if names == ["none"]:
+        return ()
+    bad = [n for n in names if n not in known]
+    if bad or len(set(names)) != len(names):
+        raise ValueError(f"{where}: {option!r} is not 'none' or one or more of {', '.join(known)} joined by '+' "
+                         "(each once)")
+    return tuple(m for m in known if m in names)
 DEFAULT_CE_LAW = "damper"  # a set without options.wfm_ce_law (LeMoyne's CE)
 
 
@@ -43,20 +58,21 @@ class WindingFilamentModel(MuscleModel):
             raise ValueError(f"{params.source_path}: options.wfm_ce_law: {self.ce_law!r} is not one of "
                              f"{CE_LAWS}")
         self.hold_mechanism = params.options.get("wfm_hold_mechanism", "none")
-        if self.hold_mechanism not in HOLD_MECHANISMS:
-            raise ValueError(f"{params.source_path}: options.wfm_hold_mechanism: {self.hold_mechanism!r} is not one "
-                             f"of {tuple(HOLD_MECHANISMS)}")
-        if self.hold_mechanism != "none" and self.topology != "parallel":
+        self.hold_mechanisms = hold_mechanisms(self.hold_mechanism, f"{params.source_path}: options.wfm_hold_mechanism")
+        if self.hold_mechanisms and self.topology != "parallel":
             raise ValueError(f"{params.source_path}: options.wfm_hold_mechanism: {self.hold_mechanism!r} needs the "
                              f"parallel topology, not {self.topology!r}")
+        flags = 0
+        for name in self.hold_mechanisms:
+            flags |= HOLD_MECHANISMS[name][0]
         super().__init__(params, overrides, (self.spring_law, TOPOLOGY_FLAGS[self.topology],
-                                             CE_LAW_FLAGS[self.ce_law], HOLD_MECHANISMS[self.hold_mechanism][0]))
+                                             CE_LAW_FLAGS[self.ce_law], flags))
 
     def _required_parameters(self) -> tuple[str, ...]:
         groups: tuple[tuple, ...] = (physics.muscle.MUSCLE, physics.STRUCTURE, self.spring_parameters)
         if self.ce_law == "force_velocity":
             groups += (physics.FORCE_VELOCITY_CE,)
-        groups += (HOLD_MECHANISMS[self.hold_mechanism][1],)
+        groups += tuple(HOLD_MECHANISMS[name][1] for name in self.hold_mechanisms)
         return tuple(spec.name for group in groups for spec in group)
 
 

@@ -154,11 +154,12 @@ ALGEBRAIC = ("titin_stretch", "ce_velocity")
 OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
            "ce_force_active", "ce_force_damping", "passive_force", "series_force")
 
-# The variant, a tuple of four flags (spring law, topology, CE law, hold mechanism):
+# The variant, a tuple of four flags (spring law, topology, CE law, hold mechanisms);
+# the hold mechanisms are bits, so that several combine (SLIP | MEMORY).
 EXPONENTIAL, LINEAR = 0, 1
 PARALLEL, LITERAL = 0, 1
 DAMPER, FORCE_VELOCITY = 0, 1
-NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM = 0, 1, 2, 3, 4
+NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM = 0, 1, 2, 4, 8
 
 # Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
 # v_max l_opt for velocities): far below the step's, as a reference should be.
@@ -170,7 +171,7 @@ def derived(p: Mapping[str, float | np.ndarray], variant: tuple[int, int, int, i
     literal = variant[1] == LITERAL
     return {**muscle.derived(p), "f_ce_max": p["max_isometric_force"] * (rho / (1.0 + rho) if literal else 1.0),
             "titin_binding_time_constant": TITIN_BINDING_TIME_CONSTANT,
-            "titin_slip_stretch": _slip_stretch(p, variant[0]) if variant[3] == SLIP else math.nan}
+            "titin_slip_stretch": _slip_stretch(p, variant[0]) if variant[3] & SLIP else math.nan}
 
 
 def _slip_stretch(p: Mapping[str, float | np.ndarray], spring_law: int) -> float | np.ndarray:
@@ -198,10 +199,9 @@ def bound_titin_force(bound, stretch, a, q, variant):
     attachment, so the stretch never stays beyond it), or stiffened by activation
     (titin_activation)."""
     f, df = titin_force(bound, stretch, q, variant[0])
-    if variant[3] == SLIP:
-        if stretch > q["titin_slip_stretch"]:
-            return bound * q["titin_slip_force"], 0.0
-    elif variant[3] == ACTIVATION_STIFFENING:
+    if variant[3] & SLIP and stretch > q["titin_slip_stretch"]:
+        f, df = bound * q["titin_slip_force"], 0.0
+    if variant[3] & ACTIVATION_STIFFENING:
         gain = 1.0 + q["titin_activation_stiffening"] * a
         return f * gain, df * gain
     return f, df
@@ -219,13 +219,13 @@ def saturating_memory_step(m_old, drive, m_max, recovery_rate, dt):
 
 
 @jit
-def _lengthening_drive(gain, a, ce, ce_velocity, shift, q, variant):
+def _lengthening_drive(gain, a, ce, ce_velocity, shift, q, descending_only):
     """What active CE lengthening [m/s] adds per second, before saturation, to the
-    stretch memory (ce_memory) or to the sarcomere shift (nonuniformity: only where the
-    overlapping sarcomeres are on the descending limb, where stretch makes them
-    unstable) [1/s]."""
+    stretch memory (ce_memory) or, `descending_only`, to the sarcomere shift
+    (nonuniformity: only where the overlapping sarcomeres are on the descending limb,
+    where stretch makes them unstable) [1/s]."""
     l_opt = q["optimal_fiber_length"]
-    if variant[3] == NONUNIFORM and active_force_length(ce / l_opt - shift, q)[1] >= 0.0:
+    if descending_only and active_force_length(ce / l_opt - shift, q)[1] >= 0.0:
         return 0.0
     return gain * a * max(ce_velocity, 0.0) / l_opt
 
@@ -235,11 +235,11 @@ def hold_states_step(memory, shift, a, ce, ce_velocity, dt, q, variant):
     """The stretch memory and sarcomere shift after dt, driven by the last step's CE
     velocity: the memory relaxes with its time constant, the shift only as activation
     falls (relaxed sarcomeres even out)."""
-    if variant[3] == MEMORY:
-        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, variant)
+    if variant[3] & MEMORY:
+        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, False)
         memory = saturating_memory_step(memory, drive, q["ce_memory_max"], 1.0 / q["ce_memory_time_constant"], dt)
-    elif variant[3] == NONUNIFORM:
-        drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, variant)
+    if variant[3] & NONUNIFORM:
+        drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, True)
         shift = saturating_memory_step(shift, drive, q["nonuniformity_max"],
                                        (1.0 - a) / q["nonuniformity_recovery_time_constant"], dt)
     return memory, shift
@@ -248,14 +248,15 @@ def hold_states_step(memory, shift, a, ce, ce_velocity, dt, q, variant):
 @jit
 def hold_states_rates(memory, shift, a, ce, ce_velocity, q, variant):
     """d/dt of the stretch memory and the sarcomere shift (continuous form)."""
-    if variant[3] == MEMORY:
-        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, variant)
-        return drive * (1.0 - memory / q["ce_memory_max"]) - memory / q["ce_memory_time_constant"], 0.0
-    if variant[3] == NONUNIFORM:
-        drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, variant)
-        return 0.0, drive * (1.0 - shift / q["nonuniformity_max"]) - \
+    d_memory = d_shift = 0.0
+    if variant[3] & MEMORY:
+        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, False)
+        d_memory = drive * (1.0 - memory / q["ce_memory_max"]) - memory / q["ce_memory_time_constant"]
+    if variant[3] & NONUNIFORM:
+        drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, True)
+        d_shift = drive * (1.0 - shift / q["nonuniformity_max"]) - \
             (1.0 - a) * shift / q["nonuniformity_recovery_time_constant"]
-    return 0.0, 0.0
+    return d_memory, d_shift
 
 
 @jit
@@ -390,7 +391,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
         # walk along f_V's steep lengthening branch (half the residual evaluations).
         ce = _solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt)
         stretch = q["titin_radius_ratio"] * (ce - rest)
-        if variant[3] == SLIP and stretch > q["titin_slip_stretch"]:
+        if variant[3] & SLIP and stretch > q["titin_slip_stretch"]:
             # The attachment slips along actin: the bound titin keeps the slip stretch.
             stretch = q["titin_slip_stretch"]
             rest = ce - stretch / q["titin_radius_ratio"]
@@ -522,7 +523,7 @@ def rates_one(s, activation, length, q, variant):
     d_bound = (target - bound) / tau
     rate = max(d_bound, 0.0) / bound if bound > UNBOUND_FRACTION else 1.0 / UNBOUND_FOLLOW_TIME_CONSTANT
     d_rest = rate * (stretch if variant[1] == LITERAL else ce - rest)
-    if variant[3] == SLIP and stretch >= q["titin_slip_stretch"] and velocity > 0.0:
+    if variant[3] & SLIP and stretch >= q["titin_slip_stretch"] and velocity > 0.0:
         d_rest += velocity  # slipping: the attachment moves with the filament
     d_relaxation = (passive_elastic(length, q) - relaxation) / q["passive_relaxation_time_constant"]
     d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, q, variant)

@@ -4,6 +4,8 @@ it is not defined."""
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -129,8 +131,31 @@ def test_the_sarcomere_shift_grows_on_the_descending_limb_alone_and_evens_out_at
 def test_a_hold_mechanism_outside_the_parallel_topology_or_unknown_is_refused(cat_params):
     with pytest.raises(ValueError, match="options.wfm_hold_mechanism: 'ce_memory' needs the parallel topology"):
         make_model("wfm-exp", cat_params.with_options(wfm_hold_mechanism="ce_memory"), topology="literal")
-    with pytest.raises(ValueError, match="options.wfm_hold_mechanism: 'glue' is not one of"):
-        _model(cat_params, "glue")
+    for bad in ("glue", "ce_memory+glue", "ce_memory+ce_memory", "none+ce_memory", ""):
+        with pytest.raises(ValueError, match=re.escape(f"options.wfm_hold_mechanism: {bad!r} is not 'none' or one or")):
+            _model(cat_params, bad)
+
+
+def test_combined_mechanisms_add_both_parameter_groups_and_act_together(cat_params, hl_protocol):
+    """A mechanism that does nothing (stiffening 0, a slip force never reached) leaves its
+    partner's forces bit for bit; two that act both change them."""
+    memory = _model(cat_params, "ce_memory")
+    both = _model(cat_params, "titin_activation+ce_memory")  # order does not matter
+    assert set(both.required_parameters) == set(memory.required_parameters) | {"titin_activation_stiffening"}
+    trials = ["7A/50", "7A/44"]
+    forces = {}
+    for label, option, values in (("memory", "ce_memory", {}),
+                                  ("memory, inert stiffening", "ce_memory+titin_activation",
+                                   {"titin_activation_stiffening": 0.0}),
+                                  ("memory, slip never reached", "titin_slip+ce_memory", {"titin_slip_force": 60.0}),
+                                  ("memory and nonuniformity", "ce_memory+nonuniformity", {})):
+        pset = cat_params.with_options(wfm_hold_mechanism=option)
+        pset = pset.with_values(**values) if values else pset
+        runs = run_protocol(make_model("wfm-exp", pset), hl_protocol, trial_ids=trials)
+        forces[label] = np.concatenate([r.outputs["total_force"] for r in runs])
+    assert np.array_equal(forces["memory"], forces["memory, inert stiffening"])
+    assert np.array_equal(forces["memory"], forces["memory, slip never reached"])
+    assert np.abs(forces["memory and nonuniformity"] - forces["memory"]).max() > 0.1
 
 
 @pytest.mark.parametrize("mechanism", MECHANISMS)
