@@ -121,10 +121,18 @@ class Target:
     answers: Callable[[object, float], bool]
 
 
-def latency(probe: Probe, targets: list[Target], samples: int) -> dict[str, np.ndarray]:
-    """Round-trip times [s] from publishing an activation to each target's answer.
-    Samples alternate between the targets (order reversed every other round), so a slow
-    spell of this shared machine lands on all of them alike."""
+# How long the probe waits for an answer before it counts the sample as missed [s], and
+# the round trips before the timed ones.
+ANSWER_TIMEOUT_S = 2.0
+WARM_UP = 20
+
+
+def latency(probe: Probe, targets: list[Target], samples: int) -> tuple[dict[str, np.ndarray], dict[str, int]]:
+    """Round-trip times [s] from publishing an activation to each target's answer, and
+    per target the samples that got no answer within ANSWER_TIMEOUT_S (a miss is
+    counted and reported, never the end of the bench). Samples alternate between the
+    targets (order reversed every other round), so a slow spell of this shared machine
+    lands on all of them alike."""
     got = threading.Event()
     expected = [None]
     pubs, subs = [], []
@@ -142,24 +150,25 @@ def latency(probe: Probe, targets: list[Target], samples: int) -> dict[str, np.n
         wait(lambda pub=pub, target=target: pub.get_subscription_count() > 0 and probe.node.count_publishers(
             f"/{target.namespace}/{target.response_topic}") > 0, 30, target.name)
     times: dict[str, list[float]] = {target.name: [] for target in targets}
+    missed = {target.name: 0 for target in targets}
     rng = np.random.default_rng(0)
-    for k in range(samples + 20):
+    for k in range(samples + WARM_UP):
         order = list(zip(pubs, targets))
         for pub, target in order if k % 2 == 0 else order[::-1]:
             expected[0] = (k % 997 + 1) / 1000.0  # distinct activations in (0, 1]
             got.clear()
             t0 = time.perf_counter()
             pub.publish(Float64(data=expected[0]))
-            if not got.wait(2.0):
-                raise RuntimeError(f"no answer from {target.name}")
-            if k >= 20:  # warm-up excluded
+            if not got.wait(ANSWER_TIMEOUT_S):
+                missed[target.name] += 1
+            elif k >= WARM_UP:  # warm-up excluded
                 times[target.name].append(time.perf_counter() - t0)
             time.sleep(0.002 + 0.001 * rng.random())  # de-phase from a node's timer
     for pub in pubs:
         probe.node.destroy_publisher(pub)
     for sub in subs:
         probe.node.destroy_subscription(sub)
-    return {name: np.asarray(v) for name, v in times.items()}
+    return {name: np.asarray(v) for name, v in times.items()}, missed
 
 
 def carries(msg, activation) -> bool:
@@ -271,22 +280,27 @@ def main() -> None:
         echo = start("bench.echo_node", namespace="echo")
         muscle = start("wfm_ros.muscle_node", {"aggregate_topics": False, "step_on": "input"}, namespace="muscle")
         try:
-            side_by_side = latency(probe, [Target("echo_node", "echo", "force", echoes),
-                                           Target("muscle_node (step_on=input)", "muscle", "force", any_message)],
-                                   args.samples)
+            side_by_side, missed = latency(probe, [Target("echo_node", "echo", "force", echoes),
+                                                   Target("muscle_node (step_on=input)", "muscle", "force",
+                                                          any_message)], args.samples)
         finally:
             stop(echo)
             stop(muscle)
         timed = start("wfm_ros.muscle_node", {"aggregate_topics": False, "step_on": "timer"}, namespace="timed")
         try:
-            alone = latency(probe, [Target("muscle_node (step_on=timer)", "timed", "state", carries)], args.samples)
+            alone, missed_alone = latency(probe, [Target("muscle_node (step_on=timer)", "timed", "state", carries)],
+                                          args.samples)
         finally:
             stop(timed)
+        missed.update(missed_alone)
         floor = side_by_side["echo_node"]
         for name, t in {**side_by_side, **alone}.items():
-            results.append({"figure": "activation_to_force_latency", "node": name,
-                            "median_ms": float(np.median(t)) * 1e3, "p99_ms": float(np.percentile(t, 99)) * 1e3,
-                            "ratio_to_echo": float(np.median(t) / np.median(floor))})
+            answered = t.size > 0 and floor.size > 0
+            results.append({"figure": "activation_to_force_latency", "node": name, "samples": int(t.size),
+                            "missed": missed[name],
+                            "median_ms": float(np.median(t)) * 1e3 if t.size else float("nan"),
+                            "p99_ms": float(np.percentile(t, 99)) * 1e3 if t.size else float("nan"),
+                            "ratio_to_echo": float(np.median(t) / np.median(floor)) if answered else float("nan")})
         # Each size several times, sizes interleaved: a run on this shared machine varies
         # (p99 jitter by up to 2x from run to run), so the table gives the median run and
         # the worst.
@@ -313,10 +327,11 @@ def main() -> None:
 
     print(f"# muscle_node bench, {time.strftime('%Y-%m-%d')}, {platform.processor() or platform.machine()}, "
           f"{os.cpu_count()} CPUs, Python {platform.python_version()}")
-    print("| latency | median | p99 | x echo |\n|---|---|---|---|")
+    print(f"| latency | median | p99 | x echo | no answer within {ANSWER_TIMEOUT_S:g} s |\n|---|---|---|---|---|")
     for r in results:
         if r["figure"] == "activation_to_force_latency":
-            print(f"| {r['node']} | {r['median_ms']:.3f} ms | {r['p99_ms']:.3f} ms | {r['ratio_to_echo']:.2f} |")
+            print(f"| {r['node']} | {r['median_ms']:.3f} ms | {r['p99_ms']:.3f} ms | {r['ratio_to_echo']:.2f} | "
+                  f"{r['missed']} of {args.samples + WARM_UP} |")
     print(f"\nmedian of {args.repeats} runs (worst run in brackets):")
     print("| muscles | rate | period jitter p99 | arrival jitter p99 | tick time | peak RSS |")
     print("|---|---|---|---|---|---|")

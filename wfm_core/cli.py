@@ -381,6 +381,26 @@ def cmd_impedance_table(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_impedance_amplitude(args: argparse.Namespace) -> int:
+    from wfm_core.impedance import impedance, optimal_length
+
+    model = make_model(args.model, load_set_for(args), topology=args.topology)
+    length = optimal_length(model)
+    print(f"{args.model} ({Path(args.params).stem}) at {args.force:g} N, optimal length: K and B of the best-fit "
+          "spring-damper against the perturbation's amplitude and bandwidth (Kirsch et al. 1994: K falls as the "
+          "amplitude grows, 0.4-1.6 mm)")
+    print(f"{'band [Hz]':>9} {'amplitude [mm]':>14} {'K [N/mm]':>9} {'K / K first':>11} {'B [N s/mm]':>11} "
+          f"{'VAF':>6}")
+    for band in args.bandwidths:
+        first = None
+        for amplitude in args.amplitudes:
+            r = impedance(model, args.force, amplitude * 1e-3, band, seed=args.seed, length_m=length)
+            first = first or r.stiffness_N_per_mm
+            print(f"{band:9g} {amplitude:14g} {r.stiffness_N_per_mm:9.3f} {r.stiffness_N_per_mm / first:11.3f} "
+                  f"{r.damping_Ns_per_mm:11.4f} {r.vaf:6.3f}")
+    return 0
+
+
 # Kirsch 1994 Fig. 3's two series (data/README.md), and the frequencies [Hz] compared.
 FIG3_SERIES = (("Curve2", 15.0, (2.0, 5.0, 10.0, 15.0)), ("Curve1", 90.0, (2.0, 10.0, 30.0, 60.0, 90.0)))
 
@@ -705,6 +725,17 @@ def build_parser() -> argparse.ArgumentParser:
             im.add_argument("--bandwidth", type=_positive_float, default=35.0, help="noise bandwidth [Hz] (default 35)")
         im.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
         im.set_defaults(func=func)
+
+    ia = sub.add_parser("impedance-amplitude", help="K and B against perturbation amplitude and bandwidth "
+                        "(Kirsch 1994: stiffness falls as the amplitude grows)")
+    _model_options(ia)
+    ia.add_argument("--force", type=_positive_float, default=5.0, help="mean force [N] (default 5)")
+    ia.add_argument("--amplitudes", type=_positive_float, nargs="+", default=[0.4, 0.8, 1.2, 1.6],
+                    help="peak length changes [mm] (default 0.4 0.8 1.2 1.6, Kirsch's range)")
+    ia.add_argument("--bandwidths", type=_positive_float, nargs="+", default=[15.0, 35.0, 90.0],
+                    help="noise bandwidths [Hz] (default 15 35 90)")
+    ia.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+    ia.set_defaults(func=cmd_impedance_amplitude)
 
     pfd = sub.add_parser("protocol-from-data", help="derive a protocol file from measured files")
     _data_options(pfd, stimulation_override=False)

@@ -141,7 +141,8 @@ def with_protocol_trials(experiments: list[Experiment], protocol: Protocol) -> l
 def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: float = REALTIME_DT,
                          protocol: Protocol | None = None) -> list[TrialRun]:
     """Simulate each experiment from its measured length record, or, given the protocol
-    the experiments were described by, from that protocol's trials."""
+    the experiments were described by, from that protocol's trials; a passive-subtracted
+    record's run also carries its passive run (PASSIVE_RUN, `compared_force`)."""
     ref = float(np.mean(model.p["reference_length"]))
     if protocol is not None:
         inputs: list[TrialInputs] = [(e.trial, *trial_inputs(e.trial, ref, dt))
@@ -150,7 +151,14 @@ def simulate_experiments(model: MuscleModel, experiments: list[Experiment], dt: 
         inputs = [experiment_inputs(e, ref, dt) for e in experiments]
     for exp, (_trial, _t, _a, length, _v) in zip(experiments, inputs):
         check_lengths(model, length, f"{exp.file}: trial {exp.trial.id}")
-    return run_inputs(model, inputs)
+    # A passive-subtracted record is compared with total force minus the same muscle's
+    # force unstimulated on the same length record: that run goes beside the others.
+    subtracted = [i for i, e in enumerate(experiments) if e.measured.passive_subtracted]
+    passive = [(trial, t, np.zeros_like(a), length, v) for trial, t, a, length, v in (inputs[i] for i in subtracted)]
+    runs = run_inputs(model, inputs + passive)
+    for i, passive_run in zip(subtracted, runs[len(inputs):]):
+        runs[i].outputs[PASSIVE_RUN] = passive_run.outputs["total_force"]
+    return runs[:len(inputs)]
 
 
 def partner(exp: Experiment, experiments: list[Experiment], kind: str, length_change: float | None = None
@@ -179,8 +187,24 @@ def evaluate(model_name: str, experiments: list[Experiment], runs: list[TrialRun
     simulated = []
     for exp, run in zip(experiments, runs):
         t = exp.measured.time - exp.measured.time[0]
-        simulated.append(np.interp(t, run.time, run.outputs["total_force"]))
+        simulated.append(np.interp(t, run.time, compared_force(exp, run)))
     return evaluate_forces(model_name, experiments, simulated, scored)
+
+
+# The output a run of a passive-subtracted record carries beside its total force: the
+# total force of the same muscle, unstimulated, on the same length record [N].
+PASSIVE_RUN = "passive_run_force"
+
+
+def compared_force(exp: Experiment, run: TrialRun) -> np.ndarray:
+    """What a run is compared with the record by [N]: its total force, less its passive
+    run's where the record is passive-subtracted (`simulate_experiments` adds it)."""
+    if not exp.measured.passive_subtracted:
+        return run.outputs["total_force"]
+    if PASSIVE_RUN not in run.outputs:
+        raise ValueError(f"{exp.file}: trial {exp.trial.id}: the record is passive-subtracted, and this run has no "
+                         "passive run on the same length record to subtract (wfm evaluate simulates one)")
+    return run.outputs["total_force"] - run.outputs[PASSIVE_RUN]
 
 
 def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: list[np.ndarray],
@@ -201,30 +225,48 @@ def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: l
         if exp.trial.kind == "active_stretch":
             j = partner(exp, experiments, "isometric")
             k = partner(exp, experiments, "passive_stretch")
-            zeroed = {index for index in (i, j, k) if index is not None and experiments[index].measured.zeroed_baseline}
-            for index in sorted(zeroed):
-                warnings.warn(f"{experiments[index].file}: trial {experiments[index].trial.id}: its force at "
-                              "rest is exactly 0 N (passive force subtracted?); force enhancement against it "
-                              "is left out", ZeroedBaseline, stacklevel=2)
-            # A zeroed stretch has no enhancement to read; a zeroed reference gives none.
-            if i in zeroed:
+            # A record that reads 0 N at rest without saying why cannot be read against a
+            # total-force reference; one declared passive-subtracted can, against another
+            # declared so (both then hold the active force and its enhancement alone).
+            subtracted = exp.measured.passive_subtracted
+            unusable = set()
+            for index in (i, j, k):
+                if index is None:
+                    continue
+                other = experiments[index].measured
+                if not other.passive_subtracted and other.zeroed_baseline:
+                    warnings.warn(f"{other.file}: trial {experiments[index].trial.id}: its force at rest is exactly "
+                                  "0 N (passive force subtracted? declare it with '# wfm.force: passive_subtracted'); "
+                                  "force enhancement against it is left out", ZeroedBaseline, stacklevel=2)
+                    unusable.add(index)
+                elif other.passive_subtracted != subtracted:
+                    warnings.warn(f"{other.file}: trial {experiments[index].trial.id}: passive-subtracted and total "
+                                  f"force records cannot be compared; force enhancement of {exp.trial.id} against "
+                                  "it is left out", ZeroedBaseline, stacklevel=2)
+                    unusable.add(index)
+            if i in unusable:  # a stretch without a usable baseline has no enhancement to read
                 j = k = None
-            j, k = (None if index in zeroed else index for index in (j, k))
+            j, k = (None if index in unusable else index for index in (j, k))
             if j is not None:
                 tj, ref_trial = experiments[j].measured.time - experiments[j].measured.time[0], experiments[j].trial
                 row["fe_measured_N"] = force_enhancement(t, measured, exp.trial, tj, experiments[j].measured.force,
                                                          ref_trial)
                 row["fe_simulated_N"] = _none_if_nan(force_enhancement(t, simulated[i], exp.trial, tj, simulated[j],
                                                                        ref_trial))
+            at = passive_reading_time(t, exp.trial)
             if k is not None:
                 # Passive force enhancement: after deactivation, above the passive stretch
                 # read at the same moment.
                 tk = experiments[k].measured.time - experiments[k].measured.time[0]
-                at = passive_reading_time(t, exp.trial)
                 row["pfe_measured_N"] = mean_force_from(t, measured, at) - mean_force_from(
                     tk, experiments[k].measured.force, at)
                 row["pfe_simulated_N"] = _none_if_nan(mean_force_from(t, simulated[i], at)
                                                       - mean_force_from(tk, simulated[k], at))
+            elif subtracted and i not in unusable:
+                # With the passive force taken out, what remains after deactivation is the
+                # enhancement itself.
+                row["pfe_measured_N"] = mean_force_from(t, measured, at)
+                row["pfe_simulated_N"] = _none_if_nan(mean_force_from(t, simulated[i], at))
         for kind in ("fe", "pfe"):
             sim, meas = row[f"{kind}_simulated_N"], row[f"{kind}_measured_N"]
             row[f"{kind}_error_N"] = None if sim is None or meas is None else _none_if_nan(float(sim) - float(meas))

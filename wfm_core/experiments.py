@@ -3,6 +3,12 @@ recover each trial's protocol (kind, ramp, speed, stimulation window) from the d
 
 Format: one header row; column 1 `Time (s)`; then pairs `F<n> (N)` and `L<n> (mm)`
 (force, and length change from the reference length) for each trial n; uniform time.
+Lines before the header that start with `#` are comments, except `# wfm.<key>: <value>`,
+which declare what the file holds (FILE_KEYS); an unknown `wfm.` key is an error:
+
+    # wfm.force: passive_subtracted   every force column reads 0 N at rest: the passive
+                                      force was subtracted (Herzog & Leonard 2002 Fig. 5)
+    # wfm.force: total                the force the muscle bore (the default)
 Nothing about particular trials is hard-coded: every trial found in a file is read and
 described by the same documented rules (`describe_trial`).
 """
@@ -36,6 +42,11 @@ MIN_SAMPLES = 20  # nor one with fewer samples
 BASELINE_WINDOW_S = 0.5  # the start of a trial, at rest, where a force is read as its baseline
 
 
+# What a file may declare about itself (`# wfm.<key>: <value>` before the header): each
+# key and its values.
+FILE_KEYS = {"force": ("total", "passive_subtracted")}
+
+
 class ExperimentFileError(ValueError):
     """A measurement file that cannot be read; the message names the file and the column."""
 
@@ -47,6 +58,9 @@ class MeasuredTrial:
     time: np.ndarray  # s
     force: np.ndarray  # N
     length_change: np.ndarray  # m, relative to the reference length
+    # The file declares the passive force subtracted (`# wfm.force: passive_subtracted`):
+    # compare with a model's total force minus its passive run on the same length record.
+    passive_subtracted: bool = False
 
     @property
     def zeroed_baseline(self) -> bool:
@@ -82,9 +96,12 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
     path = Path(path)
     where = str(path)
     try:
-        rows = list(csv.reader(io.StringIO(read_text(path, MAX_RECORDING_BYTES), newline="")))
+        text = read_text(path, MAX_RECORDING_BYTES)
     except InputFileError as exc:
         raise ExperimentFileError(str(exc)) from None
+    declared, text, skipped = _declarations(text, where)
+    try:
+        rows = list(csv.reader(io.StringIO(text, newline="")))
     except csv.Error as exc:
         raise ExperimentFileError(f"{where}: not CSV ({exc})") from None
     if len(rows) < 3:
@@ -93,13 +110,13 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
     if header[0] != "Time (s)":
         raise ExperimentFileError(f"{where}: column 1: expected 'Time (s)' (not a Herzog & Leonard format file)")
     body = [r for r in rows[1:] if any(c.strip() for c in r)]
-    for i, r in enumerate(body, start=2):
+    for i, r in enumerate(body, start=2 + skipped):
         if len(r) != len(header):
             raise ExperimentFileError(f"{where}: row {i}: rows do not all have {len(header)} columns")
     try:
         data = np.array([[float(c) if c.strip() else np.nan for c in r] for r in body])
     except ValueError:
-        bad = next(i for i, r in enumerate(body, start=2) if not all(_is_number(c) for c in r))
+        bad = next(i for i, r in enumerate(body, start=2 + skipped) if not all(_is_number(c) for c in r))
         raise ExperimentFileError(f"{where}: row {bad}: a value that is not a number") from None
     time = data[:, 0]
     if not (np.isfinite(time).all() and (np.diff(time) > 0).all()):
@@ -124,11 +141,44 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
         if ok.sum() < MIN_SAMPLES or span < MIN_TRIAL_SECONDS:
             raise ExperimentFileError(f"{where}: columns F{n}/L{n}: {int(ok.sum())} samples over {span:.3g} s; "
                                       f"a trial needs at least {MIN_SAMPLES} over {MIN_TRIAL_SECONDS:g} s")
-        trials.append(MeasuredTrial(where, n, time[ok], f[ok], ln[ok] * 1e-3))
+        trials.append(MeasuredTrial(where, n, time[ok], f[ok], ln[ok] * 1e-3,
+                                    declared.get("force") == "passive_subtracted"))
     for n in length_cols:
         if n not in force_cols:
             raise ExperimentFileError(f"{where}: column 'F{n} (N)': missing (L{n} has no force)")
     return trials
+
+
+def _declarations(text: str, where: str) -> tuple[dict[str, str], str, int]:
+    """The `# wfm.<key>: <value>` declarations of the comment lines before the header,
+    checked against FILE_KEYS; the text from the header on; and how many lines came
+    before it (so that rows are still named by their line in the file)."""
+    import difflib
+
+    declared: dict[str, str] = {}
+    lines = text.split("\n")
+    for number, line in enumerate(lines, start=1):
+        if not line.startswith("#"):
+            break
+        lines[number - 1] = ""
+        body = line[1:].strip()
+        if not body.startswith("wfm."):
+            continue  # a comment
+        key, sep, value = body[len("wfm."):].partition(":")
+        key, value = key.strip(), value.strip()
+        if key not in FILE_KEYS:
+            near = difflib.get_close_matches(key, FILE_KEYS, n=1)
+            hint = f" (did you mean wfm.{near[0]}?)" if near else ""
+            raise ExperimentFileError(f"{where}: line {number}: unknown declaration (wfm.{', wfm.'.join(FILE_KEYS)} "
+                                      f"are known){hint}")
+        if not sep or value not in FILE_KEYS[key]:
+            raise ExperimentFileError(f"{where}: line {number}: wfm.{key}: expected one of "
+                                      f"{', '.join(FILE_KEYS[key])}")
+        if key in declared:
+            raise ExperimentFileError(f"{where}: line {number}: wfm.{key}: declared twice")
+        declared[key] = value
+    first = next((i for i, line in enumerate(lines) if line), len(lines))
+    return declared, "\n".join(lines[first:]), first
 
 
 def _is_number(text: str) -> bool:

@@ -156,13 +156,20 @@ class BatchedSimulator:
         self.coords = [Coordinate(params[n]) for n in names]
         durations = [e.trial.duration for e in experiments]
         self.time = np.arange(sample_count(max(durations), dt, "the fitted trials")) * dt
-        n_exp = len(experiments)
+        # A passive-subtracted record is fitted by total force minus the same muscle's
+        # passive run on its length record (wfm_core.evaluation.compared_force): those
+        # runs are columns after the experiments', one per such record.
+        self.subtracted = [j for j, e in enumerate(experiments) if e.measured.passive_subtracted]
+        n_exp = len(experiments) + len(self.subtracted)
         self.activation = np.empty((self.time.size, n_exp))
         self.change = np.empty((self.time.size, n_exp))
         for j, e in enumerate(experiments):
             t_rel = np.minimum(self.time, e.trial.duration)  # hold the last input past a trial's end
             self.activation[:, j] = e.trial.activation(t_rel)
             self.change[:, j] = measured_length_change(e, t_rel)
+        for column, j in enumerate(self.subtracted, start=len(experiments)):
+            self.activation[:, column] = 0.0
+            self.change[:, column] = self.change[:, j]
         # measured samples, as indices into the simulation's time grid
         self.sample_index = [np.clip(np.round((e.measured.time - e.measured.time[0]) / dt).astype(int), 0,
                                      self.time.size - 1) for e in experiments]
@@ -179,7 +186,7 @@ class BatchedSimulator:
         check) the force is interpolated linearly to the sample's time."""
         x = np.atleast_2d(x)
         dt = self.dt if dt is None else dt
-        k, n_exp = x.shape[0], len(self.experiments)
+        k, n_exp = x.shape[0], self.activation.shape[1]
         overrides = {n: np.repeat(v, n_exp) for n, v in self.values(x).items()}
         model = make_model(self.kind, self.params, topology=self.topology, overrides=overrides)
         ref = np.broadcast_to(np.asarray(model.p["reference_length"], dtype=float), (k * n_exp,))
@@ -188,13 +195,16 @@ class BatchedSimulator:
             time, act, change = self.time, self.activation, self.change
         else:
             time = np.arange(sample_count(self.time[-1], dt, "the fitted trials")) * dt
-            act = np.column_stack([e.trial.activation(np.minimum(time, e.trial.duration)) for e in self.experiments])
+            act = np.column_stack([e.trial.activation(np.minimum(time, e.trial.duration)) for e in self.experiments]
+                                  + [np.zeros_like(time) for _ in self.subtracted])
             change = np.column_stack([np.interp(time, self.time, self.change[:, j]) for j in range(n_exp)])
         length = np.tile(change, (1, k)) + ref[None, :]
         force = simulate_total_force(model, time, np.tile(act, (1, k)), length)
         out = np.empty((k, self.measured.size))
         for row in range(k):
-            columns = [force[:, row * n_exp + j] for j in range(n_exp)]
+            columns = [force[:, row * n_exp + j] for j in range(len(self.experiments))]
+            for column, j in enumerate(self.subtracted, start=len(self.experiments)):
+                columns[j] = columns[j] - force[:, row * n_exp + column]
             if own_grid:
                 parts = [col[idx] for col, idx in zip(columns, self.sample_index)]
             else:

@@ -54,6 +54,8 @@ def plot_evaluation(experiments, runs, directory: str | Path, title: str) -> lis
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from wfm_core.evaluation import compared_force
+
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     written = []
@@ -63,7 +65,9 @@ def plot_evaluation(experiments, runs, directory: str | Path, title: str) -> lis
         fig, axes = plt.subplots(len(pairs), 1, figsize=(8, 2.2 * len(pairs)), sharex=True, squeeze=False)
         for ax, (exp, run) in zip(axes[:, 0], pairs):
             ax.plot(exp.measured.time - exp.measured.time[0], exp.measured.force, color="0.3", lw=1, label="measured")
-            ax.plot(run.time, run.outputs["total_force"], color="tab:red", lw=1, label="simulated")
+            subtracted = exp.measured.passive_subtracted
+            ax.plot(run.time, compared_force(exp, run), color="tab:red", lw=1,
+                    label="simulated, its passive run subtracted" if subtracted else "simulated")
             if "titin_force" in run.outputs and run.outputs["titin_force"].any():
                 ax.plot(run.time, run.outputs["titin_force"], color="tab:blue", lw=0.8, ls="--", label="titin")
             ax.set_ylabel(f"{exp.trial.id}\nforce [N]")
@@ -137,9 +141,16 @@ def plot_profiles(summary: dict, folder: Path, prefix: str = "profile") -> list[
 
 
 def save(fig, path: str | Path, fmt: str | None = None) -> None:
-    """Lay out, write (110 dpi) and close a figure."""
+    """Lay out, write (110 dpi) and close a figure; the file is replaced whole or not at
+    all (a full disk leaves the previous plot, never half a PNG)."""
     import matplotlib.pyplot as plt
 
+    from wfm_core.atomic import atomic_write
+
     fig.tight_layout()
-    fig.savefig(path, dpi=110, format=fmt)
-    plt.close(fig)
+    fmt = fmt or (Path(path).suffix.lstrip(".").lower() or "png")
+    try:
+        with atomic_write(path, "wb") as fh:
+            fig.savefig(fh, dpi=110, format=fmt)
+    finally:
+        plt.close(fig)

@@ -45,14 +45,21 @@ from wfm_core.metrics import (
     trial_windows,
 )
 from wfm_core.models.base import MuscleModel
-from wfm_core.models.wfm import HOLD_MECHANISMS
+from wfm_core.models.wfm import HOLD_MECHANISMS, hold_mechanisms
 from wfm_core.parameters import Parameter, ParameterSet, load_parameter_set
 from wfm_core.protocols import Protocol
 from wfm_core.units import from_si
 
 TITIN_SPRING = ("titin_exp_force_scale", "titin_exp_rate", "titin_linear_stiffness")
-# The hold mechanisms scored as candidates (options.wfm_hold_mechanism), on wfm-exp parallel.
-HOLD_CANDIDATES = ("titin_slip", "titin_activation", "ce_memory", "nonuniformity")
+# The hold mechanisms scored as candidates (options.wfm_hold_mechanism), alone and
+# combined, each beside the same model without it (scripts/validate.sh fits them all).
+CANDIDATES = {
+    **{f"wfm-exp_parallel_{m}": "wfm-exp_parallel" for m in ("titin_slip", "titin_activation", "ce_memory",
+                                                             "nonuniformity")},
+    **{f"wfm-linear_parallel_{m}": "wfm-linear_parallel" for m in ("ce_memory", "nonuniformity")},
+    **{f"{base}_ce_memory_and_{m}": base for m in ("nonuniformity", "titin_slip")
+       for base in ("wfm-exp_parallel", "wfm-linear_parallel")},
+}
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
 
@@ -117,8 +124,7 @@ def hold_predictions(model: MuscleModel, protocol: Protocol, hold_s: float, time
 
 # ---- the tables ------------------------------------------------------------------------
 MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", "wfm-linear_parallel_no-titin",
-          "wfm-exp_literal", "series-titin", "series-titin_pevk_binding", "hill",
-          *(f"wfm-exp_parallel_{m}" for m in HOLD_CANDIDATES)]
+          "wfm-exp_literal", "series-titin", "series-titin_pevk_binding", "hill", *CANDIDATES]
 
 
 def _load(path: Path) -> dict | None:
@@ -163,54 +169,48 @@ def targets_met(result: dict) -> int:
 
 
 def hold_table(results: Path, emit: Callable[..., None]) -> None:
-    """Held out, per direction: the stimulated score, the hold window's error and shape,
-    the worst force enhancement errors and how many TARGETS are met, of every model and
-    of the recordings-alone predictor."""
-    emit("| model | fit / score | stimulated R^2 | hold R^2 | hold R^2, offset removed | hold RMSE [N] (worst) | "
-         "max abs FE error [N] | max abs PFE error [N] | targets met |")
-    emit("|---|---|---|---|---|---|---|---|---|")
-    rows = [(name, _runs(results, name, in_sample=False)) for name in MODELS]
-    rows.append(("recordings alone", {label: r for label, pattern in RECORDINGS_ALONE.items()
-                                      if (r := _load(results / "loso" / pattern)) is not None}))
-    for name, runs in rows:
-        for label in LOSO:
-            r = runs.get(label)
-            if r is None or "worst" not in r:
-                continue
-            m, w = r["mean"], r["worst"]
-            emit(f"| {name} | {label} | {_f(m['r2_stimulated'])} | {_f(m['r2_hold'])} | "
-                 f"{_f(m['r2_hold_offset_removed'])} | {_f(m['hold_rmse_N'], '.2f')} ({_f(w['hold_rmse_N'], '.2f')}) "
-                 f"| {_f(w['fe_error_N'], '.2f')} | {_f(w['pfe_error_N'], '.2f')} | {targets_met(r)} of "
-                 f"{len(TARGETS)} |")
+    """Held out by speed, per direction, as fitted and with the scored session's
+    strength calibrated: the stimulated score, the hold window's error and shape, the
+    worst force enhancement errors and how many TARGETS are met, of every model and of
+    the recordings-alone predictor (the other session's traces, across speeds)."""
+    emit(f"| model | fit / score | {SCORE_HEADER} |")
+    emit("|---|---|" + "---|" * 7)
+    calibrated = {label: p.replace(".json", "_calibrated.json") for label, p in RECORDINGS_ALONE.items()}
+    rows = [("recordings alone (across speeds)", RECORDINGS_ALONE, ""),
+            ("recordings alone (across speeds)", calibrated, ", strength calibrated")]
+    for name in MODELS:
+        rows += [(name, {label: p.format(name=name) for label, p in LOSO.items()}, ""),
+                 (name, {label: p.format(name=name) for label, p in CALIBRATED.items()}, ", calibrated")]
+    for name, patterns, how in rows:
+        for label, pattern in patterns.items():
+            r = _load(results / "loso" / pattern)
+            if r is not None and "worst" in r:
+                emit(f"| {name} | {label}{how} | {_score_cells(r)} |")
     emit()
 
 
-# What a candidate is compared with: the same model without a hold mechanism.
-CANDIDATE_CONTROL = "wfm-exp_parallel"
 GAINS = (("r2_stimulated", "mean", "stimulated R^2"), ("r2_hold", "mean", "hold R^2"),
          ("r2_hold_offset_removed", "mean", "hold R^2, offset removed"), ("hold_rmse_N", "mean", "hold RMSE [N]"),
          ("fe_error_N", "worst", "max abs FE error [N]"), ("pfe_error_N", "worst", "max abs PFE error [N]"))
 
 
-def _fitted(p: Parameter) -> str:
-    """A fitted value in its file's unit, flagged where it sits at a bound (within 0.1 %
-    of the bounds' span: the data pushed it there)."""
-    at_bound = min(p.value - p.lower, p.upper - p.value) <= 1e-3 * (p.upper - p.lower)
+def _fitted(p: Parameter, at_bounds: dict[str, str]) -> str:
+    """A fitted value in its file's unit, flagged where its fit ended on a bound."""
     unit = "" if p.unit == "1" else f" {p.unit}"
-    return f"{p.name} {from_si(p.value, p.unit, p.quantity):.4g}{unit}" + (" (at a bound)" if at_bound else "")
+    return f"{p.name} {from_si(p.value, p.unit, p.quantity):.4g}{unit}" + (
+        f" (at its {at_bounds[p.name]} bound)" if p.name in at_bounds else "")
 
 
 def candidates_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) -> None:
-    """Each hold mechanism against its control (CANDIDATE_CONTROL), in-sample and held
-    out: every score as the candidate minus the control, and the mechanism's fitted
-    parameters (in-sample fit)."""
-    control = _runs(results, CANDIDATE_CONTROL)
-    emit("| mechanism | fit / score | " + " | ".join(f"{label} (change)" for *_, label in GAINS) + " |")
+    """Each hold mechanism (CANDIDATES) against the same model without it, in-sample,
+    held out by speed and by amplitude: every score as the candidate minus the control,
+    and the mechanism's fitted parameters (in-sample fit)."""
+    emit("| candidate | fit / score | " + " | ".join(f"{label} (change)" for *_, label in GAINS) + " |")
     emit("|---|---|" + "---|" * len(GAINS))
     fitted_values = []
-    for mechanism in HOLD_CANDIDATES:
-        name = f"{CANDIDATE_CONTROL}_{mechanism}"
-        for label, r in _runs(results, name).items():
+    for name, control_name in CANDIDATES.items():
+        control = {**_runs(results, control_name), **_loao_runs(results, control_name)}
+        for label, r in {**_runs(results, name), **_loao_runs(results, name)}.items():
             base = control.get(label)
             if base is None:
                 continue
@@ -218,15 +218,196 @@ def candidates_table(results: Path, fitted_dir: Path, emit: Callable[..., None])
             for key, which, _ in GAINS:
                 value, before = r[which].get(key), base[which].get(key)
                 cells.append("-" if value is None or before is None else f"{value:.3f} ({value - before:+.3f})")
-            emit(f"| {mechanism} | {label} | " + " | ".join(cells) + " |")
+            emit(f"| {name} | {label} | " + " | ".join(cells) + " |")
         path = fitted_dir / f"{name}.yaml"
         if path.exists():
             pset = load_parameter_set(path)
-            fitted_values.append(f"{mechanism}: " + ", ".join(_fitted(pset[spec.name])
-                                                              for spec in HOLD_MECHANISMS[mechanism][1]))
+            at_bounds = pset.extra["fitted"].get("convergence", {}).get("at_bounds", {})
+            option = pset.options.get("wfm_hold_mechanism", "none")
+            specs = [spec for m in hold_mechanisms(option, str(path)) for spec in HOLD_MECHANISMS[m][1]]
+            fitted_values.append(f"{name}: " + ", ".join(_fitted(pset[spec.name], at_bounds) for spec in specs))
     emit()
     for line in fitted_values:
         emit(f"- {line}")
+    emit()
+
+
+# ---- convergence, leave-one-amplitude-out, the choice of model ------------------------------
+LEFT_OUT_MM = 6  # the stretch amplitude the interpolation check leaves out (scripts/validate.sh)
+_LOAO_FILE = f"{{name}}_without-{LEFT_OUT_MM}mm_on-{LEFT_OUT_MM}mm"
+LOAO = {f"without {LEFT_OUT_MM} mm, score {LEFT_OUT_MM} mm": f"{_LOAO_FILE}.json",
+        f"without {LEFT_OUT_MM} mm, score {LEFT_OUT_MM} mm, calibrated": f"{_LOAO_FILE}_calibrated.json"}
+LOAO_CEILING = f"recordings-alone_on-{LEFT_OUT_MM}mm.json"
+
+
+def _loao_runs(results: Path, name: str) -> dict[str, dict]:
+    runs = {label: _load(results / "loao" / pattern.format(name=name)) for label, pattern in LOAO.items()}
+    return {label: r for label, r in runs.items() if r is not None}
+
+
+def fit_files(results: Path, fitted_dir: Path, name: str) -> dict[str, Path]:
+    """Every fitted set of one model in the study: in-sample, each held-out speed, the
+    held-out amplitude."""
+    return {"in-sample": fitted_dir / f"{name}.yaml",
+            "fit 3 mm/s": results / "loso" / f"{name}_fit-3mm_s.yaml",
+            "fit 27 mm/s": results / "loso" / f"{name}_fit-27mm_s.yaml",
+            f"without {LEFT_OUT_MM} mm": results / "loao" / f"{name}_without-{LEFT_OUT_MM}mm.yaml"}
+
+
+def convergence_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) -> None:
+    """How every fit of the study ended (`fitted.convergence` of each set)."""
+    emit("| model | fit | converged | starts converged | starts at the best cost | first-order optimality | "
+         "at a bound |")
+    emit("|---|---|---|---|---|---|---|")
+    for name in [*MODELS, *JOINT_FITS]:
+        for label, path in fit_files(results, fitted_dir, name).items():
+            if not path.exists():
+                continue
+            c = load_parameter_set(path).extra["fitted"].get("convergence")
+            if c is None:
+                emit(f"| {name} | {label} | not recorded | - | - | - | - |")
+                continue
+            bounds = ", ".join(f"{n} ({side})" for n, side in c.get("at_bounds", {}).items()) or "none"
+            emit(f"| {name} | {label} | {'yes' if c.get('converged') else 'NO'} | {c.get('starts_converged', '-')} "
+                 f"of {c.get('starts', 1)} | {c.get('starts_at_best', '-')} | {c.get('first_order_optimality', 0):.3g}"
+                 f" | {bounds} |")
+    emit()
+
+
+def _score_cells(r: dict) -> str:
+    m, w = r["mean"], r["worst"]
+    return (f"{_f(m['r2_stimulated'])} | {_f(m['r2_hold'])} | {_f(m['r2_hold_offset_removed'])} | "
+            f"{_f(m['hold_rmse_N'], '.2f')} ({_f(w['hold_rmse_N'], '.2f')}) | {_f(w['fe_error_N'], '.2f')} | "
+            f"{_f(w['pfe_error_N'], '.2f')} | {targets_met(r)} of {len(TARGETS)}")
+
+
+SCORE_HEADER = ("stimulated R^2 | hold R^2 | hold R^2, offset removed | hold RMSE [N] (worst) | max abs FE error [N] "
+                "| max abs PFE error [N] | targets met")
+
+
+def loao_table(results: Path, emit: Callable[..., None]) -> None:
+    """The interpolation check: fitted without the LEFT_OUT_MM stretches of both
+    sessions, scored on them (as fitted and with each session's strength calibrated),
+    beside the same-session interpolation of the recordings."""
+    emit(f"| model | fit / score | {SCORE_HEADER} |")
+    emit("|---|---|" + "---|" * 7)
+    ceiling = _load(results / "loao" / LOAO_CEILING)
+    if ceiling is not None:
+        emit(f"| recordings alone (3 and 9 mm interpolated, same session) | score {LEFT_OUT_MM} mm | "
+             f"{_score_cells(ceiling)} |")
+    for name in MODELS:
+        for label, r in _loao_runs(results, name).items():
+            emit(f"| {name} | {label} | {_score_cells(r)} |")
+    emit()
+
+
+# The held-out scores a model is chosen by: the amplitude left out and both speeds left
+# out, each with the scored session's strength calibrated (the ceilings have it too).
+CHOICE = {"amplitude": ("loao", f"{_LOAO_FILE}_calibrated.json"),
+          "27 mm/s": ("loso", "{name}_fit-3mm_s_on-27mm_s_calibrated.json"),
+          "3 mm/s": ("loso", "{name}_fit-27mm_s_on-3mm_s_calibrated.json")}
+REFERENCE_MODEL = "wfm-exp_parallel"  # whose residual blocks set the information criterion's sample count
+
+
+def information_criterion(fitted_dir: Path, data_dir: Path) -> tuple[dict[str, tuple[int, float]], float]:
+    """Per model: its free parameters k and AIC = n_eff ln(RSS / n) + 2 k of its in-sample
+    fit, n the force samples, n_eff the independent residual blocks of REFERENCE_MODEL's
+    fit (the samples are autocorrelated: counting each as independent would reward every
+    extra parameter); and n_eff."""
+    from wfm_core.uncertainty import PointFit, Problem, effective_samples, simulated_forces
+
+    experiments = load_experiments([str(f) for f in sorted(data_dir.glob("dataHerzogLeonard2002Figure7*.csv"))])
+    n = sum(e.measured.force.size for e in experiments)
+    reference = fitted_dir / f"{REFERENCE_MODEL}.yaml"
+    pset = load_parameter_set(reference)
+    problem = Problem(pset.extra["fitted"]["model"], pset, experiments, pset.extra["fitted"]["topology"],
+                      REALTIME_DT, 1)
+    forces = simulated_forces(problem, pset)
+    residuals = [e.measured.force - f for e, f in zip(experiments, forces)]
+    n_eff = effective_samples(PointFit(pset, forces, residuals, 0.0, 0.0))
+    out = {}
+    for name in [*MODELS, *JOINT_FITS]:
+        path = fitted_dir / f"{name}.yaml"
+        if not path.exists():
+            continue
+        fitted = load_parameter_set(path)
+        kind, topology = fitted.extra["fitted"]["model"], fitted.extra["fitted"]["topology"]
+        from wfm_core.models import make_model
+
+        k = len(fitted.free_parameters(make_model(kind, fitted, topology=topology).required_parameters))
+        rss = n * fitted.extra["fitted"]["rms_residual_N"] ** 2
+        out[name] = (k, n_eff * float(np.log(rss / n)) + 2 * k)
+    return out, n_eff
+
+
+def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable[..., None]) -> list[str]:
+    """Every model ranked: by the TARGETS met held out (CHOICE, summed), then by the mean
+    hold RMSE there, then by the information criterion. Returns the names, best first."""
+    aic, n_eff = information_criterion(fitted_dir, data_dir)
+    rows = []
+    for name in MODELS:
+        loaded = {label: _load(results / folder / pattern.format(name=name))
+                  for label, (folder, pattern) in CHOICE.items()}
+        scores = {label: r for label, r in loaded.items() if r is not None}
+        if len(scores) < len(CHOICE) or name not in aic:
+            continue
+        met = sum(targets_met(r) for r in scores.values())
+        rmse = float(np.mean([r["mean"]["hold_rmse_N"] for r in scores.values()]))
+        rows.append((name, met, rmse, *aic[name], scores))
+    if not rows:
+        emit("(no model has all its held-out scores: run scripts/validate.sh)")
+        emit()
+        return []
+    best_aic = min(r[4] for r in rows)
+    rows.sort(key=lambda r: (-r[1], r[2], r[4]))
+    emit(f"| rank | model | targets met held out (of {len(TARGETS) * len(CHOICE)}) | mean hold RMSE held out [N] | "
+         + " | ".join(f"targets met: {label}" for label in CHOICE)
+         + f" | free parameters | AIC - best (n_eff {n_eff:.0f}) |")
+    emit("|---|---|---|---|" + "---|" * len(CHOICE) + "---|---|")
+    for rank, (name, met, rmse, k, value, scores) in enumerate(rows, start=1):
+        emit(f"| {rank} | {name} | {met} | {rmse:.2f} | " + " | ".join(str(targets_met(scores[label]))
+                                                               for label in CHOICE)
+             + f" | {k} | {value - best_aic:.1f} |")
+    emit()
+    return [r[0] for r in rows]
+
+
+PFE_READ_S = (2.0, 4.5)  # after deactivation: where PFE is scored, and near the records' end [s]
+
+
+def pfe_decay_table(fitted_dir: Path, data_dir: Path, names: list[str], emit: Callable[..., None]) -> None:
+    """How fast passive force enhancement fades after deactivation: PFE (the stretch's
+    force above the passive stretch's) at each of PFE_READ_S after deactivation,
+    measured and as each in-sample set simulates it, and the share still there at the
+    last."""
+    from wfm_core.evaluation import simulate_experiments
+    from wfm_core.models import make_model
+
+    experiments = load_experiments([str(f) for f in sorted(data_dir.glob("dataHerzogLeonard2002Figure7*.csv"))])
+    forces: dict[str, list[np.ndarray]] = {"measured": [e.measured.force for e in experiments]}
+    for name in names:
+        path = fitted_dir / f"{name}.yaml"
+        if path.exists():
+            pset = load_parameter_set(path)
+            model = make_model(pset.extra["fitted"]["model"], pset, topology=pset.extra["fitted"]["topology"])
+            runs = simulate_experiments(model, experiments)
+            forces[name] = [np.interp(e.measured.time - e.measured.time[0], r.time, r.outputs["total_force"])
+                            for e, r in zip(experiments, runs)]
+    cells = " | ".join(f"{who}: PFE at {PFE_READ_S[0]:g} s / {PFE_READ_S[1]:g} s [N] (kept)" for who in forces)
+    emit(f"| trial | {cells} |")
+    emit("|---|" + "---|" * len(forces))
+    for i, e in enumerate(experiments):
+        k = partner(e, experiments, "passive_stretch") if e.trial.kind == "active_stretch" else None
+        if k is None or e.trial.stimulation is None:
+            continue
+        t, tk = e.measured.time - e.measured.time[0], experiments[k].measured.time - experiments[k].measured.time[0]
+        row = []
+        for series in forces.values():
+            pfe = [mean_force_from(t, series[i], e.trial.stimulation.off + x)
+                   - mean_force_from(tk, series[k], e.trial.stimulation.off + x) for x in PFE_READ_S]
+            kept = f"{pfe[1] / pfe[0]:.0%}" if abs(pfe[0]) > 0.2 else "-"
+            row.append(f"{pfe[0]:.2f} / {pfe[1]:.2f} ({kept})")
+        emit(f"| {e.trial.id} | " + " | ".join(row) + " |")
     emit()
 
 
@@ -324,18 +505,42 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
             if errors:
                 emit(f"| {name} | {label} | {max(errors):.2f} | {sum(errors) / len(errors):.2f} |")
     emit()
-    session_table(Path(results_dir), emit)
-    hold_table(Path(results_dir), emit)
-    candidates_table(Path(results_dir), Path(fitted_dir), emit)
-    joint_fit_table(Path(results_dir), Path(fitted_dir), emit)
-    reproducibility(Path(data_dir), emit)
+    results_dir, fitted_dir, data_dir = Path(results_dir), Path(fitted_dir), Path(data_dir)
+    for title, table in (
+            ("Held out by speed: as fitted, strength calibrated, on the fit's own session",
+             lambda: session_table(results_dir, emit)),
+            ("Held out by speed, against the targets, beside the recordings",
+             lambda: hold_table(results_dir, emit)),
+            (f"Held out by amplitude: fitted without the {LEFT_OUT_MM} mm stretches, scored on them",
+             lambda: loao_table(results_dir, emit)),
+            ("How every fit ended", lambda: convergence_table(results_dir, fitted_dir, emit)),
+            ("Each candidate mechanism against the same model without it",
+             lambda: candidates_table(results_dir, fitted_dir, emit))):
+        emit(f"### {title}")
+        emit()
+        table()
+    emit("### The choice of model")
+    emit()
+    ranked = choice_table(results_dir, fitted_dir, data_dir, emit)
+    emit("### How fast passive force enhancement fades")
+    emit()
+    pfe_decay_table(fitted_dir, data_dir, list(dict.fromkeys([*ranked[:3], "wfm-exp_parallel", "wfm-linear_parallel"])),
+                    emit)
+    emit("### The series-titin model fitted to impedance and ramps together")
+    emit()
+    joint_fit_table(results_dir, fitted_dir, emit)
+    emit("### What the recordings show of themselves")
+    emit()
+    reproducibility(data_dir, emit)
 
 
 def reproducibility(data_dir: Path, emit: Callable[..., None]) -> None:
     """How far the same muscle differs from itself between the two files (sessions): the
     isometric force before deactivation at the same length, 3 mm/s file minus 27 mm/s
-    file; and the hold-window R^2 that the measured record itself would score if it were
-    off by that much (R^2 = 1 - offset^2 / variance of the hold force)."""
+    file, and within a file (`within_session_repeats`); and the hold-window R^2 that the
+    measured record itself would score if it were off by the larger between-session
+    difference, or by the mean within-session one (R^2 = 1 - offset^2 / variance of the
+    hold force): how much of a hold R^2 an offset of that size costs."""
     files = sorted(data_dir.glob("dataHerzogLeonard2002Figure7*.csv"))
     if len(files) < 2:
         emit(f"(reproducibility: no Herzog & Leonard files in {data_dir})")
@@ -356,9 +561,9 @@ def reproducibility(data_dir: Path, emit: Callable[..., None]) -> None:
     emit()
     repeats = within_session_repeats(experiments, emit)
     between = max(abs(d) for d in offsets.values())
-    within = max(abs(d) for d in repeats)
+    within = float(np.mean([abs(d) for d in repeats]))
     emit(f"| trial | hold force s.d. [N] | hold R^2 of the record offset by {between:.2f} N (between sessions) "
-          f"| offset by {within:.2f} N (within a session) |")
+          f"| offset by {within:.2f} N (within a session, the mean of its {len(repeats)} repeats) |")
     emit("|---|---|---|---|")
     scores = []
     for e in experiments:

@@ -1,5 +1,16 @@
 """How input messages reach the muscle node, and what it learns about the ones it lost.
 
+Every real-time input topic is heard by two subscriptions, one reliable and one best
+effort, so that a controller's publisher is heard whichever it is: a sensor-data
+(best-effort) publisher matches only the best-effort reader, a reliable one both, and
+its messages, which come twice, are taken once (`Newest`: by publication time and
+sequence number). The reliable reader is what keeps a reliable publisher's first
+message: discovery is not symmetric, and a best-effort reader drops what a writer sends
+before the reader has matched it, though the writer has matched the reader already
+(`get_subscription_count()` says 1), while a reliable reader asks for it again once it
+matches. A replay's stamped inputs (sim time) are reliable and complete: one reliable,
+keep-all subscription.
+
 Latest value wins (real time, timer stepping): the input subscriptions belong to a node
 of their own that no executor spins, with a history of one message; each tick takes
 what is there. However fast inputs arrive, DDS keeps only the newest, and the node
@@ -25,7 +36,9 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.qos_overriding_options import QoSOverridingOptions
 from rclpy.serialization import deserialize_message
 
+# The polled topics' two readers: a history of one message each.
 LATEST_ONLY = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
+LATEST_ONLY_RELIABLE = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
 # Takes per subscription per drain, at most: with a history of one there is one message
 # at a time; the bound only keeps a drain from looping if a publisher outpaces it.
 # Messages are taken serialised and only the newest is deserialised.
@@ -74,37 +87,70 @@ class SequenceGaps:
             self.last.pop(topic, None)
 
 
+class Newest:
+    """One topic's messages, heard by two readers, taken once each and in order: a
+    message is new when its (publication time, sequence number) comes after the last
+    one taken. The second copy of a message, and any copy older than what was taken
+    (a reliable reader's late repeat of one the other reader had), is not."""
+
+    def __init__(self) -> None:
+        self.last: tuple[int, int] | None = None
+
+    def is_new(self, info: dict | None) -> bool:
+        info = info or {}
+        stamp, sequence = info.get("source_timestamp"), info.get("publication_sequence_number")
+        if not stamp:  # an RMW that gives no publication times: nothing to tell copies apart by
+            return True
+        key = (int(stamp), int(sequence or 0))
+        if self.last is not None and key <= self.last:
+            return False
+        self.last = key
+        return True
+
+
 class PolledInputs:
-    """Input subscriptions on a node of their own (`owner`'s context), taken on demand."""
+    """Input subscriptions on a node of their own (`owner`'s context), taken on demand:
+    two per topic (module docstring), their messages merged."""
 
     def __init__(self, owner: Node, name: str):
         self.node = Node(name, context=owner.context, namespace=owner.get_namespace(),
                          start_parameter_services=False, enable_rosout=False)
-        self._subs: list[tuple[object, Callable]] = []
+        self._topics: list[tuple[tuple, Callable, Newest]] = []
         self.gaps = SequenceGaps()
 
     def subscribe(self, msg_type, topic: str, handler: Callable[[object], None]) -> None:
-        # The callback is never called (no executor spins this node); `drain` takes.
-        sub = self.node.create_subscription(msg_type, topic, lambda msg: None, LATEST_ONLY, raw=True)
-        self._subs.append((sub, handler))
+        # The callbacks are never called (no executor spins this node); `drain` takes.
+        subs = tuple(self.node.create_subscription(msg_type, topic, lambda msg: None, qos, raw=True)
+                     for qos in (LATEST_ONLY_RELIABLE, LATEST_ONLY))
+        self._topics.append((subs, handler, Newest()))
 
     @property
     def topics(self) -> list[str]:
-        return [sub.topic_name for sub, _ in self._subs]
+        return [subs[0].topic_name for subs, _, _ in self._topics]
 
     def drain(self) -> None:
-        """Hand each subscription's newest message, if a new one came, to its handler."""
-        for sub, handler in self._subs:
+        """Hand each topic's newest message, if a new one came, to its handler."""
+        for subs, handler, newest in self._topics:
+            taken = []
+            for sub in subs:
+                for _ in range(TAKES_PER_DRAIN):
+                    with sub.handle:
+                        message = sub.handle.take_message(sub.msg_type, sub.raw)
+                    if message is None:
+                        break
+                    taken.append(message)
+            if not taken:
+                continue
+            # Both readers' messages in publication order; each copy after the first is dropped.
+            taken.sort(key=lambda m: ((m[1] or {}).get("source_timestamp") or 0,
+                                      (m[1] or {}).get("publication_sequence_number") or 0))
             latest = None
-            for _ in range(TAKES_PER_DRAIN):
-                with sub.handle:
-                    taken = sub.handle.take_message(sub.msg_type, sub.raw)
-                if taken is None:
-                    break
-                latest = taken
-                self.gaps.seen(sub.topic_name, taken[1])
+            for message in taken:
+                if newest.is_new(message[1]):
+                    latest = message
+                    self.gaps.seen(subs[0].topic_name, message[1])
             if latest is not None:
-                handler(deserialize_message(latest[0], sub.msg_type))
+                handler(deserialize_message(latest[0], subs[0].msg_type))
 
     def destroy(self) -> None:
         self.node.destroy_node()
@@ -129,24 +175,31 @@ class Intake:
     def subscribe(self, msg_type, topic: str, handler: Callable[[object], None], qos: QoSProfile,
                   polled: bool = True, overridable: bool = False) -> None:
         """`polled=False` makes this topic a callback even on a polled intake. A callback
-        topic that is `overridable` takes its history, depth and reliability from the
-        standard `qos_overrides.<topic>.subscription.*` parameters when they are given
-        (e.g. reliability best_effort, to hear a REP 2003 sensor-data publisher); the
-        polled topics are best effort already, so they hear either kind."""
+        topic whose `qos` keeps its last messages (real time) has the best-effort twin of
+        its reliable reader (module docstring), one that keeps all (a replay) does not. An
+        `overridable` callback topic takes its history, depth and reliability from the
+        standard `qos_overrides.<topic>.subscription.*` parameters when they are given; a
+        reader overridden to best effort needs no twin."""
         if polled and self._polled is not None:
             self._polled.subscribe(msg_type, topic, handler)
             return
-        gaps = self.gaps
+        gaps, newest = self.gaps, Newest()
 
         def counted(msg, info) -> None:
-            gaps.seen(topic, info)
-            handler(msg)
+            if newest.is_new(info):
+                gaps.seen(topic, info)
+                handler(msg)
 
         options = QoSOverridingOptions.with_default_policies() if overridable else None
         # rclpy writes the overrides into the profile it is given: a copy, so that the
         # shared profiles (wfm_ros.qos) stay what they say for every later endpoint.
         profile = copy_of(qos) if overridable else qos
-        self._owner.create_subscription(msg_type, topic, counted, profile, qos_overriding_options=options)
+        sub = self._owner.create_subscription(msg_type, topic, counted, profile, qos_overriding_options=options)
+        if sub.qos_profile.history != HistoryPolicy.KEEP_ALL and \
+                sub.qos_profile.reliability == ReliabilityPolicy.RELIABLE:
+            twin = copy_of(sub.qos_profile)
+            twin.reliability = ReliabilityPolicy.BEST_EFFORT
+            self._owner.create_subscription(msg_type, topic, counted, twin)
 
     def drain(self) -> None:
         """Polled topics: hand each one's newest message to its handler (no-op otherwise)."""

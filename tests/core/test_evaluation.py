@@ -4,11 +4,12 @@ same enhancement; on the real files the JSON has the documented shape."""
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from tests.helpers import CAT
+from tests.helpers import CAT, CONFIG
 from tests.helpers.recordings import self_recorded_file, synthetic_file, write_file
 from wfm_core.cli import main
 from wfm_core.evaluation import (
@@ -20,6 +21,7 @@ from wfm_core.evaluation import (
     recordings_baseline,
     simulate_experiments,
 )
+from wfm_core.experiments import ExperimentFileError, load_herzog_leonard
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 
@@ -207,3 +209,80 @@ def test_amplitude_interpolation_predicts_a_force_linear_in_amplitude(tmp_path, 
     assert [r["trial"] for r in scored["trials"]] == ["session/2"]
     assert main(["baseline", "--data", str(path), "--interpolate-stretch", "4"]) == 2
     assert "no active stretch of 4 mm" in capsys.readouterr().err
+
+
+# ---- passive-subtracted records ---------------------------------------------------------
+def test_a_passive_subtracted_record_is_scored_against_total_minus_a_passive_run(tmp_path):
+    """A record made from a model with its passive run subtracted, and saying so, scores
+    the model exactly, enhancement included; the same numbers read as total force do not
+    (the fitted cat soleus set: 6 N of passive force at 9 mm)."""
+    model = make_model("wfm-exp", load_parameter_set(CONFIG / "parameter_sets" / "fitted" / "wfm-exp_parallel.yaml"))
+    path = self_recorded_file(tmp_path, model, passive_subtracted=True)
+    experiments = load_experiments([str(path)], stim_on=1.0, stim_off=6.0)
+    assert all(e.measured.passive_subtracted for e in experiments)
+    assert abs(experiments[2].measured.force).max() < 1e-6  # the passive stretch: nothing left
+    result = evaluate("wfm-exp", experiments, simulate_experiments(model, experiments))
+    stretch = result["trials"][0]
+    for key in ("r2_stretch", "r2_hold", "r2_stimulated"):
+        assert stretch[key] > 0.99999, key
+    assert stretch["fe_measured_N"] > 0.5 and abs(stretch["fe_error_N"]) < 1e-6
+    assert stretch["pfe_measured_N"] > 0.2 and abs(stretch["pfe_error_N"]) < 1e-6
+    # Undeclared, the same record is taken for total force: far off, and its FE left out.
+    undeclared = tmp_path / "undeclared.csv"
+    undeclared.write_text("\n".join(line for line in path.read_text().splitlines() if not line.startswith("#")))
+    plain = load_experiments([str(undeclared)], stim_on=1.0, stim_off=6.0)
+    with pytest.warns(UserWarning, match=r"declare it with '# wfm.force: passive_subtracted'"):
+        scored = evaluate("wfm-exp", plain, simulate_experiments(model, plain))
+    assert scored["trials"][0]["hold_rmse_N"] > 1.0 and scored["trials"][0]["fe_measured_N"] is None
+
+
+def test_a_fit_to_a_passive_subtracted_record_recovers_planted_parameters(tmp_path):
+    from wfm_core.fitting import fit
+
+    # (The passive curve itself is what such a record takes out: it is not among them.)
+    start = load_parameter_set(CAT)
+    truth = {"titin_exp_rate": 260.0, "activation_time_constant": 0.09}
+    free = start.with_free(*truth)
+    path = self_recorded_file(tmp_path, make_model("wfm-exp", start.with_values(**truth), topology="parallel"),
+                              passive_subtracted=True)
+    experiments = load_experiments([str(path)], stim_on=1.0, stim_off=6.0)
+    result = fit("wfm-exp", free, experiments, topology="parallel", progress=None)
+    assert result.converged and result.rms_N < 1e-3
+    for name, value in truth.items():
+        assert result.params.si(name) == pytest.approx(value, rel=0.01), name
+
+
+def test_a_run_without_its_passive_run_is_refused_for_a_subtracted_record(tmp_path):
+    from wfm_core.evaluation import compared_force
+
+    model = make_model("wfm-exp", load_parameter_set(CAT), topology="parallel")
+    experiments = load_experiments([str(self_recorded_file(tmp_path, model, passive_subtracted=True))],
+                                   stim_on=1.0, stim_off=6.0)
+    run = simulate_experiments(model, experiments[:1])[0]
+    bare = replace(run, outputs={"total_force": run.outputs["total_force"]})  # as a bag's records hold it
+    with pytest.raises(ValueError, match="the record is passive-subtracted, and this run has no passive run"):
+        compared_force(experiments[0], bare)
+
+
+@pytest.mark.parametrize(("preamble", "message"), [
+    ("# wfm.froce: passive_subtracted\n", r"line 1: unknown declaration \(wfm.force are known\) \(did you mean "
+                                          r"wfm.force\?\)"),
+    ("# a comment\n# wfm.force: active\n", "line 2: wfm.force: expected one of total, passive_subtracted"),
+    ("# wfm.force: total\n# wfm.force: total\n", "line 2: wfm.force: declared twice"),
+])
+def test_bad_declarations_are_refused_naming_the_line(tmp_path, preamble, message):
+    t = np.arange(0.0, 3.0, 0.01)
+    path = write_file(tmp_path / "bad.csv", t, {"1": np.ones_like(t)}, {"1": np.zeros_like(t)}, preamble)
+    with pytest.raises(ExperimentFileError, match=message):
+        load_herzog_leonard(path)
+
+
+def test_rows_keep_their_line_numbers_after_a_preamble(tmp_path):
+    t = np.arange(0.0, 3.0, 0.01)
+    path = write_file(tmp_path / "rows.csv", t, {"1": np.ones_like(t)}, {"1": np.zeros_like(t)},
+                      "# one\n# wfm.force: total\n")
+    lines = path.read_text().splitlines()
+    lines[9] = lines[9].replace(lines[9].split(",")[1], "x", 1)  # line 10 of the file
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(ExperimentFileError, match="row 10: a value that is not a number"):
+        load_herzog_leonard(path)

@@ -82,3 +82,27 @@ def test_frequency_response_command(capsys):
     rows = [line.split() for line in capsys.readouterr().out.splitlines()[2:]]
     assert [r[0] for r in rows].count("15") == 5 and [r[0] for r in rows].count("90") == 6
     assert all(float(r[2]) > 0 for r in rows)
+
+
+def test_stiffness_falls_with_amplitude_where_force_velocity_saturates(capsys):
+    """The series-titin set fitted to Kirsch's K: larger, faster perturbations reach
+    further along the CE's saturating force-velocity curve, so K falls with amplitude,
+    most in the widest band (its velocities are the largest); `wfm impedance-amplitude`
+    prints that table."""
+    from tests.helpers import CONFIG
+    from wfm_core.cli import main
+    from wfm_core.impedance import optimal_length
+    from wfm_core.parameters import load_parameter_set
+
+    path = CONFIG / "parameter_sets" / "fitted" / "series-titin_pevk_binding_impedance_w4.yaml"
+    model = make_model("series-titin", load_parameter_set(path))
+    length = optimal_length(model)
+    k = {(band, mm): impedance(model, 5.0, mm * 1e-3, band, length_m=length).stiffness_N_per_mm
+         for band in (15.0, 90.0) for mm in (0.4, 1.6)}
+    ratio = {band: k[(band, 1.6)] / k[(band, 0.4)] for band in (15.0, 90.0)}
+    assert ratio[15.0] < 1.0 and ratio[90.0] < ratio[15.0]
+    assert main(["impedance-amplitude", "--model", "series-titin", "--params", str(path), "--amplitudes", "0.4",
+                 "1.6", "--bandwidths", "90"]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()[2:]]
+    assert [row[:2] for row in rows] == [["90", "0.4"], ["90", "1.6"]]
+    assert float(rows[1][3]) == pytest.approx(ratio[90.0], abs=1e-3)

@@ -175,3 +175,64 @@ def test_a_qos_override_lets_a_sensor_data_publisher_step_a_sim_time_node(overri
                 except AssertionError:
                     continue
         assert records and records[-1]["activation"][0] == 0.5
+
+
+def test_a_reliable_controllers_first_message_reaches_a_timer_stepped_node_in_another_process():
+    """Each fresh reliable publisher, its first message sent as soon as its writer counts
+    the node's reader (discovery is not symmetric: the node's reader may not have matched
+    the writer yet), is answered by a state record that used it. With best-effort readers
+    alone that first message was dropped (bench_node: "no answer from muscle_node")."""
+    import subprocess
+    import sys
+
+    from sensor_msgs.msg import PointCloud2
+
+    from wfm_core.bags.records import decode_record
+
+    node = subprocess.Popen([sys.executable, "-m", "wfm_ros.muscle_node", "--ros-args", "-r", "__ns:=/first",
+                             "-p", "aggregate_topics:=false"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
+    try:
+        with ros_context() as ctx:
+            probe = Node("first_message_probe", context=ctx)
+            used: list[float] = []
+            probe.create_subscription(PointCloud2, "/first/state",
+                                      lambda m: used.append(float(decode_record(m)["activation"][0])), QOS)
+            with spinning(ctx, probe):
+                wait_until(lambda: probe.count_publishers("/first/state") > 0 and used, timeout=30,
+                           what="the node's first state records")
+                for attempt, value in enumerate((0.125, 0.25, 0.375)):
+                    pub = probe.create_publisher(Float64, "/first/activation", QOS)
+                    wait_for_subscribers(pub)  # the writer has matched a reader of the node
+                    pub.publish(Float64(data=value))  # once
+                    wait_until(lambda value=value: value in used, timeout=3.0,
+                               what=f"a state record that used the first message of publisher {attempt + 1}")
+                    probe.destroy_publisher(pub)
+    finally:
+        node.terminate()
+        node.wait(timeout=10)
+
+
+def test_an_input_stepped_node_steps_once_for_each_message_of_either_kind_of_publisher():
+    """step_on=input: a reliable publisher's message (heard by both readers) is one step,
+    not two; a sensor-data (best-effort) publisher drives the node with no overrides."""
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx, parameter_overrides=[Parameter("step_on", value="input")])
+        pub_node = Node("either", context=ctx)
+        reliable = pub_node.create_publisher(Float64, "activation", QOS)
+        sensor = pub_node.create_publisher(Float64, "activation", qos_profile_sensor_data)
+        with spinning(ctx, node, pub_node):
+            wait_for_subscribers(reliable, 2)  # the reliable reader and its best-effort twin
+            wait_for_subscribers(sensor, 1)
+            steps = node.stats.total_steps
+            for k in range(20):
+                reliable.publish(Float64(data=0.01 * (k + 1)))
+                wait_until(lambda k=k: node.snapshot()["activation"][0] == 0.01 * (k + 1), timeout=3.0,
+                           what=f"reliable message {k + 1} stepped")
+            wait_until(lambda: node.intake.gaps.taken >= 20, what="the messages counted")
+            assert node.stats.total_steps - steps == 20  # once each, though each came twice
+
+            def delivered() -> bool:
+                sensor.publish(Float64(data=0.6))  # best effort: offered until one is taken
+                return node.snapshot()["activation"][0] == 0.6
+            wait_until(delivered, what="a best-effort value stepped")
