@@ -117,6 +117,22 @@ def errors(force: np.ndarray, reference: np.ndarray) -> tuple[float, float]:
     return float(np.sqrt(np.mean((force - reference) ** 2))), float(np.max(np.abs(force - reference)))
 
 
+def truncated(exp: Experiment, seconds: float) -> Experiment:
+    """The experiment's first `seconds` (a smoke run's size): its samples, stimulation
+    and ramps up to then."""
+    from dataclasses import replace
+
+    m, trial = exp.measured, exp.trial
+    keep = m.time - m.time[0] <= seconds
+    stim = trial.stimulation
+    if stim is not None:
+        stim = None if stim.on >= seconds else replace(stim, off=min(stim.off, seconds))
+    measured = replace(m, time=m.time[keep], force=m.force[keep], length_change=m.length_change[keep])
+    return replace(exp, measured=measured,
+                   trial=replace(trial, duration=float(m.time[keep][-1] - m.time[0]), stimulation=stim,
+                                 ramps=tuple(r for r in trial.ramps if r.start < seconds)))
+
+
 def timed(fn, *args, **kwargs):
     t0 = time.perf_counter()
     out = fn(*args, **kwargs)
@@ -129,14 +145,22 @@ def main() -> None:
     parser.add_argument("--baseline-values", type=int, default=3, help="sweep values the naive baseline runs")
     parser.add_argument("--accuracy-trials", type=int, default=3, help="trials checked against the reference")
     parser.add_argument("--skip-fit", action="store_true")
+    parser.add_argument("--values", type=int, default=N_VALUES, help=f"sweep values (default {N_VALUES})")
+    parser.add_argument("--trials", type=int, help="the first this many trials only (default: all twelve)")
+    parser.add_argument("--seconds", type=float, help="each trial's first this many seconds only (default: whole)")
+    parser.add_argument("--rtols", type=float, nargs="+", default=list(BASELINE_RTOLS),
+                        help="the baseline's relative tolerances in the accuracy check")
     args = parser.parse_args()
 
     files = sorted(DATA.glob("dataHerzogLeonard2002Figure7*.csv"))
     if len(files) != 2:
-        sys.exit(f"bench_offline: expected the two Herzog & Leonard files in {DATA} (set WFM_SHARED_DATA)")
-    experiments = load_experiments([str(f) for f in files])
+        sys.exit(f"bench_offline: expected the two Herzog & Leonard files in {DATA}")
+    experiments = load_experiments([str(f) for f in files])[: args.trials]
+    if args.seconds is not None:
+        experiments = [truncated(e, args.seconds) for e in experiments]
     params = load_parameter_set(PARAMS)
-    unit_values = np.linspace(*UNIT_RANGE, N_VALUES)
+    n_values = args.values
+    unit_values = np.linspace(*UNIT_RANGE, n_values)
     results: list[dict] = []
 
     # 1. the sweep: cold (first call in this process: compiled code loaded), then warm.
@@ -146,7 +170,7 @@ def main() -> None:
     ours_sweep = float(np.median(warm))
 
     # the baseline on a few of the values, every trial, default settings
-    picks = np.unique(np.linspace(0, N_VALUES - 1, args.baseline_values).round().astype(int))
+    picks = np.unique(np.linspace(0, n_values - 1, args.baseline_values).round().astype(int))
     param = params[PARAM]
     per_value, naive_r2 = [], []
     for i in picks:
@@ -161,27 +185,28 @@ def main() -> None:
                 scores.append(value)
         per_value.append(time.perf_counter() - t0)
         naive_r2.append(float(np.mean(scores)))
-    naive_sweep = float(np.mean(per_value)) * N_VALUES
+    naive_sweep = float(np.mean(per_value)) * n_values
 
     # accuracy at the fitted value: ours at dt = 1 ms, the baseline at several rtol
     model = make_model(KIND, params)
     checked = experiments[:: max(1, len(experiments) // args.accuracy_trials)][: args.accuracy_trials]
-    ours_err, naive_err = [], {rtol: [] for rtol in BASELINE_RTOLS}
-    naive_time = {rtol: 0.0 for rtol in BASELINE_RTOLS}
+    rtols = sorted(args.rtols, reverse=True)
+    ours_err, naive_err = [], {rtol: [] for rtol in rtols}
+    naive_time = {rtol: 0.0 for rtol in rtols}
     for exp in checked:
         trial = NaiveTrial(model, exp)
         reference = trial.reference()
         ours_err.append(errors(ours_on_trial(model, exp, REALTIME_DT), reference))
-        for rtol in BASELINE_RTOLS:
+        for rtol in rtols:
             seconds, force = timed(trial.naive, rtol=rtol, atol=rtol * 1e-3)
             naive_time[rtol] += seconds
             naive_err[rtol].append(errors(force, reference))
     ours_rms = float(np.mean([e[0] for e in ours_err]))
-    matching = [r for r in BASELINE_RTOLS if np.mean([e[0] for e in naive_err[r]]) <= ours_rms]
+    matching = [r for r in rtols if np.mean([e[0] for e in naive_err[r]]) <= ours_rms]
     equal_rtol = matching[0] if matching else None
-    equal_factor = naive_time[equal_rtol] / naive_time[1e-3] if equal_rtol else None
+    equal_factor = naive_time[equal_rtol] / naive_time[rtols[0]] if equal_rtol else None
 
-    results.append({"figure": "sweep_50_points", "trials": len(experiments), "ours_warm_s": ours_sweep,
+    results.append({"figure": f"sweep_{n_values}_points", "trials": len(experiments), "ours_warm_s": ours_sweep,
                     "ours_warm_runs_s": warm, "ours_cold_s": cold,
                     "naive_s_extrapolated": naive_sweep, "naive_values_run": [float(unit_values[i]) for i in picks],
                     "naive_s_per_value": per_value, "ratio": naive_sweep / ours_sweep,
@@ -190,8 +215,8 @@ def main() -> None:
     results.append({"figure": "accuracy", "trials": [e.trial.id for e in checked],
                     "ours_dt_s": REALTIME_DT, "ours_rms_N": ours_rms,
                     "ours_max_N": float(np.max([e[1] for e in ours_err])),
-                    **{f"naive_rtol_{r:g}_rms_N": float(np.mean([e[0] for e in naive_err[r]])) for r in BASELINE_RTOLS},
-                    **{f"naive_rtol_{r:g}_s": naive_time[r] for r in BASELINE_RTOLS},
+                    **{f"naive_rtol_{r:g}_rms_N": float(np.mean([e[0] for e in naive_err[r]])) for r in rtols},
+                    **{f"naive_rtol_{r:g}_s": naive_time[r] for r in rtols},
                     "naive_rtol_at_equal_accuracy": equal_rtol,
                     "sweep_ratio_at_equal_accuracy":
                         (naive_sweep * equal_factor / ours_sweep) if equal_factor else None})
@@ -225,7 +250,7 @@ def main() -> None:
           f"numba {numba.__version__}")
     sweep_r, acc = results[0], results[1]
     print("| job | ours | naive baseline | ratio |\n|---|---|---|---|")
-    print(f"| 50-point sweep, {sweep_r['trials']} trials (warm) | {sweep_r['ours_warm_s']:.2f} s "
+    print(f"| {n_values}-point sweep, {sweep_r['trials']} trials (warm) | {sweep_r['ours_warm_s']:.2f} s "
           f"(cold {sweep_r['ours_cold_s']:.2f} s) | {sweep_r['naive_s_extrapolated']:.0f} s "
           f"(from {len(picks)} values) | {sweep_r['ratio']:.0f}x |")
     if acc["sweep_ratio_at_equal_accuracy"]:
@@ -237,7 +262,7 @@ def main() -> None:
                   f"({r['parameter_vectors_simulated']} parameter vectors) | {r['naive_s_projected']:.0f} s "
                   f"(projected) | {r['ratio']:.0f}x |")
     print(f"\nforce error vs reference (RMS, N), {len(checked)} trials: ours dt = 1 ms {acc['ours_rms_N']:.4f}; "
-          + "; ".join(f"naive rtol {r:g} {acc[f'naive_rtol_{r:g}_rms_N']:.4f}" for r in BASELINE_RTOLS))
+          + "; ".join(f"naive rtol {r:g} {acc[f'naive_rtol_{r:g}_rms_N']:.4f}" for r in rtols))
     for r in results:
         print(json.dumps(r))
 

@@ -34,9 +34,9 @@ PROTOCOL = "protocols/herzog_leonard_2002_fig7.yaml"
 CONFIGS = {"lockstep": (1, 1), "batched": (100, 4)}  # (samples per message, messages in flight)
 
 
-def check_whole(bag: Path, trials: list[str]) -> int:
+def check_whole(bag: Path, trials: list[str], protocol_path: str = PROTOCOL) -> int:
     """Samples recorded; raises unless every replayed trial has all its samples, once."""
-    protocol = load_protocol(resolve_config(PROTOCOL))
+    protocol = load_protocol(resolve_config(protocol_path))
     series = bags.state_series(bag, "/states")
     markers = {m["trial"]: m for m in bags.trial_markers(bag)}
     total = 0
@@ -55,15 +55,17 @@ def main() -> None:
     parser.add_argument("--lockstep-trials", nargs="+",
                         help="replay only these trials in lockstep (default: all; it takes minutes)")
     parser.add_argument("--trials", nargs="+", help="replay only these trials batched (default: all)")
+    parser.add_argument("--protocol", default=PROTOCOL,
+                        help=f"protocol to replay (default {PROTOCOL}; config/ paths resolve as the nodes' do)")
     args = parser.parse_args()
     print(f"# bench_replay {time.strftime('%Y-%m-%d')}, {platform.machine()}, python {platform.python_version()}")
     rows = []
     with tempfile.TemporaryDirectory(prefix="bench_replay_") as tmp:
         for name, (per_message, in_flight) in CONFIGS.items():
             trials = args.lockstep_trials if name == "lockstep" else args.trials
-            result = replay(MODEL, PARAMS, PROTOCOL, str(Path(tmp) / name), trials, timeout_s=7200.0,
+            result = replay(MODEL, PARAMS, args.protocol, str(Path(tmp) / name), trials, timeout_s=7200.0,
                             samples_per_message=per_message, messages_in_flight=in_flight)
-            samples = check_whole(result.bag, result.trials)
+            samples = check_whole(result.bag, result.trials, args.protocol)
             figure = {"bench": "replay", "config": name, "samples_per_message": per_message,
                       "messages_in_flight": in_flight, "trials": len(result.trials), "samples": samples,
                       "trial_seconds": round(result.trial_seconds, 3), "replay_s": round(result.replay_s, 3),

@@ -134,8 +134,8 @@ def node() -> None:
         for _ in range(2000):
             call()
         emit(figure="node_1000_muscles_us", part=label, mean_us=(time.perf_counter() - t0) / 2000 * 1e6)
-    model = big._model
-    state = big._state
+    model = big.muscles.model
+    state = big.muscles.state
     for label, call in (("model step", lambda: model.step(state, np.ones(n), np.full(n, 0.0733), 1e-3)),
                         ("outputs", lambda: model.outputs(state, np.full(n, 0.0733)))):
         t0 = time.perf_counter()
@@ -144,7 +144,7 @@ def node() -> None:
         emit(figure="node_1000_muscles_us", part=label, mean_us=(time.perf_counter() - t0) / 2000 * 1e6)
     one = MuscleNode(node_name="one", context=context, parameter_overrides=[
         Parameter("step_on", value="input"), Parameter("aggregate_topics", value=False)])
-    force_pub = one._scalar_pubs[0]["force"]
+    force_pub = one.outputs.scalars[0]["force"]
     marks = []
     publish = force_pub.publish
     force_pub.publish = lambda m: (marks.append(time.perf_counter()), publish(m))

@@ -45,3 +45,23 @@ def test_uncertainty_bench_prints_its_figures_and_the_configurations_agree():
     assert all(f["fits"] == 2 and f["wall_s"] > 0 for f in walls)
     expected = next(f for f in figures if f["figure"] == "expected_64_cores")
     assert expected["same_intervals"] is True and expected["wall_s"] > 0
+
+
+def _run(module: str, *args: str, timeout: float = 300) -> str:
+    return subprocess.run([sys.executable, "-m", module, *args], cwd=ROOT, capture_output=True, text=True,
+                          timeout=timeout, check=True).stdout
+
+
+def test_offline_bench_prints_the_sweep_the_accuracy_and_the_fit_figures():
+    out = _run("bench.bench_offline", "--values", "2", "--trials", "1", "--seconds", "1.5", "--baseline-values",
+               "1", "--accuracy-trials", "1", "--rtols", "1e-3", "--repeats", "1")
+    figures = {f["figure"]: f for f in (json.loads(line) for line in out.splitlines() if line.startswith("{"))}
+    assert set(figures) == {"sweep_2_points", "accuracy", "fit"}
+    assert figures["sweep_2_points"]["ratio"] > 0 and figures["fit"]["ratio"] > 0
+    assert figures["accuracy"]["ours_rms_N"] >= 0 and "| 2-point sweep, 1 trials (warm) |" in out
+
+
+@pytest.mark.parametrize("what", ["evaluations", "dispatch", "memory"])
+def test_profile_prints_its_figures(what):
+    figures = [json.loads(line) for line in _run("bench.profile", what).splitlines() if line.startswith("{")]
+    assert figures and all("figure" in f for f in figures)
