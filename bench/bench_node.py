@@ -37,8 +37,11 @@ from pathlib import Path
 
 import numpy as np
 
-if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE") != "LOCALHOST" or not os.environ.get("ROS_DOMAIN_ID"):
-    sys.exit("bench_node: source scripts/env.sh first (localhost discovery, own ROS_DOMAIN_ID)")
+from wfm_ros.network import confine, refusal  # noqa: E402
+
+_problems, _ = confine()  # this process starts DDS too: on this machine only, as the nodes
+if _problems:
+    sys.exit(refusal("bench_node", _problems))
 
 import rclpy  # noqa: E402
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402

@@ -34,19 +34,47 @@ class InputFileError(ValueError):
 
 
 def read_bytes(path: str | Path, limit: int) -> bytes:
-    """The file's bytes, refusing anything that is not a regular file or exceeds `limit`."""
+    """The file's bytes, refusing anything that is not a regular file or exceeds `limit`.
+    Opened without blocking and checked before a byte is read: opening a FIFO for
+    reading would wait for a writer forever, and a device (/dev/zero) never ends."""
     path = Path(path)
     try:
-        with open(path, "rb") as fh:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    except OSError as exc:
+        raise InputFileError(f"{path}: cannot read: {exc.strerror}") from None
+    try:
+        with open(fd, "rb", closefd=True) as fh:
             mode = os.fstat(fh.fileno()).st_mode
             if not stat.S_ISREG(mode):
-                raise InputFileError(f"{path}: not a regular file")
+                raise InputFileError(f"{path}: not a regular file ({file_kind(mode)})")
             data = fh.read(limit + 1)
     except OSError as exc:
         raise InputFileError(f"{path}: cannot read: {exc.strerror}") from None
     if len(data) > limit:
         raise InputFileError(f"{path}: larger than {limit // MIB} MiB; not a file this program reads")
     return data
+
+
+def file_kind(mode: int) -> str:
+    """What a file that is not a regular one is, from its st_mode."""
+    for test, kind in ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a device"),
+                       (stat.S_ISBLK, "a device"), (stat.S_ISSOCK, "a socket"), (stat.S_ISLNK, "a symlink")):
+        if test(mode):
+            return kind
+    return "not a regular file"
+
+
+def check_regular(path: str | Path, what: str = "") -> Path:
+    """Refuse, without opening it, a path that is not an existing regular file (a FIFO
+    would block whoever opens it): for files handed to a library that opens them itself."""
+    path = Path(path)
+    try:
+        mode = os.stat(path).st_mode
+    except OSError as exc:
+        raise InputFileError(f"{what or path}: cannot read: {exc.strerror}") from None
+    if not stat.S_ISREG(mode):
+        raise InputFileError(f"{what or path}: not a regular file ({file_kind(mode)})")
+    return path
 
 
 def read_text(path: str | Path, limit: int = MAX_CONFIG_BYTES) -> str:
@@ -75,18 +103,22 @@ class _StrictLoader(yaml.SafeLoader):
             self._depth -= 1
 
     def construct_mapping(self, node, deep=False):
-        if isinstance(node, yaml.MappingNode):
-            seen = set()
-            for key_node, _ in node.value:
-                key = self.construct_object(key_node, deep=True)
-                try:
-                    duplicate = key in seen
-                    seen.add(key)
-                except TypeError:  # an unhashable key: SafeLoader's own error follows
-                    duplicate = False
-                if duplicate:
-                    raise yaml.constructor.ConstructorError(None, None, "duplicate key", key_node.start_mark)
+        _refuse_duplicate_keys(self, node)
         return super().construct_mapping(node, deep)
+
+
+def _refuse_duplicate_keys(constructor, node) -> None:
+    if isinstance(node, yaml.MappingNode):
+        seen = set()
+        for key_node, _ in node.value:
+            key = constructor.construct_object(key_node, deep=True)
+            try:
+                duplicate = key in seen
+                seen.add(key)
+            except TypeError:  # an unhashable key: SafeLoader's own error follows
+                duplicate = False
+            if duplicate:
+                raise yaml.constructor.ConstructorError(None, None, "duplicate key", key_node.start_mark)
 
 
 def yaml_problem(exc: yaml.YAMLError) -> str:
@@ -96,8 +128,46 @@ def yaml_problem(exc: yaml.YAMLError) -> str:
     return f"{problem} (line {mark.line + 1})" if mark is not None else str(problem)
 
 
+class _StrictConstructor(yaml.constructor.SafeConstructor):
+    """SafeConstructor that refuses duplicate keys (as _StrictLoader does)."""
+
+    def construct_mapping(self, node, deep=False):
+        _refuse_duplicate_keys(self, node)
+        return super().construct_mapping(node, deep)
+
+
+def _strict_load_with_libyaml(text: str) -> Any:
+    """What _StrictLoader gives, about ten times faster (a parameter set is parsed in a
+    few ms, not a tenth of a second of a node's start-up): libyaml's events are checked
+    first (no alias, no nesting deeper than MAX_DEPTH), then libyaml composes, and the
+    document is built by the strict constructor (no duplicate key)."""
+    depth = 0
+    try:
+        events = list(yaml.parse(text, Loader=yaml.CSafeLoader))
+    except yaml.YAMLError as exc:  # libyaml's own nesting limit (1000) is met before ours can be
+        if "nesting depth" in str(getattr(exc, "problem", "")):
+            raise yaml.constructor.ConstructorError(None, None, f"nested deeper than {MAX_DEPTH} levels",
+                                                    getattr(exc, "problem_mark", None)) from None
+        raise
+    for event in events:
+        if isinstance(event, yaml.AliasEvent):
+            raise yaml.constructor.ConstructorError(None, None, "aliases (*name) are not accepted",
+                                                    event.start_mark)
+        if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            depth += 1
+            if depth > MAX_DEPTH:
+                raise yaml.constructor.ConstructorError(None, None, f"nested deeper than {MAX_DEPTH} levels",
+                                                        event.start_mark)
+        elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+            depth -= 1
+    node = yaml.compose(text, Loader=yaml.CSafeLoader)
+    return None if node is None else _StrictConstructor().construct_document(node)
+
+
 def load_yaml_text(text: str, where: str) -> Any:
     try:
+        if getattr(yaml, "__with_libyaml__", False):
+            return _strict_load_with_libyaml(text)
         return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - _StrictLoader is a SafeLoader
     except yaml.YAMLError as exc:
         raise InputFileError(f"{where}: not valid YAML: {yaml_problem(exc)}") from None

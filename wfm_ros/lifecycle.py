@@ -9,12 +9,14 @@ stop", so the process exits 0. Errors in the node's configuration exit 2 with on
 
 from __future__ import annotations
 
+import contextlib
 import gc
+import importlib.abc
 import os
 import signal
 import sys
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import rclpy
@@ -23,7 +25,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
-from wfm_ros.network import network_problems, refusal
+from wfm_ros.network import confine, refusal
 
 CONFIG_ERRORS: tuple[type[BaseException], ...] = (
     ValueError, rclpy.exceptions.ParameterException, rclpy.exceptions.InvalidParameterValueException,
@@ -45,6 +47,35 @@ def params_file_problems(argv: list[str]) -> list[str]:
     return problems
 
 
+class _NoBlasProbe(importlib.abc.MetaPathFinder):
+    """Refuses scipy.linalg to numba's BLAS probe alone. On the first load of compiled
+    code numba imports numba.np.arraymath, which asks scipy.linalg.cython_blas whether
+    np.dot and the like may call BLAS: importing scipy.linalg takes 0.3-0.7 s here, the
+    largest single part of a node's start-up, for BLAS the physics never calls (it has
+    no linear algebra). Any other import of scipy.linalg goes through."""
+
+    def find_spec(self, name, path=None, target=None):
+        if name == "scipy.linalg" or name.startswith("scipy.linalg."):
+            frame = sys._getframe(1)
+            while frame is not None:
+                code = frame.f_code
+                if code.co_name == "ensure_blas" and code.co_filename.endswith(os.path.join("numba", "np",
+                                                                                            "linalg.py")):
+                    raise ImportError("scipy.linalg is not probed for BLAS while a node starts")
+                frame = frame.f_back
+        return None
+
+
+@contextlib.contextmanager
+def _without_blas_probe() -> Iterator[None]:
+    finder = _NoBlasProbe()
+    sys.meta_path.insert(0, finder)
+    try:
+        yield
+    finally:
+        sys.meta_path.remove(finder)
+
+
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None,
              on_stop: Callable[[Node], None] | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
@@ -52,8 +83,10 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     With `on_stop`, SIGINT and SIGTERM are the process's own (not rclpy's, which would
     shut the context down at once): they end the spin, and `on_stop` can still take
     what DDS holds for the node's subscriptions.
-    Exits 2 without starting DDS when the network rule does not hold (wfm_ros.network)."""
-    problems = network_problems()
+    Applies the network rule before DDS starts (wfm_ros.network.confine: the shipped
+    loopback-only profile when none is set) and exits 2 without starting DDS when a
+    profile given would not confine it."""
+    problems, confined = confine()
     if problems:
         print(refusal(name, problems), file=sys.stderr)
         return 2
@@ -72,11 +105,14 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     except RCLError as exc:  # a --ros-args rcl cannot parse: one line, not a traceback
         print(f"{name}: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
+    if confined:
+        rclpy.logging.get_logger(name).info(confined)
     executor = SingleThreadedExecutor()
     node = None
     code = 0
     try:
-        node = make_node()
+        with _without_blas_probe():
+            node = make_node()
         executor.add_node(node)
         # Everything built so far (rclpy, numpy, numba, the model) lives as long as the
         # process: move it out of the collector's sight. A full collection over it costs

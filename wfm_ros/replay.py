@@ -26,7 +26,7 @@ from pathlib import Path
 
 from wfm_core.progress import progress as progress_bar
 from wfm_core.protocols import load_protocol
-from wfm_ros.network import network_problems, refusal
+from wfm_ros.network import confine, refusal
 from wfm_ros.paths import resolve_config
 
 # The protocol's samples, the node's outputs (all three forces and the inputs used, per
@@ -143,7 +143,7 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     failed. `samples_per_message` and `messages_in_flight`: ramp_protocol_node's
     batching (1 and 1 is the lockstep of one sample per round trip). `progress`: a bar
     with an ETA on stderr, one step per trial."""
-    problems = network_problems()
+    problems, _ = confine()  # the nodes it starts inherit the confined environment
     if problems:
         raise RuntimeError(refusal("replay", problems))
     recorded = topics or RECORDED_TOPICS

@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
@@ -15,8 +16,10 @@ from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from wfm_core.models import MODEL_KINDS, TOPOLOGIES
-from wfm_core.parameters import SCHEMA, ParameterFileError, ParameterSet
+if TYPE_CHECKING:
+    from wfm_core.parameters import ParameterSet
+# The model registry and parameter schema are imported where they are used: a node that
+# reads only its list parameters (the recorder) never loads the physics and its compiler.
 
 DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
 STEP_MODES = ("timer", "input")
@@ -73,6 +76,9 @@ class MuscleNodeSettings:
 def declare_settings(node: Node) -> MuscleNodeSettings:
     """Declare the node's settings and read them; ParameterException (or
     ParameterFileError for the model kind) says which one is wrong and why."""
+    from wfm_core.models import MODEL_KINDS, TOPOLOGIES
+    from wfm_core.parameters import ParameterFileError
+
     ro = {"read_only": True}
 
     def declare(name: str, value, d: ParameterDescriptor) -> None:
@@ -137,6 +143,8 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
 
 def declare_physical_parameters(node: Node, pset: ParameterSet, names) -> list[str]:
     """Every parameter the model uses (`names`), in SI, with the set's bounds as its range."""
+    from wfm_core.parameters import SCHEMA
+
     names = list(names)
     for name in names:
         p = pset[name]
@@ -152,6 +160,8 @@ def changed_parameter_set(pset: ParameterSet, params: Sequence[Parameter], physi
     bounds or not finite, or a change of use_sim_time, which is fixed at start (the
     stepping source and every stamp follow from it; switching mid-run would leave them
     inconsistent)."""
+    from wfm_core.parameters import ParameterFileError
+
     for p in params:
         if p.name == "use_sim_time" and p.value != sim_time:
             raise ParameterFileError(f"use_sim_time is fixed at start ({str(sim_time).lower()}): "

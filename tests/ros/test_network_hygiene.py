@@ -142,12 +142,18 @@ def _rtps_ports(domain: int, participants: int = 120) -> set[int]:
     return {base, base + 1} | {base + offset + 2 * pid for pid in range(participants) for offset in (10, 11)}
 
 
-def _run_node_and_peer(host: str, peer: str, profile: Path | None, tmp_path: Path, wait_s: float):
-    """Start muscle_node in `host`, wait until it serves, read its sockets, and run the
-    LAN peer for `wait_s`; returns (sockets, what the peer printed)."""
+# A shell with no ROS settings at all: what a user who never sourced anything has.
+PLAIN_ENV = {"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", "/root")}
+
+
+def _run_node_and_peer(host: str, peer: str, profile: Path | None | str, tmp_path: Path, wait_s: float):
+    """Start muscle_node in `host` (`profile`: a profile file, None for no confinement at
+    all, "plain" for a plain shell's environment), wait until it serves, read its
+    sockets, and run the LAN peer for `wait_s`; returns (sockets, what the peer printed)."""
     log = (tmp_path / "node.log").open("w")
+    env = PLAIN_ENV if profile == "plain" else _ros_env(profile if isinstance(profile, Path) else None)
     node = subprocess.Popen(["ip", "netns", "exec", host, sys.executable, "-m", "wfm_ros.muscle_node"],
-                            env=_ros_env(profile), stdout=log, stderr=subprocess.STDOUT, cwd=ROOT)
+                            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=ROOT)
     try:
         deadline = time.monotonic() + 60.0
         while "muscle(s) at" not in (tmp_path / "node.log").read_text():
@@ -189,3 +195,52 @@ def test_with_the_profile_nothing_on_the_lan_reaches_the_node(lan, tmp_path):
     # participant or user traffic is received on them.
     others = [s for s in sockets if s[1] not in _rtps_ports(LAN_TEST_DOMAIN) and s[0] != "127.0.0.1"]
     assert all(port >= 32768 for _, port in others), others
+
+
+CONTROLLER = """
+import sys, time
+import rclpy
+from std_msgs.msg import Float64
+rclpy.init()
+node = rclpy.create_node("plain_controller")
+got = []
+node.create_subscription(Float64, "force", lambda m: got.append(m.data), 10)
+activation = node.create_publisher(Float64, "activation", 10)
+end = time.monotonic() + float(sys.argv[1])
+while time.monotonic() < end and not got:
+    activation.publish(Float64(data=1.0))
+    rclpy.spin_once(node, timeout_sec=0.01)
+print(f"force {got[-1]:.4f}" if got else "no force")
+"""
+
+
+def test_a_node_from_a_plain_shell_serves_a_plain_controller_and_nothing_on_the_lan(lan, tmp_path):
+    """No env.sh, no variables: the node confines DDS itself (shipped profile, localhost
+    discovery, domain 0), says so, serves a controller started from another plain shell,
+    is bound to loopback only, and a LAN peer that names it finds nothing."""
+    host, peer = lan
+    log = (tmp_path / "node.log")
+    sockets, found = _run_node_and_peer(host, peer, "plain", tmp_path, wait_s=15.0)
+    assert found == "not found"
+    assert "DDS kept on this machine" in log.read_text()
+    receiving = [s for s in sockets if s[1] in _rtps_ports(0)]
+    assert receiving and all(address == "127.0.0.1" for address, _ in receiving), sockets
+    node = subprocess.Popen(["ip", "netns", "exec", host, sys.executable, "-m", "wfm_ros.muscle_node"],
+                            env=PLAIN_ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT)
+    try:
+        served = subprocess.run(["ip", "netns", "exec", host, sys.executable, "-c", CONTROLLER, "30"],
+                                env=PLAIN_ENV, capture_output=True, text=True, timeout=90, cwd=ROOT)
+        assert served.stdout.startswith("force "), served.stdout + served.stderr
+    finally:
+        node.terminate()
+        node.wait(timeout=20.0)
+
+
+def test_a_profile_that_does_not_confine_dds_starts_nothing_a_lan_peer_could_hear(lan, tmp_path):
+    """Any existing file as the profile (Fast DDS would fall back to UDP on every
+    interface): the node refuses before DDS starts, so the peer hears nothing."""
+    host, peer = lan
+    env = _ros_env(Path("/etc/hostname"))
+    node = subprocess.run(["ip", "netns", "exec", host, sys.executable, "-m", "wfm_ros.muscle_node"], env=env,
+                          capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert node.returncode == 2 and "refusing to start DDS" in node.stderr

@@ -137,9 +137,13 @@ def test_simulate_plot_gives_every_trial_its_own_colour(tmp_path, monkeypatch):
 
 def test_baseline_scores_one_session_by_the_others_traces(hl_files, capsys):
     slow, fast = map(str, hl_files)
-    assert main(["baseline", "--data", fast, "--from", slow, "--json"]) == 0
+    # The two files' stretches are nine times apart in speed: refused as a ceiling...
+    assert main(["baseline", "--data", fast, "--from", slow]) == 2
+    assert "extrapolation, not a ceiling (--across-speeds" in capsys.readouterr().err
+    # ...and scored when asked for as such.
+    assert main(["baseline", "--data", fast, "--from", slow, "--across-speeds", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
-    assert result["model"] == "recordings alone (7A)"
+    assert result["model"] == "recordings alone (7A, across speeds)"
     assert {row["file"] for row in result["trials"]} == {fast}
     # Every 7C trial has its condition in 7A: all are scored, and the same condition
     # recorded twice is close (isometric stimulated R^2 well above 0).
