@@ -141,23 +141,24 @@ def _strict_load_with_libyaml(text: str) -> Any:
     few ms, not a tenth of a second of a node's start-up): libyaml's events are checked
     first (no alias, no nesting deeper than MAX_DEPTH), then libyaml composes, and the
     document is built by the strict constructor (no duplicate key)."""
+    def refused(problem: str, mark) -> yaml.constructor.ConstructorError:
+        at = None if mark is None else yaml.error.Mark("", 0, mark.line, mark.column, None, 0)
+        return yaml.constructor.ConstructorError(None, None, problem, at)
+
     depth = 0
     try:
         events = list(yaml.parse(text, Loader=yaml.CSafeLoader))
     except yaml.YAMLError as exc:  # libyaml's own nesting limit (1000) is met before ours can be
         if "nesting depth" in str(getattr(exc, "problem", "")):
-            raise yaml.constructor.ConstructorError(None, None, f"nested deeper than {MAX_DEPTH} levels",
-                                                    getattr(exc, "problem_mark", None)) from None
+            raise refused(f"nested deeper than {MAX_DEPTH} levels", getattr(exc, "problem_mark", None)) from None
         raise
     for event in events:
         if isinstance(event, yaml.AliasEvent):
-            raise yaml.constructor.ConstructorError(None, None, "aliases (*name) are not accepted",
-                                                    event.start_mark)
+            raise refused("aliases (*name) are not accepted", event.start_mark)
         if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
             depth += 1
             if depth > MAX_DEPTH:
-                raise yaml.constructor.ConstructorError(None, None, f"nested deeper than {MAX_DEPTH} levels",
-                                                        event.start_mark)
+                raise refused(f"nested deeper than {MAX_DEPTH} levels", event.start_mark)
         elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
             depth -= 1
     node = yaml.compose(text, Loader=yaml.CSafeLoader)
