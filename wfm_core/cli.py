@@ -44,6 +44,16 @@ def _hold_mechanism(text: str) -> str:
     return text
 
 
+def _index(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text[:40]!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected 0 or more, got {value}")
+    return value
+
+
 def _positive_float(text: str) -> float:
     try:
         value = float(text)
@@ -270,9 +280,7 @@ def cmd_uncertainty(args: argparse.Namespace) -> int:
     free = problem.free()
     parameters = args.parameters or u.default_profile_parameters(free)
     u.check_request(free, args.method, args.n, parameters, args.points)
-    out = Path(args.out)
-    if not out.parent.is_dir():
-        raise FileNotFoundError(f"--out {args.out}: no such folder")
+    out = check_output(args.out)
     # What makes a rerun the same job (and so resumable from --out).
     description = {
         "model": args.model, "topology": args.topology, "params": os.path.relpath(args.params),
@@ -331,12 +339,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_anova(args: argparse.Namespace) -> int:
-    from wfm_core.sweep import anova_of_profiles
+    from wfm_core.sweep import anova_of_profiles, load_profile
 
-    docs = []
-    for path in args.sweeps:
-        with open(path, encoding="utf-8") as fh:
-            docs.append(json.load(fh))
+    docs = [load_profile(path) for path in args.sweeps]
+    if args.plot:
+        check_output(args.plot)
     result = anova_of_profiles(docs)
     for d, g in zip(docs, result.groups):
         print(f"{d['model']} {d['param']}: {g.size} valid values, mean R^2 {g.mean():.4f}, sd {g.std(ddof=1):.4f}")
@@ -754,7 +761,7 @@ def build_parser() -> argparse.ArgumentParser:
     be.add_argument("bag", help="bag folder of a replay (trial markers and state records)")
     _data_options(be)
     be.add_argument("--topic", default="/states", help="state-record topic (default /states)")
-    be.add_argument("--muscle", type=int, default=0, help="muscle index within the records (default 0)")
+    be.add_argument("--muscle", type=_index, default=0, help="muscle index within the records (default 0)")
     be.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     be.add_argument("--plot", metavar="DIR", help="write measured vs recorded plots to DIR")
     be.set_defaults(func=cmd_bag_eval)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,6 +41,9 @@ POST_RAMP_SETTLE_S = 1.0  # the force transient after a ramp is over within this
 MIN_TRIAL_SECONDS = 1.0  # a trial shorter than this cannot hold the windows the metrics score
 MIN_SAMPLES = 20  # nor one with fewer samples
 BASELINE_WINDOW_S = 0.5  # the start of a trial, at rest, where a force is read as its baseline
+MAX_ABS_VALUE = 1e9  # no time [s], force [N] or length change [mm] of a recording is larger
+MAX_LENGTH_CHANGE_MM = 1000.0  # a muscle's length change from its reference length, at most
+TIME_STEP_TOLERANCE = 0.01  # the time step may vary by this share of its median (rounded times)
 
 
 # What a file may declare about itself (`# wfm.<key>: <value>` before the header): each
@@ -104,23 +108,46 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
         rows = list(csv.reader(io.StringIO(text, newline="")))
     except csv.Error as exc:
         raise ExperimentFileError(f"{where}: not CSV ({exc})") from None
-    if len(rows) < 3:
+    if not rows or not rows[0]:
         raise ExperimentFileError(f"{where}: expected a header row and at least two data rows")
     header = [h.strip() for h in rows[0]]
     if header[0] != "Time (s)":
         raise ExperimentFileError(f"{where}: column 1: expected 'Time (s)' (not a Herzog & Leonard format file)")
-    body = [r for r in rows[1:] if any(c.strip() for c in r)]
-    for i, r in enumerate(body, start=2 + skipped):
+    for i, name in enumerate(header):
+        if header.index(name) != i:
+            quoted = f" {name!r}" if _HEADER_LIKE.match(name) else ""
+            raise ExperimentFileError(f"{where}: column {i + 1}{quoted}: the same header as column "
+                                      f"{header.index(name) + 1}")
+    numbered = [(line, r) for line, r in enumerate(rows[1:], start=2 + skipped) if any(c.strip() for c in r)]
+    if len(numbered) < 2:
+        raise ExperimentFileError(f"{where}: expected a header row and at least two data rows")
+    for line, r in numbered:
         if len(r) != len(header):
-            raise ExperimentFileError(f"{where}: row {i}: rows do not all have {len(header)} columns")
-    try:
-        data = np.array([[float(c) if c.strip() else np.nan for c in r] for r in body])
-    except ValueError:
-        bad = next(i for i, r in enumerate(body, start=2 + skipped) if not all(_is_number(c) for c in r))
-        raise ExperimentFileError(f"{where}: row {bad}: a value that is not a number") from None
+            raise ExperimentFileError(f"{where}: row {line}: rows do not all have {len(header)} columns")
+    # An empty cell is a sample a shorter trial does not have (NaN, left out of that
+    # trial); a value that is written out must be a finite number.
+    data = np.full((len(numbered), len(header)), np.nan)
+    for k, (line, r) in enumerate(numbered):
+        for j, cell in enumerate(r):
+            text = cell.strip()
+            if not text:
+                continue
+            try:
+                value = float(text)
+            except ValueError:
+                raise ExperimentFileError(f"{where}: row {line}: a value that is not a number") from None
+            if not (math.isfinite(value) and abs(value) <= MAX_ABS_VALUE):
+                raise ExperimentFileError(f"{where}: row {line}, column {j + 1}: a value that is not finite or "
+                                          f"beyond {MAX_ABS_VALUE:g}")
+            data[k, j] = value
     time = data[:, 0]
     if not (np.isfinite(time).all() and (np.diff(time) > 0).all()):
         raise ExperimentFileError(f"{where}: column 'Time (s)': must be finite and increasing")
+    steps = np.diff(time)
+    if np.abs(steps - np.median(steps)).max() > TIME_STEP_TOLERANCE * np.median(steps):
+        bad = int(np.argmax(np.abs(steps - np.median(steps)))) + 1
+        raise ExperimentFileError(f"{where}: row {numbered[bad][0]}: column 'Time (s)': the time step changes "
+                                  f"(uniform sampling expected, {np.median(steps):g} s)")
     force_cols = {m.group(1): i for i, h in enumerate(header) if (m := _FORCE.match(h))}
     length_cols = {m.group(1): i for i, h in enumerate(header) if (m := _LENGTH.match(h))}
     unknown = [i for i, h in enumerate(header[1:], 2) if not (_FORCE.match(h) or _LENGTH.match(h))]
@@ -141,6 +168,9 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
         if ok.sum() < MIN_SAMPLES or span < MIN_TRIAL_SECONDS:
             raise ExperimentFileError(f"{where}: columns F{n}/L{n}: {int(ok.sum())} samples over {span:.3g} s; "
                                       f"a trial needs at least {MIN_SAMPLES} over {MIN_TRIAL_SECONDS:g} s")
+        if np.abs(ln[ok]).max() > MAX_LENGTH_CHANGE_MM:
+            raise ExperimentFileError(f"{where}: column 'L{n} (mm)': a length change beyond "
+                                      f"{MAX_LENGTH_CHANGE_MM:g} mm (not a muscle's, or not in mm)")
         trials.append(MeasuredTrial(where, n, time[ok], f[ok], ln[ok] * 1e-3,
                                     declared.get("force") == "passive_subtracted"))
     for n in length_cols:
@@ -179,14 +209,6 @@ def _declarations(text: str, where: str) -> tuple[dict[str, str], str, int]:
         declared[key] = value
     first = next((i for i, line in enumerate(lines) if line), len(lines))
     return declared, "\n".join(lines[first:]), first
-
-
-def _is_number(text: str) -> bool:
-    try:
-        float(text) if text.strip() else 0.0
-    except ValueError:
-        return False
-    return True
 
 
 def _smooth(x: np.ndarray, dt: float) -> np.ndarray:

@@ -12,6 +12,7 @@ first second of the response (the model settling onto the perturbation) is disca
 from __future__ import annotations
 
 import csv
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -166,20 +167,41 @@ def gain_spectrum(displacement: np.ndarray, force: np.ndarray, dt: float) -> tup
 
 
 def read_kirsch_curves(path: str | Path) -> dict[str, np.ndarray]:
-    """The series of a Kirsch 1994 digitised file: {'Curve1': array (n, 2), ...}."""
+    """The series of a Kirsch 1994 digitised file: {'Curve1': array (n, 2), ...}, read
+    through the bounded reader; a malformed line is an error naming the file and the
+    line (never its content)."""
+    import io
+
+    from wfm_core.safe_io import MAX_CONFIG_BYTES, read_text
+
     series: dict[str, list[list[float]]] = {}
     current = None
-    with open(path, newline="", encoding="utf-8") as fh:
-        for row in csv.reader(fh):
-            if not row or not any(c.strip() for c in row):
-                continue
-            if row[0].strip() == "x":
-                current = row[1].strip()
-                series[current] = []
-                continue
-            if current is None:
-                raise ValueError(f"{path}: data before the first 'x,CurveN' header")
-            series[current].append([float(row[0]), float(row[1])])
+    try:
+        rows = list(csv.reader(io.StringIO(read_text(path, MAX_CONFIG_BYTES), newline="")))
+    except csv.Error as exc:
+        raise ValueError(f"{path}: not CSV ({exc})") from None
+    for line, row in enumerate(rows, start=1):
+        if not row or not any(c.strip() for c in row):
+            continue
+        if len(row) != 2:
+            raise ValueError(f"{path}: line {line}: expected two columns (x, y)")
+        if row[0].strip() == "x":
+            current = row[1].strip()
+            if not current.startswith("Curve") or current in series:
+                raise ValueError(f"{path}: line {line}: expected a header 'x,CurveN' naming a new series")
+            series[current] = []
+            continue
+        if current is None:
+            raise ValueError(f"{path}: line {line}: data before the first 'x,CurveN' header")
+        try:
+            point = [float(row[0]), float(row[1])]
+        except ValueError:
+            raise ValueError(f"{path}: line {line}: a value that is not a number") from None
+        if not all(math.isfinite(v) for v in point):
+            raise ValueError(f"{path}: line {line}: a value that is not finite")
+        series[current].append(point)
+    if not series or any(not points for points in series.values()):
+        raise ValueError(f"{path}: no series of digitised points ('x,CurveN' then x,y rows)")
     return {k: np.array(v) for k, v in series.items()}
 
 

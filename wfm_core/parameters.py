@@ -250,9 +250,13 @@ def _parse_entry(key: str, entry: Any, where: str) -> Parameter:
 def _number(x: Any, loc: str) -> float:
     if isinstance(x, bool) or not isinstance(x, (int, float)):
         raise ParameterFileError(f"{loc}: expected a number, got {describe(x)}")
-    if not math.isfinite(x):
+    try:
+        value = float(x)  # an integer of 400 digits has no float
+    except OverflowError:
+        value = math.inf
+    if not math.isfinite(value):
         raise ParameterFileError(f"{loc}: expected a finite number")
-    return float(x)
+    return value
 
 
 def save_parameter_set(pset: ParameterSet, path: str | Path) -> None:

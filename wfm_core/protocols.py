@@ -203,7 +203,7 @@ class _Reader:
         """The SI value of {value, unit}; `at_most` bounds its magnitude (SI)."""
         doc = self.mapping(doc, loc, {"value", "unit"}, {"value", "unit"})
         value = doc["value"]
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not _finite(value):
             raise self.fail(f"{loc}.value", f"expected a finite number, got {describe(value)}")
         if not isinstance(doc["unit"], str):
             raise self.fail(f"{loc}.unit", f"expected a unit string, got {describe(doc['unit'])}")
@@ -240,7 +240,7 @@ class _Reader:
             on = self.quantity(s["start"], f"{loc}.stimulation.start", "time", nonnegative=True)
             off = self.quantity(s["end"], f"{loc}.stimulation.end", "time", nonnegative=True)
             act = s["activation"]
-            if isinstance(act, bool) or not isinstance(act, (int, float)) or not 0.0 < act <= 1.0:
+            if isinstance(act, bool) or not isinstance(act, (int, float)) or not _finite(act) or not 0.0 < act <= 1.0:
                 raise self.fail(f"{loc}.stimulation.activation", "expected a number in (0, 1]")
             if not on < off <= duration:
                 raise self.fail(f"{loc}.stimulation", "needs start < end <= duration")
@@ -307,3 +307,11 @@ def trial_document(trial: Trial) -> dict:
             for r in trial.ramps
         ],
     }
+
+
+def _finite(x: int | float) -> bool:
+    """Whether a number from a file is finite as a float (an integer of 400 digits is not)."""
+    try:
+        return math.isfinite(float(x))
+    except OverflowError:
+        return False

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import TextIO
 
 import numpy as np
@@ -132,15 +133,55 @@ class ProfileAnova:
     pvalue: float
 
 
+def load_profile(path: str | Path) -> dict:
+    """A sweep profile written by `wfm sweep --json`, read through the bounded reader
+    and checked field by field; an error names the file and the field, never its
+    content."""
+    import json
+
+    from wfm_core.safe_io import read_text, shown
+
+    text = read_text(path)
+    try:
+        doc = json.loads(text, parse_constant=lambda name: math.nan)
+    except ValueError as exc:
+        raise ValueError(f"{path}: not JSON ({exc.msg}, line {exc.lineno})") from None
+    if not isinstance(doc, dict):
+        raise ValueError(f"{path}: not a sweep profile (a JSON object written by `wfm sweep --json`)")
+    for key in ("model", "param"):
+        if not isinstance(doc.get(key), str):
+            raise ValueError(f"{path}: {key}: expected a string")
+    values, r2 = doc.get("values"), doc.get("mean_r2")
+    if not (isinstance(values, list) and isinstance(r2, list) and len(values) == len(r2) and values):
+        raise ValueError(f"{path}: values, mean_r2: expected two lists of the same length")
+    for name, items, nullable in (("values", values, False), ("mean_r2", r2, True)):
+        for i, x in enumerate(items):
+            if x is None and nullable:
+                continue
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not _finite(x):
+                raise ValueError(f"{path}: {name}[{i}]: expected a finite number{' or null' if nullable else ''}, "
+                                 f"got {shown(x)}")
+    doc["source_path"] = str(path)
+    return doc
+
+
+def _finite(x: int | float) -> bool:
+    try:
+        return math.isfinite(float(x))  # an integer of 400 digits has no float
+    except OverflowError:
+        return False
+
+
 def anova_of_profiles(docs: list[dict]) -> ProfileAnova:
-    """One-way ANOVA of the valid mean R^2 values of sweep profiles (`wfm sweep --json`):
+    """One-way ANOVA of the valid mean R^2 values of sweep profiles (`load_profile`):
     whether the models' sensitivity profiles differ (LeMoyne et al. 2014, Fig. 3)."""
     from scipy.stats import f_oneway
 
     if len(docs) < 2:
         raise ValueError("an ANOVA needs at least two profiles")
-    groups = [np.array([x for x in d["mean_r2"] if x is not None]) for d in docs]
-    if any(g.size < 2 for g in groups):
-        raise ValueError("each profile needs at least two valid values")
+    groups = [np.array([x for x in d["mean_r2"] if x is not None], dtype=float) for d in docs]
+    for d, g in zip(docs, groups):
+        if g.size < 2:
+            raise ValueError(f"{d.get('source_path', 'a profile')}: mean_r2: needs at least two valid values")
     stat = f_oneway(*groups)
     return ProfileAnova(groups, float(stat.statistic), float(stat.pvalue))

@@ -201,22 +201,33 @@ class Job:
 
 
 def data_digest(paths: Iterable[str | Path]) -> str:
+    from wfm_core.safe_io import MAX_RECORDING_BYTES, read_bytes
+
     digest = hashlib.sha256()
     for path in paths:
-        digest.update(Path(path).read_bytes())
+        digest.update(read_bytes(path, MAX_RECORDING_BYTES))
     return digest.hexdigest()[:16]
+
+
+# A checkpoint of a few thousand refits is a few MB; nothing larger is one.
+MAX_CHECKPOINT_BYTES = 256 * 1024 * 1024
 
 
 def load_checkpoint(path: Path, job: Job) -> None:
     """Take the results a previous run of the same job wrote to `path`; refuse a file
     of another job rather than overwrite it."""
+    from wfm_core.safe_io import read_text
+
     if not path.exists():
         return
     try:
-        doc = json.loads(path.read_text())
+        doc = json.loads(read_text(path, MAX_CHECKPOINT_BYTES))
     except (OSError, ValueError) as exc:
         raise UncertaintyError(f"{path}: exists and is not a readable uncertainty file ({exc}); "
                                "move it away or choose another --out") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("tasks", {}), dict):
+        raise UncertaintyError(f"{path}: exists and is not an uncertainty file (a JSON object with its tasks); "
+                               "move it away or choose another --out")
     if doc.get("format") != FORMAT or doc.get("job_key") != job.key:
         raise UncertaintyError(f"{path}: holds another job's results (job {doc.get('job_key')}, this is "
                                f"{job.key}); move it away or choose another --out")

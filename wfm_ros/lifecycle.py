@@ -17,15 +17,15 @@ import signal
 import sys
 import threading
 from collections.abc import Callable, Iterator
-from pathlib import Path
 
 import rclpy
-from rclpy._rclpy_pybind11 import RCLError
+from rclpy._rclpy_pybind11 import RCLError, UnknownROSArgsError
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from wfm_ros.network import confine, refusal
+from wfm_ros.services import guard_services
 
 CONFIG_ERRORS: tuple[type[BaseException], ...] = (
     ValueError, rclpy.exceptions.ParameterException, rclpy.exceptions.InvalidParameterValueException,
@@ -33,18 +33,34 @@ CONFIG_ERRORS: tuple[type[BaseException], ...] = (
 )
 
 
+MAX_PARAMS_FILE_BYTES = 4 * 1024 * 1024  # a node's params file is a few kB
+
+
 def params_file_problems(argv: list[str]) -> list[str]:
-    """Each `--params-file` that names no readable file (rcl would raise with a
-    traceback)."""
+    """Each `--params-file` that names no readable regular file of a sane size (rcl would
+    raise with a traceback, block on a FIFO, or parse a device without end)."""
+    from wfm_core.safe_io import InputFileError, check_regular
+
     problems = []
     for flag, value in zip(argv, argv[1:]):
         if flag == "--params-file":
-            path = Path(value)
-            if not path.is_file():
-                problems.append(f"--params-file {value}: no such file")
-            elif not os.access(path, os.R_OK):
+            try:
+                path = check_regular(value, f"--params-file {value}")
+            except InputFileError as exc:
+                problems.append(str(exc))
+                continue
+            if not os.access(path, os.R_OK):
                 problems.append(f"--params-file {value}: not readable")
+            elif path.stat().st_size > MAX_PARAMS_FILE_BYTES:
+                problems.append(f"--params-file {value}: larger than {MAX_PARAMS_FILE_BYTES // 2**20} MiB; not a "
+                                "parameters file")
     return problems
+
+
+def wants_help(argv: list[str]) -> bool:
+    """`-h` or `--help` before any `--ros-args` (after it, they are rcl's)."""
+    own = argv[:argv.index("--ros-args")] if "--ros-args" in argv else argv
+    return any(a in ("-h", "--help") for a in own)
 
 
 class _NoBlasProbe(importlib.abc.MetaPathFinder):
@@ -77,7 +93,7 @@ def _without_blas_probe() -> Iterator[None]:
 
 
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None,
-             on_stop: Callable[[Node], None] | None = None) -> int:
+             on_stop: Callable[[Node], None] | None = None, usage: str | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
     executor has stopped and before the node is destroyed (e.g. to close files).
     With `on_stop`, SIGINT and SIGTERM are the process's own (not rclpy's, which would
@@ -85,12 +101,18 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     what DDS holds for the node's subscriptions.
     Applies the network rule before DDS starts (wfm_ros.network.confine: the shipped
     loopback-only profile when none is set) and exits 2 without starting DDS when a
-    profile given would not confine it."""
+    profile given would not confine it. `-h`/`--help` prints `usage` and starts nothing."""
+    argv = sys.argv[1:] if args is None else list(args)
+    if wants_help(argv):
+        print(f"usage: {name} [--ros-args [-p NAME:=VALUE]... [--params-file FILE] [-r FROM:=TO]...]\n")
+        print((usage or "").strip())
+        print("\nParameters, with their units and ranges: docs/ros.md (or `ros2 param describe` on a running node).")
+        return 0
     problems, confined = confine()
     if problems:
         print(refusal(name, problems), file=sys.stderr)
         return 2
-    missing = params_file_problems(sys.argv if args is None else args)
+    missing = params_file_problems(argv)
     if missing:
         print(f"{name}: {'; '.join(missing)}", file=sys.stderr)
         return 2
@@ -105,6 +127,9 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     except RCLError as exc:  # a --ros-args rcl cannot parse: one line, not a traceback
         print(f"{name}: {str(exc).splitlines()[0]}", file=sys.stderr)
         return 2
+    except UnknownROSArgsError as exc:
+        print(f"{name}: unknown ROS arguments {exc} (see --help)", file=sys.stderr)
+        return 2
     if confined:
         rclpy.logging.get_logger(name).info(confined)
     executor = SingleThreadedExecutor()
@@ -113,6 +138,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     try:
         with _without_blas_probe():
             node = make_node()
+        guard_services(node)  # every service answers any request (wfm_ros.services)
         executor.add_node(node)
         # Everything built so far (rclpy, numpy, numba, the model) lives as long as the
         # process: move it out of the collector's sight. A full collection over it costs

@@ -80,7 +80,7 @@ class ManagedMuscleNode(MuscleNodeCore, LifecycleNode):
 
 def main(args: list[str] | None = None) -> int:
     """Console script and `ros2 run wfm_ros managed_muscle_node` entry point."""
-    return run_node("managed_muscle_node", ManagedMuscleNode, args)
+    return run_node("managed_muscle_node", ManagedMuscleNode, args, usage=__doc__)
 
 
 if __name__ == "__main__":

@@ -30,6 +30,11 @@ from wfm_core.bags.records import (
 # Batch records of a muscle node's output: the state columns and each sample's time.
 BATCH_COLUMNS = (*STATE_COLUMNS, TIME_OFFSET)
 MAX_SAMPLES_PER_MESSAGE = 10_000  # samples one inputs_stamped message may carry (sim time)
+# Model time one message's samples may span [s]: with the step from the last model time to
+# its first sample (at most wfm_ros.muscles.MAX_CATCH_UP_S), what bounds the work one
+# message can ask for (20 s of model time, 20,000 steps at 1 kHz): samples 10 s apart
+# would otherwise each pass the catch-up limit and 10,000 of them take minutes.
+MAX_MESSAGE_SPAN_S = 10.0
 
 
 def new_state_record(frame_id: str, names: tuple[str, ...] = STATE_COLUMNS) -> PointCloud2:
@@ -80,6 +85,9 @@ def decode_stamped_inputs(msg: PointCloud2, n_muscles: int, several_samples: boo
         raise RecordError("several samples in one message are for sim time (use_sim_time)")
     if not (np.isfinite(offsets).all() and offsets[-1] == 0.0 and (np.diff(offsets) > 0.0).all()):
         raise RecordError("time_offset must rise strictly to 0 at the last sample")
+    if offsets[0] < -MAX_MESSAGE_SPAN_S:
+        raise RecordError(f"the samples span {-offsets[0]:.3g} s; one message may span {MAX_MESSAGE_SPAN_S:g} s "
+                          "of model time at most")
     return StampedInputs(offsets, resets, cols["activation"], cols["length"])
 
 

@@ -64,6 +64,7 @@ from wfm_ros.muscles import MAX_CATCH_UP_S, MuscleBank
 from wfm_ros.outputs import StatePublishers, publisher
 from wfm_ros.paths import resolve_config
 from wfm_ros.qos import QOS, REPLAY_QOS, SubscriberQosCheck
+from wfm_ros.services import guard_services
 from wfm_ros.settings import changed_parameter_set, declare_physical_parameters, declare_settings
 from wfm_ros.stamps import ACCEPT, RESTART, StampGate, stamp_ns
 from wfm_ros.step_stats import StepStats
@@ -114,6 +115,7 @@ class MuscleNodeCore:
         # only once every check of the request has passed.
         self.add_on_set_parameters_callback(self._check_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
+        guard_services(self)
         self.get_logger().info(
             f"{model.kind} ({self._pset.source_path}) x {self.muscles.n} muscle(s) at {s.rate_hz:g} Hz, "
             f"{'following /clock' if s.sim_time else 'real time'}")
@@ -400,7 +402,7 @@ def _entities(node: Node) -> list[tuple[object, object]]:
 
 def main(args: list[str] | None = None) -> int:
     """Console script and `ros2 run wfm_ros muscle_node` entry point."""
-    return run_node("muscle_node", MuscleNode, args)
+    return run_node("muscle_node", MuscleNode, args, usage=__doc__)
 
 
 __all__ = ["MuscleNode", "MuscleNodeCore", "main"]

@@ -50,13 +50,14 @@ from std_msgs.msg import Float64, Float64MultiArray, String
 from std_srvs.srv import Trigger
 
 from wfm_core.bags.records import INPUT_COLUMNS, RESET, TIME_OFFSET
-from wfm_core.driver import trial_inputs
+from wfm_core.driver import sample_count, trial_inputs
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import Trial, load_protocol
 from wfm_ros.lifecycle import run_node
 from wfm_ros.messages import MAX_SAMPLES_PER_MESSAGE, fill_state_record, new_state_record
 from wfm_ros.paths import resolve_config
 from wfm_ros.qos import QOS, REPLAY_QOS
+from wfm_ros.services import guard_services
 from wfm_ros.settings import DEFAULT_PARAMETER_SET, descriptor, string_list_parameter
 
 MARKER_TOPIC = "/trial_marker"
@@ -73,6 +74,7 @@ class ReplayFailed(RuntimeError):
 class RampProtocolNode(Node):
     def __init__(self, **kwargs):
         super().__init__("ramp_protocol_node", **kwargs)
+        guard_services(self)  # the parameter services answer any request (wfm_ros.services)
         ro = {"read_only": True}
         declare = self.declare_parameter
         declare("protocol", "protocols/herzog_leonard_2002_fig7.yaml", descriptor(
@@ -319,12 +321,14 @@ class RampProtocolNode(Node):
         now_ns = t_ns if self.drive_clock else self.get_clock().now().nanoseconds
         doc = {"event": event, "trial": trial.id, "kind": trial.kind,
                "speed_mm_s": round(trial.stretch_speed * 1e3, 6), "time_s": now_ns * 1e-9,
-               "duration_s": trial.duration, "protocol": self.protocol.name, "source": self.protocol.source}
+               "duration_s": trial.duration, "protocol": self.protocol.name, "source": self.protocol.source,
+               # What a whole recording of the trial holds (wfm_core.bags.score).
+               "samples": sample_count(trial.duration, self.dt_ns * 1e-9, trial.id)}
         self.marker_pub.publish(String(data=json.dumps(doc)))
 
 
 def main(args: list[str] | None = None) -> int:
-    return run_node("ramp_protocol_node", RampProtocolNode, args)
+    return run_node("ramp_protocol_node", RampProtocolNode, args, usage=__doc__)
 
 
 if __name__ == "__main__":

@@ -17,8 +17,11 @@ records' numbers exactly; metadata.yaml's custom_data says so (wfm.derived_topic
 Every `flush_period_s` (default 0.5 s) the bag's chunks are flushed to the file, so a
 SIGKILL loses at most that much; `wfm bag-recover BAG` makes such a bag whole again.
 SIGINT or SIGTERM finalise the bag: what DDS still holds for the subscriptions is
-written first (a recorder behind its writers has a backlog), then the MCAP summary and
-metadata.yaml. When the disk fills (any write error), the recorder stops writing at
+written first (a recorder behind its writers has a backlog), for DRAIN_LIMIT_S at most
+while traffic goes on, then the MCAP summary and metadata.yaml. A record no JointState
+can be made of (a sample time that is not finite, overflows or lies outside
+builtin_interfaces/Time) is recorded as it came, counted in `underived_records`, and
+nothing is derived from it. When the disk fills (any write error), the recorder stops writing at
 once, says so and counts what it drops; the file keeps everything up to the failed
 write, for `wfm bag-recover`, and the process exits 3.
 """
@@ -27,6 +30,7 @@ from __future__ import annotations
 
 import importlib
 import json
+import struct
 import sys
 import time
 from pathlib import Path
@@ -44,9 +48,16 @@ from wfm_core.bags import BagWriter, TopicInfo
 from wfm_core.bags.records import TIME_OFFSET, RecordError, decode_samples
 from wfm_ros.lifecycle import run_node
 from wfm_ros.messages import JointStateLayout
+from wfm_ros.services import guard_services
 from wfm_ros.settings import string_list_parameter
 
 DRAIN_QUIET_S = 0.05  # at a stop: the backlog is written until nothing new comes for this long [s]
+# ...or for this long at most while traffic goes on, so that a stop under load ends in
+# a bounded time (the bag is finalised well within 2 s of the signal, as rosbag2's is).
+DRAIN_LIMIT_S = 1.0
+# A sample time a JointState message can carry: builtin_interfaces/Time (int32 seconds,
+# non-negative here), within a year of the record's stamp.
+MAX_SAMPLE_OFFSET_S = 365 * 86400.0
 JOINT_STATE_TYPE = "sensor_msgs/msg/JointState"
 INFINITE_DURATION = {"sec": 2147483647, "nsec": 4294967295}  # rosbag2's spelling of "infinite"
 
@@ -94,6 +105,7 @@ def type_hash(type_name: str) -> str:
 class RecorderNode(Node):
     def __init__(self, **kwargs):
         super().__init__("bag_recorder", **kwargs)
+        guard_services(self)  # the parameter services answer any request (wfm_ros.services)
         self.declare_parameter("output", "")
         self.declare_parameter("topics", ["/activation", "/length"])
         self.declare_parameter("flush_period_s", 0.5)
@@ -128,6 +140,7 @@ class RecorderNode(Node):
         self.create_timer(self.get_parameter("flush_period_s").value, self._flush, clock=steady)
         self.failure: str | None = None  # the write error that stopped the recording
         self.dropped = 0  # messages received after it
+        self.underived_records = 0  # records of joint_states_from recorded, but no JointState made of them
         self.exit_code = 0
         self.get_logger().info(f"recording {', '.join(self._wanted)} to {output}")
 
@@ -173,6 +186,12 @@ class RecorderNode(Node):
                     self._write_joint_states(data)
             except OSError as exc:
                 self._stop_writing(exc)
+            except (RecordError, ValueError, OverflowError, TypeError, struct.error) as exc:
+                # What came is in the bag; what could not be made of it is counted.
+                self.underived_records += 1
+                self.get_logger().warning(f"{topic}: {type(exc).__name__}: {str(exc)[:160]}; recorded, no "
+                                          f"JointState made of it ({self.underived_records} so far)",
+                                          throttle_duration_sec=1.0)
         return write
 
     def _write_joint_states(self, data: bytes) -> None:
@@ -181,12 +200,15 @@ class RecorderNode(Node):
         The messages are serialised by rosbags' typestore: plain CDR with zeroed padding,
         so the same record always gives the same bytes."""
         msg = deserialize_message(data, PointCloud2)
-        try:
-            per_sample, cols = decode_samples(msg)
-        except RecordError as exc:
-            self.get_logger().warning(f"{self._joint_states_from}: {exc}; no JointState made from it",
-                                      throttle_duration_sec=1.0)
-            return
+        per_sample, cols = decode_samples(msg)
+        offsets = np.asarray(per_sample[TIME_OFFSET], dtype=float)
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        if msg.header.stamp.sec < 0 or not (np.isfinite(offsets).all() and np.abs(offsets).max(initial=0.0)
+                                            <= MAX_SAMPLE_OFFSET_S):
+            raise RecordError("a sample time is not finite, negative or more than a year from the record's stamp")
+        times_ns = stamp_ns + np.round(offsets * 1e9).astype(np.int64)
+        if times_ns.min(initial=0) < 0 or times_ns.max(initial=0) // 1_000_000_000 > 2**31 - 1:
+            raise RecordError("a sample time lies outside builtin_interfaces/Time")
         if self._joint_layout is None or len(self._joint_layout.names[0]) != msg.width:
             names = self._muscle_names if len(self._muscle_names) == msg.width else (
                 ["muscle"] if msg.width == 1 else [f"muscle_{i}" for i in range(msg.width)])
@@ -195,9 +217,7 @@ class RecorderNode(Node):
         joint_state, header, time_ = (types[t] for t in (JOINT_STATE_TYPE, "std_msgs/msg/Header",
                                                           "builtin_interfaces/msg/Time"))
         empty = np.empty(0)
-        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        for k, offset in enumerate(per_sample[TIME_OFFSET]):
-            t_ns = stamp_ns + int(round(offset * 1e9))
+        for k, t_ns in enumerate(int(t) for t in times_ns):
             head = header(stamp=time_(sec=t_ns // 1_000_000_000, nanosec=t_ns % 1_000_000_000),
                           frame_id=msg.header.frame_id)
             values = self._joint_layout.values({name: col[k] for name, col in cols.items()})
@@ -226,9 +246,10 @@ class RecorderNode(Node):
         """Write what DDS still holds for the subscriptions (a recorder behind its writers
         has a backlog when it is asked to stop), pass after pass until DRAIN_QUIET_S
         passes with nothing new (a writer held back by flow control sends the rest as
-        the backlog goes). Returns the messages written."""
-        written, quiet_since = 0, None
-        while True:
+        the backlog goes), or DRAIN_LIMIT_S in all while traffic goes on. Returns the
+        messages written."""
+        written, quiet_since, began = 0, None, time.monotonic()
+        while time.monotonic() - began < DRAIN_LIMIT_S:
             taken = 0
             for topic, sub in self._recording.items():
                 write = self._writer_for(topic)
@@ -249,6 +270,7 @@ class RecorderNode(Node):
                 return written
             else:
                 time.sleep(0.005)
+        return written
 
     def finish(self) -> None:
         """On shutdown: what DDS still holds written, then the bag finalised; or, after a
@@ -268,7 +290,7 @@ class RecorderNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    return run_node("bag_recorder", RecorderNode, args, on_stop=lambda node: node.finish())
+    return run_node("bag_recorder", RecorderNode, args, on_stop=lambda node: node.finish(), usage=__doc__)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ range there comes from the model's own declaration (wfm_core.physics)."""
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -22,6 +23,7 @@ if TYPE_CHECKING:
 # reads only its list parameters (the recorder) never loads the physics and its compiler.
 
 DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
+MUSCLE_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,63}$")
 STEP_MODES = ("timer", "input")
 
 
@@ -123,6 +125,11 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
     names = string_list_parameter(node, "muscles")
     if len(set(names)) != len(names) or any(not n for n in names):
         raise ParameterException("muscles: names must be distinct and non-empty", names)
+    bad = [n for n in names if not MUSCLE_NAME.match(n) or "__" in n]
+    if bad:
+        shown = repr(bad[0][:40]) if MUSCLE_NAME.match(bad[0][:40]) else f"number {names.index(bad[0]) + 1}"
+        raise ParameterException(f"muscles: name {shown} is not a ROS name token (a letter, then letters, digits "
+                                 "and single underscores, at most 64): each muscle's topics go under its name", names)
     sim_time = bool(value("use_sim_time"))
     step_on_input = step_on == "input"
     if step_on_input and sim_time:

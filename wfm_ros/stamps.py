@@ -6,8 +6,10 @@ for the next one it must be a time (seconds >= 0, nanoseconds < 1e9), and:
 
 real time  a stamped input is the input from its stamp on; it is refused when its
            stamp lies more than `max_lead_s` ahead of the node's clock (a hostile or
-           mis-clocked sender: accepting it would make every later, honest input look
-           older) or before the last accepted stamp (a late message).
+           mis-clocked sender) or before the last accepted stamp (a late message). A
+           stamp ahead of the clock but within `max_lead_s` is taken as if stamped now:
+           were it the reference, every honest input until the clock caught up would
+           look older than it, and one sender would lock out the others.
 sim time   the stamp is the model time to step to; it is refused when it lies more
            than `max_lead_s` from the node's clock (the last /clock) either way, once
            there is one: a stamp far from the clock would otherwise become the model's
@@ -77,7 +79,7 @@ class StampGate:
         if self.last_ns is not None and ns < self.last_ns:
             self.counts.out_of_order_inputs += 1
             return "stamp older than the last one applied"
-        self.last_ns = ns
+        self.last_ns = min(ns, now_ns)
         return ACCEPT
 
     def sim_time(self, ns: int | None, clock_ns: int) -> str:

@@ -18,6 +18,7 @@ import numpy as np
 from wfm_core.bags.layout import CUSTOM_DATA_RECORD, MARKER_TOPIC, BagError, bag_file, bag_folder, read_metadata
 from wfm_core.bags.records import STATE_COLUMNS, TIME_OFFSET, RecordError, decode_samples, stamp_seconds
 from wfm_core.bags.scan import Corruption, Scan, scan
+from wfm_core.safe_io import InputFileError, check_regular
 
 
 @dataclass
@@ -79,11 +80,14 @@ def read_bag(bag: str | Path, *, require_whole: bool = False) -> BagScan:
     else:
         path = given if given.is_file() else _lone_mcap(given)
     try:
+        check_regular(path)  # a FIFO would block the open, a device has no end
         with open(path, "rb") as fh:
             if fh.seek(0, 2) == 0:
                 raise BagError(f"{path}: empty file")
             with mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ) as buf:
                 result = scan(buf)
+    except InputFileError as exc:
+        raise BagError(str(exc)) from None
     except ValueError as exc:
         raise BagError(f"{path}: {exc}") from None
     except OSError as exc:
@@ -216,6 +220,18 @@ def state_series(bag: str | Path, topic: str, muscle: int = 0) -> dict[str, np.n
 
 
 def series_of(found: BagScan, topic: str, muscle: int = 0) -> dict[str, np.ndarray]:
+    """`state_series` of a bag already read. Sample times rise through a replay's bag:
+    a record that comes after others with a sample time at or before the latest one
+    seen is a record sent again (a restarted muscle node answering a trial's samples
+    from its start), not the trial's; it is left out, and its times are kept in
+    `resent_time` for the checks to name (`wfm_core.bags.score`)."""
+    if muscle < 0:
+        raise BagError(f"{found.path}: muscle index {muscle}: must be 0 or more")
+    for channel in found.scan.channels.values():
+        schema = found.scan.schemas.get(channel.schema_id)
+        if channel.topic == topic and schema is not None and schema.name != STATE_RECORD_TYPE:
+            raise BagError(f"{found.path}: {topic} holds {schema.name[:80]} messages, not muscle-state records "
+                           f"({STATE_RECORD_TYPE})")
     times, tables = [], []
     for _topic, _t, msg in decoded(found, [topic]):
         try:
@@ -228,16 +244,20 @@ def series_of(found: BagScan, topic: str, muscle: int = 0) -> dict[str, np.ndarr
         tables.append(np.column_stack([cols[c][:, muscle] for c in STATE_COLUMNS]))
     if not tables:
         raise BagError(f"{found.path}: no messages on {topic}")
-    # Records re-stamped with the same instant supersede the earlier one: keep the last
-    # record of each stamp.
     time, table = np.concatenate(times), np.concatenate(tables)
-    order = np.argsort(time, kind="stable")
-    time, table = time[order], table[order]
-    keep = np.append(time[1:] != time[:-1], True)
-    time, table = time[keep], table[keep]
-    out = {"time": time}
-    out.update({c: table[:, i] for i, c in enumerate(STATE_COLUMNS)})
+    # In arrival order: a sample at or before the latest time already seen is resent.
+    latest = np.maximum.accumulate(time)
+    fresh = np.ones(time.size, dtype=bool)
+    fresh[1:] = time[1:] > latest[:-1] + RESENT_TOLERANCE_S
+    out = {"time": time[fresh], "resent_time": time[~fresh]}
+    out.update({c: table[fresh, i] for i, c in enumerate(STATE_COLUMNS)})
     return out
+
+
+STATE_RECORD_TYPE = "sensor_msgs/msg/PointCloud2"  # what muscle-state records travel as
+# Two sample times closer than this are one instant (stamps are whole nanoseconds; a
+# batch's offsets add float rounding).
+RESENT_TOLERANCE_S = 1e-7
 
 
 def within_trial(time: np.ndarray, marker: dict[str, Any]) -> np.ndarray:

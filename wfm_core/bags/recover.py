@@ -8,8 +8,9 @@ checked against what was recovered; only then is the original kept as
 `<name>.mcap.truncated` (a hard link to the same bytes) and the recovered file renamed
 over `<name>.mcap` (an atomic swap), and metadata.yaml written last. A failure at any
 step (a full disk) leaves the original as it was. Running it again is idempotent: a bag
-with metadata is whole already, and a half-done recovery starts again from the kept
-original.
+with metadata whose file reads whole is whole already (one with metadata but a damaged
+file is said to be so, and left as it is), and a half-done recovery starts again from
+the kept original.
 """
 
 from __future__ import annotations
@@ -19,12 +20,11 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from wfm_core.bags.layout import METADATA_FILE, BagError, bag_file, write_metadata
 from wfm_core.bags.reader import BagScan, read_bag, recorded_custom_data
 from wfm_core.bags.scan import scan
 from wfm_core.bags.writer import BagWriter, TopicInfo
+from wfm_core.safe_io import InputFileError, load_yaml_text
 
 TRUNCATED_SUFFIX = ".truncated"
 RECOVERING_SUFFIX = ".recovering"
@@ -58,6 +58,13 @@ def recover_bag(bag: str | Path) -> Recovery:
         raise BagError(f"{bag}: not a bag folder")
     if (bag / METADATA_FILE).exists():
         target = bag_file(bag)  # the metadata's own checks: it must name a file that is there
+        found = read_bag(bag, require_whole=True)  # not an MCAP file at all: an error saying so
+        problems = [str(d) for d in found.damage]
+        if found.scan.summary_problem and not found.scan.finished:
+            problems.append(found.scan.summary_problem)
+        if problems:
+            raise BagError(f"{bag}: has its metadata, but its {target.name} is damaged ({'; '.join(problems)}); "
+                           "nothing changed: `wfm bag-eval` and `wfm bag-info` read what is readable")
         kept = target.with_name(target.name + TRUNCATED_SUFFIX)
         return Recovery(0, 0, kept if kept.exists() else target, [], already_whole=True)
     target = _target(bag)
@@ -95,7 +102,10 @@ def _write(bag: Path, temp: Path, found: BagScan) -> tuple[int, int, int, list[T
             schema = result.schemas.get(channel.schema_id)
             if schema is None:
                 continue
-            qos = yaml.safe_load(channel.metadata.get("offered_qos_profiles", "[]")) or []
+            try:
+                qos = load_yaml_text(channel.metadata.get("offered_qos_profiles", "[]"), channel.topic) or []
+            except InputFileError:
+                qos = []  # the profiles are provenance; unreadable ones are left out
             writer.add_topic(TopicInfo(channel.topic, schema.name, schema.data.decode(errors="replace"),
                                        qos if isinstance(qos, list) else [],
                                        channel.metadata.get("topic_type_hash", "")))

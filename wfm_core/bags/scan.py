@@ -26,6 +26,11 @@ RECORD_HEADER = 9  # opcode u8 + content length u64
 # Chunk content before its records: start, end, uncompressed size (u64 each), CRC (u32).
 CHUNK_FIXED = 28
 KNOWN_OPCODES = frozenset(int(op) for op in Opcode)
+# Records that belong after the data section, never in it: met there, they are a damaged
+# record type (one bit flipped in a message index's opcode can make any of them).
+SUMMARY_OPCODES = frozenset(int(op) for op in (Opcode.FOOTER, Opcode.CHUNK_INDEX, Opcode.ATTACHMENT_INDEX,
+                                                  Opcode.STATISTICS, Opcode.METADATA_INDEX, Opcode.SUMMARY_OFFSET))
+DATA_END_LENGTH = 4  # its content: the data section's CRC (u32)
 
 
 @dataclass
@@ -222,8 +227,17 @@ def scan(buf) -> Scan:
             except _Unreadable as exc:
                 result.corrupt.append(Corruption(pos, str(exc)))
         elif opcode == Opcode.DATA_END:
-            _check_summary(buf, end, result)
-            break
+            if length != DATA_END_LENGTH:
+                # Not the end: a record whose type was damaged (its length is intact, so the
+                # scan goes on past it and says so).
+                result.corrupt.append(Corruption(pos, f"a data-end record {length} bytes long where "
+                                                      f"{DATA_END_LENGTH} belong (a damaged record type)"))
+            else:
+                _check_summary(buf, end, result)
+                break
+        elif opcode in SUMMARY_OPCODES:
+            result.corrupt.append(Corruption(pos, f"a summary record (type {opcode:#04x}) inside the data section "
+                                                  "(a damaged record type); skipped"))
         pos = end
     return result
 

@@ -30,7 +30,10 @@ class TrialCheck:
 
 def check_trials(found: BagScan, series: dict[str, np.ndarray], sample_rate_hz: float | None = None
                  ) -> list[TrialCheck]:
-    """Each marked trial and what keeps it from being whole."""
+    """Each marked trial and what keeps it from being whole: a missing marker, a gap,
+    damage in its time range, samples sent again, fewer samples than the replay sent
+    (its end marker's `samples`, or the grid's count in an older bag), fewer than two,
+    a non-finite force. A trial is whole only when all its samples are there."""
     checks = []
     for marker in _markers(found):
         check = TrialCheck(marker)
@@ -46,11 +49,19 @@ def check_trials(found: BagScan, series: dict[str, np.ndarray], sample_rate_hz: 
             if damage.overlaps(start, end):
                 check.problems.append(f"damaged bag: {damage}")
         inside = within_trial(series["time"], marker)
-        if sample_rate_hz and _on_a_grid(series["time"][inside], sample_rate_hz):
-            # A replay's samples lie on a regular grid: every one must be there.
-            expected = int(round((end - start) * sample_rate_hz)) + 1
-            if inside.sum() != expected:
-                check.problems.append(f"{int(inside.sum())} of {expected} samples recorded")
+        resent = int(within_trial(series.get("resent_time", np.empty(0)), marker).sum())
+        if resent:
+            check.problems.append(f"{resent} sample(s) recorded again after a restart (the first record of each "
+                                  "kept, the repeats left out)")
+        expected = marker.get("samples")
+        if not isinstance(expected, int) or isinstance(expected, bool) or expected < 1:
+            expected = None  # a marker of an older replay: the samples' grid says how many
+            if sample_rate_hz and _on_a_grid(series["time"][inside], sample_rate_hz):
+                expected = int(round((end - start) * sample_rate_hz)) + 1
+        if expected is not None and inside.sum() != expected:
+            check.problems.append(f"{int(inside.sum())} of {expected} samples recorded")
+        elif inside.sum() < 2:
+            check.problems.append(f"{int(inside.sum())} sample(s) recorded")
         for column in FORCE_COLUMNS:
             bad = inside & ~np.isfinite(series[column])
             if bad.any():

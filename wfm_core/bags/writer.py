@@ -23,9 +23,12 @@ from mcap.well_known import MessageEncoding, Profile, SchemaEncoding
 from wfm_core.bags.layout import CUSTOM_DATA_RECORD, METADATA_FILE, BagError, mcap_path, write_metadata
 from wfm_core.safe_io import dump_yaml
 
-# Chunks of at most 128 KiB of records: a damaged chunk (a bit flipped on disk) costs a
-# second or two of a 1 kHz recording, not minutes; compression barely suffers.
-CHUNK_BYTES = 128 * 1024
+# Chunks of at most 32 KiB of records. A zstd chunk is one compressed block: cut short
+# (a full disk, a kill inside a write) or damaged (a bit flipped on disk), it is lost
+# whole, and the file's next chunks with it when it is cut. At 32 KiB that is a sixth of
+# a second of a replay's recording (docs/reliability.md, "Bags"); compression barely
+# suffers (the records repeat their field layout within each chunk).
+CHUNK_BYTES = 32 * 1024
 
 
 @dataclass

@@ -125,7 +125,8 @@ def test_a_failed_command_replaces_no_output(tmp_path):
     length_col = next(i for i, c in enumerate(columns) if c.startswith("L"))
     broken.write_text("\n".join([header] + [",".join("1e308" if i == length_col else v for i, v in
                                                       enumerate(r.split(","))) for r in rows]) + "\n")
-    _one_line(_wfm("protocol-from-data", "--name", "hl", "--data", str(broken), "--out", str(good)), "at most")
+    _one_line(_wfm("protocol-from-data", "--name", "hl", "--data", str(broken), "--out", str(good)),
+              "not finite or beyond")
     assert good.read_text() == before
     locked = tmp_path / "locked"
     locked.mkdir()
