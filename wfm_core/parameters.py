@@ -212,7 +212,7 @@ def _parse_entry(key: str, entry: Any, where: str) -> Parameter:
         raise ParameterFileError(f"{loc}: expected a mapping with value, unit, bounds, fit, source")
     unknown = set(entry) - _ENTRY_KEYS
     if unknown:
-        raise ParameterFileError(f"{loc}.{sorted(unknown)[0]}: unknown field")
+        raise ParameterFileError(f"{loc}.{shown(sorted(map(str, unknown))[0], quote=False)}: unknown field")
     for field_name in ("value", "unit", "bounds", "fit", "source"):
         if field_name not in entry:
             raise ParameterFileError(f"{loc}.{field_name}: missing")

@@ -26,6 +26,7 @@ from rclpy.signals import SignalHandlerOptions
 
 from wfm_ros.network import confine, refusal
 from wfm_ros.services import guard_services
+from wfm_ros.settings import warn_misnamed_node_keys
 
 CONFIG_ERRORS: tuple[type[BaseException], ...] = (
     ValueError, rclpy.exceptions.ParameterException, rclpy.exceptions.InvalidParameterValueException,
@@ -139,6 +140,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
         with _without_blas_probe():
             node = make_node()
         guard_services(node)  # every service answers any request (wfm_ros.services)
+        warn_misnamed_node_keys(node, argv)
         executor.add_node(node)
         # Everything built so far (rclpy, numpy, numba, the model) lives as long as the
         # process: move it out of the collector's sight. A full collection over it costs

@@ -65,7 +65,12 @@ from wfm_ros.outputs import StatePublishers, publisher
 from wfm_ros.paths import resolve_config
 from wfm_ros.qos import QOS, REPLAY_QOS, SubscriberQosCheck
 from wfm_ros.services import guard_services
-from wfm_ros.settings import changed_parameter_set, declare_physical_parameters, declare_settings
+from wfm_ros.settings import (
+    changed_parameter_set,
+    declare_physical_parameters,
+    declare_settings,
+    warn_unknown_parameters,
+)
 from wfm_ros.stamps import ACCEPT, RESTART, StampGate, stamp_ns
 from wfm_ros.step_stats import StepStats
 from wfm_ros.ticker import Ticker
@@ -116,6 +121,7 @@ class MuscleNodeCore:
         self.add_on_set_parameters_callback(self._check_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
         guard_services(self)
+        warn_unknown_parameters(self)
         self.get_logger().info(
             f"{model.kind} ({self._pset.source_path}) x {self.muscles.n} muscle(s) at {s.rate_hz:g} Hz, "
             f"{'following /clock' if s.sim_time else 'real time'}")

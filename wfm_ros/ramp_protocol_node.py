@@ -58,7 +58,13 @@ from wfm_ros.messages import MAX_SAMPLES_PER_MESSAGE, fill_state_record, new_sta
 from wfm_ros.paths import resolve_config
 from wfm_ros.qos import QOS, REPLAY_QOS
 from wfm_ros.services import guard_services
-from wfm_ros.settings import DEFAULT_PARAMETER_SET, descriptor, string_list_parameter
+from wfm_ros.settings import (
+    DEFAULT_PARAMETER_SET,
+    declare_once,
+    descriptor,
+    string_list_parameter,
+    warn_unknown_parameters,
+)
 
 MARKER_TOPIC = "/trial_marker"
 PEERS_SETTLE_S = 0.2  # how long the peers must stay connected before a replay starts [s]
@@ -76,7 +82,9 @@ class RampProtocolNode(Node):
         super().__init__("ramp_protocol_node", **kwargs)
         guard_services(self)  # the parameter services answer any request (wfm_ros.services)
         ro = {"read_only": True}
-        declare = self.declare_parameter
+        def declare(name: str, value, d) -> None:
+            declare_once(self, name, value, d)
+
         declare("protocol", "protocols/herzog_leonard_2002_fig7.yaml", descriptor(
             "protocol YAML: a path, or one relative to the package's config/ directory", **ro))
         declare("parameter_set", DEFAULT_PARAMETER_SET, descriptor(
@@ -110,6 +118,7 @@ class RampProtocolNode(Node):
             **ro))
         declare("messages_in_flight", 4, descriptor(
             "lockstep: batches sent before the oldest is answered", lower=1, upper=1000, integer=True, **ro))
+        warn_unknown_parameters(self)
         # Everything is validated before a publisher exists.
         self.protocol = load_protocol(resolve_config(self.get_parameter("protocol").value))
         wanted = string_list_parameter(self, "trials")

@@ -49,7 +49,7 @@ from wfm_core.bags.records import TIME_OFFSET, RecordError, decode_samples
 from wfm_ros.lifecycle import run_node
 from wfm_ros.messages import JointStateLayout
 from wfm_ros.services import guard_services
-from wfm_ros.settings import string_list_parameter
+from wfm_ros.settings import declare_once, string_list_parameter, warn_unknown_parameters
 
 DRAIN_QUIET_S = 0.05  # at a stop: the backlog is written until nothing new comes for this long [s]
 # ...or for this long at most while traffic goes on, so that a stop under load ends in
@@ -108,7 +108,7 @@ class RecorderNode(Node):
         guard_services(self)  # the parameter services answer any request (wfm_ros.services)
         self.declare_parameter("output", "")
         self.declare_parameter("topics", ["/activation", "/length"])
-        self.declare_parameter("flush_period_s", 0.5)
+        declare_once(self, "flush_period_s", 0.5)
         # key=value pairs for metadata.yaml custom_data (what made the bag; the replay sets them).
         self.declare_parameter("custom_data", rclpy.Parameter.Type.STRING_ARRAY)
         self.declare_parameter("joint_states_from", "")
@@ -142,6 +142,7 @@ class RecorderNode(Node):
         self.dropped = 0  # messages received after it
         self.underived_records = 0  # records of joint_states_from recorded, but no JointState made of them
         self.exit_code = 0
+        warn_unknown_parameters(self)
         self.get_logger().info(f"recording {', '.join(self._wanted)} to {output}")
 
     def _discover(self) -> None:

@@ -41,9 +41,59 @@ def descriptor(description: str, *, read_only: bool = False, lower: float | None
 
 def declare_once(node: Node, name: str, value, descriptor: ParameterDescriptor | None = None) -> None:
     """Declare `name` unless it is declared already (a managed node configured again
-    keeps the values its parameters were given)."""
-    if not node.has_parameter(name):
-        node.declare_parameter(name, value, descriptor or ParameterDescriptor())
+    keeps the values its parameters were given). A float parameter given a whole number
+    (`rate_hz: 500`, as ROS users write it) takes it as that float: rclpy would refuse it
+    as an INTEGER where a DOUBLE is declared."""
+    if node.has_parameter(name):
+        return
+    given = node._parameter_overrides.get(name)  # rclpy keeps the overrides it was given here
+    if isinstance(value, float) and given is not None and given.type_ == Parameter.Type.INTEGER:
+        node._parameter_overrides[name] = Parameter(name, Parameter.Type.DOUBLE, float(given.value))
+    node.declare_parameter(name, value, descriptor or ParameterDescriptor())
+
+
+def warn_unknown_parameters(node: Node) -> list[str]:
+    """Warn about every parameter the node was given (a params file, -p) that it does
+    not declare, with the nearest name it does: rclpy ignores such a value silently (a
+    misspelt `rte_hz` would leave the rate at its default). Call once every parameter is
+    declared. Returns the names."""
+    import difflib
+
+    declared = set(node._parameters)
+    unknown = sorted(set(node._parameter_overrides) - declared)
+    for name in unknown:
+        near = difflib.get_close_matches(name, declared, n=1, cutoff=0.6)
+        node.get_logger().warning(f"parameter {name[:80]!r} given but not one of this node's: ignored"
+                                  + (f" (did you mean {near[0]!r}?)" if near else ""))
+    return unknown
+
+
+def warn_misnamed_node_keys(node: Node, argv: Sequence[str]) -> list[str]:
+    """Warn about each top-level key of a `--params-file` that names no node of this
+    process but is close to this node's name (`muscle_nod:`): rcl applies a section to
+    the nodes it names, and ignores a misspelt one silently. Returns the keys."""
+    import difflib
+
+    from wfm_core.safe_io import InputFileError, load_yaml
+
+    mine = {node.get_name(), node.get_fully_qualified_name(), node.get_fully_qualified_name().lstrip("/")}
+    misnamed = []
+    for flag, path in zip(argv, argv[1:]):
+        if flag != "--params-file":
+            continue
+        try:
+            doc = load_yaml(path)
+        except InputFileError:
+            continue  # rcl read it; its own errors are what counts
+        for key in doc if isinstance(doc, dict) else ():
+            if not isinstance(key, str) or key in mine or "*" in key:
+                continue
+            if difflib.get_close_matches(key.lstrip("/"), mine, n=1, cutoff=0.8):
+                misnamed.append(key)
+                node.get_logger().warning(f"{path}: {key[:80]!r} is close to this node's name "
+                                          f"{node.get_fully_qualified_name()!r} but not it: its parameters are "
+                                          "not applied")
+    return misnamed
 
 
 def string_list_parameter(node: Node, name: str) -> list[str]:
