@@ -35,6 +35,26 @@ CONFIG_ERRORS: tuple[type[BaseException], ...] = (
 
 
 MAX_PARAMS_FILE_BYTES = 4 * 1024 * 1024  # a node's params file is a few kB
+# Set by a process that starts nodes (wfm_ros.replay) to its pid: the node then dies with it.
+PARENT_PID = "WFM_PARENT_PID"
+PR_SET_PDEATHSIG = 1
+
+
+def die_with_parent() -> None:
+    """With PARENT_PID set: ask the kernel for SIGTERM when the parent dies (however it
+    dies: a SIGKILL of a replay leaves no orphan node), and exit now if it has already
+    (it died before the request was made)."""
+    parent = os.environ.get(PARENT_PID, "")
+    if not parent.isdigit():
+        return
+    import ctypes
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+    except (OSError, AttributeError):
+        return  # not Linux: the parent's own signal handling still stops its nodes
+    if os.getppid() != int(parent):
+        sys.exit(0)
 
 
 def params_file_problems(argv: list[str]) -> list[str]:
@@ -104,6 +124,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     loopback-only profile when none is set) and exits 2 without starting DDS when a
     profile given would not confine it. `-h`/`--help` prints `usage` and starts nothing."""
     argv = sys.argv[1:] if args is None else list(args)
+    die_with_parent()
     if wants_help(argv):
         print(f"usage: {name} [--ros-args [-p NAME:=VALUE]... [--params-file FILE] [-r FROM:=TO]...]\n")
         print((usage or "").strip())

@@ -3,7 +3,15 @@
 Starts three processes (launch-free): `muscle_node` following /clock, `bag_recorder`,
 and `ramp_protocol_node` driving /clock in lockstep; waits for the protocol to end,
 then stops the recorder and the muscle node with SIGTERM (the recorder finalises the
-bag). The caller must have set the network rule (scripts/env.sh).
+bag). DDS stays on this machine (wfm_ros.network.confine, inherited by the nodes).
+
+The nodes die with the replay (PR_SET_PDEATHSIG: a replay killed outright leaves no
+orphans), and SIGTERM or SIGINT of the replay stops them in order, the protocol first
+and the recorder last, so that the bag is finalised and says which trials it holds
+whole. Each node's output goes to the --log file (a temporary one otherwise); when a
+node fails, its last error line is what the replay reports. A bag folder that exists is
+refused before any node starts, and a replay that fails before recording anything
+leaves no bag behind.
 
   python -m wfm_ros.replay --model wfm-exp --params parameter_sets/fitted/wfm-exp_parallel.yaml \\
       --protocol protocols/herzog_leonard_2002_fig7.yaml --bag bags/NAME
@@ -15,17 +23,20 @@ import argparse
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
 from wfm_core.progress import progress as progress_bar
 from wfm_core.protocols import load_protocol
+from wfm_ros.lifecycle import PARENT_PID
 from wfm_ros.network import confine, refusal
 from wfm_ros.paths import resolve_config
 
@@ -50,9 +61,41 @@ def _params_file(params: dict[str, dict]) -> str:
     return fh.name
 
 
-def _start(module: str, params_file: str, log) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", module, "--ros-args", "--params-file", params_file],
-                            stdout=log if log is not None else subprocess.DEVNULL, stderr=subprocess.STDOUT, text=True)
+class NodeOutput:
+    """A node process's output: every line to the replay's log, the last ones kept so
+    that the replay can say why the node failed."""
+
+    def __init__(self, name: str, proc: subprocess.Popen, log, on_line=None):
+        self.name, self.proc, self.lines = name, proc, deque(maxlen=50)
+        self._thread = threading.Thread(target=self._follow, args=(log, on_line), daemon=True)
+        self._thread.start()
+
+    def _follow(self, log, on_line) -> None:
+        for line in self.proc.stdout:
+            self.lines.append(line.rstrip("\n"))
+            if log is not None:
+                log.write(f"[{self.name}] {line}")
+                log.flush()
+            if on_line is not None:
+                on_line(line)
+
+    def join(self) -> None:
+        self._thread.join(timeout=10.0)
+
+    def last_error(self) -> str:
+        """The node's last line that reads as an error, else its last line."""
+        lines = list(self.lines)
+        errors = [line for line in lines if re.search(r"error|refus|Traceback|\[ERROR\]|exited", line, re.I)
+                  and not line.startswith("  ")]
+        return (errors or lines or ["(no output)"])[-1][:500]
+
+
+def _start(module: str, name: str, params_file: str, log, on_line=None) -> NodeOutput:
+    # WFM_PARENT_PID: the node dies with this process (wfm_ros.lifecycle.die_with_parent).
+    env = {**os.environ, PARENT_PID: str(os.getpid())}
+    proc = subprocess.Popen([sys.executable, "-m", module, "--ros-args", "--params-file", params_file],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    return NodeOutput(name, proc, log, on_line)
 
 
 def _stop(proc: subprocess.Popen, timeout: float = 20.0) -> int:
@@ -83,12 +126,9 @@ class ReplayResult:
 TRIAL_LINE = re.compile(r"trial (\S+) \(.*?, ([0-9.eE+-]+) s, \d+ samples\)")
 
 
-def _follow(stream, log, progress, seen: list[tuple[float, str, float]], done: list[float]) -> None:
-    """Pass the protocol node's output to `log`, and note when each trial starts."""
-    for line in stream:
-        if log is not None:
-            log.write(line)
-            log.flush()
+def _trial_progress(progress, seen: list[tuple[float, str, float]], done: list[float]):
+    """A line handler for the protocol node's output: notes when each trial starts."""
+    def on_line(line: str) -> None:
         now = time.perf_counter()
         match = TRIAL_LINE.search(line)
         if match:
@@ -101,6 +141,7 @@ def _follow(stream, log, progress, seen: list[tuple[float, str, float]], done: l
             done.append(now)
             if progress is not None and seen:
                 progress.update(1)
+    return on_line
 
 
 # A muscle node that dies during a replay is started again this many times at most.
@@ -113,9 +154,44 @@ class RecordingFailed(RuntimeError):
         self.code = code
 
 
-def _stop_all(procs: dict[str, subprocess.Popen]) -> None:
-    for proc in reversed(list(procs.values())):
-        _stop(proc)
+class ReplayStopped(Exception):
+    """The replay was asked to stop (SIGTERM, SIGINT): the nodes are stopped in order."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+def _stop_all(nodes: dict[str, NodeOutput]) -> dict[str, int]:
+    """Stop the nodes in order: the protocol node (no more samples), the muscle node,
+    then the recorder (it finalises the bag with what came)."""
+    order = [n for n in ("ramp_protocol_node", "muscle_node", "bag_recorder") if n in nodes]
+    codes = {name: _stop(nodes[name].proc) for name in order}
+    for node in nodes.values():
+        node.join()
+    return codes
+
+
+def _check_bag_target(bag: str) -> None:
+    """Refuse, before any node starts, a bag folder that exists with something in it, or
+    one whose parent folder is missing or not writable."""
+    path = Path(bag)
+    if path.exists() and (not path.is_dir() or any(path.iterdir())):
+        raise RuntimeError(f"{bag}: exists; a replay writes a new bag and never overwrites one (choose another "
+                           "--bag)")
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir() or not os.access(parent, os.W_OK | os.X_OK):
+        raise RuntimeError(f"{parent}: no such folder or not writable (to write the bag {path.name} in)")
+
+
+def _nothing_recorded(bag: str) -> bool:
+    """Whether the bag holds no recorded message (a replay that failed at its start)."""
+    from wfm_core.bags import BagError, read_bag
+
+    try:
+        return not read_bag(bag).scan.messages
+    except BagError:
+        return not any(p.suffix == ".mcap" and p.stat().st_size > 0 for p in Path(bag).glob("*"))
 
 
 def _recording_report(bag: str, code: int | None, log_path: str | None) -> str:
@@ -162,56 +238,87 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
         "ramp_protocol_node": ramp,
     })
     total = len(trials) if trials else len(load_protocol(resolve_config(protocol)).trials)
+    _check_bag_target(bag)
+    created = not Path(bag).exists()
     log = open(log_path, "w") if log_path else None  # noqa: SIM115
     bar = progress_bar(total, "replay", "trial", enabled=progress)
-    procs = {}
+    nodes: dict[str, NodeOutput] = {}
     seen: list[tuple[float, str, float]] = []
     done: list[float] = []
     start = time.perf_counter()
+    codes: dict[str, int] = {}
+    failure: str | None = None
+    finished = False
     try:
-        procs["muscle_node"] = _start("wfm_ros.muscle_node", params_file, log)
-        procs["bag_recorder"] = _start("wfm_ros.recorder_node", params_file, log)
-        procs["ramp_protocol_node"] = subprocess.Popen(
-            [sys.executable, "-m", "wfm_ros.ramp_protocol_node", "--ros-args", "--params-file", params_file],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        follower = threading.Thread(target=_follow, args=(procs["ramp_protocol_node"].stdout, log, bar, seen, done),
-                                    daemon=True)
-        follower.start()
+        nodes["muscle_node"] = _start("wfm_ros.muscle_node", "muscle_node", params_file, log)
+        nodes["bag_recorder"] = _start("wfm_ros.recorder_node", "bag_recorder", params_file, log)
+        nodes["ramp_protocol_node"] = _start("wfm_ros.ramp_protocol_node", "ramp_protocol_node", params_file, log,
+                                             _trial_progress(bar, seen, done))
         deadline = time.monotonic() + timeout_s
         restarts = 0
-        while procs["ramp_protocol_node"].poll() is None:
-            if procs["muscle_node"].poll() is not None:
+        while nodes["ramp_protocol_node"].proc.poll() is None:
+            muscle = nodes["muscle_node"]
+            if muscle.proc.poll() is not None:
+                if muscle.proc.returncode == 2:  # it refused its settings: a restart would refuse them again
+                    raise RuntimeError(f"muscle_node refused to start: {muscle.last_error()}")
                 # The protocol node marks the gap and resends what was not answered.
                 if restarts == MAX_RESTARTS:
-                    raise RuntimeError(f"muscle_node exited {restarts + 1} times during the replay"
-                                       + (f" (log: {log_path})" if log_path else ""))
+                    raise RuntimeError(f"muscle_node exited {restarts + 1} times during the replay; the last time: "
+                                       f"{muscle.last_error()}")
                 restarts += 1
-                bar.write(f"replay: muscle_node exited with {procs['muscle_node'].returncode}; restarting it "
-                          f"({restarts} of {MAX_RESTARTS}); the trial under way is marked with a gap")
-                procs["muscle_node"] = _start("wfm_ros.muscle_node", params_file, log)
-            if procs["bag_recorder"].poll() is not None:
-                raise RecordingFailed(procs["bag_recorder"].returncode)
+                bar.write(f"replay: muscle_node exited with {muscle.proc.returncode} ({muscle.last_error()}); "
+                          f"restarting it ({restarts} of {MAX_RESTARTS}); the trial under way is marked with a gap")
+                nodes["muscle_node"] = _start("wfm_ros.muscle_node", "muscle_node", params_file, log)
+            recorder = nodes["bag_recorder"]
+            if recorder.proc.poll() is not None:
+                if recorder.proc.returncode == 2:
+                    raise RuntimeError(f"bag_recorder refused to start: {recorder.last_error()}")
+                raise RecordingFailed(recorder.proc.returncode)
             if time.monotonic() > deadline:
                 raise RuntimeError(f"replay did not finish within {timeout_s:g} s")
             time.sleep(0.05)
-        follower.join(timeout=10.0)
-        ramp_code = procs["ramp_protocol_node"].returncode
+        ramp_code = nodes["ramp_protocol_node"].proc.returncode
+        finished = ramp_code == 0
     except RecordingFailed as exc:
-        _stop_all(procs)
-        raise RuntimeError(_recording_report(bag, exc.code, log_path)) from None
+        codes = _stop_all(nodes)
+        failure = _recording_report(bag, exc.code, log_path)
+    except ReplayStopped as exc:
+        codes = _stop_all(nodes)
+        failure = _stopped_report(bag, exc, codes.get("bag_recorder"), log_path)
     finally:
-        codes = {name: _stop(p) for name, p in reversed(list(procs.items()))}
+        codes = codes or _stop_all(nodes)
         bar.close()
         if log is not None:
             log.close()
         os.unlink(params_file)
+        if not finished and created and Path(bag).exists() and _nothing_recorded(bag):
+            shutil.rmtree(bag, ignore_errors=True)  # a failure before any record: nothing left behind
+    if failure is not None:
+        raise RuntimeError(failure)
     if ramp_code != 0:
-        raise RuntimeError(f"ramp_protocol_node exited with {ramp_code}" + (f" (log: {log_path})" if log_path else ""))
+        raise RuntimeError(f"ramp_protocol_node exited with {ramp_code}: {nodes['ramp_protocol_node'].last_error()}")
     if codes.get("bag_recorder") != 0:
         raise RuntimeError(_recording_report(bag, codes.get("bag_recorder"), log_path))
     replay_s = (done[0] if done else time.perf_counter()) - (seen[0][0] if seen else start)
     return ReplayResult(Path(bag), [tid for _, tid, _ in seen], sum(d for _, _, d in seen), replay_s,
                         time.perf_counter() - start)
+
+
+def _stopped_report(bag: str, stop: ReplayStopped, recorder_code: int | None, log_path: str | None) -> str:
+    """What a replay asked to stop leaves: the bag finalised, and which trials it holds."""
+    from wfm_core.bags import BagError
+    from wfm_core.bags.score import trial_report
+
+    try:
+        whole, incomplete = trial_report(bag)
+    except BagError as exc:
+        return f"stopped by {stop}; the bag cannot be read: {exc}"
+    finalised = "finalised" if (Path(bag) / "metadata.yaml").exists() else \
+        f"not finalised (bag_recorder exited {recorder_code}; `wfm bag-recover {bag}`)"
+    parts = [f"stopped by {stop}; {bag} {finalised}", f"recorded whole: {', '.join(whole) or 'none'}"]
+    if incomplete:
+        parts.append("incomplete: " + "; ".join(f"{t} ({', '.join(p)})" for t, p in incomplete))
+    return "; ".join(parts)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -229,6 +336,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--in-flight", type=int, default=4,
                         help="batches sent before the muscle's record of the oldest is back (default 4)")
     args = parser.parse_args(argv)
+
+    stopping = []
+
+    def stop(signum, frame) -> None:
+        if not stopping:  # the first signal stops the replay; the nodes are then stopped in order
+            stopping.append(signum)
+            raise ReplayStopped(signum)
+
+    previous = {signum: signal.signal(signum, stop) for signum in (signal.SIGTERM, signal.SIGINT)}
     try:
         result = replay(args.model, args.params, args.protocol, args.bag, args.trial, args.log, topics=args.topics,
                         samples_per_message=args.samples_per_message, messages_in_flight=args.in_flight,
@@ -236,6 +352,9 @@ def main(argv: list[str] | None = None) -> int:
     except (RuntimeError, OSError, ValueError) as exc:
         print(f"replay: error: {exc}", file=sys.stderr)
         return 2
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
     print(f"replay: recorded {result.bag}: {len(result.trials)} trials, {result.trial_seconds:.1f} s simulated in "
           f"{result.replay_s:.1f} s ({result.speed:.1f}x real time; {result.total_s:.1f} s with start-up)")
     return 0

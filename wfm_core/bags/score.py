@@ -111,7 +111,7 @@ def score_bag(bag: str | Path, data: list[str], topic: str = "/states", muscle: 
         marker = check.marker
         inside = within_trial(series["time"], marker)
         t = series["time"][inside] - marker["start_s"]
-        cols = {k: v[inside] for k, v in series.items()}
+        cols = {k: v[inside] for k, v in series.items() if k != "resent_time"}
         outputs = {"total_force": cols["force"], "titin_force": cols["titin_force"], "ce_force": cols["ce_force"]}
         runs.append(TrialRun(exp.trial, t, cols["activation"], cols["length"], np.gradient(cols["length"], t),
                              outputs, np.empty((t.size, 0))))
