@@ -29,6 +29,7 @@ class Damage:
     topics: list[str]
     start_s: float | None  # log time [s]; None where the file does not say
     end_s: float | None
+    lost: bool = True  # False: damage named, but no message was lost (a damaged index)
 
     def __str__(self) -> str:
         where = ", ".join(self.topics) if self.topics else "every topic"
@@ -41,6 +42,9 @@ class Damage:
         return f"{self.reason}: {where}, {when}"
 
     def overlaps(self, start_s: float, end_s: float) -> bool:
+        """Whether messages of that log time range may have been lost to it."""
+        if not self.lost:
+            return False
         if self.start_s is None:
             return True
         return self.start_s <= end_s and (self.end_s is None or self.end_s >= start_s)
@@ -67,7 +71,7 @@ def _damage(result: Scan, corruption: Corruption) -> Damage:
     if start is not None and not (end is not None and math.isfinite(start) and math.isfinite(end)
                                   and start <= end):  # header damaged
         start = end = None
-    return Damage(corruption.reason, topics, start, end)
+    return Damage(corruption.reason, topics, start, end, corruption.lost)
 
 
 def read_bag(bag: str | Path, *, require_whole: bool = False) -> BagScan:

@@ -43,6 +43,7 @@ class Corruption:
     channel_ids: set[int] = field(default_factory=set)
     start_ns: int | None = None
     end_ns: int | None = None
+    lost: bool = True  # False: a damaged record that held no message (an index), nothing lost
 
 
 @dataclass
@@ -226,20 +227,42 @@ def scan(buf) -> Scan:
                 _keep(result, opcode, _parse(opcode, bytes(content)))
             except _Unreadable as exc:
                 result.corrupt.append(Corruption(pos, str(exc)))
-        elif opcode == Opcode.DATA_END:
-            if length != DATA_END_LENGTH:
-                # Not the end: a record whose type was damaged (its length is intact, so the
-                # scan goes on past it and says so).
-                result.corrupt.append(Corruption(pos, f"a data-end record {length} bytes long where "
-                                                      f"{DATA_END_LENGTH} belong (a damaged record type)"))
-            else:
-                _check_summary(buf, end, result)
-                break
-        elif opcode in SUMMARY_OPCODES:
-            result.corrupt.append(Corruption(pos, f"a summary record (type {opcode:#04x}) inside the data section "
-                                                  "(a damaged record type); skipped"))
+        elif opcode == Opcode.DATA_END and length == DATA_END_LENGTH:
+            _check_summary(buf, end, result)
+            break
+        elif opcode == Opcode.DATA_END or opcode in SUMMARY_OPCODES:
+            # Not a record that belongs here: its type was damaged. Its length is intact,
+            # so the scan goes on past it; what it was is told from its content.
+            result.corrupt.append(_damaged_type(result, pos, opcode, content))
         pos = end
     return result
+
+
+def _is_message_index(content) -> bool:
+    """Whether content is laid out as a message index: channel id u16, then an array
+    (byte length u32) of (log time u64, offset u64) pairs that fills the rest."""
+    if len(content) < 6:
+        return False
+    array_bytes = struct.unpack_from("<I", content, 2)[0]
+    return array_bytes == len(content) - 6 and array_bytes % 16 == 0
+
+
+def _damaged_type(result: Scan, pos: int, opcode: int, content) -> Corruption:
+    """A record whose type was damaged into one that does not belong in the data section:
+    a chunk is still read (its CRC says whether it is whole), a message index held no
+    message; anything else may have held data, and is damage of unknown extent."""
+    what = f"a record of type {opcode:#04x} in the data section (a damaged record type)"
+    try:
+        records, start_ns, end_ns = _chunk(content, partial=False)
+    except _Unreadable:
+        pass
+    else:
+        for inner_opcode, record in records:
+            _keep(result, inner_opcode, record)
+        return Corruption(pos, f"{what}: a whole chunk, read", lost=False)
+    if _is_message_index(content):
+        return Corruption(pos, f"{what}: a message index, no message lost", lost=False)
+    return Corruption(pos, f"{what}: what it held is lost")
 
 
 def _check_summary(buf, pos: int, result: Scan) -> None:
