@@ -281,6 +281,7 @@ def cmd_uncertainty(args: argparse.Namespace) -> int:
     parameters = args.parameters or u.default_profile_parameters(free)
     u.check_request(free, args.method, args.n, parameters, args.points)
     out = check_output(args.out)
+    u.read_checkpoint(out)  # an --out that is no uncertainty file: refused before the point fit
     # What makes a rerun the same job (and so resumable from --out).
     description = {
         "model": args.model, "topology": args.topology, "params": os.path.relpath(args.params),

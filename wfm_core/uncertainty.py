@@ -213,21 +213,30 @@ def data_digest(paths: Iterable[str | Path]) -> str:
 MAX_CHECKPOINT_BYTES = 256 * 1024 * 1024
 
 
-def load_checkpoint(path: Path, job: Job) -> None:
-    """Take the results a previous run of the same job wrote to `path`; refuse a file
-    of another job rather than overwrite it."""
+def read_checkpoint(path: Path) -> dict[str, Any] | None:
+    """The uncertainty file at `path` (None when there is none); refused, before any work,
+    when it is anything else."""
     from wfm_core.safe_io import read_text
 
     if not path.exists():
-        return
+        return None
     try:
         doc = json.loads(read_text(path, MAX_CHECKPOINT_BYTES))
     except (OSError, ValueError) as exc:
         raise UncertaintyError(f"{path}: exists and is not a readable uncertainty file ({exc}); "
                                "move it away or choose another --out") from None
-    if not isinstance(doc, dict) or not isinstance(doc.get("tasks", {}), dict):
+    if not isinstance(doc, dict) or doc.get("format") != FORMAT or not isinstance(doc.get("tasks", {}), dict):
         raise UncertaintyError(f"{path}: exists and is not an uncertainty file (a JSON object with its tasks); "
                                "move it away or choose another --out")
+    return doc
+
+
+def load_checkpoint(path: Path, job: Job) -> None:
+    """Take the results a previous run of the same job wrote to `path`; refuse a file
+    of another job rather than overwrite it."""
+    doc = read_checkpoint(path)
+    if doc is None:
+        return
     if doc.get("format") != FORMAT or doc.get("job_key") != job.key:
         raise UncertaintyError(f"{path}: holds another job's results (job {doc.get('job_key')}, this is "
                                f"{job.key}); move it away or choose another --out")

@@ -82,7 +82,7 @@ def read_bag(bag: str | Path, *, require_whole: bool = False) -> BagScan:
     if require_whole or (given.is_dir() and (given / "metadata.yaml").exists()):
         path = bag_file(bag)
     else:
-        path = given if given.is_file() else _lone_mcap(given)
+        path = given if given.exists() and not given.is_dir() else _lone_mcap(given)
     try:
         check_regular(path)  # a FIFO would block the open, a device has no end
         with open(path, "rb") as fh:

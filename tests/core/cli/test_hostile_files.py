@@ -193,3 +193,177 @@ def test_muscle_node_refuses_a_hostile_parameter_file_at_once(tmp_path, content,
     errors = [line for line in result.stderr.splitlines() if str(hostile) in line]
     assert len(errors) == 1 and needle in errors[0] and "Traceback" not in result.stderr, result.stderr
     assert "s3cr3t" not in result.stderr and "99999" not in result.stderr
+
+
+# ---- this round's hostile files: FIFOs, devices, special outputs, malformed fields ---------
+def _fifo(tmp_path: Path) -> Path:
+    fifo = tmp_path / "input.fifo"
+    os.mkfifo(fifo)
+    return fifo
+
+
+@pytest.mark.parametrize("command", [
+    ["evaluate", "--model", "wfm-exp", "--params", "{bad}"],
+    ["evaluate", "--model", "wfm-exp", "--params", str(CAT), "--data", "{bad}"],
+    ["simulate", "--model", "hill", "--params", str(CAT), "--protocol", "{bad}", "--out", "{tmp}/o.csv"],
+    ["fit", "--model", "hill", "--params", "{bad}", "--out", "{tmp}/f.yaml", "--starts", "1"],
+    ["baseline", "--data", "{bad}", "--from", str(HL_FILES[1])],
+    ["anova", "{bad}", "{bad}"],
+    ["impedance-table", "--model", "hill", "--params", str(CAT), "--kirsch", "{tmp}/kirsch"],
+    ["bag-recover", "{tmp}/bag"],
+    ["protocol-from-data", "--name", "x", "--data", "{bad}", "--out", "{tmp}/p.yaml"],
+])
+@pytest.mark.parametrize("kind", ["fifo", "/dev/zero"])
+def test_every_command_refuses_a_fifo_or_a_device_at_once(tmp_path, command, kind):
+    """Before, a FIFO hung every command (and a device was read without end where the
+    bounded reader was bypassed: anova, the Kirsch files)."""
+    bad = str(_fifo(tmp_path)) if kind == "fifo" else kind
+    kirsch = tmp_path / "kirsch"
+    kirsch.mkdir()
+    for name in ("fig_KirschBoskovRymer1994_Fig12_K.csv", "fig_KirschBoskovRymer1994_Fig12_D.csv"):
+        target = kirsch / name
+        os.mkfifo(target) if kind == "fifo" else target.symlink_to("/dev/zero")
+    bag = tmp_path / "bag"
+    bag.mkdir()
+    (bag / "bag_0.mcap").symlink_to(bad)
+    args = [a.format(bad=bad, tmp=tmp_path) for a in command]
+    start = time.perf_counter()
+    _one_line(_wfm(*args), "not a regular file")
+    assert time.perf_counter() - start < 30  # the interpreter's start included; never a hang
+
+
+@pytest.mark.parametrize("target", ["/dev/null", "fifo", "symlink", "folder"])
+def test_an_output_that_is_not_a_regular_file_is_never_replaced(tmp_path, target):
+    """--out naming a device, a FIFO, a symlink or a folder: refused before any work
+    (before, the "atomic" rename replaced it with a regular file: as root, /dev/null)."""
+    if target == "fifo":
+        out = _fifo(tmp_path)
+    elif target == "symlink":
+        real = tmp_path / "real.csv"
+        real.write_text("precious")
+        out = tmp_path / "link.csv"
+        out.symlink_to(real)
+    elif target == "folder":
+        out = tmp_path / "folder"
+        out.mkdir()
+    else:
+        out = Path(target)
+    before = os.lstat(out)
+    line = _one_line(_wfm("simulate", "--model", "hill", "--params", str(CAT), "--protocol", str(ISOMETRIC),
+                          "--out", str(out)), "exists and is", "nothing was written")
+    assert str(out) in line
+    after = os.lstat(out)
+    assert (after.st_mode, after.st_ino) == (before.st_mode, before.st_ino)
+
+
+def test_a_plot_is_written_whole_or_not_at_all(tmp_path, monkeypatch):
+    """A plot that fails while it is written (a full disk) leaves the previous one."""
+    import matplotlib.figure
+
+    from wfm_core.plotting import save
+
+    path = tmp_path / "plot.png"
+    path.write_bytes(b"the previous plot")
+
+    def fails(self, fh, **kwargs):
+        fh.write(b"half a png")
+        raise OSError(28, "No space left on device")
+
+    fig = matplotlib.figure.Figure()
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", fails)
+    with pytest.raises(OSError):
+        save(fig, path)
+    assert path.read_bytes() == b"the previous plot"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plot.png"]
+
+
+def _set_with(tmp_path: Path, text: str) -> Path:
+    doc = CAT.read_text().replace("{value: 21.0, unit: N, bounds: [5.0, 60.0]", text)
+    path = tmp_path / "set.yaml"
+    path.write_text(doc)
+    return path
+
+
+def test_a_400_digit_integer_is_not_a_finite_number(tmp_path):
+    path = _set_with(tmp_path, "{value: " + "9" * 400 + ", unit: N, bounds: [5.0, 60.0]")
+    for command in (["evaluate", "--model", "wfm-exp", "--params", str(path)],
+                    ["simulate", "--model", "hill", "--params", str(path), "--protocol", str(ISOMETRIC), "--out",
+                     str(tmp_path / "o.csv")],
+                    ["impedance", "--model", "hill", "--params", str(path), "--force", "5"]):
+        _one_line(_wfm(*command), "parameters.max_isometric_force.value: expected a finite number")
+
+
+@pytest.mark.parametrize(("edit", "needle"), [
+    (lambda rows: rows[:1] + ["", ",,,", ""], "at least two data rows"),
+    (lambda rows: [rows[0] + "," + rows[0].split(",")[1]] + [r + ",1" for r in rows[1:]], "the same header as column"),
+    (lambda rows: rows[:5] + [rows[5].replace(rows[5].split(",")[1], "inf", 1)] + rows[6:], "not finite"),
+    (lambda rows: rows[:5] + [rows[5].replace(rows[5].split(",")[0], "0.0421", 1)] + rows[6:],
+     "the time step changes"),
+    (lambda rows: [rows[0]] + [",".join([r.split(",")[0], r.split(",")[1], "5000"] + r.split(",")[3:])
+                               for r in rows[1:]], "beyond 1000 mm"),
+])
+def test_malformed_recordings_are_refused_naming_the_row_or_column(tmp_path, edit, needle):
+    """Blank rows after the header (before, an IndexError), a duplicated column, an
+    `inf` written out (before, its row was dropped silently), a time step that changes,
+    a length change beyond any muscle's (before, accepted)."""
+    rows = HL_FILES[0].read_text().splitlines()
+    path = tmp_path / "bad.csv"
+    path.write_text("\n".join(edit(rows)) + "\n")
+    for command in (["evaluate", "--model", "wfm-exp", "--params", str(CAT), "--data", str(path)],
+                    ["protocol-from-data", "--name", "x", "--data", str(path), "--out", str(tmp_path / "p.yaml")],
+                    ["baseline", "--data", str(path), "--interpolate-stretch", "6"]):
+        _one_line(_wfm(*command), str(path), needle)
+
+
+@pytest.mark.parametrize(("doc", "needle"), [
+    ("[1, 2, 3]", "not a sweep profile"),
+    ('{"model": "m", "param": "p", "values": [1, 2], "mean_r2": [0.5, "x"]}', "mean_r2[1]: expected a finite"),
+    ('{"model": "m", "param": "p", "values": [1, 2], "mean_r2": [0.5, NaN]}', "mean_r2[1]: expected a finite"),
+    ('{"model": 3, "param": "p", "values": [1], "mean_r2": [0.5]}', "model: expected a string"),
+    ('{"model": "m", "param": "p", "values": [1, 2], "mean_r2": [0.5]}', "two lists of the same length"),
+    ("not json", "not JSON"),
+])
+def test_anova_refuses_malformed_profiles_naming_the_file_and_field(tmp_path, doc, needle):
+    bad = tmp_path / "bad.json"
+    bad.write_text(doc)
+    good = tmp_path / "good.json"
+    good.write_text('{"model": "m", "param": "p", "values": [1, 2, 3], "mean_r2": [0.5, 0.6, 0.7]}')
+    _one_line(_wfm("anova", str(good), str(bad)), str(bad), needle)
+
+
+@pytest.mark.parametrize(("content", "needle"), [
+    ("x,Curve1\n1,2\n3\n", "line 3: expected two columns"),
+    ("1,2\n", "line 1: data before the first"),
+    ("x,Curve1\n1,abc\n", "line 2: a value that is not a number"),
+    ("x,Curve1\n1,inf\n", "line 2: a value that is not finite"),
+    ("x,Curve1\n", "no series of digitised points"),
+])
+def test_a_malformed_kirsch_file_is_refused_naming_the_line(tmp_path, content, needle):
+    kirsch = tmp_path / "kirsch"
+    kirsch.mkdir()
+    for name in ("fig_KirschBoskovRymer1994_Fig12_K.csv", "fig_KirschBoskovRymer1994_Fig12_D.csv"):
+        (kirsch / name).write_text(content)
+    _one_line(_wfm("impedance-table", "--model", "hill", "--params", str(CAT), "--kirsch", str(kirsch),
+                   "--forces", "5"), "Fig12_K.csv", needle)
+
+
+def test_uncertainty_refuses_an_output_that_is_another_json(tmp_path):
+    out = tmp_path / "list.json"
+    out.write_text("[1, 2, 3]")
+    _one_line(_wfm("uncertainty", "--model", "wfm-exp", "--params", str(CAT), "--out", str(out), "--n", "1",
+                   "--workers", "1", "--max-evals", "1"), "is not an uncertainty file")
+    assert out.read_text() == "[1, 2, 3]"
+
+
+def test_bag_recover_tells_a_damaged_bag_with_metadata_from_a_whole_one(tmp_path):
+    import shutil
+
+    bag = tmp_path / "bag"
+    shutil.copytree(ROOT / "bags" / "example_hl2002_7A50", bag)
+    mcap = next(bag.glob("*.mcap"))
+    data = bytearray(mcap.read_bytes())
+    data[len(data) // 2] ^= 0x40
+    mcap.write_bytes(bytes(data))
+    _one_line(_wfm("bag-recover", str(bag)), "has its metadata, but", "is damaged", "nothing changed")
+    mcap.write_bytes(b"garbage" * 100)
+    _one_line(_wfm("bag-recover", str(bag)), "not an MCAP file")
