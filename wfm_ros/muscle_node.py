@@ -73,6 +73,7 @@ from wfm_ros.settings import (
 )
 from wfm_ros.stamps import ACCEPT, RESTART, StampGate, stamp_ns
 from wfm_ros.step_stats import StepStats
+from wfm_ros.throttle import Throttle
 from wfm_ros.ticker import Ticker
 from wfm_ros.time_source import guard_time_source
 
@@ -103,7 +104,7 @@ class MuscleNodeCore:
         if any(value != self._pset.si(k) for k, value in given.items()):
             self._pset = self._pset.with_values(**given)
             model = self._build_model(self._pset)
-        warn = lambda text: self.get_logger().warning(text, throttle_duration_sec=1.0)  # noqa: E731
+        warn = Throttle(self.get_logger().warning)
         self.muscles = MuscleBank(model, len(s.muscle_names), 1.0 / s.rate_hz, s.input_timeout_s,
                                   time.monotonic(), warn)
         self.stats = StepStats(self.muscles.dt)
@@ -112,6 +113,9 @@ class MuscleNodeCore:
         self.malformed_messages = 0  # aggregate messages of the wrong size or shape
         self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
         self._qos_check = SubscriberQosCheck(self)
+        # Each kind of refused message is said once a second at most (wfm_ros.throttle).
+        self._say_malformed, self._say_refused, self._say_inactive = (Throttle(self.get_logger().warning)
+                                                                      for _ in range(3))
         self._checked: tuple[ParameterSet, MuscleModel] | None = None  # a change checked, not yet applied
         # The tick thread, the services and the diagnostics timer share the muscles.
         self._lock = threading.Lock()
@@ -207,9 +211,8 @@ class MuscleNodeCore:
         n = self.muscles.n
         if data.size != 2 * n:
             self.malformed_messages += 1
-            self.get_logger().warning(
-                f"inputs: {data.size} values, expected 2 x {n} (activation row, length row); message dropped",
-                throttle_duration_sec=1.0)
+            self._say_malformed(f"inputs: {data.size} values, expected 2 x {n} (activation row, length row); "
+                                "message dropped")
             return
         now = time.monotonic()
         self.muscles.offer("activation", data[:n], slice(None), now)
@@ -228,7 +231,7 @@ class MuscleNodeCore:
             inputs = decode_stamped_inputs(msg, muscles.n, several_samples=sim_time)
         except RecordError as exc:
             self.malformed_messages += 1
-            self.get_logger().warning(f"inputs_stamped: {exc}; message dropped", throttle_duration_sec=1.0)
+            self._say_malformed(f"inputs_stamped: {exc}; message dropped")
             return
         ns = stamp_ns(msg.header.stamp.sec, msg.header.stamp.nanosec)
         # The first sample's time stands for the message: with the last's, a stamp at the
@@ -238,7 +241,7 @@ class MuscleNodeCore:
         verdict = (self.stamps.sim_time if sim_time else self.stamps.real_time)(
             first_ns if first_ns is not None and first_ns >= 0 else None, now_ns)
         if verdict not in (ACCEPT, RESTART):
-            self.get_logger().warning(f"inputs_stamped: {verdict}; message dropped", throttle_duration_sec=1.0)
+            self._say_refused(f"inputs_stamped: {verdict}; message dropped")
             return
         if verdict == RESTART:
             # Sim time running backwards is a new timeline (a replay restarted): model
@@ -250,8 +253,7 @@ class MuscleNodeCore:
             muscles.offer("length", inputs.length[0], slice(None), now)
             return
         if not self._active:
-            self.get_logger().warning("inputs_stamped: the node is not active; message dropped",
-                                      throttle_duration_sec=1.0)
+            self._say_inactive("inputs_stamped: the node is not active; message dropped")
             return
         self._stepped_by_inputs = True
         self.stamps.last_ns = ns  # the last sample's time is the reference for the next message
@@ -286,8 +288,7 @@ class MuscleNodeCore:
         ns = stamp_ns(msg.clock.sec, msg.clock.nanosec)
         if ns is None:
             self.stamps.counts.invalid_stamps += 1
-            self.get_logger().warning("/clock: not a time (negative seconds or nanoseconds >= 1e9); ignored",
-                                      throttle_duration_sec=1.0)
+            self._say_refused("/clock: not a time (negative seconds or nanoseconds >= 1e9); ignored")
             return
         if self._stepped_by_inputs or not self._active:
             return
@@ -311,6 +312,8 @@ class MuscleNodeCore:
             problems.append("inactive")
         if self._ticker is not None and self._ticker.failure is not None:
             problems.append(f"stepping stopped: {self._ticker.failure!r}")
+        if self._ticker is not None and (shortfall := self.stats.shortfall()) is not None:
+            problems.append(shortfall)  # real time: model time falls behind the wall clock
         if self._ticker is not None and self._ticker.priority_refused is not None:
             problems.append(f"tick_priority {self._ticker.priority} refused ({self._ticker.priority_refused})")
         values = {

@@ -50,6 +50,7 @@ from wfm_ros.lifecycle import run_node
 from wfm_ros.messages import JointStateLayout
 from wfm_ros.services import guard_services
 from wfm_ros.settings import declare_once, string_list_parameter, warn_unknown_parameters
+from wfm_ros.throttle import Throttle
 
 DRAIN_QUIET_S = 0.05  # at a stop: the backlog is written until nothing new comes for this long [s]
 # ...or for this long at most while traffic goes on, so that a stop under load ends in
@@ -141,6 +142,7 @@ class RecorderNode(Node):
         self.failure: str | None = None  # the write error that stopped the recording
         self.dropped = 0  # messages received after it
         self.underived_records = 0  # records of joint_states_from recorded, but no JointState made of them
+        self._say_underived = Throttle(self.get_logger().warning)
         self.exit_code = 0
         warn_unknown_parameters(self)
         self.get_logger().info(f"recording {', '.join(self._wanted)} to {output}")
@@ -190,9 +192,8 @@ class RecorderNode(Node):
             except (RecordError, ValueError, OverflowError, TypeError, struct.error) as exc:
                 # What came is in the bag; what could not be made of it is counted.
                 self.underived_records += 1
-                self.get_logger().warning(f"{topic}: {type(exc).__name__}: {str(exc)[:160]}; recorded, no "
-                                          f"JointState made of it ({self.underived_records} so far)",
-                                          throttle_duration_sec=1.0)
+                self._say_underived(f"{topic}: {type(exc).__name__}: {str(exc)[:160]}; recorded, no JointState "
+                                    f"made of it ({self.underived_records} so far)")
         return write
 
     def _write_joint_states(self, data: bytes) -> None:

@@ -22,6 +22,8 @@ from rclpy.exceptions import ParameterNotDeclaredException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
+from wfm_ros.throttle import Throttle
+
 GUARDED = "_wfm_guarded"
 
 
@@ -81,12 +83,13 @@ def _refusal(srv, exc: BaseException) -> Any:
 
 
 def _guarded(node: Node, srv, callback: Callable) -> Callable:
+    say = Throttle(node.get_logger().warning)
+
     def guarded(request, response):
         try:
             return callback(request, response)
         except Exception as exc:  # a request must never end the node
-            node.get_logger().warning(f"{srv.srv_name}: {type(exc).__name__}: {str(exc)[:200]}; refused",
-                                      throttle_duration_sec=1.0)
+            say(f"{srv.srv_name}: {type(exc).__name__}: {str(exc)[:200]}; refused")
             return _refusal(srv, exc)
     return guarded
 

@@ -8,6 +8,9 @@ from collections import deque
 import numpy as np
 
 STATS_WINDOW = 2000  # ticks kept for rate, jitter and step-time figures
+# A timer-stepped node below this share of its nominal rate is reported (WARN): its
+# model time falls behind the wall clock.
+MIN_RATE_SHARE = 0.95
 
 
 class StepStats:
@@ -27,6 +30,17 @@ class StepStats:
         self.total_steps += steps
         if step_s > self.nominal * steps:
             self.overruns += 1
+
+    def shortfall(self) -> str | None:
+        """The problem to report when the achieved rate over the window is below
+        MIN_RATE_SHARE of the nominal one (None otherwise, or with too few ticks)."""
+        if len(self.ticks) < STATS_WINDOW // 4:
+            return None
+        rate = (len(self.ticks) - 1) / (self.ticks[-1] - self.ticks[0])
+        nominal = 1.0 / self.nominal
+        if rate >= MIN_RATE_SHARE * nominal:
+            return None
+        return f"stepping at {rate:.0f} Hz of {nominal:g} Hz ({self.overruns} overruns so far)"
 
     def summary(self) -> dict[str, float]:
         out = {"steps": float(self.total_steps), "overruns": float(self.overruns)}
