@@ -443,3 +443,90 @@ def test_a_full_disk_stops_the_recorder_cleanly_and_the_replay_says_what_is_whol
     assert whole != ["none"], report  # some trials fit before the disk filled
     markers = {m["trial"] for m in bags.trial_markers(copy)}
     assert set(whole) <= markers
+
+
+def _long_protocol(short_protocol, tmp_path, copies: int = 6):
+    doc = yaml.safe_load(short_protocol.read_text())
+    doc["trials"] = [dict(t, id=f"{t['id']}{k}") for k in range(copies) for t in doc["trials"]]
+    path = tmp_path / "long.yaml"
+    path.write_text(dump_yaml(doc))
+    return path
+
+
+def _replay_process(protocol, bag, *extra):
+    return subprocess.Popen([sys.executable, "-m", "wfm_ros.replay", "--model", "wfm-exp", "--params", FITTED,
+                             "--protocol", str(protocol), "--bag", str(bag), "--samples-per-message", "1",
+                             "--in-flight", "1", *extra], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+
+
+def _node_children(pid: int) -> list[int]:
+    out = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout
+    return [int(p) for p in out.split()]
+
+
+def _wait_for_trials(bag, count: int, timeout: float = 120.0) -> None:
+    """Until the bag being written holds `count` trials whole (as far as it is flushed)."""
+    from wfm_core.bags.score import trial_report
+
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            if len(trial_report(bag)[0]) >= count:
+                return
+        except (bags.BagError, OSError, ValueError):
+            pass
+        assert time.monotonic() < deadline, "the replay did not get that far"
+        time.sleep(0.2)
+
+
+def test_sigterm_of_the_replay_stops_its_nodes_and_finalises_the_bag(short_protocol, tmp_path):
+    """kill -TERM of python -m wfm_ros.replay mid-run: every node stops (none is left
+    behind), the bag is finalised (metadata.yaml), and the report names exactly the
+    trials the bag holds whole, as bag-info sees them."""
+    from wfm_core.bags.score import trial_report
+
+    require_local_discovery()
+    bag = tmp_path / "stopped"
+    proc = _replay_process(_long_protocol(short_protocol, tmp_path), bag)
+    try:
+        _wait_for_trials(bag, 3)
+        children = _node_children(proc.pid)
+        assert len(children) == 3
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 2 and "stopped by SIGTERM" in err and "finalised" in err, err
+    assert "Traceback" not in err
+    time.sleep(0.5)
+    assert not [p for p in children if os.path.exists(f"/proc/{p}")], "nodes left behind"
+    assert (bag / "metadata.yaml").exists()
+    whole, incomplete = trial_report(bag)
+    assert whole and f"recorded whole: {', '.join(whole)}" in err
+    assert all(t not in whole for t, _ in incomplete)
+
+
+def test_a_replay_killed_outright_leaves_no_node_behind(short_protocol, tmp_path):
+    """SIGKILL of the replay (no handler runs): its nodes die with it (PR_SET_PDEATHSIG),
+    and the bag it leaves is recovered by bag-recover."""
+    require_local_discovery()
+    bag = tmp_path / "killed"
+    proc = _replay_process(_long_protocol(short_protocol, tmp_path), bag)
+    try:
+        _wait_for_trials(bag, 2)
+        children = _node_children(proc.pid)
+        assert len(children) == 3
+        proc.kill()
+        proc.wait(timeout=20)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    deadline = time.monotonic() + 20
+    while [p for p in children if os.path.exists(f"/proc/{p}")] and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not [p for p in children if os.path.exists(f"/proc/{p}")], "nodes outlived the replay"
+    if not (bag / "metadata.yaml").exists():
+        assert bags.recover_bag(bag).messages > 0
+    assert bags.trial_markers(bag)
