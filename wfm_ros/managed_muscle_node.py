@@ -10,13 +10,14 @@ the standard transitions (`~/change_state`, lifecycle_msgs/ChangeState):
   activate   start stepping (timer, input or sim-time stepping, as configured)
   deactivate stop stepping; inputs are still taken, so the newest are held
   cleanup    remove the topics and services (parameters keep their values)
-  shutdown   stop and remove everything
+  shutdown   stop and remove everything, and end the process
 """
 
 from __future__ import annotations
 
 import sys
 
+import rclpy
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
@@ -70,7 +71,15 @@ class ManagedMuscleNode(MuscleNodeCore, LifecycleNode):
         return super().on_cleanup(state)
 
     def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
+        """Everything removed, then the process ends (a node left in `finalized` can do
+        nothing more): the context is shut down just after the transition is answered."""
         self._clean_up()
+
+        def end() -> None:
+            self.destroy_timer(timer)
+            rclpy.try_shutdown(context=self.context)
+
+        timer = self.create_timer(0.1, end)
         return super().on_shutdown(state)
 
     def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:

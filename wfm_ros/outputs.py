@@ -94,7 +94,9 @@ class JointStateOutputs:
     def __init__(self, node: Node, settings: MuscleNodeSettings):
         qos = REPLAY_QOS if settings.sim_time else QOS
         self.publishers = [publisher(node, JointState, topic, qos) for topic in JointStateLayout.TOPICS]
-        self._sample = JointStateSample(settings.muscle_names, node.get_fully_qualified_name())
+        # Empty frame: a muscle's length and forces are not in a spatial frame (REP 105),
+        # and one message names all the muscles.
+        self._sample = JointStateSample(settings.muscle_names, "")
 
     def publish(self, stamp, cols: dict[str, np.ndarray]) -> None:
         """One sample: columns of shape (N,)."""

@@ -221,7 +221,7 @@ class RecorderNode(Node):
         empty = np.empty(0)
         for k, t_ns in enumerate(int(t) for t in times_ns):
             head = header(stamp=time_(sec=t_ns // 1_000_000_000, nanosec=t_ns % 1_000_000_000),
-                          frame_id=msg.header.frame_id)
+                          frame_id="")  # as the muscle node's own JointState topics (REP 105: no spatial frame)
             values = self._joint_layout.values({name: col[k] for name, col in cols.items()})
             for topic, names, (position, effort) in zip(JointStateLayout.TOPICS, self._joint_layout.names, values):
                 message = joint_state(header=head, name=names, velocity=empty,

@@ -104,3 +104,34 @@ def test_a_manager_drives_it_through_the_lifecycle_services():
             wait_until(lambda: len(forces) > 20, what="forces from the active node")
             assert transition(Transition.TRANSITION_DEACTIVATE)
             assert state() == State.PRIMARY_STATE_INACTIVE
+
+
+def test_a_lifecycle_shutdown_ends_the_process():
+    """shutdown from any primary state: the transition is answered, then the process
+    exits 0 (before, it stayed running in `finalized`, where it can do nothing)."""
+    import subprocess
+    import sys
+
+    from tests.helpers import ROOT
+
+    proc = subprocess.Popen([sys.executable, "-m", "wfm_ros.managed_muscle_node", "--ros-args", "-r",
+                             "__ns:=/lifecycle_exit"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    try:
+        with ros_context() as ctx:
+            manager = Node("shutdown_manager", context=ctx)
+            change = manager.create_client(ChangeState, "/lifecycle_exit/muscle_node/change_state")
+            with spinning(ctx, manager):
+                assert change.wait_for_service(timeout_sec=30.0)
+                configure = change.call(ChangeState.Request(transition=Transition(
+                    id=Transition.TRANSITION_CONFIGURE)), timeout_sec=20.0)
+                assert configure is not None and configure.success
+                shutdown = change.call(ChangeState.Request(transition=Transition(
+                    id=Transition.TRANSITION_INACTIVE_SHUTDOWN)), timeout_sec=20.0)
+                assert shutdown is not None and shutdown.success
+        assert proc.wait(timeout=20) == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        out = proc.communicate()[0]
+    assert "Traceback" not in out, out

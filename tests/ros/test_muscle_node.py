@@ -7,6 +7,7 @@ import math
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -497,3 +498,46 @@ def test_two_muscles_in_one_node_step_independently():
             inputs.publish(Float64MultiArray(data=[1.0, 1.0, ref]))  # wrong size: dropped, counted
             wait_until(lambda: node.malformed_messages == 1, what="malformed aggregate counted")
             assert aggregate[-1]["length"].tolist() == [ref, ref + 0.002]
+
+
+def test_a_params_file_as_ros_users_write_it(tmp_path):
+    """`rate_hz: 500` (a whole number) is taken as 500.0; a misspelt parameter and a
+    misspelt node key are each warned about with the nearest valid name (rclpy and rcl
+    ignored them silently)."""
+    params = tmp_path / "node.yaml"
+    params.write_text("/**:\n  ros__parameters:\n    rate_hz: 500\n    rte_hz: 400.0\n"
+                      "muscle_nod:\n  ros__parameters:\n    rate_hz: 300.0\n")
+    node = subprocess.Popen([sys.executable, "-m", "wfm_ros.muscle_node", "--ros-args", "--params-file", str(params)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines = []
+    try:
+        deadline = time.monotonic() + 60
+        while not any("muscle_nod" in line and "not it" in line for line in lines):
+            assert time.monotonic() < deadline and node.poll() is None, "".join(lines)
+            lines.append(node.stdout.readline())
+    finally:
+        node.terminate()
+        node.wait(timeout=20)
+    text = "".join(lines)
+    assert "muscle(s) at 500 Hz" in text
+    assert "parameter 'rte_hz' given but not one of this node's: ignored (did you mean 'rate_hz'?)" in text
+
+
+def test_help_prints_usage_and_starts_no_node():
+    result = subprocess.run([sys.executable, "-m", "wfm_ros.muscle_node", "--help"], capture_output=True, text=True,
+                            timeout=60)
+    assert result.returncode == 0 and result.stdout.startswith("usage: muscle_node [--ros-args")
+    assert "Topics" in result.stdout and "DDS kept" not in result.stdout + result.stderr
+
+
+def test_joint_states_carry_no_spatial_frame():
+    from sensor_msgs.msg import JointState
+
+    with ros_context() as ctx:
+        node = _node(ctx)
+        listener = Node("frames", context=ctx)
+        got: list = []
+        listener.create_subscription(JointState, "muscle_states", got.append, 10)
+        with spinning(ctx, node, listener):
+            wait_until(lambda: got, what="a JointState")
+    assert got[-1].header.frame_id == ""  # REP 105: a muscle's length and forces are not spatial
