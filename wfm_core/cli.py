@@ -267,7 +267,7 @@ def format_convergence(record: dict) -> str:
 
 def cmd_uncertainty(args: argparse.Namespace) -> int:
     from wfm_core import uncertainty as u
-    from wfm_core.cluster import connect, warm_model
+    from wfm_core.cluster import client_for, warm_model
     from wfm_core.evaluation import load_experiments
 
     if args.workers is not None and args.workers < 1:
@@ -291,11 +291,9 @@ def cmd_uncertainty(args: argparse.Namespace) -> int:
         "method": args.method, "seed": args.seed,
         **({"n": args.n} if args.method == "bootstrap" else {"parameters": parameters, "points": args.points}),
     }
-    client = connect(args.scheduler, args.workers, warm=partial(warm_model, args.model, params, args.topology))
-    try:
+    warm = partial(warm_model, args.model, params, args.topology)
+    with client_for(args.scheduler, args.workers, warm=warm) as client:
         summary = u.study(problem, args.method, args.n, args.seed, parameters, args.points, description, out, client)
-    finally:
-        client.close()
     print(u.format_summary(summary))
     if args.plot:
         from wfm_core.plotting import plot_profiles
@@ -632,7 +630,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help=f"each refit's budget, as `fit` (default {DEFAULT_MAX_EVALUATIONS})")
     un.add_argument("--scheduler", metavar="ADDRESS",
                     help="an existing Dask scheduler (tcp://host:8786); default: a LocalCluster here")
-    un.add_argument("--workers", type=int, help="LocalCluster worker processes (default: the cores)")
+    un.add_argument("--workers", type=int, help="LocalCluster worker processes (default: the cores; 1: inline)")
     un.add_argument("--out", required=True, help="results JSON; completed fits are checkpointed there, and a "
                     "rerun of the same job resumes from it")
     un.add_argument("--without-pfe-windows", action="store_true",
@@ -822,6 +820,11 @@ def main(argv: list[str] | None = None) -> int:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"wfm {args.command}: error: {msg}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        # Ctrl-C: one line, no traceback; outputs are replaced whole or not at all, and an
+        # uncertainty job keeps what it checkpointed (a rerun resumes).
+        print(f"wfm {args.command}: interrupted; no output was left half-written", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -37,7 +37,8 @@ class Task:
 def connect(scheduler: str | None, workers: int | None, warm: Callable[[], None] | None = None):
     """A Dask client: to `scheduler` (tcp://host:port) unchanged, else to a LocalCluster
     of `workers` single-threaded processes (default: this machine's cores) on loopback.
-    `warm` runs once on each worker as it starts (compiling the physics there once)."""
+    `warm` runs once on each worker as it starts (compiling the physics there once).
+    Interrupted (Ctrl-C), the cluster is closed without the warnings of its workers."""
     from distributed import Client, LocalCluster
 
     # The scheduler of a LocalCluster runs in this process: its INFO lines (every worker
@@ -52,13 +53,16 @@ def connect(scheduler: str | None, workers: int | None, warm: Callable[[], None]
         n = (os.cpu_count() or 1) if workers is None else workers
         if n < 1:
             raise ClusterError(f"--workers: need at least 1, got {n}")
+        # Ctrl-C is the parent's to handle: its workers ignore SIGINT (quiet_worker) and are
+        # stopped by the cluster's close; the helper processes multiprocessing starts for
+        # them would otherwise warn about the semaphores of workers stopped that way.
+        os.environ.setdefault("PYTHONWARNINGS", "ignore::UserWarning:multiprocessing.resource_tracker")
         # Everything on loopback, the dashboard on a free port (a second cluster on the
         # machine would otherwise contend for 8787).
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                                dashboard_address="127.0.0.1:0", silence_logs=logging.WARNING)
         client = Client(cluster)
-    if warm is not None:
-        client.register_plugin(warm_worker_plugin(warm))
+    client.register_plugin(warm_worker_plugin(warm))
     return client
 
 
@@ -70,14 +74,39 @@ def client_for(scheduler: str | None, workers: int | None, warm: Callable[[], No
     if scheduler is None and workers == 1:
         yield None
         return
-    client = connect(scheduler, workers, warm)
+    import signal
+    import threading
+
+    starting = [True]  # a cluster half-built cannot be closed: an interrupt waits until it is up
+    pending: list[int] = []
+
+    def interrupted(signum, frame) -> None:
+        # Before the interrupt unwinds the client: the scheduler's and workers' reports
+        # of the tasks it cancels are not errors to show (the job says it was interrupted).
+        for name in ("distributed", "asyncio", "tornado"):  # the comms it cuts, and their futures
+            logging.getLogger(name).setLevel(logging.CRITICAL + 1)
+        if starting[0]:
+            pending.append(signum)
+            return
+        raise KeyboardInterrupt
+
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, interrupted) if main else None
     try:
-        yield client
+        client = connect(scheduler, workers, warm)
+        starting[0] = False
+        try:
+            if pending:
+                raise KeyboardInterrupt
+            yield client
+        finally:
+            cluster = getattr(client, "cluster", None)
+            client.close()
+            if cluster is not None:
+                cluster.close()
     finally:
-        cluster = getattr(client, "cluster", None)
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        if main:
+            signal.signal(signal.SIGINT, previous)
 
 
 def warm_model(kind: str, params, topology: str | None) -> None:
@@ -88,16 +117,27 @@ def warm_model(kind: str, params, topology: str | None) -> None:
     exercise(make_model(kind, params, topology=topology))
 
 
-def warm_worker_plugin(warm: Callable[[], None]):
-    """A Dask worker plugin that runs `warm` on every worker, those running and those
-    that start later (a worker restarted after a crash)."""
+def warm_worker_plugin(warm: Callable[[], None] | None):
+    """A Dask worker plugin for every worker, those running and those that start later
+    (a worker restarted after a crash): it ignores SIGINT (a Ctrl-C at the terminal
+    reaches the whole process group; the client ends the job) and runs `warm`, if any."""
     from distributed.diagnostics.plugin import WorkerPlugin
 
     class WarmWorker(WorkerPlugin):
         name = "wfm-warm-models"
 
         def setup(self, worker) -> None:
-            warm()
+            import signal
+            import threading
+
+            if threading.current_thread() is threading.main_thread():
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+            # What goes wrong in a task comes back to the client as its exception, which the
+            # job reports; the worker's own lines about it (and about a job interrupted:
+            # tasks cancelled, a scheduler gone before its heartbeat) would only repeat it.
+            logging.getLogger("distributed").setLevel(logging.CRITICAL)
+            if warm is not None:
+                warm()
 
     return WarmWorker()
 

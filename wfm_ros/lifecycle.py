@@ -17,6 +17,7 @@ import signal
 import sys
 import threading
 from collections.abc import Callable, Iterator
+from pathlib import Path
 
 import rclpy
 from rclpy._rclpy_pybind11 import RCLError, UnknownROSArgsError
@@ -78,6 +79,16 @@ def params_file_problems(argv: list[str]) -> list[str]:
     return problems
 
 
+def process_age_s() -> float:
+    """Seconds since this process was started (exec), from /proc (NaN elsewhere)."""
+    try:
+        start_ticks = int(Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()[19])
+        uptime = float(Path("/proc/uptime").read_text().split()[0])
+    except (OSError, ValueError, IndexError):
+        return float("nan")
+    return uptime - start_ticks / os.sysconf("SC_CLK_TCK")
+
+
 def wants_help(argv: list[str]) -> bool:
     """`-h` or `--help` before any `--ros-args` (after it, they are rcl's)."""
     own = argv[:argv.index("--ros-args")] if "--ros-args" in argv else argv
@@ -124,6 +135,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     loopback-only profile when none is set) and exits 2 without starting DDS when a
     profile given would not confine it. `-h`/`--help` prints `usage` and starts nothing."""
     argv = sys.argv[1:] if args is None else list(args)
+    imported = process_age_s()  # the interpreter's start and the node module's imports
     die_with_parent()
     if wants_help(argv):
         print(f"usage: {name} [--ros-args [-p NAME:=VALUE]... [--params-file FILE] [-r FROM:=TO]...]\n")
@@ -154,12 +166,16 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
         return 2
     if confined:
         rclpy.logging.get_logger(name).info(confined)
+    initialised = process_age_s()
     executor = SingleThreadedExecutor()
     node = None
     code = 0
     try:
         with _without_blas_probe():
             node = make_node()
+        made = process_age_s()
+        node.get_logger().info(f"started {made:.2f} s after exec: imports {imported:.2f} s, DDS "
+                               f"{initialised - imported:.2f} s, the node {made - initialised:.2f} s")
         guard_services(node)  # every service answers any request (wfm_ros.services)
         warn_misnamed_node_keys(node, argv)
         executor.add_node(node)

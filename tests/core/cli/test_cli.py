@@ -150,3 +150,30 @@ def test_baseline_scores_one_session_by_the_others_traces(hl_files, capsys):
     assert all(row["r2_stimulated"] is not None for row in result["trials"] if row["kind"] != "passive_stretch")
     assert min(row["r2_stimulated"] for row in result["trials"] if row["kind"] == "isometric") > 0.5
     assert result["worst"]["fe_error_N"] < 1.0
+
+
+@pytest.mark.parametrize("command", [["fit", "--model", "wfm-exp", "--topology", "parallel", "--starts", "4",
+                                      "--workers", "2", "--out", "{tmp}/f.yaml"],
+                                     ["uncertainty", "--model", "wfm-exp", "--params", "{cat}", "--n", "40",
+                                      "--workers", "2", "--max-evals", "3", "--out", "{tmp}/u.json"]])
+def test_ctrl_c_ends_a_cluster_job_with_one_line(tmp_path, command):
+    """SIGINT while the starts or refits run on a LocalCluster: exit 130 and one line, no
+    traceback and no warnings of the workers stopped mid-task; no output half-written."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from tests.helpers import CAT, ROOT
+
+    args = [a.format(tmp=tmp_path, cat=CAT) for a in command]
+    proc = subprocess.Popen([sys.executable, "-m", "wfm_core.cli", *args], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    time.sleep(10.0)  # the cluster up and its tasks under way
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    lines = [line for line in err.splitlines() if line.strip() and "%|" not in line
+             and not line.startswith("uncertainty: point fit")]
+    assert proc.returncode == 130, err
+    assert lines == [f"wfm {command[0]}: interrupted; no output was left half-written"], err
+    assert not (tmp_path / "f.yaml").exists()
