@@ -70,6 +70,8 @@ def check_regular(path: str | Path, what: str = "") -> Path:
     path = Path(path)
     try:
         mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise InputFileError(f"{what or path}: no such file") from None
     except OSError as exc:
         raise InputFileError(f"{what or path}: cannot read: {exc.strerror}") from None
     if not stat.S_ISREG(mode):

@@ -144,8 +144,10 @@ def load_profile(path: str | Path) -> dict:
     text = read_text(path)
     try:
         doc = json.loads(text, parse_constant=lambda name: math.nan)
-    except ValueError as exc:
+    except json.JSONDecodeError as exc:
         raise ValueError(f"{path}: not JSON ({exc.msg}, line {exc.lineno})") from None
+    except ValueError:  # an integer literal longer than Python converts
+        raise ValueError(f"{path}: not JSON that can be read (a number too long to convert)") from None
     if not isinstance(doc, dict):
         raise ValueError(f"{path}: not a sweep profile (a JSON object written by `wfm sweep --json`)")
     for key in ("model", "param"):

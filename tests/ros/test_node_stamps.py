@@ -44,7 +44,10 @@ def test_real_time_refuses_the_future_and_the_late_and_forgets_on_reset():
     assert gate.real_time(now, now) == ACCEPT
     assert gate.real_time(INT32_MAX * NS_PER_S, now) != ACCEPT  # far future: refused...
     assert gate.real_time(now + NS_PER_S // 2, now) == ACCEPT  # ...and not the reference
-    assert gate.real_time(now, now) != ACCEPT  # older than the last accepted
+    # A stamp ahead of the node's clock is applied at the clock's time, so an honest
+    # sender at the node's clock is not locked out by it...
+    assert gate.real_time(now, now) == ACCEPT
+    assert gate.real_time(now - 1, now) != ACCEPT  # ...while an older stamp is out of order
     assert gate.real_time(None, now) != ACCEPT
     gate.reset()
     assert gate.real_time(now, now) == ACCEPT  # history forgotten
