@@ -32,6 +32,10 @@
   <exec_depend>python3-mcap-ros2-support-pip</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>
   <exec_depend>python3-distributed-pip</exec_depend>
+  <exec_depend>python3-threadpoolctl-pip</exec_depend>
+  <exec_depend>python3-mujoco-pip</exec_depend>
+  <exec_depend>python3-myo-sim-pip</exec_depend>
+  <exec_depend>python3-defusedxml-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

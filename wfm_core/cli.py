@@ -544,6 +544,63 @@ def cmd_hold_prediction(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_body(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from wfm_core.bodies.mujoco_body import MuJoCoBody
+    from wfm_core.bodies.protocol import load_body_protocol
+    from wfm_core.bodies.run import run_body, summary, write_body_csv
+    from wfm_core.progress import progress
+    from wfm_core.validation import control_start
+
+    params = load_set_for(args)
+    protocol = load_body_protocol(args.activation)
+    if args.duration is not None:
+        protocol = replace(protocol, duration=args.duration)
+    mjcf = args.mjcf or protocol.model
+    if mjcf is None:
+        raise ValueError("no body: give --mjcf (an MJCF file or a MyoSuite model name), or name one in the "
+                         "protocol's model:")
+    muscles = args.muscles or protocol.driven_muscles
+    variants = [("", params, False)]
+    if args.beside == "titin-off":
+        variants.append(("titin off", control_start(params, titin_off=True), False))
+    elif args.beside == "native":
+        variants.append(("MuJoCo muscle", params, True))
+    with outputs_together(args.out, args.plot) as (csv_tmp, plot_tmp):
+        runs = []
+        for label, pset, native in variants:
+            body = MuJoCoBody(mjcf, args.model, pset, topology=args.topology, muscle_names=muscles, native=native)
+            steps = int(round(protocol.duration / body.dt)) + 1
+            print(f"{label or args.model}: {steps} steps of {body.dt * 1e3:g} ms, {len(body.muscles)} muscles driven "
+                  f"({'MuJoCo muscle' if native else params.name})", flush=True)
+            with progress(steps, f"body {label or args.model}", "step") as bar:
+                run = run_body(body, protocol, on_step=lambda done, total: bar.update(1))
+            runs.append(run)
+            print(f"{label or args.model}: {summary(run)}")
+            if run.interrupted_at is not None:
+                break
+        header = {"mjcf": str(body.path), "model": args.model, "parameter_set": str(args.params),
+                  "protocol": str(args.activation), "dt_s": f"{body.dt:g}",
+                  "driven_muscles": " ".join(runs[0].muscle_names),
+                  "columns": "joint positions in rad (hinge) or m (slide); lengths m; velocities m/s "
+                             "(lengthening positive); activation 1 (commanded); forces N (tension positive)"}
+        assert csv_tmp is not None  # --out is required
+        write_body_csv(runs[0], csv_tmp, header)
+        if plot_tmp is not None:
+            from wfm_core.plotting import plot_body_runs
+
+            labels = [label or args.model for label, _, _ in variants][:len(runs)]
+            plot_body_runs(runs, labels, plot_tmp, f"{protocol.name} | {Path(str(body.path)).name} | "
+                                                  f"{args.model} | {params.name}")
+    print(f"wrote {args.out}" + (f" and {args.plot}" if args.plot else ""))
+    if runs[-1].interrupted_at is not None:
+        print(f"wfm body: interrupted at {runs[-1].interrupted_at:.3f} s; what ran until then was written",
+              file=sys.stderr)
+        return 130
+    return 0
+
+
 def cmd_compile(args: argparse.Namespace) -> int:
     import time
 
@@ -799,6 +856,22 @@ def build_parser() -> argparse.ArgumentParser:
                     help="when FE is read, after the ramp [s]")
     _step_option(hp)
     hp.set_defaults(func=cmd_hold_prediction)
+    bo = sub.add_parser("body", help="drive a MuJoCo/MyoSuite body's muscles with a model (docs/bodies.md)")
+    _model_options(bo)
+    bo.add_argument("--activation", required=True,
+                    help="a body protocol (YAML: activations, loads, posture; config/bodies/) or a CSV of "
+                         "activations (time_s, then one column per muscle)")
+    bo.add_argument("--mjcf", help="MJCF file or MyoSuite model name (myoelbow, osl, ...); default: the "
+                                   "protocol's model")
+    bo.add_argument("--muscles", nargs="+", help="the actuators our model drives (default: the protocol's "
+                                                 "driven_muscles, else every muscle actuator)")
+    bo.add_argument("--duration", type=_positive_float, help="override the protocol's duration [s]")
+    bo.add_argument("--beside", choices=("titin-off", "native"),
+                    help="also run the same set with titin off, or MuJoCo's own muscles, and plot both")
+    bo.add_argument("--out", required=True, help="CSV to write: every step's joint positions and each muscle's "
+                                                 "length, velocity, activation and forces")
+    bo.add_argument("--plot", help="PNG of joint positions and muscle forces")
+    bo.set_defaults(func=cmd_body)
     co = sub.add_parser("compile", help="compile every model's physics into the on-disk cache (setup runs it)")
     co.set_defaults(func=cmd_compile)
     return parser

@@ -154,3 +154,43 @@ def save(fig, path: str | Path, fmt: str | None = None) -> None:
             fig.savefig(fh, dpi=110, format=fmt)
     finally:
         plt.close(fig)
+
+
+def plot_body_runs(runs: Sequence, labels: Sequence[str], path: str | Path, title: str,
+                   muscles: Sequence[str] | None = None) -> None:
+    """Joint angles and muscle forces of body runs (wfm_core.bodies.run.BodyRun), one
+    line style per run: joint positions, then each muscle's total and titin force.
+    `muscles`: those to show (default: the ones whose activation is ever above 0)."""
+    import math
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    first = runs[0]
+    if muscles is None:
+        active = (first.activation > 0).any(axis=0)
+        muscles = [m for m, on in zip(first.muscle_names, active) if on] or list(first.muscle_names[:6])
+    fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
+    colours = trial_colours(max(len(muscles), len(first.joint_names)))
+    styles = ["-", "--", ":", "-."]
+    for run, label, style in zip(runs, labels, styles):
+        for k, (joint, unit) in enumerate(zip(run.joint_names[:6], run.joint_units)):
+            scale, shown_unit = (180.0 / math.pi, "deg") if unit == "rad" else (1.0, "m")
+            axes[0].plot(run.time, run.joints[:, k] * scale, style, lw=1.2, color=colours[k],
+                         label=f"{joint} [{shown_unit}] {label}")
+        for k, name in enumerate(muscles):
+            i = run.muscle(name)
+            axes[1].plot(run.time, run.forces["total_force"][:, i], style, lw=1.2, color=colours[k],
+                         label=f"{name} {label}")
+            if "titin_force" in run.forces:
+                axes[2].plot(run.time, run.forces["titin_force"][:, i], style, lw=1.2, color=colours[k],
+                             label=f"{name} {label}")
+    for ax, ylabel in zip(axes, ("joint position", "muscle total force [N]", "titin force [N]")):
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(title, fontsize=10)
+    save(fig, path, "png")

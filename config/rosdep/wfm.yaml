@@ -37,3 +37,31 @@ python3-distributed-pip:
   ubuntu:
     pip:
       packages: [distributed]
+python3-threadpoolctl-pip:
+  debian:
+    pip:
+      packages: [threadpoolctl]
+  ubuntu:
+    pip:
+      packages: [threadpoolctl]
+python3-mujoco-pip:
+  debian:
+    pip:
+      packages: [mujoco]
+  ubuntu:
+    pip:
+      packages: [mujoco]
+python3-myo-sim-pip:
+  debian:
+    pip:
+      packages: [myo-sim]
+  ubuntu:
+    pip:
+      packages: [myo-sim]
+python3-defusedxml-pip:
+  debian:
+    pip:
+      packages: [defusedxml]
+  ubuntu:
+    pip:
+      packages: [defusedxml]

@@ -194,11 +194,13 @@ def test_config_is_found_without_ament_prefix_path():
 ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "pyyaml": "python3-yaml",
                "matplotlib": "python3-matplotlib", "tqdm": "python3-tqdm", "numba": "python3-numba-pip",
                "mcap": "python3-mcap-pip", "mcap-ros2-support": "python3-mcap-ros2-support-pip",
-               "rosbags": "python3-rosbags-pip", "distributed": "python3-distributed-pip"}
+               "rosbags": "python3-rosbags-pip", "distributed": "python3-distributed-pip",
+               "threadpoolctl": "python3-threadpoolctl-pip", "mujoco": "python3-mujoco-pip",
+               "myo-sim": "python3-myo-sim-pip", "defusedxml": "python3-defusedxml-pip"}
 
 
 def test_package_xml_lists_every_run_dependency():
-    """Each distribution pyproject.toml needs at run time (core and bags) and each ROS
+    """Each distribution pyproject.toml needs at run time (core, bags, bodies) and each ROS
     package the code imports is an exec_depend; each -pip key is defined for rosdep."""
     import re
 
@@ -207,7 +209,8 @@ def test_package_xml_lists_every_run_dependency():
     tree = ET.parse(ROOT / "package.xml").getroot()
     exec_depends = {e.text for e in tree.findall("exec_depend")}
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    needed = [*project["dependencies"], *project["optional-dependencies"]["bags"]]
+    extras = project["optional-dependencies"]
+    needed = [*project["dependencies"], *extras["bags"], *extras["bodies"]]
     names = {re.split(r"[<>=!~ ]", spec, maxsplit=1)[0].lower() for spec in needed}
     assert {ROSDEP_KEYS[name] for name in names} <= exec_depends
     imported = set()

@@ -1,0 +1,340 @@
+"""A MuJoCo body whose muscle actuators are our muscles.
+
+Each muscle actuator of the MJCF model (MuJoCo's <muscle>) becomes one muscle of a
+`MuscleModel`, the parameter set scaled to it (wfm_core.bodies.scaling). The actuator
+itself is turned into a plain force actuator (MjsActuator.set_to_motor: gain 1, no bias,
+no activation state, no control or force limits), so that MuJoCo applies exactly the
+force we give it along the actuator's tendon: ctrl = -total force (MuJoCo's actuator
+force is negative when it pulls).
+
+Each step of the body (`step`):
+
+    mj_step1   positions and velocities: every actuator's length at time t
+    our step   the muscles' state at t, from their state at t - dt and the length at t
+               (implicit, as the muscle node's step), and their forces at t
+    mj_step2   the forces applied, accelerations, integration to t + dt
+
+so the force MuJoCo applies at t is the muscle's force at the length MuJoCo has at t,
+with no lag (MuJoCo's documented split for controls that depend on the state; it holds
+for the Euler and implicit integrators, which every MyoSuite model uses; RK4 is refused).
+The muscles' activation dynamics are the models' own; the actuator velocity MuJoCo
+reports is recorded, while the models take velocity from their length history, as they
+do in a dish.
+
+With `native=True` the body keeps MuJoCo's own muscles, driven by the same commanded
+activation (MuJoCo's `ctrl`, its excitation): the comparison run.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from wfm_core.bodies.architecture import (
+    BodyModelError,
+    MuscleArchitecture,
+    actuator_name,
+    is_mujoco_muscle,
+    mujoco_muscle_architecture,
+)
+from wfm_core.bodies.scaling import per_muscle_overrides
+from wfm_core.models import MuscleModel, make_model
+from wfm_core.parameters import ParameterSet
+from wfm_core.safe_io import InputFileError, check_regular, shown
+
+# An MJCF file with its includes is a few MB at most; MuJoCo reads it itself.
+MAX_MJCF_BYTES = 64 * 1024 * 1024
+
+
+def myosim_models() -> dict[str, Path]:
+    """The MyoSuite models the myo-sim package ships, by its own short names."""
+    import myo_sim
+
+    return {name: myo_sim.MODELS_DIR / rel for name, rel, _ in myo_sim._FRAGMENT_CATALOG
+            if (myo_sim.MODELS_DIR / rel).is_file()}
+
+
+def resolve_mjcf(name_or_path: str | Path) -> Path:
+    """An MJCF path, or a MyoSuite model named as myo-sim names it ('myoelbow', 'osl',
+    ...). A path that is neither is an error listing the names."""
+    text = str(name_or_path)
+    path = Path(text)
+    if path.suffix.lower() == ".xml" or path.exists():
+        try:
+            check_regular(path, f"--mjcf {text}")
+        except InputFileError as exc:
+            raise BodyModelError(str(exc)) from None
+        if path.stat().st_size > MAX_MJCF_BYTES:
+            raise BodyModelError(f"{text}: larger than {MAX_MJCF_BYTES // 2**20} MiB; not an MJCF model")
+        return path
+    models = myosim_models()
+    if text in models:
+        return models[text]
+    raise BodyModelError(f"{shown(text)}: neither an MJCF file nor a MyoSuite model (myo-sim has "
+                         f"{', '.join(sorted(models))})")
+
+
+@dataclass(frozen=True)
+class BodyMuscle:
+    """One of the body's muscles: its actuator and its architecture."""
+
+    actuator: int
+    architecture: MuscleArchitecture
+
+    @property
+    def name(self) -> str:
+        return self.architecture.name
+
+
+def _load_spec(path: Path) -> Any:
+    import mujoco
+
+    try:
+        return mujoco.MjSpec.from_file(str(path))
+    except Exception as exc:  # MuJoCo's parser raises ValueError with its own message
+        raise BodyModelError(f"{path}: MuJoCo cannot read it: {shown(str(exc)[:300], quote=False)}") from None
+
+
+def _compile(spec: Any, path: Path) -> Any:
+    try:
+        return spec.compile()
+    except Exception as exc:
+        raise BodyModelError(f"{path}: MuJoCo cannot compile it: {shown(str(exc)[:300], quote=False)}") from None
+
+
+def load_body_model(mjcf: str | Path) -> tuple[Path, Any]:
+    """The MJCF path (or MyoSuite name) resolved, and the model compiled as it is."""
+    path = resolve_mjcf(mjcf)
+    return path, _compile(_load_spec(path), path)
+
+
+def body_muscles(model: Any, path: Path, names: Sequence[str] | None = None
+                 ) -> tuple[tuple[BodyMuscle, ...], dict[str, str]]:
+    """The muscle actuators of a compiled MuJoCo model that a muscle model can drive:
+    `names` (each must be a muscle with a physical architecture), or every muscle whose
+    MuJoCo normalisation is a physical architecture. The second value lists the muscles
+    left to MuJoCo, with why: MyoSuite's gluteus maximus 3 has an "optimal length" longer
+    than its whole path, so a negative tendon."""
+    muscles = [i for i in range(model.nu) if is_mujoco_muscle(model, i)]
+    if not muscles:
+        raise BodyModelError(f"{path}: no muscle actuators (MuJoCo <muscle>); nothing for a muscle model to drive")
+    if names is not None:
+        by_name = {actuator_name(model, i): i for i in range(model.nu)}
+        chosen = []
+        for name in names:
+            if name not in by_name:
+                raise BodyModelError(f"{path}: no actuator named {shown(name)}")
+            if by_name[name] not in muscles:
+                raise BodyModelError(f"{path}: actuator {shown(name)} is not a muscle")
+            chosen.append(by_name[name])
+        if len(set(chosen)) != len(chosen):
+            raise BodyModelError(f"{path}: a muscle is named twice")
+        muscles = chosen
+    found: list[BodyMuscle] = []
+    left: dict[str, str] = {}
+    for i in muscles:
+        try:
+            found.append(BodyMuscle(i, mujoco_muscle_architecture(model, i, str(path))))
+        except BodyModelError as exc:
+            if names is not None:
+                raise
+            left[actuator_name(model, i)] = str(exc).split(": ", 2)[-1]
+    if not found:
+        raise BodyModelError(f"{path}: no muscle actuator has an architecture a muscle model can take")
+    return tuple(found), left
+
+
+def body_muscle_values(model: Any, muscles: Sequence[BodyMuscle], model_kind: str, params: ParameterSet,
+                       topology: str | None = None, passive: str = "set") -> dict[str, np.ndarray]:
+    """Every parameter `model_kind` reads, one value per muscle: `params` scaled to each
+    muscle's architecture, and with `passive` = "body" the passive curve fitted to each
+    actuator's own (what `make_model(..., overrides=...)` takes)."""
+    base = make_model(model_kind, params, topology=topology)
+    values = per_muscle_overrides(params, [m.architecture for m in muscles], base.required_parameters)
+    if passive == "body":
+        from wfm_core.bodies.native import PASSIVE_CURVE, matching_passive_values
+
+        fitted = [matching_passive_values(model, m.actuator, params) for m in muscles]
+        for name in PASSIVE_CURVE:
+            values[name] = np.array([f[name] for f in fitted])
+    elif passive != "set":
+        raise ValueError(f"passive must be 'set' or 'body', not {passive!r}")
+    return values
+
+
+class MuJoCoBody:
+    """A compiled MuJoCo model, its data, and the muscles that drive its muscle actuators.
+
+    `muscle_names`: the actuators to drive (MuJoCo's actuator names); default every
+    muscle actuator whose MuJoCo normalisation is a physical architecture (the others
+    are listed in `left_to_mujoco`, with the reason: `body_muscles`). Other actuators (a prosthesis'
+    motors, muscles left to MuJoCo) keep MuJoCo's own dynamics and take `ctrl` from the
+    caller. `lock_joints`: joints removed from the model (their
+    bodies welded to their parents at the joint's reference position), for tests and
+    isometric experiments in a body. `overrides`: parameters (SI, one value per muscle)
+    that replace the scaled ones. `passive`: "set" (the parameter set's passive curve,
+    scaled) or "body" (each muscle's passive curve fitted to its MuJoCo actuator's, for
+    sets whose passive curve was fitted to lengths the body's muscles go far beyond).
+    """
+
+    def __init__(self, mjcf: str | Path, model_kind: str | None, params: ParameterSet | None, *,
+                 topology: str | None = None,
+                 muscle_names: Sequence[str] | None = None, native: bool = False,
+                 lock_joints: Sequence[str] = (), overrides: Mapping[str, np.ndarray] | None = None,
+                 passive: str = "set"):
+        import mujoco
+
+        self.path = resolve_mjcf(mjcf)
+        self.native = native
+        spec = _load_spec(self.path)
+        for joint in lock_joints:
+            try:
+                spec.delete(spec.joint(joint))
+            except Exception:
+                raise BodyModelError(f"{self.path}: no joint named {shown(joint)} to lock") from None
+        if lock_joints:
+            for key in list(spec.keys):  # keyframes hold qpos of the removed joints
+                spec.delete(key)
+        reference = _compile(spec, self.path)
+        if int(reference.opt.integrator) == int(mujoco.mjtIntegrator.mjINT_RK4):
+            raise BodyModelError(f"{self.path}: the RK4 integrator cannot take forces that depend on the state "
+                                 "within a step (mj_step1/mj_step2); use Euler or implicitfast")
+        self.muscles, self.left_to_mujoco = body_muscles(reference, self.path, muscle_names)
+        if native:
+            self.mj_model = reference
+        else:
+            for muscle in self.muscles:
+                actuator = spec.actuator(muscle.name)
+                actuator.set_to_motor()  # gain 1, no bias, no dynamics; gear and tendon kept
+                actuator.ctrllimited = mujoco.mjtLimited.mjLIMITED_FALSE
+                actuator.forcelimited = mujoco.mjtLimited.mjLIMITED_FALSE
+                actuator.actlimited = mujoco.mjtLimited.mjLIMITED_FALSE
+            self.mj_model = _compile(spec, self.path)
+        self.mj_data = mujoco.MjData(self.mj_model)
+        self.actuators = np.array([m.actuator for m in self.muscles], dtype=int)
+        self._shape = (len(self.muscles),)
+        # A slice where the driven actuators are consecutive (the common case): a view,
+        # where an index array would copy at every step.
+        first = int(self.actuators[0])
+        consecutive = np.array_equal(self.actuators, np.arange(first, first + len(self.actuators)))
+        self._index: slice | np.ndarray = slice(first, first + len(self.actuators)) if consecutive else self.actuators
+        self._step1, self._step2 = mujoco.mj_step1, mujoco.mj_step2
+        self.dt = float(self.mj_model.opt.timestep)
+        self.time = 0.0
+        if model_kind is None or params is None:  # forces from elsewhere (wfm_ros.body_node): ctrl = -force
+            self.muscle_model: MuscleModel | None = None
+            self.state = np.zeros((0, len(self.muscles)))
+            return
+        values = body_muscle_values(reference, self.muscles, model_kind, params, topology, passive)
+        for name, value in (overrides or {}).items():
+            if name not in values:
+                raise KeyError(f"model {model_kind!r} has no parameter {name!r}")
+            values[name] = np.broadcast_to(np.asarray(value, dtype=float), (len(self.muscles),)).copy()
+        self.muscle_model = make_model(model_kind, params, topology=topology, overrides=values)
+        self.state = np.zeros((self.muscle_model.n_states, len(self.muscles)))
+
+    # ---- names ------------------------------------------------------------------------
+    @property
+    def muscle_names(self) -> tuple[str, ...]:
+        return tuple(m.name for m in self.muscles)
+
+    def joint_names(self) -> tuple[str, ...]:
+        """The body's one-dof joints (hinge, slide), whose positions a run records."""
+        import mujoco
+
+        one_dof = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+        return tuple(mujoco.mj_id2name(self.mj_model, mujoco.mjtObj.mjOBJ_JOINT, j)
+                     for j in range(self.mj_model.njnt) if int(self.mj_model.jnt_type[j]) in one_dof)
+
+    def joint_address(self, name: str) -> tuple[int, int]:
+        """(qpos address, dof address) of a one-dof joint."""
+        import mujoco
+
+        j = mujoco.mj_name2id(self.mj_model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j < 0 or name not in self.joint_names():
+            names = self.joint_names()
+            listed = ", ".join(names[:10]) + (", ..." if len(names) > 10 else "")
+            raise BodyModelError(f"{self.path}: no hinge or slide joint named {shown(name)} (it has {listed})")
+        return int(self.mj_model.jnt_qposadr[j]), int(self.mj_model.jnt_dofadr[j])
+
+    def joint_is_hinge(self, name: str) -> bool:
+        import mujoco
+
+        j = mujoco.mj_name2id(self.mj_model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        return int(self.mj_model.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_HINGE)
+
+    # ---- state ------------------------------------------------------------------------
+    def reset(self, positions: Mapping[str, float] | None = None, activation: np.ndarray | float = 0.0,
+              keyframe: str | None = None) -> None:
+        """MuJoCo's initial state (or `keyframe`), the one-dof joints in `positions` (rad
+        or m) set, at rest; the muscles at equilibrium at those lengths and `activation`."""
+        import mujoco
+
+        m, d = self.mj_model, self.mj_data
+        if keyframe is not None:
+            k = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, keyframe)
+            if k < 0:
+                raise BodyModelError(f"{self.path}: no keyframe named {shown(keyframe)}")
+            mujoco.mj_resetDataKeyframe(m, d, k)
+        else:
+            mujoco.mj_resetData(m, d)
+        for name, value in (positions or {}).items():
+            if not math.isfinite(value):
+                raise ValueError(f"initial position of {name}: not a finite number")
+            d.qpos[self.joint_address(name)[0]] = value
+        d.qvel[:] = 0.0
+        mujoco.mj_forward(m, d)
+        a = self.check_activation(activation)
+        length = d.actuator_length[self.actuators].copy()
+        if self.native:
+            d.act[m.actuator_actadr[self.actuators]] = a
+        elif self.muscle_model is not None:
+            self.state = self.muscle_model.initial_state(a, length)
+        self.time = float(d.time)
+
+    def check_activation(self, activation: np.ndarray | float) -> np.ndarray:
+        """Commanded activation, one per muscle, in [0, 1]; anything else is an error."""
+        a = activation
+        if not (type(a) is np.ndarray and a.shape == self._shape and a.dtype == np.float64):
+            a = np.ascontiguousarray(np.broadcast_to(np.asarray(activation, dtype=float), self._shape))
+        # min and max are NaN when any value is: the comparisons fail, so NaN is refused too.
+        if not (0.0 <= a.min() and a.max() <= 1.0):
+            raise ValueError("activation must be finite and within [0, 1] for every muscle")
+        return a
+
+    def step(self, activation: np.ndarray | float) -> dict[str, np.ndarray]:
+        """Advance the body by one MuJoCo timestep with the muscles' commanded activation;
+        returns the muscles' forces [N] at the step's start (what was applied during it)."""
+        m, d, index = self.mj_model, self.mj_data, self._index
+        a = self.check_activation(activation)
+        if self.native:
+            d.ctrl[index] = a
+            self._step1(m, d)
+            self._step2(m, d)
+            out = {"total_force": -d.actuator_force[index]}
+        else:
+            if self.muscle_model is None:
+                raise RuntimeError("this body has no muscle model: its forces come from elsewhere (ctrl = -force)")
+            self._step1(m, d)
+            length = d.actuator_length[index]
+            self.state = self.muscle_model.step(self.state, a, length, self.dt)
+            out = self.muscle_model.outputs(self.state, length)
+            if isinstance(index, slice):
+                np.negative(out["total_force"], out=d.ctrl[index])  # MuJoCo pulls with negative force
+            else:
+                d.ctrl[index] = -out["total_force"]
+            self._step2(m, d)
+        self.time = d.time
+        return out
+
+    def lengths(self) -> np.ndarray:
+        """Each muscle's actuator (musculotendon) length [m] at the current positions."""
+        return self.mj_data.actuator_length[self.actuators].copy()
+
+    def velocities(self) -> np.ndarray:
+        return self.mj_data.actuator_velocity[self.actuators].copy()

@@ -1,0 +1,127 @@
+"""A run of a body protocol on a `MuJoCoBody`, recorded step by step, and its CSV.
+
+Every MuJoCo step is recorded: time, each one-dof joint's position, and each muscle's
+length, velocity, commanded activation and forces. An interrupt (Ctrl-C) ends the run
+at the last whole step and keeps what was recorded: `BodyRun.interrupted_at` says
+where it stopped, and the CSV says so in its header.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from wfm_core.bodies.mujoco_body import MuJoCoBody
+from wfm_core.bodies.protocol import BodyProtocol
+from wfm_core.driver import sample_count
+
+# Outputs a run records for each muscle ("total_force" alone for MuJoCo's own muscles).
+RECORDED_FORCES = ("titin_force", "ce_force", "total_force")
+
+
+@dataclass
+class BodyRun:
+    time: np.ndarray  # (T,) s
+    joint_names: tuple[str, ...]
+    joint_units: tuple[str, ...]  # "rad" (hinge) or "m" (slide)
+    joints: np.ndarray  # (T, J) joint positions
+    muscle_names: tuple[str, ...]
+    length: np.ndarray  # (T, N) musculotendon (actuator) length, m
+    velocity: np.ndarray  # (T, N) m/s, lengthening positive
+    activation: np.ndarray  # (T, N) commanded activation, 1
+    forces: dict[str, np.ndarray]  # (T, N) N
+    interrupted_at: float | None = None  # s, when Ctrl-C ended the run early
+
+    def muscle(self, name: str) -> int:
+        return self.muscle_names.index(name)
+
+    def joint(self, name: str) -> np.ndarray:
+        return self.joints[:, self.joint_names.index(name)]
+
+
+def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
+             on_step: Callable[[int, int], None] | None = None) -> BodyRun:
+    """Reset the body to the protocol's starting posture (muscles at equilibrium at the
+    first activation), then step it for the protocol's duration."""
+    muscles, joints = body.muscle_names, body.joint_names()
+    hinge = {j: body.joint_is_hinge(j) for j in joints}
+    protocol.check_names(muscles, joints, hinge)
+    steps = sample_count(protocol.duration, body.dt, "body protocol") - 1
+    body.reset({name: value for name, (value, _) in protocol.initial_positions.items()},
+               protocol.activation.at(0.0, muscles))
+    qpos_of = [body.joint_address(j)[0] for j in joints]
+    loaded = list(protocol.joint_loads.values)
+    load_dofs = [body.joint_address(j)[1] for j in loaded]
+    activation_at, loads_at = protocol.activation.sampler(muscles), protocol.joint_loads.sampler(loaded)
+    forces = ("total_force",) if body.native else RECORDED_FORCES
+    n, rows = len(muscles), steps + 1
+    record = {k: np.full((rows, n), np.nan) for k in ("length", "velocity", "activation", *forces)}
+    time, joint_pos = np.full(rows, np.nan), np.full((rows, len(joints)), np.nan)
+    d = body.mj_data
+    done, interrupted = 0, None
+    try:
+        for k in range(rows):
+            t = body.time
+            activation = activation_at(t)
+            if load_dofs:
+                d.qfrc_applied[load_dofs] = loads_at(t)
+            joint_pos[k] = d.qpos[qpos_of]
+            time[k] = t
+            out = body.step(activation)
+            record["length"][k] = body.lengths()
+            record["velocity"][k] = body.velocities()
+            record["activation"][k] = activation
+            for name in forces:
+                record[name][k] = out[name]
+            done = k + 1
+            if on_step is not None:
+                on_step(done, rows)
+    except KeyboardInterrupt:
+        interrupted = float(time[done - 1]) if done else 0.0
+    keep = slice(0, done)
+    return BodyRun(time=time[keep], joint_names=joints,
+                   joint_units=tuple("rad" if hinge[j] else "m" for j in joints), joints=joint_pos[keep],
+                   muscle_names=muscles, length=record["length"][keep], velocity=record["velocity"][keep],
+                   activation=record["activation"][keep], forces={k: record[k][keep] for k in forces},
+                   interrupted_at=interrupted)
+
+
+def csv_columns(run: BodyRun) -> list[tuple[str, np.ndarray]]:
+    columns = [("time_s", run.time)]
+    columns += [(f"{j}_{u}", run.joints[:, i]) for i, (j, u) in enumerate(zip(run.joint_names, run.joint_units))]
+    for i, name in enumerate(run.muscle_names):
+        columns += [(f"{name}_length_m", run.length[:, i]), (f"{name}_velocity_m_per_s", run.velocity[:, i]),
+                    (f"{name}_activation", run.activation[:, i])]
+        columns += [(f"{name}_{force}_N", run.forces[force][:, i]) for force in run.forces]
+    return columns
+
+
+def write_body_csv(run: BodyRun, path: str | Path, header: dict[str, str]) -> None:
+    """The run as CSV: '# wfm.body.KEY: VALUE' lines, then one column per quantity."""
+    columns = csv_columns(run)
+    data = np.column_stack([c for _, c in columns]) if run.time.size else np.empty((0, len(columns)))
+    notes = dict(header)
+    if run.interrupted_at is not None:
+        notes["interrupted_at_s"] = f"{run.interrupted_at:.6g} (the run was stopped; every step until then is here)"
+    with open(path, "w", encoding="utf-8") as fh:
+        for key, value in notes.items():
+            fh.write(f"# wfm.body.{key}: {value}\n")
+        fh.write(",".join(name for name, _ in columns) + "\n")
+        np.savetxt(fh, data, delimiter=",", fmt="%.9g")
+
+
+def summary(run: BodyRun) -> str:
+    if not run.time.size:
+        return "no steps"
+    parts = [f"{run.time[-1]:.3g} s"]
+    for i, (j, unit) in enumerate(zip(run.joint_names[:3], run.joint_units)):
+        end = run.joints[-1, i]
+        parts.append(f"{j} ends at {math.degrees(end):.1f} deg" if unit == "rad" else f"{j} ends at {end:.4g} m")
+    peak = run.forces["total_force"].max(axis=0)
+    top = int(np.argmax(peak))
+    parts.append(f"peak force {peak[top]:.4g} N ({run.muscle_names[top]})")
+    return ", ".join(parts)
