@@ -44,12 +44,14 @@ class Verdict:
 class InputGuard:
     """Last good inputs of N muscles. Times are seconds on any monotonic clock."""
 
-    def __init__(self, n: int, activation: float, length: float, length_limits: tuple[np.ndarray, np.ndarray],
+    def __init__(self, n: int, activation: float, length: float | np.ndarray,
+                 length_limits: tuple[np.ndarray, np.ndarray],
                  timeout_s: float, now_s: float):
         if n < 1:
             raise ValueError("InputGuard needs at least one muscle")
         self.n = n
-        self.values = {"activation": np.full(n, float(activation)), "length": np.full(n, float(length))}
+        self.values = {"activation": np.full(n, float(activation)),
+                       "length": np.broadcast_to(np.asarray(length, dtype=float), (n,)).copy()}
         # Before the first message the inputs count from the start: a silent controller goes stale too.
         self.received_at = {q: np.full(n, float(now_s)) for q in QUANTITIES}
         self.length_limits = (np.broadcast_to(length_limits[0], (n,)).astype(float),
@@ -58,7 +60,7 @@ class InputGuard:
         self.counts = InputCounts()
         self._stale = {q: np.zeros(n, dtype=bool) for q in QUANTITIES}
 
-    def reset(self, activation: float, length: float, now_s: float) -> None:
+    def reset(self, activation: float, length: float | np.ndarray, now_s: float) -> None:
         self.values["activation"][:] = activation
         self.values["length"][:] = length
         for q in QUANTITIES:

@@ -48,7 +48,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock as ClockMsg
-from sensor_msgs.msg import PointCloud2
+from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Float64, Float64MultiArray
 from std_srvs.srv import SetBool, Trigger
 
@@ -96,6 +96,9 @@ class MuscleNodeCore:
         self._made_before = {id(entity) for _, entity in _entities(self)}
         self.settings = s = declare_settings(self)
         self._pset = load_parameter_set(resolve_config(s.parameter_set))
+        self._body_muscles = None
+        if s.body:
+            self.settings = s = self._load_body(s)
         # The model's parameter list depends on the set's options (the WFM's CE law), so
         # the model is built first; only values given as node parameters rebuild it.
         model = self._build_model(self._pset)
@@ -164,7 +167,30 @@ class MuscleNodeCore:
         self._ticker = None
 
     def _build_model(self, pset: ParameterSet):
-        return make_model(self.settings.model, pset, topology=self.settings.topology)
+        s = self.settings
+        if self._body_muscles is None:
+            return make_model(s.model, pset, topology=s.topology)
+        from wfm_core.bodies.mujoco_body import body_muscle_values
+
+        reference, muscles = self._body_muscles
+        return make_model(s.model, pset, topology=s.topology, overrides=body_muscle_values(
+            reference, muscles, s.model, pset, s.topology, s.body_passive))
+
+    def _load_body(self, s):
+        """The body's muscle actuators (`muscles`, or all it has that a model can drive),
+        each muscle's parameters scaled to its own (wfm_core.bodies)."""
+        import dataclasses
+
+        from wfm_core.bodies.mujoco_body import body_muscles, load_body_model
+
+        path, reference = load_body_model(resolve_config(s.body) if s.body.endswith(".xml") else s.body)
+        named = s.muscle_names if s.prefixes != [""] else None
+        muscles, left = body_muscles(reference, path, named)
+        self._body_muscles = (reference, muscles)
+        if left:
+            self.get_logger().info(f"left to MuJoCo (no architecture a model can take): {', '.join(sorted(left))}")
+        names = [m.name for m in muscles]
+        return dataclasses.replace(s, muscle_names=names, prefixes=[f"{n}/" for n in names])
 
     # ---- interfaces --------------------------------------------------------------------
     def _make_interfaces(self) -> None:
@@ -183,6 +209,11 @@ class MuscleNodeCore:
                                           overridable=few)
         if s.aggregate_topics:
             self.intake.subscribe(Float64MultiArray, "inputs", self._on_inputs, QOS, overridable=True)
+            # By muscle name, as a body (wfm_ros.body_node) and a controller speak.
+            self.intake.subscribe(JointState, "muscle_lengths", self._joint_state_input("length"), QOS,
+                                  overridable=True)
+            self.intake.subscribe(JointState, "muscle_activation_commands", self._joint_state_input("activation"),
+                                  QOS, overridable=True)
             self.intake.subscribe(PointCloud2, "inputs_stamped", self._on_stamped_inputs,
                                   REPLAY_QOS if s.sim_time else QOS, overridable=True)
         self._diag_pub = publisher(self, DiagnosticArray, "/diagnostics", 10)
@@ -202,6 +233,38 @@ class MuscleNodeCore:
 
         def callback(msg: Float64) -> None:
             self.muscles.offer(quantity, msg.data, index, time.monotonic())
+            if steps:
+                self._on_tick()
+        return callback
+
+    def _joint_state_input(self, quantity: str):
+        """Inputs by muscle name: a JointState whose `position` holds each named muscle's
+        length [m] or commanded activation [1]. Muscles it leaves out keep their inputs;
+        a name the node has no muscle of is refused (the message is dropped, and said)."""
+        index_of = {name: i for i, name in enumerate(self.settings.muscle_names)}
+        topic = "muscle_lengths" if quantity == "length" else "muscle_activation_commands"
+        cache: dict[str, object] = {"names": None, "index": None}
+        steps = self.settings.step_on_input and quantity == "activation"
+
+        def callback(msg: JointState) -> None:
+            names = list(msg.name)
+            values = np.frombuffer(msg.position, dtype=float) if isinstance(msg.position, array.array) \
+                else np.asarray(msg.position, dtype=float)
+            if names != cache["names"]:
+                unknown = [n for n in names if n not in index_of]
+                if len(names) != values.size or unknown or len(set(names)) != len(names) or not names:
+                    self.malformed_messages += 1
+                    why = (f"no muscle named {unknown[0][:40]!r}" if unknown else
+                           f"{len(names)} names and {values.size} positions" if len(names) != values.size else
+                           "a muscle named twice" if names else "no names")
+                    self._say_malformed(f"{topic}: {why}; message dropped")
+                    return
+                cache["names"], cache["index"] = names, np.array([index_of[n] for n in names])
+            elif values.size != len(names):
+                self.malformed_messages += 1
+                self._say_malformed(f"{topic}: {len(names)} names and {values.size} positions; message dropped")
+                return
+            self.muscles.offer(quantity, values, cache["index"], time.monotonic())
             if steps:
                 self._on_tick()
         return callback

@@ -37,7 +37,9 @@ class MuscleBank:
         if not dt > 0.0:
             raise ValueError(f"dt must be positive [s], got {dt!r}")
         self.model, self.n, self.dt = model, n, dt
-        self.guard = InputGuard(n, 0.0, float(model.p["reference_length"]), self._length_limits(),
+        # Per-muscle parameters (a body's muscles, each scaled to its own) give one
+        # reference length and one length envelope per muscle.
+        self.guard = InputGuard(n, 0.0, np.broadcast_to(model.p["reference_length"], (n,)), self._length_limits(),
                                 input_timeout_s, now_s)
         self.paused = False
         self.model_time: float | None = None  # sim time: the time [s] the state belongs to
@@ -48,15 +50,16 @@ class MuscleBank:
         self._warn = warn
         self.reset()
 
-    def _length_limits(self) -> tuple[float, float]:
-        """The model's own length envelope [m]: the gate clamps where the step would."""
+    def _length_limits(self) -> tuple[np.ndarray, np.ndarray]:
+        """The model's own length envelope [m], per muscle: the gate clamps where the step would."""
         low, high = self.model.length_envelope()
-        return float(low), float(high)
+        return (np.broadcast_to(np.asarray(low, dtype=float), (self.n,)).copy(),
+                np.broadcast_to(np.asarray(high, dtype=float), (self.n,)).copy())
 
     def replace_model(self, model: MuscleModel) -> None:
         """New parameters from the next step on; the state carries over."""
         self.model = model
-        self.guard.length_limits = tuple(np.full(self.n, x) for x in self._length_limits())
+        self.guard.length_limits = self._length_limits()
 
     # ---- inputs ------------------------------------------------------------------------
     def offer(self, quantity: str, values, index, now_s: float, count: bool = True) -> None:

@@ -20,25 +20,20 @@ leaves no bag behind.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import re
 import shutil
 import signal
-import subprocess
 import sys
-import tempfile
-import threading
 import time
-from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
 from wfm_core.progress import progress as progress_bar
 from wfm_core.protocols import load_protocol
-from wfm_ros.lifecycle import PARENT_PID
 from wfm_ros.network import confine, refusal
 from wfm_ros.paths import resolve_config
+from wfm_ros.processes import NodeOutput, params_file_for, start_node, stop_process
 
 # The protocol's samples, the node's outputs (all three forces and the inputs used, per
 # muscle, in one record), the trial markers, time and the node's health. The muscle
@@ -48,65 +43,6 @@ RECORDED_TOPICS = ["/inputs_stamped", "/states", "/trial_marker", "/clock", "/di
 # (wfm_ros.recorder_node): published by the muscle node as well, they would be three
 # more messages a sample through DDS, and the recorder could not keep the pace.
 RECORDS_FOR_PLOTTING = "/states"
-
-
-def _params_file(params: dict[str, dict]) -> str:
-    """A --params-file for all three nodes (keys: node names)."""
-    fh = tempfile.NamedTemporaryFile("w", suffix=".yaml", prefix="wfm_replay_", delete=False)
-    for node, values in params.items():
-        fh.write(f"{node}:\n  ros__parameters:\n")
-        for k, v in values.items():
-            fh.write(f"    {k}: {json.dumps(v)}\n")
-    fh.close()
-    return fh.name
-
-
-class NodeOutput:
-    """A node process's output: every line to the replay's log, the last ones kept so
-    that the replay can say why the node failed."""
-
-    def __init__(self, name: str, proc: subprocess.Popen, log, on_line=None):
-        self.name, self.proc, self.lines = name, proc, deque(maxlen=50)
-        self._thread = threading.Thread(target=self._follow, args=(log, on_line), daemon=True)
-        self._thread.start()
-
-    def _follow(self, log, on_line) -> None:
-        for line in self.proc.stdout:
-            self.lines.append(line.rstrip("\n"))
-            if log is not None:
-                log.write(f"[{self.name}] {line}")
-                log.flush()
-            if on_line is not None:
-                on_line(line)
-
-    def join(self) -> None:
-        self._thread.join(timeout=10.0)
-
-    def last_error(self) -> str:
-        """The node's last line that reads as an error, else its last line."""
-        lines = list(self.lines)
-        errors = [line for line in lines if re.search(r"error|refus|Traceback|\[ERROR\]|exited", line, re.I)
-                  and not line.startswith("  ")]
-        return (errors or lines or ["(no output)"])[-1][:500]
-
-
-def _start(module: str, name: str, params_file: str, log, on_line=None) -> NodeOutput:
-    # WFM_PARENT_PID: the node dies with this process (wfm_ros.lifecycle.die_with_parent).
-    env = {**os.environ, PARENT_PID: str(os.getpid())}
-    proc = subprocess.Popen([sys.executable, "-m", module, "--ros-args", "--params-file", params_file],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-    return NodeOutput(name, proc, log, on_line)
-
-
-def _stop(proc: subprocess.Popen, timeout: float = 20.0) -> int:
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGTERM)
-        try:
-            proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-    return proc.returncode
 
 
 @dataclass
@@ -166,7 +102,7 @@ def _stop_all(nodes: dict[str, NodeOutput]) -> dict[str, int]:
     """Stop the nodes in order: the protocol node (no more samples), the muscle node,
     then the recorder (it finalises the bag with what came)."""
     order = [n for n in ("ramp_protocol_node", "muscle_node", "bag_recorder") if n in nodes]
-    codes = {name: _stop(nodes[name].proc) for name in order}
+    codes = {name: stop_process(nodes[name].proc) for name in order}
     for node in nodes.values():
         node.join()
     return codes
@@ -228,7 +164,7 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
             "messages_in_flight": messages_in_flight}
     if trials:
         ramp["trials"] = trials
-    params_file = _params_file({
+    params_file = params_file_for({
         "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False,
                         "joint_state_topics": False},
         "bag_recorder": {"output": str(bag), "topics": recorded, "use_sim_time": True,
@@ -250,9 +186,9 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     failure: str | None = None
     finished = False
     try:
-        nodes["muscle_node"] = _start("wfm_ros.muscle_node", "muscle_node", params_file, log)
-        nodes["bag_recorder"] = _start("wfm_ros.recorder_node", "bag_recorder", params_file, log)
-        nodes["ramp_protocol_node"] = _start("wfm_ros.ramp_protocol_node", "ramp_protocol_node", params_file, log,
+        nodes["muscle_node"] = start_node("wfm_ros.muscle_node", "muscle_node", params_file, log)
+        nodes["bag_recorder"] = start_node("wfm_ros.recorder_node", "bag_recorder", params_file, log)
+        nodes["ramp_protocol_node"] = start_node("wfm_ros.ramp_protocol_node", "ramp_protocol_node", params_file, log,
                                              _trial_progress(bar, seen, done))
         deadline = time.monotonic() + timeout_s
         restarts = 0
@@ -268,7 +204,7 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
                 restarts += 1
                 bar.write(f"replay: muscle_node exited with {muscle.proc.returncode} ({muscle.last_error()}); "
                           f"restarting it ({restarts} of {MAX_RESTARTS}); the trial under way is marked with a gap")
-                nodes["muscle_node"] = _start("wfm_ros.muscle_node", "muscle_node", params_file, log)
+                nodes["muscle_node"] = start_node("wfm_ros.muscle_node", "muscle_node", params_file, log)
             recorder = nodes["bag_recorder"]
             if recorder.proc.poll() is not None:
                 if recorder.proc.returncode == 2:

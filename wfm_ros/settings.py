@@ -123,6 +123,8 @@ class MuscleNodeSettings:
     input_timeout_s: float
     max_stamp_lead_s: float
     diagnostics_period_s: float
+    body: str = ""  # an MJCF file or MyoSuite model whose muscle actuators the muscles are scaled to
+    body_passive: str = "set"
 
 
 def declare_settings(node: Node) -> MuscleNodeSettings:
@@ -164,6 +166,13 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
         lower=1e-3, upper=3600.0, **ro))
     declare("diagnostics_period_s", 1.0, descriptor(
         "period of /diagnostics messages [s] (wall time)", lower=0.01, upper=3600.0, **ro))
+    declare("body", "", descriptor(
+        "an MJCF file or MyoSuite model name (myoelbow, osl, ...): the muscles are its muscle actuators, each "
+        "with the parameter set scaled to its peak force and lengths (docs/bodies.md); `muscles` unset: all "
+        "of them. Empty: every muscle is the parameter set's own", **ro))
+    declare("body_passive", "set", descriptor(
+        "with `body`: 'set' (the set's passive curve, scaled) or 'body' (each muscle's passive curve fitted "
+        "to its MuJoCo actuator's)", **ro))
 
     value = lambda name: node.get_parameter(name).value  # noqa: E731
     kind = value("model")
@@ -188,6 +197,8 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
     if step_on_input and len(names) > 1 and not value("aggregate_topics"):
         raise ParameterException("step_on: 'input' with several muscles steps on the aggregate `inputs` "
                                  "topic; set aggregate_topics to true", step_on)
+    if value("body_passive") not in ("set", "body"):
+        raise ParameterException("body_passive: must be 'set' or 'body'", value("body_passive"))
     return MuscleNodeSettings(
         model=kind, topology=value("topology") or None, parameter_set=value("parameter_set"),
         muscle_names=names or ["muscle"], prefixes=[f"{n}/" for n in names] if names else [""],
@@ -195,7 +206,8 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
         per_muscle_topics=value("per_muscle_topics"), aggregate_topics=value("aggregate_topics"),
         joint_state_topics=value("joint_state_topics"), tick_priority=value("tick_priority"),
         input_timeout_s=value("input_timeout_s"), max_stamp_lead_s=value("max_stamp_lead_s"),
-        diagnostics_period_s=value("diagnostics_period_s"))
+        diagnostics_period_s=value("diagnostics_period_s"), body=value("body"),
+        body_passive=value("body_passive"))
 
 
 def declare_physical_parameters(node: Node, pset: ParameterSet, names) -> list[str]:

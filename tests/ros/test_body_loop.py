@@ -1,0 +1,32 @@
+"""A body's loop closed over ROS, launch-free: body_node (MuJoCo's elbow in real time),
+muscle_node (our muscles scaled to its six actuators) and joint_controller (PID on the
+elbow angle), three processes; the elbow reaches its target and holds it."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from tests.helpers.ros import require_local_discovery
+
+pytest.importorskip("rclpy")
+pytest.importorskip("mujoco")
+
+from wfm_ros.body_loop import body_loop  # noqa: E402
+
+
+def test_the_elbow_reaches_and_holds_its_target_angle(tmp_path):
+    """From 60 deg to 90 deg against gravity: over the last second of 6 s the elbow is
+    within 1.5 deg of the target and moves less than 0.5 deg (measured here: +0.13 deg
+    off, 0.02 deg of spread). Each node's log is kept for a failure's diagnosis."""
+    require_local_discovery()
+    log = tmp_path / "nodes.log"
+    result = body_loop("wfm-exp", "parameter_sets/fitted/wfm-exp_parallel.yaml", start=math.radians(60.0),
+                       target=math.radians(90.0), seconds=6.0, log_path=str(log))
+    error, spread = result.settled(math.radians(90.0))
+    print(f"error {math.degrees(error):+.2f} deg, spread {math.degrees(spread):.2f} deg, "
+          f"{result.time.size} samples, start-up {result.start_s:.1f} s")
+    assert result.time.size > 1000, log.read_text()[-2000:]  # about 500 joint states a second
+    assert result.position[0] < math.radians(65.0)  # it started low, and rose
+    assert abs(math.degrees(error)) < 1.5 and math.degrees(spread) < 0.5, log.read_text()[-2000:]

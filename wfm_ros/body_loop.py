@@ -1,0 +1,178 @@
+"""Close a body's loop over ROS, launch-free: `body_node` (MuJoCo, real time),
+`muscle_node` (our muscles, scaled to the body's actuators) and `joint_controller` (PD
+on one joint) as three processes; the joint's trajectory is recorded from
+`joint_states` and written as CSV.
+
+  python -m wfm_ros.body_loop --model wfm-exp --params parameter_sets/fitted/wfm-exp_parallel.yaml \\
+      --start-deg 60 --target-deg 100 --seconds 6 --out runs/elbow_loop.csv
+
+The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors.
+The nodes die with this process, DDS stays on this machine (wfm_ros.network.confine).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from wfm_ros.network import confine, refusal
+from wfm_ros.processes import NodeOutput, params_file_for, start_node, stop_process
+
+FLEXORS = ["BIClong", "BICshort", "BRA"]
+EXTENSORS = ["TRIlong", "TRIlat", "TRImed"]
+
+
+@dataclass
+class LoopResult:
+    time: np.ndarray  # s since the first forces moved the body (wall clock)
+    position: np.ndarray  # the joint's position [rad or m]
+    start_s: float  # wall time from the start to the first joint_states with forces applied
+
+    def settled(self, target: float, last_s: float = 1.0) -> tuple[float, float]:
+        """Mean error and spread (max - min) of the position over the last `last_s` s."""
+        tail = self.position[self.time >= self.time[-1] - last_s]
+        return float(np.mean(tail) - target), float(np.ptp(tail))
+
+
+def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "r_elbow_flex",
+              flexors: list[str] | None = None, extensors: list[str] | None = None, start: float = 1.0472,
+              target: float = 1.5708, seconds: float = 6.0, kp: float = 2.0, kd: float = 0.2,
+              baseline: float = 0.05, log_path: str | None = None, timeout_s: float = 120.0) -> LoopResult:
+    """Run the loop for `seconds` s of forces applied; the joint starts at `start` and
+    the controller's target is `target` (rad or m)."""
+    problems, _ = confine()
+    if problems:
+        raise RuntimeError(refusal("body_loop", problems))
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from sensor_msgs.msg import JointState
+
+    from wfm_core.bodies.mujoco_body import load_body_model
+
+    flexors, extensors = flexors or FLEXORS, extensors or EXTENSORS
+    muscles = [*flexors, *extensors]
+    _, reference = load_body_model(body)
+    rate_hz = 1.0 / float(reference.opt.timestep)
+    params_file = params_file_for({
+        "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start]},
+        "muscle_node": {"model": model, "parameter_set": params, "body": body, "muscles": muscles,
+                        "rate_hz": rate_hz, "per_muscle_topics": False},
+        "joint_controller": {"joint": joint, "target": target, "flexors": flexors, "extensors": extensors,
+                             "kp": kp, "kd": kd, "baseline": baseline},
+    })
+    log = open(log_path, "w") if log_path else None  # noqa: SIM115
+    nodes: dict[str, NodeOutput] = {}
+    samples: list[tuple[float, float]] = []
+    moving = threading.Event()
+    context = Context()  # its own: a caller's default context is left alone
+    rclpy.init(context=context)
+    listener = rclpy.create_node("body_loop_listener", context=context)
+    began = time.monotonic()
+    last = {"position": None}
+
+    def on_joints(msg: JointState) -> None:
+        try:
+            position = float(msg.position[list(msg.name).index(joint)])
+        except (ValueError, IndexError):
+            return
+        if not moving.is_set():
+            if last["position"] is None or position == last["position"]:
+                last["position"] = position  # held still until the first forces (wait_for_forces)
+                return
+            moving.set()
+        samples.append((time.monotonic(), position))
+
+    listener.create_subscription(JointState, "joint_states", on_joints, 100)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(listener)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    try:
+        for name, module in (("body_node", "wfm_ros.body_node"), ("muscle_node", "wfm_ros.muscle_node"),
+                             ("joint_controller", "wfm_ros.joint_controller")):
+            nodes[name] = start_node(module, name, params_file, log)
+        deadline = time.monotonic() + timeout_s
+        while not moving.wait(0.05):
+            failed = [n for n, out in nodes.items() if out.proc.poll() is not None]
+            if failed:
+                raise RuntimeError(f"{failed[0]} exited with {nodes[failed[0]].proc.returncode}: "
+                                   f"{nodes[failed[0]].last_error()}")
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"the body did not move within {timeout_s:g} s (no muscle forces)")
+        moved_at = time.monotonic()
+        while time.monotonic() < moved_at + seconds:
+            failed = [n for n, out in nodes.items() if out.proc.poll() is not None]
+            if failed:
+                raise RuntimeError(f"{failed[0]} exited with {nodes[failed[0]].proc.returncode}: "
+                                   f"{nodes[failed[0]].last_error()}")
+            time.sleep(0.05)
+    finally:
+        for name in reversed(list(nodes)):
+            stop_process(nodes[name].proc)
+        executor.shutdown()
+        spinner.join(timeout=5.0)
+        listener.destroy_node()
+        rclpy.try_shutdown(context=context)
+        if log is not None:
+            log.close()
+        os.unlink(params_file)
+    data = np.array(samples) if samples else np.empty((0, 2))
+    return LoopResult(data[:, 0] - moved_at, data[:, 1], moved_at - began)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m wfm_ros.body_loop", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--model", default="wfm-exp")
+    parser.add_argument("--params", default="parameter_sets/fitted/wfm-exp_parallel.yaml",
+                        help="parameter set (a path, or one relative to config/)")
+    parser.add_argument("--body", default="myoelbow", help="MJCF file or MyoSuite model name")
+    parser.add_argument("--joint", default="r_elbow_flex")
+    parser.add_argument("--start-deg", type=float, default=60.0, help="the joint's starting angle [deg]")
+    parser.add_argument("--target-deg", type=float, default=90.0, help="the controller's target [deg]")
+    parser.add_argument("--seconds", type=float, default=6.0, help="how long the loop runs [s]")
+    parser.add_argument("--out", help="CSV of time_s and the joint's position in rad")
+    parser.add_argument("--log", help="the nodes' output (default: none kept)")
+    args = parser.parse_args(argv)
+    if not (math.isfinite(args.seconds) and 0.0 < args.seconds <= 3600.0):
+        parser.error("--seconds: expected a number of seconds in (0, 3600]")
+    try:
+        result = body_loop(args.model, args.params, body=args.body, joint=args.joint,
+                           start=math.radians(args.start_deg), target=math.radians(args.target_deg),
+                           seconds=args.seconds, log_path=args.log)
+    except RuntimeError as exc:
+        print(f"body_loop: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("body_loop: interrupted; the nodes were stopped", file=sys.stderr)
+        return 130
+    if result.time.size == 0:
+        print("body_loop: no joint_states recorded", file=sys.stderr)
+        return 1
+    error, spread = result.settled(math.radians(args.target_deg))
+    print(f"{args.joint}: {args.start_deg:g} deg -> target {args.target_deg:g} deg; over the last second "
+          f"{math.degrees(error):+.2f} deg from it, {math.degrees(spread):.2f} deg spread ({result.time.size} "
+          f"samples in {args.seconds:g} s; the loop took {result.start_s:.1f} s to start)")
+    if args.out:
+        from wfm_core.atomic import atomic_write
+
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        with atomic_write(args.out) as fh:
+            fh.write(f"# wfm.body_loop: {args.body}, {args.model} ({args.params}), target {args.target_deg:g} deg\n")
+            fh.write(f"time_s,{args.joint}_rad\n")
+            for t, q in zip(result.time, result.position):
+                fh.write(f"{t:.6f},{q:.9g}\n")
+        print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

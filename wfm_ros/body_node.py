@@ -1,0 +1,248 @@
+"""body_node: a MuJoCo (MyoSuite) body stepped in real time, moved by the forces a
+muscle node computes for its muscle actuators.
+
+    body_node --ros-args -p body:=myoelbow -p "muscles:=[BIClong, BICshort, BRA]"
+    muscle_node --ros-args -p body:=myoelbow -p "muscles:=[BIClong, BICshort, BRA]" -p rate_hz:=500
+
+Every MuJoCo timestep (a thread of its own on absolute deadlines, wfm_ros.ticker):
+
+    take     the newest `muscle_states` (sensor_msgs/JointState from muscle_node: name =
+             muscle, effort = total force [N]) and `actuator_controls` (JointState: name =
+             actuator, position = its ctrl, for actuators our muscles do not drive: a
+             prosthesis' motors, muscles left to MuJoCo)
+    apply    each driven actuator's force along its tendon (wfm_core.bodies: the actuator
+             made a plain force actuator), mj_step
+    publish  `muscle_lengths` (JointState: name = muscle, position = musculotendon length
+             [m], velocity [m/s], lengthening positive): what muscle_node takes as its
+             lengths by name; and `joint_states` (name = each one-dof joint, position
+             [rad or m], velocity, effort = the muscles' and actuators' torque or force on
+             it [N m or N]), stamped with the body's time
+
+The muscle node runs on its own timer, so the force a step applies was computed from
+lengths one or two steps old: a loop over ROS, not the same-step coupling of `wfm body`
+(wfm_core.bodies.mujoco_body). Until the first force arrives the body is held still
+(`wait_for_forces`); a force older than `force_timeout_s` is reported stale on
+/diagnostics and the last one is kept. `python -m wfm_ros.body_loop` runs the loop with
+a controller (docs/bodies.md).
+"""
+
+from __future__ import annotations
+
+import array
+import sys
+import threading
+import time
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from sensor_msgs.msg import JointState
+
+from wfm_ros.diagnostics import status_array
+from wfm_ros.intake import Intake
+from wfm_ros.lifecycle import run_node
+from wfm_ros.outputs import publisher
+from wfm_ros.paths import resolve_config
+from wfm_ros.qos import QOS
+from wfm_ros.services import guard_services
+from wfm_ros.settings import declare_once, descriptor, string_list_parameter, warn_unknown_parameters
+from wfm_ros.step_stats import StepStats
+from wfm_ros.ticker import Ticker
+
+
+class ForceInput:
+    """The newest forces by muscle name, as an array in the body's muscle order."""
+
+    def __init__(self, names: list[str], what: str):
+        self.index_of = {name: i for i, name in enumerate(names)}
+        self.values = np.zeros(len(names))
+        self.received_at: float | None = None
+        self.refused = 0
+        self.what = what
+        self._names: list[str] | None = None
+        self._index: np.ndarray | None = None
+
+    def take(self, names: list[str], values: np.ndarray, now_s: float) -> str | None:
+        """Keep the named values (None), or say why the message is refused."""
+        if names != self._names:
+            unknown = [n for n in names if n not in self.index_of]
+            if not names or unknown or len(set(names)) != len(names) or len(names) != values.size:
+                self.refused += 1
+                return (f"{self.what}: " + (f"no {self.what.split('_')[0]} named {unknown[0][:40]!r}" if unknown
+                                            else f"{len(names)} names and {values.size} values" if names
+                                            else "no names") + "; message dropped")
+            self._names, self._index = names, np.array([self.index_of[n] for n in names])
+        elif values.size != len(names):
+            self.refused += 1
+            return f"{self.what}: {len(names)} names and {values.size} values; message dropped"
+        if not np.all(np.isfinite(values)):
+            self.refused += 1
+            return f"{self.what}: a value that is not finite; message dropped"
+        self.values[self._index] = values
+        self.received_at = now_s
+        return None
+
+
+class BodyNode(Node):
+    def __init__(self, node_name: str = "body_node", **kwargs):
+        super().__init__(node_name, **kwargs)
+        from wfm_core.bodies.mujoco_body import MuJoCoBody
+
+        ro = {"read_only": True}
+        declare_once(self, "body", "myoelbow", descriptor(
+            "an MJCF file or MyoSuite model name (myoelbow, osl, ...)", **ro))
+        declare_once(self, "muscles", Parameter.Type.STRING_ARRAY, descriptor(
+            "the muscle actuators muscle_node drives (its `muscles`); unset: every one a model can take", **ro))
+        declare_once(self, "initial_joints", Parameter.Type.STRING_ARRAY, descriptor(
+            "one-dof joints to start away from the model's reference posture", **ro))
+        declare_once(self, "initial_positions", Parameter.Type.DOUBLE_ARRAY, descriptor(
+            "their positions [rad or m], one per name in initial_joints", **ro))
+        declare_once(self, "keyframe", "", descriptor("start from this MJCF keyframe (empty: the reference posture)",
+                                                      **ro))
+        declare_once(self, "wait_for_forces", True, descriptor(
+            "hold the body still (not stepping, publishing its lengths) until the first muscle forces arrive, "
+            "so that it does not fall while muscle_node starts", **ro))
+        declare_once(self, "force_timeout_s", 0.5, descriptor(
+            "a muscle force older than this [s] is reported stale (the last one is kept)", lower=1e-3, upper=3600.0))
+        declare_once(self, "diagnostics_period_s", 1.0, descriptor(
+            "period of /diagnostics messages [s] (wall time)", lower=0.01, upper=3600.0, **ro))
+        value = lambda name: self.get_parameter(name).value  # noqa: E731
+        names = string_list_parameter(self, "muscles") or None
+        body_name = value("body")
+        # The muscles' models live in muscle_node: the body only turns their actuators into
+        # force actuators.
+        self.body = MuJoCoBody(resolve_config(body_name) if body_name.endswith(".xml") else body_name, None, None,
+                               muscle_names=names)
+        joints = string_list_parameter(self, "initial_joints")
+        positions = list(self.get_parameter("initial_positions").value or []) if joints else []
+        if len(positions) != len(joints):
+            raise ValueError(f"initial_positions: {len(positions)} values for {len(joints)} initial_joints")
+        self.body.reset(dict(zip(joints, (float(p) for p in positions))), keyframe=value("keyframe") or None)
+        # Each step is one mj_step: forces are applied from ctrl, not from a muscle model.
+        self.muscle_names = list(self.body.muscle_names)
+        self.joint_names = list(self.body.joint_names())
+        self._qpos = np.array([self.body.joint_address(j)[0] for j in self.joint_names], dtype=int)
+        self._dof = np.array([self.body.joint_address(j)[1] for j in self.joint_names], dtype=int)
+        m = self.body.mj_model
+        import mujoco
+
+        self._others = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, i) for i in range(m.nu)
+                        if i not in set(self.body.actuators.tolist())]
+        self.forces = ForceInput(self.muscle_names, "muscle_states")
+        self.controls = ForceInput(self._others, "actuator_controls") if self._others else None
+        self._other_index = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in self._others],
+                                     dtype=int)
+        self._lock = threading.Lock()
+        self.intake = Intake(self, polled=True)
+        self.intake.subscribe(JointState, "muscle_states", self._on_forces, QOS)
+        if self.controls is not None:
+            self.intake.subscribe(JointState, "actuator_controls", self._on_controls, QOS)
+        self._lengths_pub = publisher(self, JointState, "muscle_lengths")
+        self._joints_pub = publisher(self, JointState, "joint_states")
+        self._diag_pub = publisher(self, DiagnosticArray, "/diagnostics", 10)
+        self._lengths_msg = JointState(name=self.muscle_names)
+        self._joints_msg = JointState(name=self.joint_names)
+        self.stats = StepStats(self.body.dt)
+        self.refusals_said = 0
+        self._wait_for_forces = bool(value("wait_for_forces"))
+        self.create_timer(value("diagnostics_period_s"), self._publish_diagnostics,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        guard_services(self)
+        warn_unknown_parameters(self)
+        self._publish_state()
+        self._ticker = Ticker(self.body.dt, self._on_tick, self._on_tick_failure, f"{node_name}_tick")
+        left = f"; left to MuJoCo: {', '.join(sorted(self.body.left_to_mujoco))}" if self.body.left_to_mujoco else ""
+        self.get_logger().info(f"{self.body.path.name}: {len(self.muscle_names)} muscles from muscle_states, "
+                               f"{len(self.joint_names)} joints, {self.body.dt * 1e3:g} ms steps in real time{left}")
+        self._ticker.start()
+
+    # ---- inputs -----------------------------------------------------------------------
+    def _take(self, target: ForceInput, msg: JointState, values) -> None:
+        values = np.frombuffer(values, dtype=float) if isinstance(values, array.array) else np.asarray(values, float)
+        why = target.take(list(msg.name), values, time.monotonic())
+        if why and self.refusals_said < 10:  # a broken publisher is said a few times, then counted
+            self.refusals_said += 1
+            self.get_logger().warning(why)
+
+    def _on_forces(self, msg: JointState) -> None:
+        self._take(self.forces, msg, msg.effort)
+
+    def _on_controls(self, msg: JointState) -> None:
+        assert self.controls is not None
+        self._take(self.controls, msg, msg.position)
+
+    # ---- stepping ---------------------------------------------------------------------
+    def _on_tick(self) -> None:
+        import mujoco
+
+        start = time.perf_counter()
+        self.intake.drain()
+        body, d = self.body, self.body.mj_data
+        if self.forces.received_at is None and self._wait_for_forces:
+            self._publish_state()  # held still, its lengths out, until muscle_node answers
+            return
+        with self._lock:
+            d.ctrl[body.actuators] = -self.forces.values  # MuJoCo pulls with negative force
+            if self.controls is not None:
+                d.ctrl[self._other_index] = self.controls.values
+            mujoco.mj_step(body.mj_model, d)
+            if not np.all(np.isfinite(d.qpos)):  # MuJoCo's own divergence check reset the state
+                self.get_logger().error("the body's state diverged; MuJoCo reset it")
+        self._publish_state()
+        self.stats.record(start, time.perf_counter() - start)
+
+    def _publish_state(self) -> None:
+        import mujoco
+
+        body, d = self.body, self.body.mj_data
+        mujoco.mj_fwdPosition(body.mj_model, d)  # lengths and moment arms at the new positions
+        mujoco.mj_fwdVelocity(body.mj_model, d)
+        stamp = self.get_clock().now().to_msg()
+        lengths, joints = self._lengths_msg, self._joints_msg
+        lengths.header.stamp = joints.header.stamp = stamp
+        lengths.position = d.actuator_length[body.actuators].tolist()
+        lengths.velocity = d.actuator_velocity[body.actuators].tolist()
+        joints.position = d.qpos[self._qpos].tolist()
+        joints.velocity = d.qvel[self._dof].tolist()
+        joints.effort = d.qfrc_actuator[self._dof].tolist()
+        self._lengths_pub.publish(lengths)
+        self._joints_pub.publish(joints)
+
+    def _on_tick_failure(self, exc: BaseException) -> None:
+        if self.context.ok():
+            self.get_logger().error(f"stepping stopped: {exc!r}")
+
+    def _publish_diagnostics(self) -> None:
+        age = None if self.forces.received_at is None else time.monotonic() - self.forces.received_at
+        problems = []
+        if age is None:
+            problems.append("no muscle forces yet")
+        elif age > self.get_parameter("force_timeout_s").value:
+            problems.append(f"muscle forces stale ({age:.3g} s old)")
+        if self._ticker.failure is not None:
+            problems.append(f"stepping stopped: {self._ticker.failure!r}")
+        if (shortfall := self.stats.shortfall()) is not None:
+            problems.append(shortfall)
+        values = {"body_time_s": float(self.body.mj_data.time), "muscle_force_age_s": -1.0 if age is None else age,
+                  "refused_messages": self.forces.refused + (self.controls.refused if self.controls else 0),
+                  "ticks_skipped_after_stalls": self._ticker.skipped, **self.stats.summary()}
+        self._diag_pub.publish(status_array(self.get_clock().now().to_msg(), f"{self.get_fully_qualified_name()}: body",
+                                            self.body.path.name, problems, "stepping", values))
+
+    def destroy_node(self) -> None:
+        self._ticker.stop()  # the tick thread is joined before the node goes
+        self.intake.destroy()
+        super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console script and `ros2 run wfm_ros body_node` entry point."""
+    return run_node("body_node", BodyNode, args, usage=__doc__)
+
+
+__all__ = ["BodyNode", "main"]
+
+if __name__ == "__main__":
+    sys.exit(main())
