@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+import wfm_core.bodies  # noqa: F401  (picks MuJoCo's offscreen GL backend before any test imports mujoco)
 from tests.helpers import CAT, CONFIG, HL_FILES, MOUSE, VARIANT_IDS, VARIANTS, params_for
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set

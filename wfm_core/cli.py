@@ -549,7 +549,7 @@ def cmd_body(args: argparse.Namespace) -> int:
 
     from wfm_core.bodies.mujoco_body import MuJoCoBody
     from wfm_core.bodies.protocol import load_body_protocol
-    from wfm_core.bodies.run import run_body, summary, write_body_csv
+    from wfm_core.bodies.run import BodyRun, empty_run, run_body, summary, write_body_csv
     from wfm_core.progress import progress
     from wfm_core.validation import control_start
 
@@ -567,10 +567,21 @@ def cmd_body(args: argparse.Namespace) -> int:
         variants.append(("titin off", control_start(params, titin_off=True), False))
     elif args.beside == "native":
         variants.append(("MuJoCo muscle", params, True))
-    with outputs_together(args.out, args.plot) as (csv_tmp, plot_tmp):
-        runs = []
+    out = Path(args.out)
+    # The run beside is kept too, in its own CSV beside --out (…_titin-off.csv, …_native.csv).
+    beside_out = out.with_name(f"{out.stem}_{args.beside}{out.suffix or '.csv'}") if args.beside else None
+    if args.frames:
+        check_output(args.frames)  # before the run, as the other outputs are
+    with outputs_together(args.out, beside_out, args.plot) as (csv_tmp, beside_tmp, plot_tmp):
+        runs: list[BodyRun] = []
         for label, pset, native in variants:
-            body = MuJoCoBody(mjcf, args.model, pset, topology=args.topology, muscle_names=muscles, native=native)
+            body = MuJoCoBody(mjcf, args.model, pset, topology=args.topology, muscle_names=muscles, native=native,
+                              passive=args.passive)
+            if not runs:
+                body_of_first = body
+                for name, why in body.left_to_mujoco.items():
+                    print(f"wfm body: {name} left to MuJoCo's own muscle ({why}); name it in --muscles to refuse "
+                          f"the run instead", file=sys.stderr)
             steps = int(round(protocol.duration / body.dt)) + 1
             print(f"{label or args.model}: {steps} steps of {body.dt * 1e3:g} ms, {len(body.muscles)} muscles driven "
                   f"({'MuJoCo muscle' if native else params.name})", flush=True)
@@ -587,13 +598,30 @@ def cmd_body(args: argparse.Namespace) -> int:
                              "(lengthening positive); activation 1 (commanded); forces N (tension positive)"}
         assert csv_tmp is not None  # --out is required
         write_body_csv(runs[0], csv_tmp, header)
+        if beside_tmp is not None:
+            # Written even when the beside run was never reached (an interrupt): empty, with its header.
+            beside_run = runs[1] if len(runs) > 1 else empty_run(runs[0])
+            write_body_csv(beside_run, beside_tmp, {**header, "beside": variants[1][0]})
         if plot_tmp is not None:
             from wfm_core.plotting import plot_body_runs
 
             labels = [label or args.model for label, _, _ in variants][:len(runs)]
             plot_body_runs(runs, labels, plot_tmp, f"{protocol.name} | {Path(str(body.path)).name} | "
                                                   f"{args.model} | {params.name}")
-    print(f"wrote {args.out}" + (f" and {args.plot}" if args.plot else ""))
+    print(f"wrote {', '.join(str(p) for p in (args.out, beside_out, args.plot) if p)}")
+    if args.frames and runs[0].time.size:
+        # Rendered after the run's files are in place: a machine without an offscreen
+        # OpenGL context loses the pictures, not the run.
+        from wfm_core.bodies.render import RenderError, render_strip
+
+        try:
+            with outputs_together(args.frames) as (frames_tmp,):
+                assert frames_tmp is not None
+                render_strip(body_of_first, runs[0], frames_tmp)
+        except RenderError as exc:
+            print(f"wfm body: error: {exc}; the run's CSV was written, no frames", file=sys.stderr)
+            return 2
+        print(f"wrote {args.frames}")
     if runs[-1].interrupted_at is not None:
         print(f"wfm body: interrupted at {runs[-1].interrupted_at:.3f} s; what ran until then was written",
               file=sys.stderr)
@@ -868,9 +896,16 @@ def build_parser() -> argparse.ArgumentParser:
     bo.add_argument("--duration", type=_positive_float, help="override the protocol's duration [s]")
     bo.add_argument("--beside", choices=("titin-off", "native"),
                     help="also run the same set with titin off, or MuJoCo's own muscles, and plot both")
+    bo.add_argument("--passive", choices=("set", "body"), default="set",
+                    help="each driven muscle's passive force-length curve: the parameter set's, scaled (default), "
+                         "or fitted to the body's own muscle (for bodies whose muscles reach lengths the set's "
+                         "curve was never fitted at, such as the osl leg)")
     bo.add_argument("--out", required=True, help="CSV to write: every step's joint positions and each muscle's "
-                                                 "length, velocity, activation and forces")
+                                                 "length, velocity, activation and forces; with --beside, that "
+                                                 "run also goes to OUT_titin-off.csv or OUT_native.csv")
     bo.add_argument("--plot", help="PNG of joint positions and muscle forces")
+    bo.add_argument("--frames", help="PNG strip of the body rendered at six times of the run (MuJoCo's offscreen "
+                                     "renderer; EGL unless MUJOCO_GL names another)")
     bo.set_defaults(func=cmd_body)
     co = sub.add_parser("compile", help="compile every model's physics into the on-disk cache (setup runs it)")
     co.set_defaults(func=cmd_compile)

@@ -7,3 +7,11 @@ as the actuator's force at every MuJoCo step. `protocol`: what a run of a body d
 (activations, loads, starting posture), as data. `run`: a body run, recorded.
 Importing this package needs MuJoCo only when a body is built.
 """
+
+import os
+
+# MuJoCo picks its OpenGL backend when it is first imported; with no display, GLFW (its
+# default) cannot start, so the offscreen renderer (wfm body --frames) uses EGL unless the
+# user named a backend.
+if "DISPLAY" not in os.environ:
+    os.environ.setdefault("MUJOCO_GL", "egl")

@@ -43,6 +43,16 @@ class BodyRun:
         return self.joints[:, self.joint_names.index(name)]
 
 
+def empty_run(like: BodyRun) -> BodyRun:
+    """A run with no steps and `like`'s columns (one that never started)."""
+    def none(a: np.ndarray) -> np.ndarray:
+        return a[:0]
+
+    return BodyRun(none(like.time), like.joint_names, like.joint_units, none(like.joints), like.muscle_names,
+                   none(like.length), none(like.velocity), none(like.activation),
+                   {k: none(v) for k, v in like.forces.items()}, interrupted_at=like.interrupted_at)
+
+
 def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
              on_step: Callable[[int, int], None] | None = None) -> BodyRun:
     """Reset the body to the protocol's starting posture (muscles at equilibrium at the

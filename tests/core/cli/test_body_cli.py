@@ -29,9 +29,11 @@ def _read(path):
 
 
 def test_body_writes_every_step_with_units_and_a_plot(tmp_path, capsys):
-    out, plot = tmp_path / "run.csv", tmp_path / "run.png"
+    out, plot, frames = tmp_path / "run.csv", tmp_path / "run.png", tmp_path / "frames.png"
     assert main(["body", "--model", "wfm-exp", "--params", str(WFM_SET), "--activation", str(ECCENTRIC),
-                 "--duration", "1.0", "--beside", "titin-off", "--out", str(out), "--plot", str(plot)]) == 0
+                 "--duration", "1.0", "--beside", "titin-off", "--out", str(out), "--plot", str(plot),
+                 "--frames", str(frames)]) == 0
+    assert frames.read_bytes()[:4] == b"\x89PNG"
     notes, header, data = _read(out)
     assert header[:2] == ["time_s", "r_elbow_flex_rad"]
     for muscle in ("BIClong", "BICshort", "BRA"):
@@ -42,6 +44,13 @@ def test_body_writes_every_step_with_units_and_a_plot(tmp_path, capsys):
     assert np.allclose(np.diff(data[:, 0]), 0.002)
     assert any("wfm.body.driven_muscles: BIClong BICshort BRA" in n for n in notes)
     assert plot.stat().st_size > 10_000
+    # The titin-off run is kept beside it, same columns and steps; its titin (the spring
+    # at its lower bound) carries under a thousandth of the force titin carries here.
+    _, off_header, off = _read(tmp_path / "run_titin-off.csv")
+    assert off_header == header and off.shape == data.shape
+    titin = header.index("BRA_titin_force_N")
+    assert data[:, titin].max() > 1.0
+    assert np.abs(off[:, titin]).max() < 1e-3 * data[:, titin].max()
     printed = capsys.readouterr().out
     assert "wfm-exp: 1 s, r_elbow_flex ends at" in printed and "titin off: 1 s" in printed
 
