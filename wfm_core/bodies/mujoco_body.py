@@ -45,6 +45,7 @@ from wfm_core.bodies.architecture import (
 from wfm_core.bodies.scaling import per_muscle_overrides
 from wfm_core.models import MuscleModel, make_model
 from wfm_core.parameters import ParameterSet
+from wfm_core.physics.jit import jit
 from wfm_core.safe_io import InputFileError, check_regular, shown
 
 # An MJCF file with its includes is a few MB at most; MuJoCo reads it itself.
@@ -237,6 +238,11 @@ class MuJoCoBody:
             values[name] = np.broadcast_to(np.asarray(value, dtype=float), (len(self.muscles),)).copy()
         self.muscle_model = make_model(model_kind, params, topology=topology, overrides=values)
         self.state = np.zeros((self.muscle_model.n_states, len(self.muscles)))
+        # The step writes the next state into a second array and swaps the two, and the
+        # forces into one of their own: no allocation in the loop (`step`).
+        self._spare = np.zeros_like(self.state)
+        self._forces = np.zeros((len(self.muscle_model.output_names), len(self.muscles)))
+        self._total_row = self.muscle_model.output_names.index("total_force")
 
     # ---- names ------------------------------------------------------------------------
     @property
@@ -302,14 +308,15 @@ class MuJoCoBody:
         a = activation
         if not (type(a) is np.ndarray and a.shape == self._shape and a.dtype == np.float64):
             a = np.ascontiguousarray(np.broadcast_to(np.asarray(activation, dtype=float), self._shape))
-        # min and max are NaN when any value is: the comparisons fail, so NaN is refused too.
-        if not (0.0 <= a.min() and a.max() <= 1.0):
+        if not _all_in_unit_interval(a):
             raise ValueError("activation must be finite and within [0, 1] for every muscle")
         return a
 
     def step(self, activation: np.ndarray | float) -> dict[str, np.ndarray]:
         """Advance the body by one MuJoCo timestep with the muscles' commanded activation;
-        returns the muscles' forces [N] at the step's start (what was applied during it)."""
+        returns the muscles' forces [N] at the step's start (what was applied during it),
+        arrays of their own. `state` is replaced by the next state's array (two arrays
+        are swapped): copy it to keep a step's state."""
         m, d, index = self.mj_model, self.mj_data, self._index
         a = self.check_activation(activation)
         if self.native:
@@ -322,13 +329,19 @@ class MuJoCoBody:
                 raise RuntimeError("this body has no muscle model: its forces come from elsewhere (ctrl = -force)")
             self._step1(m, d)
             length = d.actuator_length[index]
-            self.state = self.muscle_model.step(self.state, a, length, self.dt)
-            out = self.muscle_model.outputs(self.state, length)
+            state = self.state
+            if self._spare.shape != state.shape or self._spare is state:  # a state set from outside
+                self._spare = np.empty_like(state)
+            self.state = self.muscle_model.step(state, a, length, self.dt, out=self._spare)
+            self._spare = state
+            forces = self._forces
+            self.muscle_model.outputs(self.state, length, out=forces)
             if isinstance(index, slice):
-                np.negative(out["total_force"], out=d.ctrl[index])  # MuJoCo pulls with negative force
+                np.negative(forces[self._total_row], out=d.ctrl[index])  # MuJoCo pulls with negative force
             else:
-                d.ctrl[index] = -out["total_force"]
+                d.ctrl[index] = -forces[self._total_row]
             self._step2(m, d)
+            out = dict(zip(self.muscle_model.output_names, forces.copy()))
         self.time = d.time
         return out
 
@@ -338,3 +351,13 @@ class MuJoCoBody:
 
     def velocities(self) -> np.ndarray:
         return self.mj_data.actuator_velocity[self.actuators].copy()
+
+
+@jit
+def _all_in_unit_interval(values: np.ndarray) -> bool:
+    """Every value within [0, 1] (NaN is not): one pass, where min() and max() are two
+    reductions of a few microseconds each at every body step."""
+    for x in values:
+        if not (0.0 <= x <= 1.0):
+            return False
+    return True

@@ -123,28 +123,42 @@ class MuscleModel:
             self._decay_dt = dt
         return decay
 
-    def step(self, state: np.ndarray, activation, length, dt: float) -> np.ndarray:
-        """Advance every muscle by dt seconds; returns a new (n_states, N) array."""
+    def step(self, state: np.ndarray, activation, length, dt: float, out: np.ndarray | None = None) -> np.ndarray:
+        """Advance every muscle by dt seconds; returns a new (n_states, N) array, or fills
+        `out` (an array of the state's shape, not the state itself) for a loop that keeps
+        two and swaps them."""
         if not (type(state) is np.ndarray and state.dtype == np.float64 and state.flags.c_contiguous):
             state = np.ascontiguousarray(state, dtype=float)
         n = state.shape[1]
         self._width(n)
-        out = np.empty_like(state)
+        if out is None:
+            out = np.empty_like(state)
+        elif not (type(out) is np.ndarray and out.shape == state.shape and out.dtype == np.float64
+                  and out.flags.c_contiguous) or np.may_share_memory(out, state):
+            raise ValueError("out must be a contiguous float64 array of the state's shape, apart from the state")
         dt = float(dt)
         self.physics.step(state, _per_muscle(activation, n), _per_muscle(length, n), dt, self.records,
                           self._decay_for(dt), self.variant, out)
         return out
 
-    def outputs(self, state: np.ndarray, length) -> dict[str, np.ndarray]:
+    def outputs(self, state: np.ndarray, length, out: np.ndarray | None = None) -> dict[str, np.ndarray]:
         """Forces [N] of the state at musculotendon length `length` [m], keyed by
-        `output_names`; any leading shape of the state's muscle axes is kept."""
+        `output_names`; any leading shape of the state's muscle axes is kept. For a (n_states,
+        N) state, `out` ((len(output_names), N)) is filled instead of a new array, and the
+        dict's values are its rows."""
         state = np.asarray(state, dtype=float)
         if state.ndim == 2 and state.flags.c_contiguous:  # the real-time case: one row per state
             n = state.shape[1]
             self._width(n)
-            out = np.empty((len(self.output_names), n))
+            if out is None:
+                out = np.empty((len(self.output_names), n))
+            elif not (type(out) is np.ndarray and out.shape == (len(self.output_names), n)
+                      and out.dtype == np.float64 and out.flags.c_contiguous):
+                raise ValueError(f"out must be a contiguous float64 array of shape ({len(self.output_names)}, {n})")
             self.physics.outputs(state, _per_muscle(length, n), self.records, self.variant, out)
             return dict(zip(self.output_names, out))
+        if out is not None:
+            raise ValueError("out is for a (n_states, N) state only")
         shape = state.shape[1:]
         self._width(shape[-1] if shape else 1)
         flat = np.ascontiguousarray(state.reshape(state.shape[0], -1))

@@ -104,3 +104,23 @@ def test_long_hold_settles(variant, runs):
     stim_end = hold.trial.stimulation.off
     last = hold.outputs["total_force"][(hold.time >= stim_end - 1.0) & (hold.time < stim_end)]
     assert np.ptp(last) < 1e-4 * variant.p["max_isometric_force"]
+
+
+def test_step_and_outputs_into_given_arrays_are_the_same_numbers(variant):
+    """A loop that keeps its own arrays (MuJoCoBody) gets the step's and the outputs'
+    numbers bit for bit; the state itself, or an array of another shape, is refused."""
+    n = 5
+    ref = np.broadcast_to(np.asarray(variant.p["reference_length"], dtype=float), (n,))
+    state = variant.initial_state(np.full(n, 0.5), ref.copy())
+    length = ref * np.linspace(0.98, 1.04, n)
+    fresh = variant.step(state, 0.8, length, 1e-3)
+    into = np.full_like(state, np.nan)
+    assert variant.step(state, 0.8, length, 1e-3, out=into) is into
+    assert np.array_equal(into, fresh)
+    forces = np.full((len(variant.output_names), n), np.nan)
+    given, new = variant.outputs(into, length, out=forces), variant.outputs(fresh, length)
+    assert all(np.array_equal(given[k], new[k]) for k in variant.output_names)
+    with pytest.raises(ValueError, match="apart from the state"):
+        variant.step(state, 0.8, length, 1e-3, out=state)
+    with pytest.raises(ValueError, match="out must be"):
+        variant.outputs(into, length, out=np.empty((1, n)))
