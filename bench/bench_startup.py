@@ -98,17 +98,20 @@ def first_force(listener: Listener, args: list[str], timeout: float = 60.0) -> t
     return took, out
 
 
+MAIN_PROTOCOL = "protocols/herzog_leonard_2002_fig7.yaml"
+
+
 def interpreter_start() -> float:
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-c", "pass"], check=True)
     return time.perf_counter() - t0
 
 
-def replay_once(tmp: Path, k: int) -> dict:
+def replay_once(tmp: Path, k: int, protocol: str) -> dict:
     from wfm_ros.replay import replay
+    from wfm_ros.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
 
-    result = replay("wfm-exp", "parameter_sets/fitted/wfm-exp_parallel.yaml",
-                    "protocols/herzog_leonard_2002_fig7.yaml", str(tmp / f"bag{k}"), timeout_s=600)
+    result = replay(DEFAULT_MODEL, DEFAULT_PARAMETER_SET, protocol, str(tmp / f"bag{k}"), timeout_s=600)
     return {"trial_s": result.trial_seconds, "total_s": result.total_s, "replay_s": result.replay_s,
             "speed_with_startup": result.trial_seconds / result.total_s, "speed_replaying": result.speed}
 
@@ -121,7 +124,8 @@ def spread(values: list[float]) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=5, help="node starts per kind, and replays")
-    parser.add_argument("--replays", type=int, help="replays of the main job (default: --repeats)")
+    parser.add_argument("--replays", type=int, help="replays of the main job (default: --repeats; 0: none)")
+    parser.add_argument("--protocol", default=MAIN_PROTOCOL, help="the replayed protocol (default: the main job's)")
     args = parser.parse_args()
     load_before = os.getloadavg()
     context = Context()
@@ -145,8 +149,8 @@ def main() -> None:
         rclpy.shutdown(context=context)
     replays = []
     with tempfile.TemporaryDirectory(prefix="bench_startup_") as tmp:
-        for k in range(args.replays or args.repeats):
-            replays.append(replay_once(Path(tmp), k))
+        for k in range(args.repeats if args.replays is None else args.replays):
+            replays.append(replay_once(Path(tmp), k, args.protocol))
     load_after = os.getloadavg()
 
     print(f"# bench_startup {time.strftime('%Y-%m-%d')}, {platform.machine()}, {os.cpu_count()} CPUs, "
@@ -163,11 +167,12 @@ def main() -> None:
               f"{np.median(p[:, 1]):.3f} s + DDS {np.median(p[:, 2]):.3f} s + the node (parameter set, model, "
               f"compiled code loaded, topics) {np.median(p[:, 3]):.3f} s; the rest of the first force is discovery "
               "and the first tick")
-    print("\n| main job replay (12 trials, 166.7 s) | wall with start-up [s] | replaying [s] | x real time with "
-          "start-up | x real time replaying |\n|---|---|---|---|---|")
-    print(f"| {len(replays)} runs | {spread([r['total_s'] for r in replays])} | "
-          f"{spread([r['replay_s'] for r in replays])} | {spread([r['speed_with_startup'] for r in replays])} | "
-          f"{spread([r['speed_replaying'] for r in replays])} |")
+    if replays:
+        print(f"\n| replay of {args.protocol} ({replays[0]['trial_s']:.1f} s of trials) | wall with start-up [s] | "
+              "replaying [s] | x real time with start-up | x real time replaying |\n|---|---|---|---|---|")
+        print(f"| {len(replays)} runs | {spread([r['total_s'] for r in replays])} | "
+              f"{spread([r['replay_s'] for r in replays])} | {spread([r['speed_with_startup'] for r in replays])} | "
+              f"{spread([r['speed_replaying'] for r in replays])} |")
     for name, values in rows.items():
         print(json.dumps({"figure": "first_force_s", "process": name, "median": float(np.median(values)),
                           "min": float(np.min(values)), "max": float(np.max(values))}))

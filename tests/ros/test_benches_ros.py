@@ -55,3 +55,25 @@ def test_soak_bench_reports_its_windows():
 def test_profile_node_prints_its_figures(what):
     _, figures = _figures("bench.profile", what)
     assert figures and all("figure" in f for f in figures)
+
+
+def test_startup_bench_prints_every_start_and_a_replay():
+    out, figures = _figures("bench.bench_startup", "--repeats", "1", "--protocol", "protocols/isometric.yaml")
+    first = {f["process"]: f for f in figures if f["figure"] == "first_force_s"}
+    assert set(first) == {"interpreter", "bare rclpy node", "muscle_node"}
+    assert all(0 < f["median"] < 60 for f in first.values())
+    replays = [f for f in figures if f["figure"] == "replay"]
+    assert len(replays) == 1 and replays[0]["trial_s"] > 0 and replays[0]["total_s"] > replays[0]["replay_s"] > 0
+    assert "x bare rclpy node" in out
+
+
+def test_body_bench_prints_the_three_rows_and_the_ros_loop():
+    out, figures = _figures("bench.bench_body", "--body", "myoelbow", "--keyframe", "", "--rounds", "1",
+                            "--steps", "5", "--ros-seconds", "1.5")
+    rows = {f["row"]: f for f in figures if f.get("bench") == "body"}
+    assert set(rows) == {"mj_step, MuJoCo muscles", "MuJoCoBody, MuJoCo muscles", "MuJoCoBody, wfm-exp"}
+    assert rows["mj_step, MuJoCo muscles"]["ratio_to_mujoco"] == 1.0
+    assert all(r["step_us"] > 0 for r in rows.values())
+    ros = next(f for f in figures if f.get("bench") == "body_ros")
+    assert ros["nominal_rate_hz"] == 500.0 and ros["rate_hz"] > 0  # myoelbow's 2 ms step
+    assert "x MuJoCo's own step" in out
