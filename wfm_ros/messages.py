@@ -10,6 +10,7 @@ publication (`fill_state_record`): the field list is the costly part of a messag
 from __future__ import annotations
 
 import array
+import struct
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -111,11 +112,70 @@ class JointStateLayout:
 
     @staticmethod
     def values(cols: dict[str, np.ndarray]) -> tuple[tuple[np.ndarray | None, np.ndarray | None], ...]:
-        """(position, effort) of each message for one sample (columns of shape (N,));
-        None is an empty field."""
+        """(position, effort) of each message for one sample (columns of shape (N,)), or
+        for H samples (columns (H, N): each field then (H, its size)); None is an empty
+        field."""
+        forces = np.stack([cols["titin_force"], cols["ce_force"]], axis=-1)  # <muscle>/titin, <muscle>/ce
         return ((cols["length"], cols["force"]),
-                (None, np.column_stack([cols["titin_force"], cols["ce_force"]]).ravel()),
+                (None, forces.reshape(*forces.shape[:-2], -1)),
                 (cols["activation"], None))
+
+
+class JointStateCdr:
+    """sensor_msgs/JointState messages with fixed names and field sizes, serialised as a
+    bag stores them (plain little-endian CDR, padding zeroed: byte for byte what rosbags'
+    typestore gives, tests/ros/test_messages.py), for a record's samples at once. The
+    layout of such a message is the same for every sample, so one template is made and
+    only the stamp and the doubles are filled in: a recorder deriving three JointStates
+    per sample at 1 kHz would otherwise spend most of its time making message objects."""
+
+    def __init__(self, names: Sequence[str], position_size: int, effort_size: int, frame_id: str = ""):
+        out = bytearray(b"\x00\x01\x00\x00")  # encapsulation header: CDR, little endian
+
+        def align(size: int) -> None:  # alignment counts from the end of the 4-byte header
+            out.extend(bytes(-(len(out) - 4) % size))
+
+        def string(text: str) -> None:
+            data = text.encode() + b"\x00"
+            align(4)
+            out.extend(struct.pack("<I", len(data)) + data)
+
+        def doubles_field(count: int) -> int:
+            align(4)
+            out.extend(struct.pack("<I", count))
+            if count:
+                align(8)
+            start = len(out)
+            out.extend(bytes(8 * count))
+            return start
+
+        self._stamp = len(out)
+        out.extend(bytes(8))  # builtin_interfaces/Time: int32 sec, uint32 nanosec
+        string(frame_id)
+        align(4)
+        out.extend(struct.pack("<I", len(names)))
+        for name in names:
+            string(name)
+        self._fields = ((doubles_field(position_size), position_size), (doubles_field(0), 0),  # velocity: empty
+                        (doubles_field(effort_size), effort_size))
+        self._template = np.frombuffer(bytes(out), dtype=np.uint8)
+
+    def many(self, stamps_ns: np.ndarray, position: np.ndarray | None, effort: np.ndarray | None) -> list[bytes]:
+        """One message per stamp [ns since the epoch, within builtin_interfaces/Time]:
+        position and effort (H, their size) or None for an empty field."""
+        stamps_ns = np.asarray(stamps_ns, dtype=np.int64)
+        h = stamps_ns.size
+        buf = np.empty((h, self._template.size), dtype=np.uint8)
+        buf[:] = self._template
+        stamp = np.empty((h, 2), dtype="<i4")
+        stamp[:, 0] = stamps_ns // 1_000_000_000
+        stamp[:, 1] = (stamps_ns % 1_000_000_000).astype(np.uint32).view(np.int32)
+        buf[:, self._stamp:self._stamp + 8] = stamp.view(np.uint8)
+        for (start, size), values in zip(self._fields, (position, None, effort)):
+            if size:
+                block = np.ascontiguousarray(values, dtype="<f8").reshape(h, size)
+                buf[:, start:start + 8 * size] = block.view(np.uint8)
+        return [row.tobytes() for row in buf]
 
 
 class JointStateSample:

@@ -47,7 +47,7 @@ from sensor_msgs.msg import PointCloud2
 from wfm_core.bags import BagWriter, TopicInfo
 from wfm_core.bags.records import TIME_OFFSET, RecordError, decode_samples
 from wfm_ros.lifecycle import run_node
-from wfm_ros.messages import JointStateLayout
+from wfm_ros.messages import JointStateCdr, JointStateLayout
 from wfm_ros.services import guard_services
 from wfm_ros.settings import declare_once, string_list_parameter, warn_unknown_parameters
 from wfm_ros.throttle import Throttle
@@ -131,6 +131,7 @@ class RecorderNode(Node):
                                             f"from {self._joint_states_from}")
         self._muscle_names = string_list_parameter(self, "muscle_names")
         self._joint_layout: JointStateLayout | None = None  # made at the first record
+        self._joint_cdr: list[JointStateCdr] = []
         self.writer = BagWriter(output, custom_data=custom)
         self._recording: dict[str, object] = {}
         from rosbags.typesys import Stores, get_typestore
@@ -199,8 +200,8 @@ class RecorderNode(Node):
     def _write_joint_states(self, data: bytes) -> None:
         """The record's samples as the JointState topics, each at its sample's time. A
         record that is not a muscle-state record is written as it came, and only that.
-        The messages are serialised by rosbags' typestore: plain CDR with zeroed padding,
-        so the same record always gives the same bytes."""
+        The messages are plain CDR with zeroed padding (JointStateCdr: what rosbags'
+        typestore would make), so the same record always gives the same bytes."""
         msg = deserialize_message(data, PointCloud2)
         per_sample, cols = decode_samples(msg)
         offsets = np.asarray(per_sample[TIME_OFFSET], dtype=float)
@@ -215,20 +216,16 @@ class RecorderNode(Node):
             names = self._muscle_names if len(self._muscle_names) == msg.width else (
                 ["muscle"] if msg.width == 1 else [f"muscle_{i}" for i in range(msg.width)])
             self._joint_layout = JointStateLayout(names)
-        types = self._typestore.types
-        joint_state, header, time_ = (types[t] for t in (JOINT_STATE_TYPE, "std_msgs/msg/Header",
-                                                          "builtin_interfaces/msg/Time"))
-        empty = np.empty(0)
-        for k, t_ns in enumerate(int(t) for t in times_ns):
-            head = header(stamp=time_(sec=t_ns // 1_000_000_000, nanosec=t_ns % 1_000_000_000),
-                          frame_id="")  # as the muscle node's own JointState topics (REP 105: no spatial frame)
-            values = self._joint_layout.values({name: col[k] for name, col in cols.items()})
-            for topic, names, (position, effort) in zip(JointStateLayout.TOPICS, self._joint_layout.names, values):
-                message = joint_state(header=head, name=names, velocity=empty,
-                                      position=empty if position is None else np.asarray(position, dtype=np.float64),
-                                      effort=empty if effort is None else np.asarray(effort, dtype=np.float64))
-                self.writer.write("/" + topic, bytes(self._typestore.serialize_cdr(message, JOINT_STATE_TYPE)),
-                                  t_ns)
+            # frame_id empty, as the muscle node's own JointState topics (REP 105: no spatial frame)
+            self._joint_cdr = [JointStateCdr(names, 0 if position is None else position.shape[-1],
+                                             0 if effort is None else effort.shape[-1])
+                               for names, (position, effort) in zip(self._joint_layout.names,
+                                                                    self._joint_layout.values(cols))]
+        times = [int(t) for t in times_ns]
+        for topic, cdr, (position, effort) in zip(JointStateLayout.TOPICS, self._joint_cdr,
+                                                  self._joint_layout.values(cols)):
+            for t_ns, message in zip(times, cdr.many(times_ns, position, effort)):
+                self.writer.write("/" + topic, message, t_ns)
 
     def _flush(self) -> None:
         if self.failure is None:

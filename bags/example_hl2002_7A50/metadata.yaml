@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 31980000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 90551
+  message_count: 90553
   topics_with_message_count:
   - topic_metadata:
       name: /inputs_stamped
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
           nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 1
+    message_count: 3
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -171,7 +171,7 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 31980000000
-    message_count: 90551
+    message_count: 90553
   custom_data:
     wfm.model: wfm-exp
     wfm.parameter_set: parameter_sets/fitted/wfm-exp_parallel.yaml
