@@ -332,10 +332,9 @@ class MuJoCoBody:
             state = self.state
             if self._spare.shape != state.shape or self._spare is state:  # a state set from outside
                 self._spare = np.empty_like(state)
-            self.state = self.muscle_model.step(state, a, length, self.dt, out=self._spare)
-            self._spare = state
             forces = self._forces
-            self.muscle_model.outputs(self.state, length, out=forces)
+            self.state = self.muscle_model.step_outputs(state, a, length, self.dt, self._spare, forces)
+            self._spare = state
             if isinstance(index, slice):
                 np.negative(forces[self._total_row], out=d.ctrl[index])  # MuJoCo pulls with negative force
             else:

@@ -127,6 +127,29 @@ class MuscleModel:
         """Advance every muscle by dt seconds; returns a new (n_states, N) array, or fills
         `out` (an array of the state's shape, not the state itself) for a loop that keeps
         two and swaps them."""
+        state, out, n = self._step_arrays(state, out)
+        dt = float(dt)
+        self.physics.step(state, _per_muscle(activation, n), _per_muscle(length, n), dt, self.records,
+                          self._decay_for(dt), self.variant, out)
+        return out
+
+    def step_outputs(self, state: np.ndarray, activation, length, dt: float, out: np.ndarray,
+                     forces: np.ndarray) -> np.ndarray:
+        """`step` into `out`, then the new state's outputs at `length` into `forces`
+        ((len(output_names), N)), in one compiled call: the same numbers as the two
+        calls, for a loop that needs both at every step. Returns `out`."""
+        state, out, n = self._step_arrays(state, out)
+        if not (type(forces) is np.ndarray and forces.shape == (len(self.output_names), n)
+                and forces.dtype == np.float64 and forces.flags.c_contiguous):
+            raise ValueError(f"forces must be a contiguous float64 array of shape ({len(self.output_names)}, {n})")
+        dt = float(dt)
+        self.physics.step_outputs(state, _per_muscle(activation, n), _per_muscle(length, n), dt, self.records,
+                                  self._decay_for(dt), self.variant, out, forces)
+        return out
+
+    def _step_arrays(self, state: np.ndarray, out: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, int]:
+        """The state as a contiguous float64 array, the array the next state goes into
+        (`out`, checked, or a new one) and the number of muscles."""
         if not (type(state) is np.ndarray and state.dtype == np.float64 and state.flags.c_contiguous):
             state = np.ascontiguousarray(state, dtype=float)
         n = state.shape[1]
@@ -136,10 +159,7 @@ class MuscleModel:
         elif not (type(out) is np.ndarray and out.shape == state.shape and out.dtype == np.float64
                   and out.flags.c_contiguous) or np.may_share_memory(out, state):
             raise ValueError("out must be a contiguous float64 array of the state's shape, apart from the state")
-        dt = float(dt)
-        self.physics.step(state, _per_muscle(activation, n), _per_muscle(length, n), dt, self.records,
-                          self._decay_for(dt), self.variant, out)
-        return out
+        return state, out, n
 
     def outputs(self, state: np.ndarray, length, out: np.ndarray | None = None) -> dict[str, np.ndarray]:
         """Forces [N] of the state at musculotendon length `length` [m], keyed by

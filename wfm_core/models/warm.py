@@ -5,7 +5,7 @@ compiler; with it, a process loads the compiled code.
 
 A variant is a model kind with the options that select a different code path (WFM:
 titin law, topology, CE law); one run of each through `initial_state`, `step`,
-`outputs` and `total_force_series` compiles every signature the library calls (the
+`outputs`, `step_outputs` and `total_force_series` compiles every signature the library calls (the
 loops take C-contiguous float64 arrays only, wfm_core.models.base sees to it).
 """
 
@@ -51,6 +51,8 @@ def exercise(model, n: int = 2, steps: int = 5, dt: float = 1e-3) -> np.ndarray:
     activation = np.ones((steps, n))
     length = np.full((steps, n), ref)
     model.outputs(model.step(state, activation[0], length[0], dt), length[0])
+    model.step_outputs(state, activation[0], length[0], dt, np.empty_like(state),
+                       np.empty((len(model.output_names), n)))
     model.derivatives(state, activation[0], length[0])
     return model.total_force_series(state, activation, length, dt)
 

@@ -190,6 +190,14 @@ def outputs(state, length, p, variant, out):
 
 
 @jit
+def step_outputs(state, activation, length, dt, p, decay, variant, out, forces):
+    """`step` into `out`, then `outputs` of that new state into `forces`: one call for a
+    loop that needs both at every step (a body's), one dispatch fewer."""
+    step(state, activation, length, dt, p, decay, variant, out)
+    outputs(out, length, p, variant, forces)
+
+
+@jit
 def total_force(state, length, p, variant, out):
     m = p.shape[0]
     row = m - 1

@@ -108,7 +108,8 @@ def test_long_hold_settles(variant, runs):
 
 def test_step_and_outputs_into_given_arrays_are_the_same_numbers(variant):
     """A loop that keeps its own arrays (MuJoCoBody) gets the step's and the outputs'
-    numbers bit for bit; the state itself, or an array of another shape, is refused."""
+    numbers bit for bit, apart or in one call; the state itself, or an array of another
+    shape, is refused."""
     n = 5
     ref = np.broadcast_to(np.asarray(variant.p["reference_length"], dtype=float), (n,))
     state = variant.initial_state(np.full(n, 0.5), ref.copy())
@@ -120,7 +121,13 @@ def test_step_and_outputs_into_given_arrays_are_the_same_numbers(variant):
     forces = np.full((len(variant.output_names), n), np.nan)
     given, new = variant.outputs(into, length, out=forces), variant.outputs(fresh, length)
     assert all(np.array_equal(given[k], new[k]) for k in variant.output_names)
+    # Both in one call: the same bits again.
+    both, both_forces = np.full_like(state, np.nan), np.full_like(forces, np.nan)
+    assert variant.step_outputs(state, 0.8, length, 1e-3, both, both_forces) is both
+    assert np.array_equal(both, fresh) and np.array_equal(both_forces, forces)
     with pytest.raises(ValueError, match="apart from the state"):
         variant.step(state, 0.8, length, 1e-3, out=state)
     with pytest.raises(ValueError, match="out must be"):
         variant.outputs(into, length, out=np.empty((1, n)))
+    with pytest.raises(ValueError, match="forces must be"):
+        variant.step_outputs(state, 0.8, length, 1e-3, both, np.empty((1, n)))
