@@ -12,10 +12,14 @@
 #     stretches interpolated to 6 mm (`wfm baseline`)
 #  5. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
 #  6. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips)
+#  7. studies of the fitted sets (WFM_VALIDATE_STUDIES=0 skips): the 30 s hold prediction,
+#     the sensitivity sweeps, impedance against amplitude, and the bootstrap of the chosen
+#     set (the product's default, docs/validation.md "The choice of model")
+# WFM_VALIDATE_MODELS="spec ..." fits only those (an empty value: none).
 # Every fit is `wfm fit`'s default: 16 starts (the set's own values, then a Latin
 # hypercube over the bounds) each run to scipy's stopping rule, on a LocalCluster of
 # WFM_VALIDATE_WORKERS (default 2) workers; each fitted set records how it converged.
-# Takes about 3 h on 2 cores (docs/validation.md gives the last run's time). One-thread
+# Takes about 4 h on 2 cores (docs/validation.md: the parts' times). One-thread
 # BLAS everywhere, so a second run on the same machine reproduces every committed file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -54,12 +58,12 @@ done
 # series-titin model's variant (options.series_titin_variant); any other, that hold
 # mechanism, or several joined by '+' (options.wfm_hold_mechanism, docs/models.md),
 # with its parameters fitted. A '+' is spelt '_and_' in file names.
-for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
+for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
     wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: \
     wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation wfm-exp:parallel:ce_memory \
     wfm-exp:parallel:nonuniformity wfm-linear:parallel:ce_memory wfm-linear:parallel:nonuniformity \
     wfm-exp:parallel:ce_memory+nonuniformity wfm-linear:parallel:ce_memory+nonuniformity \
-    wfm-exp:parallel:ce_memory+titin_slip wfm-linear:parallel:ce_memory+titin_slip}; do
+    wfm-exp:parallel:ce_memory+titin_slip}; do
   IFS=: read -r model topology control <<< "$spec"
   label=${control//+/_and_}
   name=$model${topology:+_$topology}${label:+_$label}
@@ -105,11 +109,12 @@ for spec in ${WFM_VALIDATE_MODELS:-wfm-exp:parallel wfm-linear:parallel wfm-exp:
   done
 done
 # The series-titin model fitted jointly to both files and Kirsch et al. 1994 Fig. 12 (K
-# and B at 1-11 N: wfm_core.fitting), variant:weight: as written and with PEVK binding
-# at weight 1, and with PEVK binding at weight 4; in-sample, beside its ramp-only fits
-# above.
+# and B at 1-11 N: wfm_core.fitting), variant:weight: as written at weight 1, and with
+# PEVK binding at weight 4; in-sample, beside its ramp-only fits above. About 40 min
+# each here: every residual of the joint objective simulates the perturbation at five
+# forces for each parameter vector.
 if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
-  for joint in as_written:1 pevk_binding:1 pevk_binding:4; do
+  for joint in as_written:1 pevk_binding:4; do
     IFS=: read -r variant weight <<< "$joint"
     if [[ $variant == as_written ]]; then name=series-titin_impedance; start=$default_start
     else
@@ -123,5 +128,28 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
     .venv/bin/wfm evaluate --model series-titin --params "config/parameter_sets/fitted/$name.yaml" \
       --data "$slow" "$fast" --json > "$out/in-sample_$name.json"
   done
+fi
+if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
+  chosen=wfm-exp_parallel_nonuniformity   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  fitted=config/parameter_sets/fitted
+  echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $chosen"
+  .venv/bin/wfm hold-prediction --params "$fitted"/*.yaml > "$out/hold_prediction.md"
+  .venv/bin/wfm sweep --model wfm-exp --params "$fitted/wfm-exp_parallel.yaml" \
+    --param titin_exp_rate --from 0.01 --to 2.0 --n 50 --json "$out/sweep_wfm-exp_titin_exp_rate.json"
+  .venv/bin/wfm sweep --model wfm-linear --params "$fitted/wfm-linear_parallel.yaml" \
+    --param titin_linear_stiffness --from 0.01 --to 5.0 --n 50 --json "$out/sweep_wfm-linear_titin_linear_stiffness.json"
+  .venv/bin/wfm anova "$out"/sweep_*.json --plot "$out/sweep_fig3.png" > "$out/sweep_anova.txt"
+  .venv/bin/wfm impedance-table --model wfm-exp --params "$fitted/$chosen.yaml" > "$out/impedance_$chosen.txt"
+  for name in "$chosen" series-titin_pevk_binding_impedance_w4; do
+    model=wfm-exp; [[ $name == series-titin* ]] && model=series-titin
+    .venv/bin/wfm impedance-amplitude --model "$model" --params "$fitted/$name.yaml" > "$out/impedance_amplitude_$name.txt"
+  done
+  for name in series-titin series-titin_pevk_binding series-titin_impedance series-titin_pevk_binding_impedance_w4; do
+    .venv/bin/wfm frequency-response --model series-titin --params "$fitted/$name.yaml" \
+      > "$out/frequency_response_$name.txt"
+  done
+  mkdir -p "$out/uncertainty"
+  .venv/bin/wfm uncertainty --model wfm-exp --params "$fitted/$chosen.yaml" --n "${WFM_VALIDATE_BOOTSTRAP:-100}" \
+    --workers "$workers" --out "$out/uncertainty/bootstrap_$chosen.json" > "$out/uncertainty/bootstrap_$chosen.md"
 fi
 echo "[validate] done in $(( ($(date +%s) - began) / 60 )) min: config/parameter_sets/fitted/, $out/"

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import sys
 from collections.abc import Callable
 from dataclasses import replace
@@ -57,8 +58,10 @@ CANDIDATES = {
     **{f"wfm-exp_parallel_{m}": "wfm-exp_parallel" for m in ("titin_slip", "titin_activation", "ce_memory",
                                                              "nonuniformity")},
     **{f"wfm-linear_parallel_{m}": "wfm-linear_parallel" for m in ("ce_memory", "nonuniformity")},
-    **{f"{base}_ce_memory_and_{m}": base for m in ("nonuniformity", "titin_slip")
-       for base in ("wfm-exp_parallel", "wfm-linear_parallel")},
+    **{f"{base}_ce_memory_and_nonuniformity": base for base in ("wfm-exp_parallel", "wfm-linear_parallel")},
+    # titin_slip changes no held-out score of the plain model by more than noise
+    # (docs/validation.md): combined with ce_memory on exponential titin only.
+    "wfm-exp_parallel_ce_memory_and_titin_slip": "wfm-exp_parallel",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
@@ -414,7 +417,6 @@ def pfe_decay_table(fitted_dir: Path, data_dir: Path, names: list[str], emit: Ca
 # The series-titin sets fitted jointly to the ramps and Kirsch 1994 Fig. 12 (scripts/
 # validate.sh), each beside its ramp-only fit; the target is K and B within 25 %.
 JOINT_FITS = {"series-titin_impedance": "series-titin",
-              "series-titin_pevk_binding_impedance": "series-titin_pevk_binding",
               "series-titin_pevk_binding_impedance_w4": "series-titin_pevk_binding"}
 IMPEDANCE_TOLERANCE = 0.25
 
@@ -529,9 +531,51 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
     emit("### The series-titin model fitted to impedance and ramps together")
     emit()
     joint_fit_table(results_dir, fitted_dir, emit)
+    for bootstrap in sorted((results_dir / "uncertainty").glob("bootstrap_*.json")):
+        name = bootstrap.stem.removeprefix("bootstrap_")
+        if name in MODELS and (results_dir / "loso" / f"{name}_fit-3mm_s.yaml").exists():
+            emit(f"### The bootstrap of {name} against its single-session fits")
+            emit()
+            bootstrap_session_table(bootstrap, results_dir / "loso", name, emit)
     emit("### What the recordings show of themselves")
     emit()
     reproducibility(data_dir, emit)
+
+
+def bootstrap_session_table(bootstrap: Path, loso_dir: Path, name: str, emit: Callable[..., None]) -> None:
+    """Each fitted parameter's both-session point and bootstrap interval beside the values
+    the same model takes fitted to one session alone (the leave-one-speed-out fits): the
+    bootstrap resamples residuals within the sessions, so a single-session value outside
+    the interval is a difference between sessions larger than the recordings' noise."""
+    summary = json.loads(bootstrap.read_text())["summary"]
+    sessions = {label: load_parameter_set(loso_dir / f"{name}_fit-{mm}mm_s.yaml") for label, mm in
+                (("3 mm/s session alone", 3), ("27 mm/s session alone", 27))}
+    emit(f"| parameter | unit | both sessions | 95 % interval ({summary['replicates']} replicates) | "
+         + " | ".join(sessions) + " |")
+    emit("|---|---|---|---|" + "---|" * len(sessions))
+    outside = total = 0
+    for parameter, entry in summary["parameters"].items():
+        cells = []
+        for pset in sessions.values():
+            value = pset.si(parameter)
+            # An end reached to within the fit's floating-point precision (a value on a
+            # bound, the replicates' percentile a hair inside it) counts as inside.
+            out = not (entry["low"] <= value <= entry["high"] or math.isclose(value, entry["low"], rel_tol=1e-9)
+                       or math.isclose(value, entry["high"], rel_tol=1e-9))
+            outside += out
+            total += 1
+            cells.append(f"{value:.4g}{' (outside)' if out else ''}")
+        emit(f"| `{parameter}` | {entry['unit']} | {entry['point']:.4g} | {entry['low']:.4g} to {entry['high']:.4g} | "
+             + " | ".join(cells) + " |")
+    emit()
+    if "not_converged" in summary:
+        missed = summary["not_converged"]
+        refits = (f"{summary['replicates'] - len(missed)} of {summary['replicates']} refits converged"
+                  + (f" (not: replicates {', '.join(str(i) for i in missed)})" if missed else ""))
+    else:
+        refits = "whether the refits converged is not recorded (an older run)"
+    emit(f"- {outside} of {total} single-session values fall outside the both-session intervals; {refits}")
+    emit()
 
 
 def reproducibility(data_dir: Path, emit: Callable[..., None]) -> None:

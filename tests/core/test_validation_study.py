@@ -4,6 +4,8 @@ controls' starting sets, only the asked-for change, in a set every command accep
 
 from __future__ import annotations
 
+import json
+
 import pytest
 
 from tests.helpers import CAT, ROOT
@@ -89,6 +91,59 @@ def test_every_table_printed_is_the_one_in_the_docs(capsys):
     doc = (ROOT / "docs" / "validation.md").read_text()
     assert len(rows) > 50
     assert [row for row in rows if row not in doc] == []
+
+
+def _committed_fitted_sets():
+    return sorted([*(ROOT / "config" / "parameter_sets" / "fitted").glob("*.yaml"),
+                   *(ROOT / "docs" / "validation" / "loso").glob("*.yaml"),
+                   *(ROOT / "docs" / "validation" / "loao").glob("*.yaml")])
+
+
+def test_every_committed_fitted_set_is_a_converged_multi_start_fit():
+    """Each fitted set the study commits (in-sample, leave-one-speed-out and
+    leave-one-amplitude-out) ran 16 starts or more, each to scipy's stopping rule, and
+    says so in its convergence record."""
+    import yaml
+
+    sets = _committed_fitted_sets()
+    assert len(sets) >= 3 * 18
+    for path in sets:
+        record = yaml.safe_load(path.read_text())["fitted"].get("convergence")
+        assert record is not None, f"{path.name}: no convergence record"
+        assert record["converged"] is True and record["starts"] >= 16, path.name
+        assert record["starts_converged"] >= 1 and record["evaluations"] < 500, path.name
+
+
+def test_the_bootstrap_is_set_beside_the_single_session_fits(tmp_path):
+    """A single-session value outside the both-session interval is marked and counted;
+    one on an interval's end to floating-point precision is inside; refits that did not
+    converge are named."""
+    import shutil
+
+    from wfm_core.parameters import load_parameter_set
+    from wfm_core.validation import bootstrap_session_table
+
+    name = "wfm-exp_parallel_nonuniformity"
+    for mm in (3, 27):
+        shutil.copy(ROOT / "docs" / "validation" / "loso" / f"{name}_fit-{mm}mm_s.yaml", tmp_path)
+    slow = load_parameter_set(tmp_path / f"{name}_fit-3mm_s.yaml")
+    fast = load_parameter_set(tmp_path / f"{name}_fit-27mm_s.yaml")
+    rates, force = sorted([slow.si("titin_exp_rate"), fast.si("titin_exp_rate")]), fast.si("max_isometric_force")
+    summary = {"replicates": 10, "not_converged": [7], "parameters": {
+        # both sessions' values inside, the larger one at the upper end but for rounding
+        "titin_exp_rate": {"unit": "1/m", "point": rates[0], "low": rates[0] - 1.0, "high": rates[1] * (1 - 1e-12)},
+        # the 27 mm/s session's strength far above the interval
+        "max_isometric_force": {"unit": "N", "point": force, "low": force / 2 - 1.0, "high": force / 2},
+    }}
+    bootstrap = tmp_path / f"bootstrap_{name}.json"
+    bootstrap.write_text(json.dumps({"summary": summary}))
+    lines: list[str] = []
+    bootstrap_session_table(bootstrap, tmp_path, name, lambda text="": lines.append(text))
+    rows = {line.split("|")[1].strip(): line for line in lines if line.startswith("| `")}
+    assert "(outside)" not in rows["`titin_exp_rate`"]
+    assert rows["`max_isometric_force`"].count("(outside)") == 2
+    assert "- 2 of 4 single-session values fall outside" in "\n".join(lines)
+    assert "9 of 10 refits converged (not: replicates 7)" in "\n".join(lines)
 
 
 def test_tables_without_results_say_so(tmp_path, capsys):
