@@ -21,24 +21,66 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 1.934015
-  evaluations: 15
-  jacobians: 15
-  optimizer: '`ftol` termination condition is satisfied.'
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 1.934014
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 116.56
+    at_bounds: {}
+    evaluations: 21
+    jacobians: 15
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 12
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 13
+    start_costs_N2:
+    - 31195.051
+    - 31195.051
+    - 173124.826
+    - 31195.051
+    - 173124.833
+    - 31195.051
+    - 31195.051
+    - 31195.051
+    - 31195.051
+    - 31195.051
+    - 31195.051
+    - 31195.051
+    - 31195.0344
+    - 31195.051
+    - 173124.827
+    - 31195.0511
   mean_r2:
-    r2_stretch: -0.664062
-    r2_hold: -1.571777
-    r2_stimulated: 0.504105
-    r2_hold_offset_removed: 0.146102
-    hold_rmse_N: 1.784615
-    fe_error_N: 3.017894
-    pfe_error_N: 2.232337
+    r2_stretch: -0.664748
+    r2_hold: -1.57178
+    r2_stimulated: 0.504134
+    r2_hold_offset_removed: 0.146134
+    hold_rmse_N: 1.784612
+    fe_error_N: 3.017888
+    pfe_error_N: 2.23232
 parameters:
   max_isometric_force:
-    value: 23.1862900445
+    value: 23.188819455
     unit: N
     bounds:
     - 5.0
@@ -54,7 +96,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 69.4714646206
+    value: 69.4677754063
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +104,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.255142488567
+    value: 0.255078945648
     unit: s
     bounds:
     - 0.005
@@ -70,7 +112,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.335942175234
+    value: 0.335913801828
     unit: s
     bounds:
     - 0.005
@@ -126,7 +168,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.248878827498
+    value: 0.247832715359
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 1.17099570076
+    value: 1.18410476552
     unit: '1'
     bounds:
     - 0.5
@@ -174,7 +216,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 3.83858386579
+    value: 3.83693581199
     unit: '1'
     bounds:
     - 0.1
@@ -214,7 +256,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 0.457594443268
+    value: 0.459546986695
     unit: '1'
     bounds:
     - 0.001

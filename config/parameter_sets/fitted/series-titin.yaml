@@ -21,24 +21,66 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model series-titin --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 1.750379
-  evaluations: 26
-  jacobians: 22
-  optimizer: '`ftol` termination condition is satisfied.'
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 1.750378
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 27.0621
+    at_bounds: {}
+    evaluations: 23
+    jacobians: 20
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 10
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 14
+    start_costs_N2:
+    - 25552.326
+    - 35386.711
+    - 25552.4386
+    - 25552.4386
+    - 25552.4386
+    - 25552.4386
+    - 35371.6246
+    - 25552.4387
+    - 25552.4387
+    - 25552.4387
+    - 25552.2745
+    - 25552.4386
+    - 25552.4386
+    - 25552.4386
+    - 25552.4388
+    - 25552.3253
   mean_r2:
-    r2_stretch: -0.833676
-    r2_hold: -0.82586
-    r2_stimulated: 0.661974
-    r2_hold_offset_removed: 0.335583
-    hold_rmse_N: 1.481314
-    fe_error_N: 3.015235
-    pfe_error_N: 2.260704
+    r2_stretch: -0.838182
+    r2_hold: -0.822982
+    r2_stimulated: 0.661949
+    r2_hold_offset_removed: 0.338623
+    hold_rmse_N: 1.479801
+    fe_error_N: 3.015277
+    pfe_error_N: 2.260762
 parameters:
   max_isometric_force:
-    value: 22.8637785213
+    value: 22.8633436968
     unit: N
     bounds:
     - 5.0
@@ -55,7 +97,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 81.0879257536
+    value: 81.0989012666
     unit: mm
     bounds:
     - 55.0
@@ -64,7 +106,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.089991145319
+    value: 0.0897232283306
     unit: s
     bounds:
     - 0.005
@@ -73,7 +115,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.295231785985
+    value: 0.295079334689
     unit: s
     bounds:
     - 0.005
@@ -130,7 +172,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.466152675133
+    value: 0.466380658155
     unit: '1'
     bounds:
     - 0.2
@@ -139,7 +181,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 6.28581519883
+    value: 6.29079361179
     unit: '1'
     bounds:
     - 0.5
@@ -182,7 +224,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 6.64422581571
+    value: 6.65562816101
     unit: '1'
     bounds:
     - 0.1
@@ -383,7 +425,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 1.42642788538
+    value: 1.42766959279
     unit: '1'
     bounds:
     - 0.1
@@ -400,7 +442,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 0.966913179836
+    value: 0.963376941344
     unit: s
     bounds:
     - 0.001

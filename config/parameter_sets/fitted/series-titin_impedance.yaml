@@ -21,20 +21,62 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model series-titin --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40 --impedance-targets data/kirsch_1994 --impedance-weight 1 --impedance-forces
-    1 3 5 9 11
+    --max-evals 500 --starts 16 --seed 0 --impedance-targets data/kirsch_1994 --impedance-weight
+    1 --impedance-forces 1 3 5 9 11
   rms_residual_N: 1.767796
-  evaluations: 22
-  jacobians: 14
-  optimizer: '`xtol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 1928.53
+    at_bounds: {}
+    evaluations: 22
+    jacobians: 14
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 0
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 1
+    start_costs_N2:
+    - 28787.2944
+    - 43874.3495
+    - 31858.3586
+    - 31833.9354
+    - 29604.8464
+    - 31636.7107
+    - 29156.4664
+    - 28844.1214
+    - 28794.1702
+    - 31868.8203
+    - 28801.9134
+    - 40677.9646
+    - 31763.3656
+    - 31761.8561
+    - 28803.3502
+    - 29731.0017
   mean_r2:
-    r2_stretch: 0.326461
-    r2_hold: -1.158648
+    r2_stretch: 0.326463
+    r2_hold: -1.15865
     r2_stimulated: 0.647881
-    r2_hold_offset_removed: 0.035314
-    hold_rmse_N: 1.634322
+    r2_hold_offset_removed: 0.035311
+    hold_rmse_N: 1.634323
     fe_error_N: 3.003786
     pfe_error_N: 2.253216
   impedance:
@@ -51,9 +93,9 @@ fitted:
     stiffness_N_per_mm:
     - 0.538882
     - 1.228428
-    - 3.123524
-    - 7.169088
-    - 8.90341
+    - 3.123521
+    - 7.169083
+    - 8.903405
     stiffness_target_N_per_mm:
     - 0.54471
     - 1.634786
@@ -73,14 +115,14 @@ fitted:
     - 0.031023
     - 0.036556
     force_shortfall:
-    - 0.659738
+    - 0.659737
     - 0.0
     - 0.0
     - 0.0
     - 0.0
 parameters:
   max_isometric_force:
-    value: 23.1709054257
+    value: 23.1709066142
     unit: N
     bounds:
     - 5.0
@@ -97,7 +139,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 80.5133492777
+    value: 80.5133424643
     unit: mm
     bounds:
     - 55.0
@@ -106,7 +148,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.101744293492
+    value: 0.101744416984
     unit: s
     bounds:
     - 0.005
@@ -115,7 +157,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.312417966227
+    value: 0.312418062672
     unit: s
     bounds:
     - 0.005
@@ -172,7 +214,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.44815703084
+    value: 0.448156858151
     unit: '1'
     bounds:
     - 0.2
@@ -181,7 +223,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 6.49944585027
+    value: 6.49944496933
     unit: '1'
     bounds:
     - 0.5
@@ -224,7 +266,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 4.00424516463
+    value: 4.00423584534
     unit: '1'
     bounds:
     - 0.1
@@ -425,7 +467,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 1.35560253862
+    value: 1.35560182149
     unit: '1'
     bounds:
     - 0.1
@@ -442,7 +484,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 1.14849388652
+    value: 1.14849725315
     unit: s
     bounds:
     - 0.001

@@ -21,24 +21,68 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model series-titin --params docs/validation/start_pevk_binding.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 1.167026
-  evaluations: 18
-  jacobians: 14
-  optimizer: '`xtol` termination condition is satisfied.'
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 1.120942
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 10.1042
+    at_bounds:
+      titin_strain_at_one_norm_force: lower
+      titin_damping: upper
+    evaluations: 17
+    jacobians: 12
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 3
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 12
+    start_costs_N2:
+    - 11358.6535
+    - 11358.6517
+    - 10479.3129
+    - 10479.3091
+    - 10479.3105
+    - 10479.3104
+    - 10479.3125
+    - 10479.3109
+    - 10479.3146
+    - 10479.3124
+    - 10479.3155
+    - 11358.6525
+    - 10479.3155
+    - 11358.6542
+    - 10479.3149
+    - 10479.3155
   mean_r2:
-    r2_stretch: 0.23165
-    r2_hold: -0.272717
-    r2_stimulated: 0.928035
-    r2_hold_offset_removed: 0.071866
-    hold_rmse_N: 1.253716
-    fe_error_N: 0.794902
-    pfe_error_N: 0.837713
+    r2_stretch: 0.185942
+    r2_hold: -0.435293
+    r2_stimulated: 0.913219
+    r2_hold_offset_removed: 0.130672
+    hold_rmse_N: 1.314674
+    fe_error_N: 1.026071
+    pfe_error_N: 0.979469
 parameters:
   max_isometric_force:
-    value: 22.2799475321
+    value: 22.0997058104
     unit: N
     bounds:
     - 5.0
@@ -55,7 +99,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 75.9170706767
+    value: 71.8401906964
     unit: mm
     bounds:
     - 55.0
@@ -64,7 +108,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.152223388317
+    value: 0.21739388825
     unit: s
     bounds:
     - 0.005
@@ -73,7 +117,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.245828305008
+    value: 0.242193120834
     unit: s
     bounds:
     - 0.005
@@ -130,7 +174,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.364120065401
+    value: 0.341055204073
     unit: '1'
     bounds:
     - 0.2
@@ -139,7 +183,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.55053252288
+    value: 1.91488637732
     unit: '1'
     bounds:
     - 0.5
@@ -182,7 +226,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 3.77278490954
+    value: 3.58596129887
     unit: '1'
     bounds:
     - 0.1
@@ -383,7 +427,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 0.667154118092
+    value: 0.100000000002
     unit: '1'
     bounds:
     - 0.1
@@ -400,7 +444,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 5.0
+    value: 4.99999999414
     unit: s
     bounds:
     - 0.001
@@ -425,7 +469,7 @@ parameters:
     fit: false
     source: 'assumed: f^D width'
   pevk_stiffness:
-    value: 1.32067584904
+    value: 1.3565183748
     unit: '1'
     bounds:
     - 0.01
@@ -434,7 +478,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   pevk_release_time_constant:
-    value: 2.31060804903
+    value: 3.49249938741
     unit: s
     bounds:
     - 0.01

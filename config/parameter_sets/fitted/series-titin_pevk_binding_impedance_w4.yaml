@@ -21,22 +21,64 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model series-titin --params docs/validation/start_pevk_binding.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40 --impedance-targets data/kirsch_1994 --impedance-weight 4 --impedance-forces
-    1 3 5 9 11
-  rms_residual_N: 1.326384
-  evaluations: 27
-  jacobians: 18
-  optimizer: '`xtol` termination condition is satisfied.'
+    --max-evals 500 --starts 16 --seed 0 --impedance-targets data/kirsch_1994 --impedance-weight
+    4 --impedance-forces 1 3 5 9 11
+  rms_residual_N: 1.254984
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 355973.0
+    at_bounds: {}
+    evaluations: 19
+    jacobians: 10
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 3
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 1
+    start_costs_N2:
+    - 18571.5427
+    - 351595.793
+    - 67778.1613
+    - 15125.5832
+    - 52533.5179
+    - 16218.6705
+    - 284212.931
+    - 50337.5444
+    - 61903.8398
+    - 33986.8962
+    - 16525.4641
+    - 16957.797
+    - 35396.6446
+    - 52434.2534
+    - 17179.1444
+    - 16623.7972
   mean_r2:
-    r2_stretch: -0.469453
-    r2_hold: -0.464798
-    r2_stimulated: 0.89334
-    r2_hold_offset_removed: 0.282565
-    hold_rmse_N: 1.293137
-    fe_error_N: 1.253342
-    pfe_error_N: 0.805521
+    r2_stretch: -0.802655
+    r2_hold: -0.630803
+    r2_stimulated: 0.890421
+    r2_hold_offset_removed: 0.022841
+    hold_rmse_N: 1.404445
+    fe_error_N: 1.258423
+    pfe_error_N: 0.673945
   impedance:
     weight: 4.0
     source: Kirsch et al. 1994 Fig. 12 (data/kirsch_1994)
@@ -49,11 +91,11 @@ fitted:
     - 9.0
     - 11.0
     stiffness_N_per_mm:
-    - 0.553147
-    - 1.474832
-    - 2.478815
-    - 4.388568
-    - 5.235209
+    - 0.600359
+    - 1.599292
+    - 2.525707
+    - 4.549113
+    - 5.553398
     stiffness_target_N_per_mm:
     - 0.54471
     - 1.634786
@@ -61,11 +103,11 @@ fitted:
     - 4.32025
     - 4.5947
     damping_Ns_per_mm:
-    - 0.002989
-    - 0.01383
-    - 0.022119
-    - 0.031164
-    - 0.032557
+    - 0.004268
+    - 0.01355
+    - 0.022087
+    - 0.03353
+    - 0.03593
     damping_target_Ns_per_mm:
     - 0.005772
     - 0.014421
@@ -80,7 +122,7 @@ fitted:
     - 0.0
 parameters:
   max_isometric_force:
-    value: 22.4133127256
+    value: 22.516879876
     unit: N
     bounds:
     - 5.0
@@ -97,7 +139,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 77.0890522185
+    value: 72.1730586303
     unit: mm
     bounds:
     - 55.0
@@ -106,7 +148,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.137063261344
+    value: 0.217992212476
     unit: s
     bounds:
     - 0.005
@@ -115,7 +157,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.186468363034
+    value: 0.23262241559
     unit: s
     bounds:
     - 0.005
@@ -172,7 +214,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.35750032018
+    value: 0.259919332057
     unit: '1'
     bounds:
     - 0.2
@@ -181,7 +223,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 6.63189619456
+    value: 3.80220784496
     unit: '1'
     bounds:
     - 0.5
@@ -224,7 +266,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 5.43733103248
+    value: 0.697306327982
     unit: '1'
     bounds:
     - 0.1
@@ -425,7 +467,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 0.706114326699
+    value: 0.149829814357
     unit: '1'
     bounds:
     - 0.1
@@ -442,7 +484,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 0.0621882750566
+    value: 3.316075172
     unit: s
     bounds:
     - 0.001
@@ -467,7 +509,7 @@ parameters:
     fit: false
     source: 'assumed: f^D width'
   pevk_stiffness:
-    value: 1.3622637235
+    value: 1.42931450333
     unit: '1'
     bounds:
     - 0.01
@@ -476,7 +518,7 @@ parameters:
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv,
       dataHerzogLeonard2002Figure7C.csv
   pevk_release_time_constant:
-    value: 1.69998694116
+    value: 2.19801702747
     unit: s
     bounds:
     - 0.01

@@ -21,24 +21,69 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 1.964666
-  evaluations: 40
-  jacobians: 37
-  optimizer: The maximum number of function evaluations is exceeded.
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 1.962681
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 224.657
+    at_bounds:
+      passive_shape: lower
+      titin_release_time_constant: upper
+      passive_relaxation_time_constant: upper
+    evaluations: 45
+    jacobians: 37
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 7
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 2
+    start_costs_N2:
+    - 32191.492
+    - 32162.0153
+    - 38454.5278
+    - 32143.0743
+    - 32149.6295
+    - 32136.3089
+    - 46260.3647
+    - 32126.65
+    - 46260.3919
+    - 38458.1139
+    - 32165.8874
+    - 38455.2476
+    - 32153.2319
+    - 32126.8004
+    - 46260.7622
+    - 32136.324
   mean_r2:
-    r2_stretch: 0.269602
-    r2_hold: -0.668824
-    r2_stimulated: 0.599392
-    r2_hold_offset_removed: 0.830447
-    hold_rmse_N: 1.287789
-    fe_error_N: 1.068055
-    pfe_error_N: 3.254482
+    r2_stretch: 0.236997
+    r2_hold: -0.636691
+    r2_stimulated: 0.601696
+    r2_hold_offset_removed: 0.819818
+    hold_rmse_N: 1.278441
+    fe_error_N: 1.044739
+    pfe_error_N: 3.253892
 parameters:
   max_isometric_force:
-    value: 21.7343910542
+    value: 21.7549628112
     unit: N
     bounds:
     - 5.0
@@ -54,7 +99,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 78.9996589908
+    value: 78.7300521442
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +107,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.00500019258482
+    value: 0.00500800904087
     unit: s
     bounds:
     - 0.005
@@ -70,7 +115,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.297685103737
+    value: 0.293689225636
     unit: s
     bounds:
     - 0.005
@@ -126,7 +171,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.600047182287
+    value: 0.607950806508
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +179,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 0.620240277621
+    value: 0.500000000009
     unit: '1'
     bounds:
     - 0.5
@@ -142,7 +187,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.572534906376
+    value: 0.56711084369
     unit: '1'
     bounds:
     - 0.0
@@ -150,7 +195,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 29.9923236271
+    value: 29.9999999958
     unit: s
     bounds:
     - 0.05
@@ -174,7 +219,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 12.4621846542
+    value: 11.6820175025
     unit: '1'
     bounds:
     - 0.1
@@ -182,7 +227,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.29983096936
+    value: 1.29250317736
     unit: '1'
     bounds:
     - 1.1
@@ -222,7 +267,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 7.05133577905
+    value: 5.94667952922
     unit: N/mm
     bounds:
     - 0.5
@@ -238,7 +283,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.00947302553463
+    value: 0.011738333052
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -254,7 +299,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.185811600892
+    value: 0.205069819055
     unit: 1/mm
     bounds:
     - 0.005
@@ -278,7 +323,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 0.769015450631
+    value: 99.9915247329
     unit: s
     bounds:
     - 0.01

@@ -21,24 +21,67 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --max-evals 500 --starts 16 --seed 0
   rms_residual_N: 0.916923
-  evaluations: 22
-  jacobians: 21
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 30.9523
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 34
+    jacobians: 27
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 13
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 15
+    start_costs_N2:
+    - 7011.83919
+    - 7011.83918
+    - 7011.83481
+    - 7011.83918
+    - 7011.8392
+    - 10940.2152
+    - 7011.83918
+    - 7011.8392
+    - 7011.8392
+    - 7011.8392
+    - 7011.8343
+    - 7011.8344
+    - 7011.83465
+    - 7011.83429
+    - 7011.83474
+    - 7011.83547
   mean_r2:
-    r2_stretch: 0.815624
-    r2_hold: 0.166417
-    r2_stimulated: 0.94644
-    r2_hold_offset_removed: 0.836322
-    hold_rmse_N: 0.917857
-    fe_error_N: 0.660143
-    pfe_error_N: 0.347946
+    r2_stretch: 0.815583
+    r2_hold: 0.166519
+    r2_stimulated: 0.946438
+    r2_hold_offset_removed: 0.836394
+    hold_rmse_N: 0.917807
+    fe_error_N: 0.66024
+    pfe_error_N: 0.348055
 parameters:
   max_isometric_force:
-    value: 22.0188060331
+    value: 22.0192860051
     unit: N
     bounds:
     - 5.0
@@ -54,7 +97,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.1829855661
+    value: 72.1874313935
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +105,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.18580313662
+    value: 0.185737801227
     unit: s
     bounds:
     - 0.005
@@ -70,7 +113,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.248849067932
+    value: 0.248757691977
     unit: s
     bounds:
     - 0.005
@@ -126,7 +169,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.242879276805
+    value: 0.242965856811
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +177,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.08947932882
+    value: 4.0933541291
     unit: '1'
     bounds:
     - 0.5
@@ -142,7 +185,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.310686885614
+    value: 0.310595930879
     unit: '1'
     bounds:
     - 0.0
@@ -150,7 +193,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 7.88536075741
+    value: 7.89669210774
     unit: s
     bounds:
     - 0.05
@@ -182,7 +225,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.40641684239
+    value: 1.40663764617
     unit: '1'
     bounds:
     - 1.1
@@ -222,7 +265,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.02905762945
+    value: 9.00933907089
     unit: N/mm
     bounds:
     - 0.5
@@ -238,7 +281,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0193659082548
+    value: 0.0192529472395
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -254,7 +297,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.215680171212
+    value: 0.215769120119
     unit: 1/mm
     bounds:
     - 0.005
@@ -278,7 +321,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.51954242683
+    value: 5.50643212962
     unit: s
     bounds:
     - 0.01

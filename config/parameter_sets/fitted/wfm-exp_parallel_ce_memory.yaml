@@ -21,24 +21,68 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_ce_memory.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 0.863031
-  evaluations: 23
-  jacobians: 20
-  optimizer: '`xtol` termination condition is satisfied.'
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 0.861878
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 4.5705
+    at_bounds:
+      passive_relaxation_time_constant: upper
+      ce_memory_gain: upper
+    evaluations: 28
+    jacobians: 26
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 3
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 4
+    start_costs_N2:
+    - 6211.82515
+    - 6203.95755
+    - 7012.11134
+    - 6195.22889
+    - 6211.82478
+    - 6195.22903
+    - 6203.95807
+    - 6203.96064
+    - 6203.95931
+    - 6211.83091
+    - 6211.82396
+    - 6203.95843
+    - 6211.82492
+    - 6203.96129
+    - 6195.22891
+    - 6195.22969
   mean_r2:
-    r2_stretch: 0.846989
-    r2_hold: 0.476157
-    r2_stimulated: 0.962116
-    r2_hold_offset_removed: 0.946892
-    hold_rmse_N: 0.7067
-    fe_error_N: 0.611112
-    pfe_error_N: 0.349491
+    r2_stretch: 0.856481
+    r2_hold: 0.446256
+    r2_stimulated: 0.962354
+    r2_hold_offset_removed: 0.951165
+    hold_rmse_N: 0.718864
+    fe_error_N: 0.652427
+    pfe_error_N: 0.350399
 parameters:
   max_isometric_force:
-    value: 21.6197513825
+    value: 21.5590034517
     unit: N
     bounds:
     - 5.0
@@ -54,7 +98,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 73.4942351903
+    value: 72.6879130467
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.15758434622
+    value: 0.169237394737
     unit: s
     bounds:
     - 0.005
@@ -70,7 +114,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.241633944025
+    value: 0.250482742168
     unit: s
     bounds:
     - 0.005
@@ -126,7 +170,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.293792590279
+    value: 0.275307330122
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.17749236531
+    value: 3.82537208495
     unit: '1'
     bounds:
     - 0.5
@@ -142,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.146035630257
+    value: 0.161901279139
     unit: '1'
     bounds:
     - 0.0
@@ -150,7 +194,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 29.9999999966
+    value: 29.9999950278
     unit: s
     bounds:
     - 0.05
@@ -174,7 +218,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 11.9008384103
+    value: 11.6690565101
     unit: '1'
     bounds:
     - 0.1
@@ -182,7 +226,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.20478277362
+    value: 1.19111497584
     unit: '1'
     bounds:
     - 1.1
@@ -222,7 +266,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 6.41943662011
+    value: 8.53858261842
     unit: N/mm
     bounds:
     - 0.5
@@ -238,7 +282,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0475738417966
+    value: 0.0535777332396
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -254,7 +298,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.230913822981
+    value: 0.216074953797
     unit: 1/mm
     bounds:
     - 0.005
@@ -278,7 +322,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 3.80454200286
+    value: 4.6197787827
     unit: s
     bounds:
     - 0.01
@@ -310,7 +354,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   ce_memory_max:
-    value: 0.191940109601
+    value: 0.196374390668
     unit: '1'
     bounds:
     - 0.01
@@ -318,7 +362,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   ce_memory_time_constant:
-    value: 2.16719963805
+    value: 1.8351662536
     unit: s
     bounds:
     - 0.1

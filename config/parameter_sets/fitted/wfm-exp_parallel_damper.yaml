@@ -20,24 +20,67 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_damper.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --max-evals 500 --starts 16 --seed 0
   rms_residual_N: 1.152979
-  evaluations: 25
-  jacobians: 22
-  optimizer: '`xtol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 5.80846
+    at_bounds:
+      series_stiffness: upper
+    evaluations: 25
+    jacobians: 23
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 8
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 11
+    start_costs_N2:
+    - 11086.8691
+    - 11086.9007
+    - 11086.8691
+    - 14088.4803
+    - 11087.7372
+    - 31439.9405
+    - 11086.8692
+    - 14088.4776
+    - 11086.8691
+    - 11086.9007
+    - 11086.9007
+    - 11086.9007
+    - 14088.4805
+    - 11087.7486
+    - 11086.9007
+    - 18399.1169
   mean_r2:
-    r2_stretch: -0.887797
-    r2_hold: -0.16158
-    r2_stimulated: 0.909761
-    r2_hold_offset_removed: 0.601583
-    hold_rmse_N: 1.130329
-    fe_error_N: 0.640576
-    pfe_error_N: 0.336476
+    r2_stretch: -0.887786
+    r2_hold: -0.161462
+    r2_stimulated: 0.909762
+    r2_hold_offset_removed: 0.60183
+    hold_rmse_N: 1.130227
+    fe_error_N: 0.640781
+    pfe_error_N: 0.336434
 parameters:
   max_isometric_force:
-    value: 22.3112571759
+    value: 22.311177659
     unit: N
     bounds:
     - 5.0
@@ -53,7 +96,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 70.328947586
+    value: 70.3291767258
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +104,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.237002857907
+    value: 0.237004086796
     unit: s
     bounds:
     - 0.005
@@ -69,7 +112,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.315667534647
+    value: 0.315667986635
     unit: s
     bounds:
     - 0.005
@@ -125,7 +168,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.273494502657
+    value: 0.273456850001
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 1.03712852409
+    value: 1.037513569
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +184,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.361773535256
+    value: 0.361798591146
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +192,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 4.85979398264
+    value: 4.85591419097
     unit: s
     bounds:
     - 0.05
@@ -237,7 +280,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.206582874412
+    value: 0.206573013649
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +296,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.183384681623
+    value: 0.183393235602
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +320,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 25.6259699548
+    value: 25.6218659258
     unit: s
     bounds:
     - 0.01

@@ -21,24 +21,67 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_nonuniformity.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 0.844513
-  evaluations: 24
-  jacobians: 16
-  optimizer: '`xtol` termination condition is satisfied.'
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 0.843888
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 2821.48
+    at_bounds:
+      nonuniformity_recovery_time_constant: upper
+    evaluations: 19
+    jacobians: 11
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 11
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 1
+    start_costs_N2:
+    - 5948.10179
+    - 6044.06543
+    - 29488.8174
+    - 5948.62068
+    - 6120.33144
+    - 5950.75959
+    - 5962.70463
+    - 5947.76522
+    - 6021.80935
+    - 5946.85415
+    - 5946.82304
+    - 5939.31087
+    - 5947.0435
+    - 5948.52677
+    - 6002.26709
+    - 5945.25674
   mean_r2:
-    r2_stretch: 0.880726
-    r2_hold: 0.464203
-    r2_stimulated: 0.955862
-    r2_hold_offset_removed: 0.856159
-    hold_rmse_N: 0.769359
-    fe_error_N: 0.872766
-    pfe_error_N: 0.445092
+    r2_stretch: 0.868464
+    r2_hold: 0.466612
+    r2_stimulated: 0.955392
+    r2_hold_offset_removed: 0.85621
+    hold_rmse_N: 0.769551
+    fe_error_N: 0.828775
+    pfe_error_N: 0.44842
 parameters:
   max_isometric_force:
-    value: 21.7087924504
+    value: 21.7561973086
     unit: N
     bounds:
     - 5.0
@@ -54,7 +97,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 74.8292284439
+    value: 75.1085483516
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +105,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.153290230956
+    value: 0.147411190932
     unit: s
     bounds:
     - 0.005
@@ -70,7 +113,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.236717371974
+    value: 0.234197666769
     unit: s
     bounds:
     - 0.005
@@ -126,7 +169,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.337546337596
+    value: 0.342687904045
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +177,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.13458976628
+    value: 4.29571010566
     unit: '1'
     bounds:
     - 0.5
@@ -142,7 +185,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.110930683928
+    value: 0.113089107224
     unit: '1'
     bounds:
     - 0.0
@@ -150,7 +193,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 9.80078373143
+    value: 10.9809641342
     unit: s
     bounds:
     - 0.05
@@ -174,7 +217,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 29.9999999998
+    value: 29.7042301481
     unit: '1'
     bounds:
     - 0.1
@@ -182,7 +225,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.36050310618
+    value: 1.3641156975
     unit: '1'
     bounds:
     - 1.1
@@ -222,7 +265,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 4.65683549067
+    value: 4.2757094564
     unit: N/mm
     bounds:
     - 0.5
@@ -238,7 +281,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0178802803121
+    value: 0.020187022796
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -254,7 +297,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.246677853279
+    value: 0.253022050254
     unit: 1/mm
     bounds:
     - 0.005
@@ -278,7 +321,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 3.59699479184
+    value: 3.36427887491
     unit: s
     bounds:
     - 0.01
@@ -326,7 +369,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   nonuniformity_gain:
-    value: 0.973035363871
+    value: 0.53671586075
     unit: '1'
     bounds:
     - 0.01
@@ -334,7 +377,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   nonuniformity_max:
-    value: 0.071654090456
+    value: 0.381991181655
     unit: '1'
     bounds:
     - 0.005
@@ -342,7 +385,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   nonuniformity_recovery_time_constant:
-    value: 29.9999999999
+    value: 29.9966384158
     unit: s
     bounds:
     - 0.05

@@ -21,16 +21,60 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_titin_activation.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --max-evals 500 --starts 16 --seed 0
   rms_residual_N: 0.916923
-  evaluations: 21
-  jacobians: 21
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 0.500351
+    at_bounds:
+      fv_eccentric_slope: upper
+      titin_activation_stiffening: lower
+    evaluations: 18
+    jacobians: 18
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 9
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 8
+    start_costs_N2:
+    - 7011.83918
+    - 7011.8392
+    - 8793.62265
+    - 7011.83918
+    - 7011.83918
+    - 7268.38605
+    - 29839.1501
+    - 7268.4669
+    - 7011.8392
+    - 7011.83918
+    - 8793.62237
+    - 7268.46693
+    - 7011.8392
+    - 7011.83918
+    - 7268.38249
+    - 9109.35263
   mean_r2:
     r2_stretch: 0.815624
-    r2_hold: 0.166417
+    r2_hold: 0.166418
     r2_stimulated: 0.94644
     r2_hold_offset_removed: 0.836322
     hold_rmse_N: 0.917857
@@ -38,7 +82,7 @@ fitted:
     pfe_error_N: 0.347946
 parameters:
   max_isometric_force:
-    value: 22.0188064595
+    value: 22.0188066046
     unit: N
     bounds:
     - 5.0
@@ -54,7 +98,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.1829895915
+    value: 72.1829909546
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.185803078254
+    value: 0.185803058593
     unit: s
     bounds:
     - 0.005
@@ -70,7 +114,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.248848979307
+    value: 0.24884894951
     unit: s
     bounds:
     - 0.005
@@ -126,7 +170,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.242879354066
+    value: 0.242879380417
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.08948273448
+    value: 4.08948387361
     unit: '1'
     bounds:
     - 0.5
@@ -142,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.310686797141
+    value: 0.310686767939
     unit: '1'
     bounds:
     - 0.0
@@ -150,7 +194,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 7.88537108872
+    value: 7.88537455363
     unit: s
     bounds:
     - 0.05
@@ -182,7 +226,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.4064170485
+    value: 1.40641711657
     unit: '1'
     bounds:
     - 1.1
@@ -222,7 +266,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.02903975739
+    value: 9.02903370806
     unit: N/mm
     bounds:
     - 0.5
@@ -238,7 +282,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.019365828369
+    value: 0.019365801484
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -254,7 +298,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.215680255875
+    value: 0.215680284453
     unit: 1/mm
     bounds:
     - 0.005
@@ -278,7 +322,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.51953051619
+    value: 5.51952650178
     unit: s
     bounds:
     - 0.01
@@ -294,7 +338,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   titin_activation_stiffening:
-    value: 1.20817014969e-23
+    value: 3.48103232053e-25
     unit: '1'
     bounds:
     - 0.0

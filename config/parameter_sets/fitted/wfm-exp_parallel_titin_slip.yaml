@@ -21,24 +21,67 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_titin_slip.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
-  rms_residual_N: 0.911738
-  evaluations: 24
-  jacobians: 18
-  optimizer: '`xtol` termination condition is satisfied.'
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 0.897437
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 219.982
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 20
+    jacobians: 15
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 9
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 2
+    start_costs_N2:
+    - 6932.76614
+    - 7113.99469
+    - 8831.04179
+    - 7007.68473
+    - 7113.99463
+    - 7011.83571
+    - 29256.6309
+    - 8918.38031
+    - 7011.85215
+    - 6716.97475
+    - 11741.2383
+    - 7011.939
+    - 6932.7577
+    - 6717.03785
+    - 7007.68082
+    - 8918.3803
   mean_r2:
-    r2_stretch: 0.825558
-    r2_hold: 0.116667
-    r2_stimulated: 0.945237
-    r2_hold_offset_removed: 0.849141
-    hold_rmse_N: 0.93845
-    fe_error_N: 0.721344
-    pfe_error_N: 0.273594
+    r2_stretch: 0.801423
+    r2_hold: 0.069247
+    r2_stimulated: 0.949333
+    r2_hold_offset_removed: 0.833519
+    hold_rmse_N: 0.956891
+    fe_error_N: 0.760032
+    pfe_error_N: 0.823053
 parameters:
   max_isometric_force:
-    value: 22.0432066633
+    value: 21.7538176742
     unit: N
     bounds:
     - 5.0
@@ -54,7 +97,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.4614886274
+    value: 71.5342302635
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +105,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.181853658518
+    value: 0.202376316011
     unit: s
     bounds:
     - 0.005
@@ -70,7 +113,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.246110816471
+    value: 0.261107961572
     unit: s
     bounds:
     - 0.005
@@ -126,7 +169,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.249217510307
+    value: 0.233834082437
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +177,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.25333714041
+    value: 3.16992541393
     unit: '1'
     bounds:
     - 0.5
@@ -142,7 +185,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.307109245414
+    value: 0.301463656912
     unit: '1'
     bounds:
     - 0.0
@@ -150,7 +193,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 7.68134422451
+    value: 2.15315105006
     unit: s
     bounds:
     - 0.05
@@ -174,7 +217,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 30.0
+    value: 29.9999322718
     unit: '1'
     bounds:
     - 0.1
@@ -182,7 +225,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.40477005084
+    value: 1.34485932594
     unit: '1'
     bounds:
     - 1.1
@@ -222,7 +265,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 7.99120221809
+    value: 19.9431219396
     unit: N/mm
     bounds:
     - 0.5
@@ -238,7 +281,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0170265424536
+    value: 0.0303916432756
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -254,7 +297,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.226917561329
+    value: 0.299214242565
     unit: 1/mm
     bounds:
     - 0.005
@@ -278,7 +321,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.32948120197
+    value: 6.62126960886
     unit: s
     bounds:
     - 0.01
@@ -286,7 +329,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   titin_slip_force:
-    value: 5.2837952782
+    value: 4.46611202639
     unit: N
     bounds:
     - 0.5

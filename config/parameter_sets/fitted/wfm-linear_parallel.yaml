@@ -21,24 +21,67 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --max-evals 500 --starts 16 --seed 0
   rms_residual_N: 0.868662
-  evaluations: 25
-  jacobians: 24
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 1.0424
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 24
+    jacobians: 22
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 3
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 10
+    start_costs_N2:
+    - 6293.15108
+    - 6293.14964
+    - 8187.80146
+    - 6293.14963
+    - 6293.15106
+    - 8187.98276
+    - 6293.15106
+    - 6293.15104
+    - 6293.14965
+    - 6293.15106
+    - 6293.15107
+    - 8187.75743
+    - 6293.15105
+    - 8187.74525
+    - 8187.75304
+    - 8187.75549
   mean_r2:
-    r2_stretch: 0.824526
-    r2_hold: 0.162971
-    r2_stimulated: 0.951925
-    r2_hold_offset_removed: 0.843684
-    hold_rmse_N: 0.906936
-    fe_error_N: 0.625108
-    pfe_error_N: 0.71372
+    r2_stretch: 0.824475
+    r2_hold: 0.162944
+    r2_stimulated: 0.951923
+    r2_hold_offset_removed: 0.843837
+    hold_rmse_N: 0.906876
+    fe_error_N: 0.62507
+    pfe_error_N: 0.714147
 parameters:
   max_isometric_force:
-    value: 21.7560385229
+    value: 21.7558048187
     unit: N
     bounds:
     - 5.0
@@ -54,7 +97,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.7188906839
+    value: 71.7180528432
     unit: mm
     bounds:
     - 55.0
@@ -62,7 +105,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.198796589194
+    value: 0.198825706144
     unit: s
     bounds:
     - 0.005
@@ -70,7 +113,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.255799755321
+    value: 0.255816600354
     unit: s
     bounds:
     - 0.005
@@ -126,7 +169,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.23963863859
+    value: 0.239603129571
     unit: '1'
     bounds:
     - 0.2
@@ -134,7 +177,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 3.23493045646
+    value: 3.23347378046
     unit: '1'
     bounds:
     - 0.5
@@ -142,7 +185,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.296557680489
+    value: 0.296773793058
     unit: '1'
     bounds:
     - 0.0
@@ -150,7 +193,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 2.24628306791
+    value: 2.23827167741
     unit: s
     bounds:
     - 0.05
@@ -182,7 +225,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.34526520717
+    value: 1.34511419731
     unit: '1'
     bounds:
     - 1.1
@@ -222,7 +265,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 16.5719537144
+    value: 16.5921466107
     unit: N/mm
     bounds:
     - 0.5
@@ -238,7 +281,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0310669950429
+    value: 0.0310468957872
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -262,7 +305,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   titin_linear_stiffness:
-    value: 0.615669975417
+    value: 0.615806338121
     unit: N/mm
     bounds:
     - 0.001
@@ -278,7 +321,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.10823118644
+    value: 6.10386709168
     unit: s
     bounds:
     - 0.01

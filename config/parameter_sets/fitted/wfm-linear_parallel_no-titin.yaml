@@ -20,24 +20,68 @@ fitted:
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_no-titin.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
-    --max-evals 40
+    --max-evals 500 --starts 16 --seed 0
   rms_residual_N: 1.337361
-  evaluations: 20
-  jacobians: 17
-  optimizer: '`xtol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 13.6465
+    at_bounds:
+      passive_relaxation_time_constant: upper
+      fv_eccentric_slope: upper
+    evaluations: 32
+    jacobians: 27
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 14
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 12
+    start_costs_N2:
+    - 14916.3784
+    - 14916.3808
+    - 14916.4473
+    - 39099.8483
+    - 14916.3811
+    - 39099.759
+    - 14916.3801
+    - 15008.6629
+    - 14916.3792
+    - 14916.3789
+    - 14916.3808
+    - 14916.3785
+    - 14916.4473
+    - 14916.3807
+    - 14916.3779
+    - 15009.5226
   mean_r2:
-    r2_stretch: 0.711552
-    r2_hold: 0.308728
-    r2_stimulated: 0.93707
-    r2_hold_offset_removed: 0.772011
-    hold_rmse_N: 0.864555
-    fe_error_N: 0.395279
-    pfe_error_N: 2.64464
+    r2_stretch: 0.711444
+    r2_hold: 0.308704
+    r2_stimulated: 0.937064
+    r2_hold_offset_removed: 0.771936
+    hold_rmse_N: 0.864602
+    fe_error_N: 0.395228
+    pfe_error_N: 2.644667
 parameters:
   max_isometric_force:
-    value: 22.1386127497
+    value: 22.1385184627
     unit: N
     bounds:
     - 5.0
@@ -53,7 +97,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.4923299368
+    value: 71.4915382361
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +105,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.191774298597
+    value: 0.191783382775
     unit: s
     bounds:
     - 0.005
@@ -69,7 +113,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.299210489627
+    value: 0.299212634691
     unit: s
     bounds:
     - 0.005
@@ -125,7 +169,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.233231508581
+    value: 0.233222966233
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +177,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 3.01928488693
+    value: 3.01849205171
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +185,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.450982518677
+    value: 0.450989368396
     unit: '1'
     bounds:
     - 0.0
@@ -181,7 +225,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.36571101354
+    value: 1.36573456219
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +265,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.34813725447
+    value: 9.35108094861
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +281,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0126425554545
+    value: 0.0126462097429
     unit: N/(mm/s)
     bounds:
     - 0.0005

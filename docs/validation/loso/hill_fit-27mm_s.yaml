@@ -20,24 +20,61 @@ fitted:
   topology: null
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 1.757478
-  evaluations: 13
-  jacobians: 13
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 0.225239
+    at_bounds:
+      passive_strain_at_one_norm_force: lower
+    evaluations: 24
+    jacobians: 21
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 13
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 13
+    start_costs_N2:
+    - 11860.724
+    - 11860.7239
+    - 78373.7379
+    - 11860.7239
+    - 78373.7435
+    - 11860.7239
+    - 11860.7239
+    - 11860.724
+    - 11860.7239
+    - 11860.7239
+    - 11860.7239
+    - 11860.7239
+    - 11860.724
+    - 11860.7239
+    - 78373.7419
+    - 11860.7239
   mean_r2:
-    r2_stretch: 0.62004
-    r2_hold: -1.270256
-    r2_stimulated: 0.603812
-    r2_hold_offset_removed: 0.185804
-    hold_rmse_N: 1.659367
+    r2_stretch: 0.620026
+    r2_hold: -1.270212
+    r2_stimulated: 0.603803
+    r2_hold_offset_removed: 0.185811
+    hold_rmse_N: 1.659352
     fe_error_N: 2.95102
-    pfe_error_N: 2.145829
+    pfe_error_N: 2.145827
 parameters:
   max_isometric_force:
-    value: 22.7791314176
+    value: 22.77905123
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 68.8437345062
+    value: 68.8436144214
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.242473578966
+    value: 0.242465798383
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.367955900216
+    value: 0.36795757254
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.2
+    value: 0.200000008471
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 1.57504513373
+    value: 1.5749225739
     unit: '1'
     bounds:
     - 0.5
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 2.86563580735
+    value: 2.86570063639
     unit: '1'
     bounds:
     - 0.1
@@ -213,7 +250,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 0.426627432935
+    value: 0.426650517304
     unit: '1'
     bounds:
     - 0.001

@@ -20,24 +20,61 @@ fitted:
   topology: null
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model hill --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 1.80664
-  evaluations: 17
-  jacobians: 17
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 0.0528041
+    at_bounds:
+      passive_strain_at_one_norm_force: lower
+    evaluations: 22
+    jacobians: 21
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 7
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 12
+    start_costs_N2:
+    - 14687.767
+    - 91287.1437
+    - 91287.107
+    - 14687.767
+    - 91287.1457
+    - 14687.767
+    - 14687.767
+    - 14687.767
+    - 14687.767
+    - 14687.767
+    - 14687.767
+    - 14687.767
+    - 14687.767
+    - 14687.767
+    - 91287.1456
+    - 14687.767
   mean_r2:
     r2_stretch: 0.509602
-    r2_hold: -1.812529
-    r2_stimulated: 0.527555
-    r2_hold_offset_removed: 0.294386
-    hold_rmse_N: 1.909415
+    r2_hold: -1.812526
+    r2_stimulated: 0.527554
+    r2_hold_offset_removed: 0.294387
+    hold_rmse_N: 1.909414
     fe_error_N: 3.137738
     pfe_error_N: 2.322685
 parameters:
   max_isometric_force:
-    value: 22.7436224166
+    value: 22.7436214516
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 68.9996461786
+    value: 68.9996426003
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.205021566839
+    value: 0.205021486166
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.283765623849
+    value: 0.28376568189
     unit: s
     bounds:
     - 0.005
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (hill) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 1.40467233316
+    value: 1.40466918947
     unit: '1'
     bounds:
     - 0.5
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 15.0583756684
+    value: 15.0583820577
     unit: '1'
     bounds:
     - 0.1
@@ -213,7 +250,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   fiber_damping:
-    value: 1.73449868584
+    value: 1.73449987446
     unit: '1'
     bounds:
     - 0.001

@@ -20,24 +20,60 @@ fitted:
   topology: null
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model series-titin --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 1.618773
-  evaluations: 22
-  jacobians: 18
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 3.72132
+    at_bounds: {}
+    evaluations: 28
+    jacobians: 21
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 12
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 13
+    start_costs_N2:
+    - 10062.4366
+    - 10062.4368
+    - 11889.1023
+    - 10062.4364
+    - 10062.4364
+    - 10062.4364
+    - 10062.4366
+    - 10062.4366
+    - 11487.045
+    - 11889.1023
+    - 10062.4364
+    - 10062.4367
+    - 10062.4359
+    - 10062.4364
+    - 10062.4367
+    - 10062.4367
   mean_r2:
-    r2_stretch: 0.27068
-    r2_hold: -0.478323
-    r2_stimulated: 0.734449
-    r2_hold_offset_removed: 0.504196
-    hold_rmse_N: 1.347595
-    fe_error_N: 2.944892
-    pfe_error_N: 2.191216
+    r2_stretch: 0.27129
+    r2_hold: -0.478242
+    r2_stimulated: 0.734444
+    r2_hold_offset_removed: 0.504245
+    hold_rmse_N: 1.347558
+    fe_error_N: 2.944884
+    pfe_error_N: 2.191218
 parameters:
   max_isometric_force:
-    value: 22.5832104336
+    value: 22.5834509613
     unit: N
     bounds:
     - 5.0
@@ -53,7 +89,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 80.6863749238
+    value: 80.6880643932
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +97,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.0901151206066
+    value: 0.0900670864637
     unit: s
     bounds:
     - 0.005
@@ -69,7 +105,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.335262666943
+    value: 0.335262269615
     unit: s
     bounds:
     - 0.005
@@ -125,7 +161,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.448533205673
+    value: 0.448569987513
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +169,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 6.97071085903
+    value: 6.97157329121
     unit: '1'
     bounds:
     - 0.5
@@ -173,7 +209,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 4.52738732694
+    value: 4.52659866846
     unit: '1'
     bounds:
     - 0.1
@@ -358,7 +394,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 1.41072796976
+    value: 1.41091329655
     unit: '1'
     bounds:
     - 0.1
@@ -374,7 +410,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 0.70291634361
+    value: 0.7026869662
     unit: s
     bounds:
     - 0.001

@@ -20,24 +20,60 @@ fitted:
   topology: null
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model series-titin --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 1.542299
-  evaluations: 24
-  jacobians: 18
-  optimizer: '`xtol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 31.2392
+    at_bounds: {}
+    evaluations: 31
+    jacobians: 27
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 3
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 16
+    start_costs_N2:
+    - 10704.0926
+    - 10704.0892
+    - 10704.0885
+    - 10704.0858
+    - 10704.0947
+    - 10704.092
+    - 10704.0889
+    - 10704.0874
+    - 10704.0996
+    - 10704.0914
+    - 10704.0911
+    - 10704.0944
+    - 10704.0893
+    - 10704.0893
+    - 10704.0915
+    - 10704.0859
   mean_r2:
-    r2_stretch: 0.501745
-    r2_hold: -0.026213
-    r2_stimulated: 0.777862
-    r2_hold_offset_removed: 0.730771
-    hold_rmse_N: 1.165725
-    fe_error_N: 2.969131
-    pfe_error_N: 2.324963
+    r2_stretch: 0.501111
+    r2_hold: -0.028198
+    r2_stimulated: 0.777918
+    r2_hold_offset_removed: 0.730178
+    hold_rmse_N: 1.16687
+    fe_error_N: 2.969252
+    pfe_error_N: 2.324958
 parameters:
   max_isometric_force:
-    value: 22.5254997433
+    value: 22.5245458506
     unit: N
     bounds:
     - 5.0
@@ -53,7 +89,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 79.9638661946
+    value: 79.9553135154
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +97,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.0961949112979
+    value: 0.0964044448296
     unit: s
     bounds:
     - 0.005
@@ -69,7 +105,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.219194301816
+    value: 0.219253116682
     unit: s
     bounds:
     - 0.005
@@ -125,7 +161,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.427258997499
+    value: 0.42705497773
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +169,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 6.33213974492
+    value: 6.32929050488
     unit: '1'
     bounds:
     - 0.5
@@ -173,7 +209,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 29.8307878854
+    value: 29.8222528567
     unit: '1'
     bounds:
     - 0.1
@@ -358,7 +394,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 1.29485164417
+    value: 1.29397012155
     unit: '1'
     bounds:
     - 0.1
@@ -374,7 +410,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 2.40176332854
+    value: 2.40536750588
     unit: s
     bounds:
     - 0.001

@@ -20,24 +20,62 @@ fitted:
   topology: null
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model series-titin --params docs/validation/start_pevk_binding.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 1.079617
-  evaluations: 23
-  jacobians: 17
-  optimizer: '`xtol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 1.014702
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 5.90248
+    at_bounds:
+      titin_strain_at_one_norm_force: lower
+      titin_damping: upper
+    evaluations: 20
+    jacobians: 15
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 3
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 11
+    start_costs_N2:
+    - 4475.7966
+    - 4475.79678
+    - 3953.73781
+    - 3953.73749
+    - 3953.73873
+    - 4475.7963
+    - 4475.79653
+    - 3953.73884
+    - 3953.73897
+    - 3953.73819
+    - 3953.73847
+    - 4475.79676
+    - 3953.7388
+    - 3953.73818
+    - 3953.73893
+    - 3953.73898
   mean_r2:
-    r2_stretch: 0.735817
-    r2_hold: -0.146494
-    r2_stimulated: 0.955834
-    r2_hold_offset_removed: 0.143086
-    hold_rmse_N: 1.168476
-    fe_error_N: 0.616896
-    pfe_error_N: 0.661024
+    r2_stretch: 0.777858
+    r2_hold: -0.230191
+    r2_stimulated: 0.945892
+    r2_hold_offset_removed: 0.171071
+    hold_rmse_N: 1.206237
+    fe_error_N: 0.773074
+    pfe_error_N: 0.864418
 parameters:
   max_isometric_force:
-    value: 22.0044784697
+    value: 21.8188799568
     unit: N
     bounds:
     - 5.0
@@ -53,7 +91,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 74.8249326962
+    value: 71.4672307011
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +99,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.161292624754
+    value: 0.215400130316
     unit: s
     bounds:
     - 0.005
@@ -69,7 +107,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.274987300203
+    value: 0.273079918139
     unit: s
     bounds:
     - 0.005
@@ -125,7 +163,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.323841689287
+    value: 0.281956131094
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +171,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.91311583874
+    value: 2.65907640243
     unit: '1'
     bounds:
     - 0.5
@@ -173,7 +211,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 3.02018963047
+    value: 2.93517774552
     unit: '1'
     bounds:
     - 0.1
@@ -358,7 +396,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 0.55876316835
+    value: 0.1
     unit: '1'
     bounds:
     - 0.1
@@ -374,7 +412,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 4.99999993722
+    value: 4.9999999999
     unit: s
     bounds:
     - 0.001
@@ -398,7 +436,7 @@ parameters:
     fit: false
     source: 'assumed: f^D width'
   pevk_stiffness:
-    value: 1.19157156607
+    value: 1.27282090596
     unit: '1'
     bounds:
     - 0.01
@@ -406,7 +444,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7C.csv
   pevk_release_time_constant:
-    value: 2.42035598919
+    value: 3.57976252137
     unit: s
     bounds:
     - 0.01

@@ -20,24 +20,61 @@ fitted:
   topology: null
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model series-titin --params docs/validation/start_pevk_binding.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 0.975635
-  evaluations: 21
-  jacobians: 16
-  optimizer: '`xtol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 0.920594
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 3.57669
+    at_bounds:
+      titin_strain_at_one_norm_force: lower
+    evaluations: 34
+    jacobians: 21
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 13
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 9
+    start_costs_N2:
+    - 4283.38732
+    - 4283.39143
+    - 4283.3892
+    - 3813.71618
+    - 3813.71617
+    - 3813.71617
+    - 4283.38813
+    - 3813.71618
+    - 4283.38724
+    - 3813.7162
+    - 3813.71618
+    - 4283.39187
+    - 3813.71618
+    - 3813.71615
+    - 4283.37913
+    - 3813.7162
   mean_r2:
-    r2_stretch: 0.86679
-    r2_hold: 0.20118
-    r2_stimulated: 0.962098
-    r2_hold_offset_removed: 0.319792
-    hold_rmse_N: 1.022051
-    fe_error_N: 0.768952
-    pfe_error_N: 1.006212
+    r2_stretch: 0.87103
+    r2_hold: -0.123189
+    r2_stimulated: 0.949686
+    r2_hold_offset_removed: 0.210173
+    hold_rmse_N: 1.200324
+    fe_error_N: 1.007936
+    pfe_error_N: 0.898001
 parameters:
   max_isometric_force:
-    value: 22.1383832456
+    value: 21.9624257962
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 75.8628896658
+    value: 71.6552257629
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.135119446214
+    value: 0.194900357339
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.205111537995
+    value: 0.204102763615
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.343460839322
+    value: 0.281354417397
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 5.04185871398
+    value: 2.52402702565
     unit: '1'
     bounds:
     - 0.5
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 13.4666846408
+    value: 11.6959942078
     unit: '1'
     bounds:
     - 0.1
@@ -358,7 +395,7 @@ parameters:
     source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
       free segments)'
   titin_strain_at_one_norm_force:
-    value: 0.654164925983
+    value: 0.1
     unit: '1'
     bounds:
     - 0.1
@@ -374,7 +411,7 @@ parameters:
     fit: false
     source: assumed exponential shape
   titin_damping:
-    value: 4.99999997268
+    value: 1.13051600951
     unit: s
     bounds:
     - 0.001
@@ -398,7 +435,7 @@ parameters:
     fit: false
     source: 'assumed: f^D width'
   pevk_stiffness:
-    value: 1.35993857648
+    value: 1.42031227024
     unit: '1'
     bounds:
     - 0.01
@@ -406,7 +443,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (series-titin) to dataHerzogLeonard2002Figure7A.csv
   pevk_release_time_constant:
-    value: 2.33069518173
+    value: 3.57733283488
     unit: s
     bounds:
     - 0.01

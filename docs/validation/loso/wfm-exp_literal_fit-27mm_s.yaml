@@ -20,13 +20,54 @@ fitted:
   topology: literal
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 1.875217
-  evaluations: 33
-  jacobians: 28
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 0.698588
+    at_bounds:
+      activation_time_constant: lower
+      passive_shape: lower
+      titin_release_time_constant: upper
+      passive_relaxation_time_constant: upper
+      fv_eccentric_max: upper
+    evaluations: 33
+    jacobians: 28
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 0
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 6
+    start_costs_N2:
+    - 13503.1317
+    - 16100.6571
+    - 16100.519
+    - 16100.6214
+    - 13503.1376
+    - 16137.6791
+    - 18857.2599
+    - 13503.1363
+    - 18852.5953
+    - 16100.592
+    - 13503.1328
+    - 16100.5512
+    - 16100.5793
+    - 13503.1365
+    - 18857.7883
+    - 13503.1388
   mean_r2:
     r2_stretch: -0.445834
     r2_hold: 0.0429
@@ -34,10 +75,10 @@ fitted:
     r2_hold_offset_removed: 0.72918
     hold_rmse_N: 0.964926
     fe_error_N: 0.684147
-    pfe_error_N: 3.105474
+    pfe_error_N: 3.105473
 parameters:
   max_isometric_force:
-    value: 21.4957679531
+    value: 21.4957675283
     unit: N
     bounds:
     - 5.0
@@ -53,7 +94,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 78.1510039132
+    value: 78.1510049341
     unit: mm
     bounds:
     - 55.0
@@ -69,7 +110,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.290790175515
+    value: 0.290790035842
     unit: s
     bounds:
     - 0.005
@@ -125,7 +166,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.622685750164
+    value: 0.622685858668
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +174,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 0.50000000024
+    value: 0.500000000241
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +182,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.522920330047
+    value: 0.522920148159
     unit: '1'
     bounds:
     - 0.0
@@ -173,7 +214,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 2.61830520364
+    value: 2.61830608866
     unit: '1'
     bounds:
     - 0.1
@@ -221,7 +262,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 2.997283586
+    value: 2.99728318729
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +278,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0183596460113
+    value: 0.0183596726739
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +294,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.435039172717
+    value: 0.435039153564
     unit: 1/mm
     bounds:
     - 0.005

@@ -20,24 +20,65 @@ fitted:
   topology: literal
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-exp --topology literal --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 1.938213
-  evaluations: 28
-  jacobians: 17
-  optimizer: '`xtol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 1.938058
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 36.3278
+    at_bounds:
+      activation_time_constant: lower
+      passive_shape: lower
+      titin_release_time_constant: upper
+      passive_relaxation_time_constant: upper
+      fv_eccentric_max: upper
+    evaluations: 50
+    jacobians: 39
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 5
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 5
+    start_costs_N2:
+    - 16905.0147
+    - 16904.5305
+    - 16912.4459
+    - 16902.4471
+    - 16902.5084
+    - 16902.3119
+    - 16904.6652
+    - 16902.4728
+    - 23749.771
+    - 20427.6013
+    - 16904.0949
+    - 16905.9416
+    - 16907.2978
+    - 16905.387
+    - 25052.9255
+    - 16902.4047
   mean_r2:
-    r2_stretch: 0.35145
-    r2_hold: -0.125265
-    r2_stimulated: 0.626089
-    r2_hold_offset_removed: 0.780546
-    hold_rmse_N: 1.056269
-    fe_error_N: 1.050061
-    pfe_error_N: 3.304166
+    r2_stretch: 0.349381
+    r2_hold: -0.126483
+    r2_stimulated: 0.621721
+    r2_hold_offset_removed: 0.780344
+    hold_rmse_N: 1.051621
+    fe_error_N: 1.040239
+    pfe_error_N: 3.288295
 parameters:
   max_isometric_force:
-    value: 21.9724961821
+    value: 21.9755867154
     unit: N
     bounds:
     - 5.0
@@ -53,7 +94,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 79.5217526885
+    value: 79.3799483285
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +102,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.00500008608255
+    value: 0.005
     unit: s
     bounds:
     - 0.005
@@ -69,7 +110,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.213929963975
+    value: 0.20883954849
     unit: s
     bounds:
     - 0.005
@@ -125,7 +166,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.613684960792
+    value: 0.613834391583
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +174,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 0.501443758107
+    value: 0.500000000004
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +182,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.570910664621
+    value: 0.563063877387
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +190,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 29.9999999999
+    value: 30.0
     unit: s
     bounds:
     - 0.05
@@ -173,7 +214,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 7.32154678775
+    value: 7.26882521494
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +222,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.99997879865
+    value: 2.0
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +262,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 4.0941850106
+    value: 3.79293740596
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +278,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0104808864721
+    value: 0.0124063633324
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +294,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.250404338317
+    value: 0.274721775303
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +318,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 0.939823056787
+    value: 99.9992491948
     unit: s
     bounds:
     - 0.01

@@ -20,24 +20,63 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_ce_memory.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 0.834295
-  evaluations: 24
-  jacobians: 21
-  optimizer: '`ftol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 0.833273
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 1.69971
+    at_bounds:
+      passive_relaxation_time_constant: upper
+      fv_eccentric_slope: upper
+      ce_memory_gain: upper
+    evaluations: 30
+    jacobians: 27
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 4
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 5
+    start_costs_N2:
+    - 2672.82455
+    - 2672.82433
+    - 11969.858
+    - 2666.28262
+    - 2666.28259
+    - 2666.28262
+    - 2666.2826
+    - 2672.82465
+    - 2672.8246
+    - 2672.82453
+    - 11891.8077
+    - 2672.82493
+    - 2672.82423
+    - 2672.82377
+    - 2672.82457
+    - 2666.28261
   mean_r2:
-    r2_stretch: 0.866048
-    r2_hold: 0.717602
-    r2_stimulated: 0.976584
-    r2_hold_offset_removed: 0.959888
-    hold_rmse_N: 0.57709
-    fe_error_N: 0.531869
-    pfe_error_N: 0.375212
+    r2_stretch: 0.842765
+    r2_hold: 0.70688
+    r2_stimulated: 0.977202
+    r2_hold_offset_removed: 0.961054
+    hold_rmse_N: 0.592217
+    fe_error_N: 0.599375
+    pfe_error_N: 0.386199
 parameters:
   max_isometric_force:
-    value: 21.4730267281
+    value: 21.4104275717
     unit: N
     bounds:
     - 5.0
@@ -53,7 +92,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.5029970219
+    value: 72.375339174
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +100,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.181221721294
+    value: 0.180083476456
     unit: s
     bounds:
     - 0.005
@@ -69,7 +108,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.277637799866
+    value: 0.271076351661
     unit: s
     bounds:
     - 0.005
@@ -125,7 +164,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.263501597674
+    value: 0.25973229202
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +172,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.24139207797
+    value: 4.18898957652
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +180,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.165102736174
+    value: 0.178649470017
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +188,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 29.9999999975
+    value: 30.0
     unit: s
     bounds:
     - 0.05
@@ -173,7 +212,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 29.9999999933
+    value: 30.0
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +220,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.27808657688
+    value: 1.25138594476
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +260,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.3489184458
+    value: 9.65315839472
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +276,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.046831213377
+    value: 0.0486143578036
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +292,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.19882444641
+    value: 0.19965818425
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +316,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.37836481125
+    value: 5.22612730717
     unit: s
     bounds:
     - 0.01
@@ -301,7 +340,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   ce_memory_gain:
-    value: 6.75401032158
+    value: 20.0
     unit: '1'
     bounds:
     - 0.01
@@ -309,7 +348,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   ce_memory_max:
-    value: 0.141591411915
+    value: 0.147086338869
     unit: '1'
     bounds:
     - 0.01
@@ -317,7 +356,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   ce_memory_time_constant:
-    value: 3.37029569911
+    value: 2.18072266702
     unit: s
     bounds:
     - 0.1

@@ -20,24 +20,61 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_ce_memory.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 0.693449
-  evaluations: 33
-  jacobians: 22
-  optimizer: '`xtol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 0.693448
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 3.31658
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 31
+    jacobians: 20
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 8
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 14
+    start_costs_N2:
+    - 2163.91971
+    - 2163.92726
+    - 15439.8358
+    - 2163.92153
+    - 2163.92471
+    - 2163.92288
+    - 2163.92118
+    - 2163.92285
+    - 2163.91757
+    - 2163.92667
+    - 15402.6661
+    - 2163.92301
+    - 2163.91979
+    - 2163.91997
+    - 2163.92262
+    - 2163.92309
   mean_r2:
-    r2_stretch: 0.940477
-    r2_hold: 0.860167
-    r2_stimulated: 0.982074
-    r2_hold_offset_removed: 0.968336
-    hold_rmse_N: 0.427323
-    fe_error_N: 0.403118
-    pfe_error_N: 0.393261
+    r2_stretch: 0.940541
+    r2_hold: 0.860171
+    r2_stimulated: 0.982076
+    r2_hold_offset_removed: 0.968378
+    hold_rmse_N: 0.427306
+    fe_error_N: 0.403175
+    pfe_error_N: 0.391888
 parameters:
   max_isometric_force:
-    value: 22.0241935348
+    value: 22.0245148672
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 75.2706612967
+    value: 75.2733865382
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.0288944744959
+    value: 0.0288975222221
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.156062017788
+    value: 0.15605278088
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.326048060793
+    value: 0.326156389117
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 5.29150432797
+    value: 5.29241653655
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.109897797264
+    value: 0.109476292929
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 15.601042176
+    value: 15.8818943423
     unit: s
     bounds:
     - 0.05
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 29.9995046602
+    value: 29.9887870905
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.14028572064
+    value: 1.14048310177
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 4.12893882111
+    value: 4.12625324631
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.332643265848
+    value: 0.332304461842
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +290,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.287536421121
+    value: 0.287609008595
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 2.84766856928
+    value: 2.84294491336
     unit: s
     bounds:
     - 0.01
@@ -301,7 +338,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   ce_memory_gain:
-    value: 2.8978577691
+    value: 2.89133168744
     unit: '1'
     bounds:
     - 0.01
@@ -309,7 +346,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   ce_memory_max:
-    value: 0.188596603254
+    value: 0.188968862379
     unit: '1'
     bounds:
     - 0.01
@@ -317,7 +354,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   ce_memory_time_constant:
-    value: 4.92117016434
+    value: 4.91806013935
     unit: s
     bounds:
     - 0.1

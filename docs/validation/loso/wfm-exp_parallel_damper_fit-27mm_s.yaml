@@ -19,24 +19,60 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_damper.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 1.009185
-  evaluations: 34
-  jacobians: 33
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 0.546299
+    at_bounds: {}
+    evaluations: 38
+    jacobians: 37
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 3
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 12
+    start_costs_N2:
+    - 3910.8678
+    - 3910.86781
+    - 3910.86782
+    - 3910.8678
+    - 3910.86782
+    - 12909.4392
+    - 3910.8678
+    - 5472.2359
+    - 3910.8678
+    - 3910.8678
+    - 3910.86781
+    - 3910.86781
+    - 5472.27374
+    - 3910.86782
+    - 3910.86781
+    - 7422.0937
   mean_r2:
-    r2_stretch: -1.255638
+    r2_stretch: -1.255639
     r2_hold: 0.30211
     r2_stimulated: 0.958205
-    r2_hold_offset_removed: 0.611579
+    r2_hold_offset_removed: 0.61158
     hold_rmse_N: 0.924138
     fe_error_N: 0.594393
-    pfe_error_N: 0.400277
+    pfe_error_N: 0.400278
 parameters:
   max_isometric_force:
-    value: 21.9243454651
+    value: 21.9243457129
     unit: N
     bounds:
     - 5.0
@@ -52,7 +88,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.1124733253
+    value: 71.1124775986
     unit: mm
     bounds:
     - 55.0
@@ -60,7 +96,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.212431038697
+    value: 0.212430957509
     unit: s
     bounds:
     - 0.005
@@ -68,7 +104,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.325433748958
+    value: 0.325433654377
     unit: s
     bounds:
     - 0.005
@@ -124,7 +160,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.207942033538
+    value: 0.20794207238
     unit: '1'
     bounds:
     - 0.2
@@ -132,7 +168,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.30722836437
+    value: 4.3072352521
     unit: '1'
     bounds:
     - 0.5
@@ -140,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.347532430556
+    value: 0.347532457173
     unit: '1'
     bounds:
     - 0.0
@@ -148,7 +184,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 6.77146345927
+    value: 6.77146432001
     unit: s
     bounds:
     - 0.05
@@ -220,7 +256,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 17.173988402
+    value: 17.1739175953
     unit: N/mm
     bounds:
     - 0.5
@@ -236,7 +272,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.222855456707
+    value: 0.222855592152
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -252,7 +288,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.1872572078
+    value: 0.187257280184
     unit: 1/mm
     bounds:
     - 0.005
@@ -276,7 +312,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 11.0990509484
+    value: 11.0990224275
     unit: s
     bounds:
     - 0.01

@@ -19,24 +19,60 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_damper.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 0.971494
-  evaluations: 31
-  jacobians: 30
-  optimizer: '`ftol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 0.971343
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 7.13159
+    at_bounds: {}
+    evaluations: 20
+    jacobians: 13
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 15
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 5
+    start_costs_N2:
+    - 4247.09995
+    - 4247.09451
+    - 4247.09994
+    - 4245.79488
+    - 4247.09993
+    - 12350.1472
+    - 4247.09993
+    - 4245.79488
+    - 4247.09994
+    - 4247.09995
+    - 4247.09993
+    - 4247.09994
+    - 4245.7949
+    - 4245.79488
+    - 4247.09994
+    - 4245.78391
   mean_r2:
-    r2_stretch: 0.500947
-    r2_hold: 0.304281
-    r2_stimulated: 0.941665
-    r2_hold_offset_removed: 0.758058
-    hold_rmse_N: 0.95093
-    fe_error_N: 0.725085
-    pfe_error_N: 0.303244
+    r2_stretch: 0.522739
+    r2_hold: 0.51846
+    r2_stimulated: 0.953504
+    r2_hold_offset_removed: 0.791079
+    hold_rmse_N: 0.796354
+    fe_error_N: 0.617988
+    pfe_error_N: 0.372402
 parameters:
   max_isometric_force:
-    value: 22.3329324206
+    value: 22.6658749949
     unit: N
     bounds:
     - 5.0
@@ -52,7 +88,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.1297529045
+    value: 73.367597175
     unit: mm
     bounds:
     - 55.0
@@ -60,7 +96,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.173378974858
+    value: 0.00520600899117
     unit: s
     bounds:
     - 0.005
@@ -68,7 +104,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.241945020072
+    value: 0.0682728636578
     unit: s
     bounds:
     - 0.005
@@ -124,7 +160,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.217596039572
+    value: 0.255821434437
     unit: '1'
     bounds:
     - 0.2
@@ -132,7 +168,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 3.10592143633
+    value: 5.90249395722
     unit: '1'
     bounds:
     - 0.5
@@ -140,7 +176,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.362941541926
+    value: 0.335374926963
     unit: '1'
     bounds:
     - 0.0
@@ -148,7 +184,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 3.77772140065
+    value: 8.5512716015
     unit: s
     bounds:
     - 0.05
@@ -220,7 +256,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 21.4202050692
+    value: 5.7059332733
     unit: N/mm
     bounds:
     - 0.5
@@ -236,7 +272,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.854357983698
+    value: 1.1537162824
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -252,7 +288,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.210772882523
+    value: 0.258760805154
     unit: 1/mm
     bounds:
     - 0.005
@@ -276,7 +312,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 11.522371833
+    value: 4.38494657436
     unit: s
     bounds:
     - 0.01

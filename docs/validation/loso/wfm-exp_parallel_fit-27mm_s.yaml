@@ -20,24 +20,61 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 0.879415
-  evaluations: 22
-  jacobians: 21
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 3.65388
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 32
+    jacobians: 27
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 11
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 15
+    start_costs_N2:
+    - 2969.7419
+    - 2969.74189
+    - 2969.74189
+    - 2969.74189
+    - 2969.7419
+    - 5237.86947
+    - 2969.74189
+    - 2969.7419
+    - 2969.7419
+    - 2969.7419
+    - 2969.74189
+    - 2969.74084
+    - 2969.74089
+    - 2969.74103
+    - 2969.74109
+    - 2969.74189
   mean_r2:
-    r2_stretch: 0.809436
-    r2_hold: 0.520668
-    r2_stimulated: 0.964696
-    r2_hold_offset_removed: 0.847494
-    hold_rmse_N: 0.762588
-    fe_error_N: 0.606985
-    pfe_error_N: 0.401491
+    r2_stretch: 0.809439
+    r2_hold: 0.520609
+    r2_stimulated: 0.964693
+    r2_hold_offset_removed: 0.847461
+    hold_rmse_N: 0.762621
+    fe_error_N: 0.607011
+    pfe_error_N: 0.401559
 parameters:
   max_isometric_force:
-    value: 21.793507732
+    value: 21.793686
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.9814209874
+    value: 71.983521284
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.184889658097
+    value: 0.18484487747
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.275451618857
+    value: 0.275399416453
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.228423583993
+    value: 0.228458556722
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.99513444048
+    value: 4.99814958225
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.310181700502
+    value: 0.310105431197
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 10.194702599
+    value: 10.2057510796
     unit: s
     bounds:
     - 0.05
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 30.0
+    value: 29.9999999838
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.38213630405
+    value: 1.38225656027
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.31801737838
+    value: 9.30813353489
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0452015548847
+    value: 0.0451708591147
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +290,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.20223140727
+    value: 0.202277588522
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.82543881846
+    value: 5.81620962358
     unit: s
     bounds:
     - 0.01

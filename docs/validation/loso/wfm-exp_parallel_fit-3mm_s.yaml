@@ -20,24 +20,61 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-exp --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 0.781902
-  evaluations: 22
-  jacobians: 21
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 1.28708
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 36
+    jacobians: 30
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 2
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 8
+    start_costs_N2:
+    - 2751.16933
+    - 2815.76982
+    - 2751.16821
+    - 2751.16933
+    - 2751.16932
+    - 4994.76551
+    - 2751.16933
+    - 2751.16933
+    - 2751.16933
+    - 2751.16933
+    - 2815.78057
+    - 2815.76982
+    - 2815.78058
+    - 2815.78014
+    - 2815.77228
+    - 2815.77083
   mean_r2:
-    r2_stretch: 0.928915
-    r2_hold: 0.437691
-    r2_stimulated: 0.963435
-    r2_hold_offset_removed: 0.882754
-    hold_rmse_N: 0.841534
-    fe_error_N: 0.694894
-    pfe_error_N: 0.340845
+    r2_stretch: 0.928796
+    r2_hold: 0.437777
+    r2_stimulated: 0.963434
+    r2_hold_offset_removed: 0.882723
+    hold_rmse_N: 0.841447
+    fe_error_N: 0.694832
+    pfe_error_N: 0.340853
 parameters:
   max_isometric_force:
-    value: 22.1014189865
+    value: 22.1016263825
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.3460773355
+    value: 72.3486683625
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.161507475356
+    value: 0.161448796076
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.217657431455
+    value: 0.217587592255
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.239001080555
+    value: 0.239049747228
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 4.13504295068
+    value: 4.13812938337
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.34324825018
+    value: 0.343152584264
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 5.12423059913
+    value: 5.13037609989
     unit: s
     bounds:
     - 0.05
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 30.0
+    value: 29.9999996675
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.35175261428
+    value: 1.35207292628
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 9.04318028985
+    value: 9.03099601511
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.117444528783
+    value: 0.117270485935
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +290,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.230890051723
+    value: 0.230948698485
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.73468701849
+    value: 5.72622359101
     unit: s
     bounds:
     - 0.01

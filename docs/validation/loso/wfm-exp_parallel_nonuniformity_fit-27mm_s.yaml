@@ -20,24 +20,61 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_nonuniformity.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 0.811836
-  evaluations: 19
-  jacobians: 13
-  optimizer: '`xtol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 0.81106
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 346.428
+    at_bounds:
+      nonuniformity_recovery_time_constant: upper
+    evaluations: 42
+    jacobians: 32
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 10
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 1
+    start_costs_N2:
+    - 2530.85762
+    - 2574.52083
+    - 11971.6687
+    - 2535.77965
+    - 2583.74793
+    - 2545.82614
+    - 2626.01986
+    - 2549.80976
+    - 2578.55585
+    - 2540.97981
+    - 2526.0225
+    - 2532.56543
+    - 2616.13808
+    - 2600.17934
+    - 2544.45896
+    - 2547.52513
   mean_r2:
-    r2_stretch: 0.739847
-    r2_hold: 0.756332
-    r2_stimulated: 0.973555
-    r2_hold_offset_removed: 0.881668
-    hold_rmse_N: 0.528029
-    fe_error_N: 0.950067
-    pfe_error_N: 0.511192
+    r2_stretch: 0.702508
+    r2_hold: 0.776422
+    r2_stimulated: 0.973166
+    r2_hold_offset_removed: 0.880028
+    hold_rmse_N: 0.508576
+    fe_error_N: 0.99795
+    pfe_error_N: 0.500172
 parameters:
   max_isometric_force:
-    value: 21.4674778199
+    value: 21.4602134169
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 75.1604652162
+    value: 75.3116544939
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.137338742588
+    value: 0.130480263978
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.260827186541
+    value: 0.259088952285
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.341156685717
+    value: 0.343018003108
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.65030749766
+    value: 4.79823001165
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.0929475765285
+    value: 0.0947804196625
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 16.2206992897
+    value: 26.2095994542
     unit: s
     bounds:
     - 0.05
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 29.9927264108
+    value: 28.8448416847
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.32803690813
+    value: 1.32158317307
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 4.17360877813
+    value: 3.99097009345
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0460282781986
+    value: 0.0493783840262
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +290,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.238629578594
+    value: 0.242623699346
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 3.71797154564
+    value: 3.40659165996
     unit: s
     bounds:
     - 0.01
@@ -325,7 +362,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   nonuniformity_gain:
-    value: 0.579277395585
+    value: 0.580322220352
     unit: '1'
     bounds:
     - 0.01
@@ -333,7 +370,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   nonuniformity_max:
-    value: 0.379354151215
+    value: 0.499563429109
     unit: '1'
     bounds:
     - 0.005
@@ -341,7 +378,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   nonuniformity_recovery_time_constant:
-    value: 29.9998779259
+    value: 30.0
     unit: s
     bounds:
     - 0.05

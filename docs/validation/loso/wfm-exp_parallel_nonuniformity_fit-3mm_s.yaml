@@ -20,24 +20,62 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_nonuniformity.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 0.685469
-  evaluations: 28
-  jacobians: 23
-  optimizer: '`xtol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 0.683462
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 217.222
+    at_bounds:
+      fv_eccentric_slope: upper
+      nonuniformity_recovery_time_constant: upper
+    evaluations: 24
+    jacobians: 15
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 8
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 5
+    start_costs_N2:
+    - 2114.40348
+    - 2102.19593
+    - 15391.932
+    - 2114.19418
+    - 2102.06143
+    - 2114.87326
+    - 2102.13006
+    - 2113.82262
+    - 2102.04361
+    - 2113.73122
+    - 15416.1552
+    - 2113.73177
+    - 2115.77753
+    - 2113.79883
+    - 2102.08136
+    - 2117.26142
   mean_r2:
-    r2_stretch: 0.922172
-    r2_hold: 0.828885
-    r2_stimulated: 0.973674
-    r2_hold_offset_removed: 0.894904
-    hold_rmse_N: 0.460469
-    fe_error_N: 0.670762
-    pfe_error_N: 0.565881
+    r2_stretch: 0.914168
+    r2_hold: 0.849391
+    r2_stimulated: 0.977878
+    r2_hold_offset_removed: 0.88773
+    hold_rmse_N: 0.436616
+    fe_error_N: 0.663337
+    pfe_error_N: 0.548167
 parameters:
   max_isometric_force:
-    value: 21.8585770421
+    value: 21.9475418087
     unit: N
     bounds:
     - 5.0
@@ -53,7 +91,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 75.5591501885
+    value: 75.8422289133
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +99,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.109409160705
+    value: 0.0416389395823
     unit: s
     bounds:
     - 0.005
@@ -69,7 +107,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.196398642334
+    value: 0.157061162863
     unit: s
     bounds:
     - 0.005
@@ -125,7 +163,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.336157812151
+    value: 0.343772078488
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +171,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 4.59207033862
+    value: 5.01650841854
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +179,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.183007934452
+    value: 0.123437404808
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +187,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 2.48930689869
+    value: 4.27022171862
     unit: s
     bounds:
     - 0.05
@@ -173,7 +211,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 29.9999061772
+    value: 29.9999535005
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +219,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.35514656113
+    value: 1.30723230998
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +259,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 4.01898816757
+    value: 3.79514920062
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +275,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0743267169659
+    value: 0.240519774744
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +291,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.2860487154
+    value: 0.300411197852
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +315,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 3.05099165903
+    value: 2.77722531695
     unit: s
     bounds:
     - 0.01
@@ -325,7 +363,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   nonuniformity_gain:
-    value: 0.5743380948
+    value: 0.54887974689
     unit: '1'
     bounds:
     - 0.01
@@ -333,7 +371,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   nonuniformity_max:
-    value: 0.384194677361
+    value: 0.498558758627
     unit: '1'
     bounds:
     - 0.005

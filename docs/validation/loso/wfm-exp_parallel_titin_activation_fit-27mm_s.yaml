@@ -20,24 +20,62 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_titin_activation.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 0.879415
-  evaluations: 21
-  jacobians: 20
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 5.4365
+    at_bounds:
+      fv_eccentric_slope: upper
+      titin_activation_stiffening: lower
+    evaluations: 21
+    jacobians: 18
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 13
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 9
+    start_costs_N2:
+    - 2969.7419
+    - 2969.7419
+    - 3831.11901
+    - 2969.74189
+    - 2969.7419
+    - 3070.28601
+    - 12026.2039
+    - 3831.12197
+    - 2969.7419
+    - 2969.7419
+    - 3831.12197
+    - 3070.29455
+    - 2969.74189
+    - 2969.74186
+    - 3070.28992
+    - 2969.74189
   mean_r2:
-    r2_stretch: 0.809436
-    r2_hold: 0.520667
-    r2_stimulated: 0.964696
-    r2_hold_offset_removed: 0.847494
-    hold_rmse_N: 0.762588
-    fe_error_N: 0.606985
+    r2_stretch: 0.809437
+    r2_hold: 0.520654
+    r2_stimulated: 0.964695
+    r2_hold_offset_removed: 0.847491
+    hold_rmse_N: 0.762598
+    fe_error_N: 0.607
     pfe_error_N: 0.401491
 parameters:
   max_isometric_force:
-    value: 21.7935075411
+    value: 21.793513472
     unit: N
     bounds:
     - 5.0
@@ -53,7 +91,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.9814184725
+    value: 71.9814930275
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +99,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.184889707249
+    value: 0.184890109227
     unit: s
     bounds:
     - 0.005
@@ -69,7 +107,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.275451691045
+    value: 0.27544955396
     unit: s
     bounds:
     - 0.005
@@ -125,7 +163,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.228423546838
+    value: 0.228426568671
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +171,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 4.99513091045
+    value: 4.99508015982
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +179,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.310181800478
+    value: 0.310175607592
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +187,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 10.1946921248
+    value: 10.1950541065
     unit: s
     bounds:
     - 0.05
@@ -173,7 +211,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 30.0
+    value: 29.9999999914
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +219,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.38213616606
+    value: 1.3821431891
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +259,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 9.31802894155
+    value: 9.31769817425
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +275,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0452015764976
+    value: 0.04519684391
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +291,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.202231346656
+    value: 0.202233426075
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +315,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.82544932233
+    value: 5.82498528187
     unit: s
     bounds:
     - 0.01
@@ -293,7 +331,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   titin_activation_stiffening:
-    value: 8.64620869162e-24
+    value: 1.00615223115e-08
     unit: '1'
     bounds:
     - 0.0

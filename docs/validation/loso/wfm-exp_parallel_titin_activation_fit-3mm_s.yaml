@@ -20,24 +20,62 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_titin_activation.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 0.781902
-  evaluations: 23
-  jacobians: 22
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 0.193797
+    at_bounds:
+      fv_eccentric_slope: upper
+      titin_activation_stiffening: lower
+    evaluations: 50
+    jacobians: 48
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 12
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 10
+    start_costs_N2:
+    - 2751.16933
+    - 2751.16933
+    - 2815.77087
+    - 2751.16933
+    - 2751.16933
+    - 2845.68808
+    - 15641.3261
+    - 2751.16933
+    - 2751.16933
+    - 2751.16933
+    - 3674.1601
+    - 2845.70449
+    - 2751.16932
+    - 2751.16933
+    - 2845.69086
+    - 2751.16933
   mean_r2:
     r2_stretch: 0.928915
-    r2_hold: 0.437691
+    r2_hold: 0.437692
     r2_stimulated: 0.963435
     r2_hold_offset_removed: 0.882754
     hold_rmse_N: 0.841534
-    fe_error_N: 0.694894
+    fe_error_N: 0.694893
     pfe_error_N: 0.340845
 parameters:
   max_isometric_force:
-    value: 22.1014191977
+    value: 22.1014191667
     unit: N
     bounds:
     - 5.0
@@ -53,7 +91,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.3460796913
+    value: 72.3460801413
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +99,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.161507520436
+    value: 0.161507371342
     unit: s
     bounds:
     - 0.005
@@ -69,7 +107,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.21765740105
+    value: 0.217657324725
     unit: s
     bounds:
     - 0.005
@@ -125,7 +163,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.239001130558
+    value: 0.239001131493
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +171,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 4.13504415822
+    value: 4.13504663819
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +179,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.343248232046
+    value: 0.343248117695
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +187,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 5.12423014931
+    value: 5.12423968145
     unit: s
     bounds:
     - 0.05
@@ -181,7 +219,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.35175290297
+    value: 1.35175293295
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +259,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 9.04317073332
+    value: 9.04316615501
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +275,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.117444038748
+    value: 0.11744456552
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +291,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.230890108208
+    value: 0.230890121722
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +315,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 5.73468015332
+    value: 5.73467725112
     unit: s
     bounds:
     - 0.01
@@ -293,7 +331,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   titin_activation_stiffening:
-    value: 1.4461855066e-26
+    value: 3.45692192182e-36
     unit: '1'
     bounds:
     - 0.0

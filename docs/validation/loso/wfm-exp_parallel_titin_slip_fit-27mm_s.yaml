@@ -20,24 +20,61 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_titin_slip.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 0.870252
-  evaluations: 24
-  jacobians: 22
-  optimizer: '`xtol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 0.825121
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 3.29476
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 37
+    jacobians: 31
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 13
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 2
+    start_costs_N2:
+    - 2908.17927
+    - 2645.65068
+    - 3438.59814
+    - 2688.97995
+    - 2696.46475
+    - 2969.74192
+    - 11782.3901
+    - 3344.44212
+    - 2969.74346
+    - 2614.40404
+    - 2969.74154
+    - 2969.74116
+    - 2908.17927
+    - 2614.3689
+    - 3438.58307
+    - 3344.44212
   mean_r2:
-    r2_stretch: 0.823966
-    r2_hold: 0.452983
-    r2_stimulated: 0.963008
-    r2_hold_offset_removed: 0.860508
-    hold_rmse_N: 0.812486
-    fe_error_N: 0.690111
-    pfe_error_N: 0.2973
+    r2_stretch: 0.755788
+    r2_hold: 0.42161
+    r2_stimulated: 0.968504
+    r2_hold_offset_removed: 0.854428
+    hold_rmse_N: 0.745564
+    fe_error_N: 0.806766
+    pfe_error_N: 0.553569
 parameters:
   max_isometric_force:
-    value: 21.814255476
+    value: 21.5429208417
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 72.3332813837
+    value: 71.4701458849
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.178584575738
+    value: 0.202727896917
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.271923530503
+    value: 0.285948662773
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.236699450428
+    value: 0.227082716503
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 5.22816024113
+    value: 3.79880242861
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.303204652332
+    value: 0.280477245877
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 9.84310255495
+    value: 3.18672388256
     unit: s
     bounds:
     - 0.05
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.37549761507
+    value: 1.36143155184
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 7.97233337832
+    value: 18.8764115681
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.045396451622
+    value: 0.040512962358
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -253,7 +290,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.21719264191
+    value: 0.293142199331
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.85918253624
+    value: 7.74751467477
     unit: s
     bounds:
     - 0.01
@@ -285,7 +322,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7C.csv
   titin_slip_force:
-    value: 4.58810588656
+    value: 4.08854857856
     unit: N
     bounds:
     - 0.5

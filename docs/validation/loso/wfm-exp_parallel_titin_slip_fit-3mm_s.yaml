@@ -20,13 +20,50 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-exp --topology parallel --params docs/validation/start_titin_slip.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 0.778115
-  evaluations: 22
-  jacobians: 18
-  optimizer: '`xtol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 50.662
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 22
+    jacobians: 18
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 0
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 1
+    start_costs_N2:
+    - 2724.58027
+    - 2757.34726
+    - 2739.56745
+    - 2757.34726
+    - 2757.34711
+    - 4938.46645
+    - 15438.1043
+    - 2757.3474
+    - 2751.16926
+    - 2880.92076
+    - 3783.79528
+    - 2751.16928
+    - 2757.34708
+    - 2758.69666
+    - 2739.55893
+    - 2880.92072
   mean_r2:
     r2_stretch: 0.927522
     r2_hold: 0.404161
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.242706743456
+    value: 0.242706743457
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 4.22206078127
+    value: 4.22206078128
     unit: '1'
     bounds:
     - 0.5
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 5.00332122109
+    value: 5.0033212211
     unit: s
     bounds:
     - 0.05
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.35501088585
+    value: 1.35501088584
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 8.39525736263
+    value: 8.39525736255
     unit: N/mm
     bounds:
     - 0.5
@@ -253,7 +290,7 @@ parameters:
     fit: false
     source: 'LeMoyne et al. 2014: c = 1 N'
   titin_exp_rate:
-    value: 0.238263462313
+    value: 0.238263462314
     unit: 1/mm
     bounds:
     - 0.005
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.66030914967
+    value: 6.66030914965
     unit: s
     bounds:
     - 0.01
@@ -285,7 +322,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-exp) to dataHerzogLeonard2002Figure7A.csv
   titin_slip_force:
-    value: 5.98313784576
+    value: 5.98313784577
     unit: N
     bounds:
     - 0.5

@@ -20,24 +20,61 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 0.820371
-  evaluations: 23
-  jacobians: 20
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 0.452706
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 31
+    jacobians: 27
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 2
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 10
+    start_costs_N2:
+    - 2584.35016
+    - 2753.24834
+    - 2584.35016
+    - 2584.35019
+    - 3457.21613
+    - 3457.21613
+    - 2584.35019
+    - 2584.35056
+    - 2584.35019
+    - 3457.21612
+    - 2584.35019
+    - 3457.19128
+    - 2584.35056
+    - 2584.35057
+    - 3457.21613
+    - 2584.35057
   mean_r2:
-    r2_stretch: 0.792173
-    r2_hold: 0.483293
-    r2_stimulated: 0.969588
-    r2_hold_offset_removed: 0.855662
-    hold_rmse_N: 0.762509
-    fe_error_N: 0.66
-    pfe_error_N: 0.536852
+    r2_stretch: 0.792174
+    r2_hold: 0.4833
+    r2_stimulated: 0.969589
+    r2_hold_offset_removed: 0.855654
+    hold_rmse_N: 0.762505
+    fe_error_N: 0.660002
+    pfe_error_N: 0.536815
 parameters:
   max_isometric_force:
-    value: 21.5767093275
+    value: 21.5767150289
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.6908825738
+    value: 71.6908745647
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.197674359382
+    value: 0.197673719212
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.279181780789
+    value: 0.279182095593
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.232875656115
+    value: 0.232876082616
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 3.96647084938
+    value: 3.96646170416
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.274817516787
+    value: 0.274819319713
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_time_constant:
-    value: 4.10159028359
+    value: 4.10210625906
     unit: s
     bounds:
     - 0.05
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.36989068554
+    value: 1.36989773498
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 14.6280322495
+    value: 14.627674995
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0403931468003
+    value: 0.0403922223095
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -261,7 +298,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   titin_linear_stiffness:
-    value: 0.551592849144
+    value: 0.551583667651
     unit: N/mm
     bounds:
     - 0.001
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.97534625762
+    value: 6.97561132147
     unit: s
     bounds:
     - 0.01

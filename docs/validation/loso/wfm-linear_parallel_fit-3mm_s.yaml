@@ -20,24 +20,61 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-linear --topology parallel --params config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
+    500 --starts 16 --seed 0
   rms_residual_N: 0.739311
-  evaluations: 21
-  jacobians: 17
-  optimizer: '`ftol` termination condition is satisfied.'
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 0.16932
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 26
+    jacobians: 21
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 1
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 7
+    start_costs_N2:
+    - 2459.61593
+    - 2459.61593
+    - 2828.50733
+    - 2459.61593
+    - 2459.61606
+    - 2828.50728
+    - 2459.61594
+    - 2879.47369
+    - 2459.61596
+    - 2828.50224
+    - 2828.50145
+    - 2828.50524
+    - 2828.53048
+    - 2828.50436
+    - 2828.50232
+    - 2459.61595
   mean_r2:
-    r2_stretch: 0.951793
-    r2_hold: 0.506483
+    r2_stretch: 0.951789
+    r2_hold: 0.506487
     r2_stimulated: 0.970862
-    r2_hold_offset_removed: 0.876314
-    hold_rmse_N: 0.753682
-    fe_error_N: 0.597958
-    pfe_error_N: 0.822061
+    r2_hold_offset_removed: 0.876317
+    hold_rmse_N: 0.753679
+    fe_error_N: 0.597962
+    pfe_error_N: 0.822069
 parameters:
   max_isometric_force:
-    value: 21.9121748564
+    value: 21.9121700664
     unit: N
     bounds:
     - 5.0
@@ -53,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 71.8790071084
+    value: 71.8789676557
     unit: mm
     bounds:
     - 55.0
@@ -61,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.180824325025
+    value: 0.180828389446
     unit: s
     bounds:
     - 0.005
@@ -69,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.230021904724
+    value: 0.230024374846
     unit: s
     bounds:
     - 0.005
@@ -125,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.230290391569
+    value: 0.230288611055
     unit: '1'
     bounds:
     - 0.2
@@ -133,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 3.3210493508
+    value: 3.32093109316
     unit: '1'
     bounds:
     - 0.5
@@ -141,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.366573483143
+    value: 0.366590945269
     unit: '1'
     bounds:
     - 0.0
@@ -149,7 +186,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_time_constant:
-    value: 1.72706496978
+    value: 1.72685597749
     unit: s
     bounds:
     - 0.05
@@ -173,7 +210,7 @@ parameters:
     fit: false
     source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
   fv_eccentric_slope:
-    value: 29.9999999582
+    value: 29.9999997142
     unit: '1'
     bounds:
     - 0.1
@@ -181,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.26073698651
+    value: 1.26073377704
     unit: '1'
     bounds:
     - 1.1
@@ -221,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 15.6966644387
+    value: 15.6974862871
     unit: N/mm
     bounds:
     - 0.5
@@ -237,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.131493600282
+    value: 0.131467815838
     unit: N/(mm/s)
     bounds:
     - 0.0005
@@ -261,7 +298,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   titin_linear_stiffness:
-    value: 0.660987909081
+    value: 0.66099049987
     unit: N/mm
     bounds:
     - 0.001
@@ -277,7 +314,7 @@ parameters:
     fit: false
     source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
   titin_release_time_constant:
-    value: 6.15794335115
+    value: 6.15778328334
     unit: s
     bounds:
     - 0.01

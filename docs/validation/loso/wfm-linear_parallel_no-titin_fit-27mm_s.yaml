@@ -19,24 +19,62 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
   command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_no-titin.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
-    40
-  rms_residual_N: 1.268959
-  evaluations: 28
-  jacobians: 27
-  optimizer: '`ftol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 1.268958
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 23.6002
+    at_bounds:
+      passive_relaxation_time_constant: upper
+      fv_eccentric_slope: upper
+    evaluations: 24
+    jacobians: 18
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 11
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 11
+    start_costs_N2:
+    - 6183.38552
+    - 6183.38553
+    - 6183.38551
+    - 15921.8726
+    - 6183.38552
+    - 15921.8757
+    - 6195.76469
+    - 6183.38551
+    - 6183.38554
+    - 9177.42486
+    - 6183.38552
+    - 6183.38083
+    - 6183.38552
+    - 6186.20085
+    - 6183.38553
+    - 6183.38551
   mean_r2:
-    r2_stretch: 0.533217
-    r2_hold: 0.577935
-    r2_stimulated: 0.946919
-    r2_hold_offset_removed: 0.700676
-    hold_rmse_N: 0.713781
-    fe_error_N: 0.246962
-    pfe_error_N: 2.53409
+    r2_stretch: 0.531938
+    r2_hold: 0.577372
+    r2_stimulated: 0.946825
+    r2_hold_offset_removed: 0.699336
+    hold_rmse_N: 0.71427
+    fe_error_N: 0.246805
+    pfe_error_N: 2.533955
 parameters:
   max_isometric_force:
-    value: 21.8646171883
+    value: 21.8639855515
     unit: N
     bounds:
     - 5.0
@@ -52,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 70.375262236
+    value: 70.3663925858
     unit: mm
     bounds:
     - 55.0
@@ -60,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   activation_time_constant:
-    value: 0.210806321139
+    value: 0.210890625465
     unit: s
     bounds:
     - 0.005
@@ -68,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   deactivation_time_constant:
-    value: 0.337007978903
+    value: 0.337199996366
     unit: s
     bounds:
     - 0.005
@@ -124,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.227547320831
+    value: 0.227689726633
     unit: '1'
     bounds:
     - 0.2
@@ -132,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_shape:
-    value: 2.0328434831
+    value: 2.01976004833
     unit: '1'
     bounds:
     - 0.5
@@ -140,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   passive_relaxation_fraction:
-    value: 0.462835091376
+    value: 0.463004378385
     unit: '1'
     bounds:
     - 0.0
@@ -180,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   fv_eccentric_max:
-    value: 1.3818920889
+    value: 1.38176718361
     unit: '1'
     bounds:
     - 1.1
@@ -220,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
   series_stiffness:
-    value: 15.7442905524
+    value: 15.8283536283
     unit: N/mm
     bounds:
     - 0.5
@@ -236,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0132576339874
+    value: 0.0131903809975
     unit: N/(mm/s)
     bounds:
     - 0.0005

@@ -19,24 +19,62 @@ fitted:
   topology: parallel
   data:
   - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
   command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_no-titin.yaml
     --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv --max-evals
-    40
-  rms_residual_N: 1.299898
-  evaluations: 30
-  jacobians: 29
-  optimizer: '`ftol` termination condition is satisfied.'
+    500 --starts 16 --seed 0
+  rms_residual_N: 1.294755
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 61.8442
+    at_bounds:
+      passive_relaxation_time_constant: upper
+      fv_eccentric_slope: upper
+    evaluations: 21
+    jacobians: 16
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 15
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 4
+    start_costs_N2:
+    - 7603.8069
+    - 7603.80692
+    - 7543.78428
+    - 10253.9727
+    - 89044.8203
+    - 21317.7155
+    - 7603.80692
+    - 7543.77006
+    - 7603.80692
+    - 89044.8227
+    - 7603.80691
+    - 7603.8069
+    - 7543.76434
+    - 7603.8069
+    - 7603.80691
+    - 7543.7618
   mean_r2:
-    r2_stretch: 0.807522
-    r2_hold: 0.59749
-    r2_stimulated: 0.956394
-    r2_hold_offset_removed: 0.900782
-    hold_rmse_N: 0.710897
-    fe_error_N: 0.573616
-    pfe_error_N: 2.70432
+    r2_stretch: 0.794394
+    r2_hold: 0.544738
+    r2_stimulated: 0.964763
+    r2_hold_offset_removed: 0.884903
+    hold_rmse_N: 0.739102
+    fe_error_N: 0.679704
+    pfe_error_N: 2.65119
 parameters:
   max_isometric_force:
-    value: 22.290857506
+    value: 22.3561864019
     unit: N
     bounds:
     - 5.0
@@ -52,7 +90,7 @@ parameters:
     fit: false
     source: Millard et al. 2023 (VEXAT), cat soleus
   reference_length:
-    value: 74.2098560206
+    value: 75.5655638683
     unit: mm
     bounds:
     - 55.0
@@ -60,7 +98,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   activation_time_constant:
-    value: 0.130994878028
+    value: 0.0257875987065
     unit: s
     bounds:
     - 0.005
@@ -68,7 +106,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   deactivation_time_constant:
-    value: 0.265235368429
+    value: 0.2045905973
     unit: s
     bounds:
     - 0.005
@@ -124,7 +162,7 @@ parameters:
     fit: false
     source: OpenSim Millard2012 default shallow ascending slope
   passive_strain_at_one_norm_force:
-    value: 0.28586390489
+    value: 0.316109383287
     unit: '1'
     bounds:
     - 0.2
@@ -132,7 +170,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_shape:
-    value: 4.49696124532
+    value: 5.22996467663
     unit: '1'
     bounds:
     - 0.5
@@ -140,7 +178,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   passive_relaxation_fraction:
-    value: 0.429643281669
+    value: 0.403631283866
     unit: '1'
     bounds:
     - 0.0
@@ -180,7 +218,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   fv_eccentric_max:
-    value: 1.31309216864
+    value: 1.2222266274
     unit: '1'
     bounds:
     - 1.1
@@ -220,7 +258,7 @@ parameters:
     fit: true
     source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv
   series_stiffness:
-    value: 4.35335658097
+    value: 3.44400711914
     unit: N/mm
     bounds:
     - 0.5
@@ -236,7 +274,7 @@ parameters:
     fit: false
     source: tendon slack length, Millard et al. 2023
   ce_damping:
-    value: 0.0424803150099
+    value: 0.248627054889
     unit: N/(mm/s)
     bounds:
     - 0.0005
