@@ -3,7 +3,7 @@
 on one joint) as three processes; the joint's trajectory is recorded from
 `joint_states` and written as CSV.
 
-  python -m wfm_ros.body_loop --model wfm-exp --params parameter_sets/fitted/wfm-exp_parallel.yaml \\
+  python -m wfm_ros.body_loop --model wfm-exp --params parameter_sets/fitted/wfm-exp_parallel_nonuniformity.yaml \\
       --start-deg 60 --target-deg 100 --seconds 6 --out runs/elbow_loop.csv
 
 The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors.
@@ -132,7 +132,7 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m wfm_ros.body_loop", description=__doc__.split("\n\n")[0])
     parser.add_argument("--model", default="wfm-exp")
-    parser.add_argument("--params", default="parameter_sets/fitted/wfm-exp_parallel.yaml",
+    parser.add_argument("--params", default="parameter_sets/fitted/wfm-exp_parallel_nonuniformity.yaml",
                         help="parameter set (a path, or one relative to config/)")
     parser.add_argument("--body", default="myoelbow", help="MJCF file or MyoSuite model name")
     parser.add_argument("--joint", default="r_elbow_flex")

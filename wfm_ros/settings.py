@@ -22,7 +22,10 @@ if TYPE_CHECKING:
 # The model registry and parameter schema are imported where they are used: a node that
 # reads only its list parameters (the recorder) never loads the physics and its compiler.
 
-DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel.yaml"
+# The validation study's first choice held out (docs/validation.md, "The choice of model";
+# tests/ros/test_defaults.py keeps them together).
+DEFAULT_MODEL = "wfm-exp"
+DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-exp_parallel_nonuniformity.yaml"
 MUSCLE_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,63}$")
 STEP_MODES = ("timer", "input")
 
@@ -138,7 +141,7 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
     def declare(name: str, value, d: ParameterDescriptor) -> None:
         declare_once(node, name, value, d)
 
-    declare("model", "wfm-exp", descriptor(f"model kind: one of {', '.join(MODEL_KINDS)}", **ro))
+    declare("model", DEFAULT_MODEL, descriptor(f"model kind: one of {', '.join(MODEL_KINDS)}", **ro))
     declare("topology", "", descriptor(
         f"WFM topology ({', '.join(TOPOLOGIES)}); empty = the parameter set's options.wfm_topology", **ro))
     declare("parameter_set", DEFAULT_PARAMETER_SET, descriptor(
