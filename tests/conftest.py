@@ -3,6 +3,7 @@ they are built from is tests.helpers)."""
 
 from __future__ import annotations
 
+import signal
 from pathlib import Path
 
 import pytest
@@ -12,6 +13,12 @@ from tests.helpers import CAT, CONFIG, HL_FILES, MOUSE, VARIANT_IDS, VARIANTS, p
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import load_protocol
+
+# A suite started in the background by a script (`cmd &`) inherits SIGINT ignored, and
+# so would every process a test starts: the tests that press Ctrl-C on a command would
+# see it ignored. A handler of this process's own is reset to the default at exec.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")

@@ -252,7 +252,9 @@ class RecorderNode(Node):
             taken = 0
             for topic, sub in self._recording.items():
                 write = self._writer_for(topic)
-                while True:
+                # The limit is checked per message: a writer flooding one topic faster
+                # than it is written would otherwise keep this loop going for ever.
+                while time.monotonic() - began < DRAIN_LIMIT_S:
                     with sub.handle:
                         message = sub.handle.take_message(sub.msg_type, sub.raw)
                     if message is None:
