@@ -6,4 +6,14 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 WFM_ROS_DOMAIN_ID=${WFM_ROS_DOMAIN_ID:-62}
 source scripts/env.sh
-wfm_isolated .venv/bin/python -m pytest "$@"
+if [ $# -gt 0 ]; then
+  wfm_isolated .venv/bin/python -m pytest "$@"
+  exit
+fi
+# The whole suite: the library's and the repository's tests on two workers
+# (pytest-xdist), then the ROS tests one at a time: they share one DDS domain, and
+# their timing checks want the cores to themselves. Fails if either part fails.
+status=0
+wfm_isolated .venv/bin/python -m pytest -m "not ros" -n 2 || status=$?
+wfm_isolated .venv/bin/python -m pytest -m ros || status=$?
+exit $status
