@@ -124,30 +124,26 @@ class MuscleBank:
         None having changed nothing, for `samples_one_by_one`."""
         if self.paused or self.model_time is None:
             return None
-        model_time = self.model_time
-        for t_ns in times_ns:  # the same arithmetic as advance_to, sample by sample
-            if int(round((t_ns * 1e-9 - model_time) / self.dt)) != 1:
-                return None
-            model_time += self.dt
+        # The same arithmetic as advance_to sample by sample: cumsum adds in order, so
+        # model_times[k] is model time after k steps of `+= dt`, to the bit.
+        model_times = np.cumsum(np.concatenate(([self.model_time], np.full(len(times_ns), self.dt))))
+        if not (np.round((times_ns * 1e-9 - model_times[:-1]) / self.dt) == 1.0).all():
+            return None
+        model_time = float(model_times[-1])
         low, high = self.guard.length_limits
         if not (activation.min() >= 0.0 and activation.max() <= 1.0 and (length >= low).all()
                 and (length <= high).all()):
             return None
-        model, state = self.model, self.state
-        forces = np.empty((len(times_ns), len(FORCE_OUTPUTS), self.n))
-        for k in range(len(times_ns)):
-            state = model.step(state, activation[k], length[k], self.dt)
-            outputs = model.outputs(state, length[k])
-            for j, name in enumerate(FORCE_OUTPUTS.values()):
-                forces[k, j] = outputs[name]
-            if not np.isfinite(state).all():
-                return None
-        if not np.isfinite(forces).all():
+        state, forces = self.model.step_outputs_series(self.state, activation, length, self.dt)
+        # A non-finite value anywhere in the batch (NaN carries on from step to step, to
+        # the last state) sends it through `samples_one_by_one`, which holds it back.
+        if not (np.isfinite(state).all() and np.isfinite(forces).all()):
             return None
         self.guard.accept_samples(activation, length, now_s)
-        self.state, self.outputs, self.model_time = state, outputs, model_time
+        names = self.model.output_names
+        self.state, self.outputs, self.model_time = state, dict(zip(names, forces[-1])), model_time
         columns = {"activation": activation, "length": length}
-        columns.update({col: forces[:, j] for j, col in enumerate(FORCE_OUTPUTS)})
+        columns.update({col: forces[:, names.index(out)] for col, out in FORCE_OUTPUTS.items()})
         return columns
 
     def samples_one_by_one(self, times_ns: np.ndarray, activation: np.ndarray, length: np.ndarray,

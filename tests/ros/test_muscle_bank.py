@@ -41,7 +41,7 @@ def test_the_fast_path_gives_what_sample_by_sample_gives():
     for name, values in columns.items():
         np.testing.assert_array_equal(values, slow_columns[name], err_msg=name)
     np.testing.assert_array_equal(fast.state, slow.state)
-    assert fast.model_time == pytest.approx(slow.model_time, abs=1e-12)
+    assert fast.model_time == slow.model_time  # the same additions, in the same order
     assert columns["force"][-1].min() > columns["force"][0].max()  # activated and stretched: more force
 
 
@@ -58,6 +58,37 @@ def test_the_fast_path_declines_what_it_cannot_do_and_changes_nothing():
     assert b.step_through(times_ns, out_of_range, length, 0.0) is None
     np.testing.assert_array_equal(b.state, before)
     assert b.model_time == 1.0
+
+
+def test_a_batch_with_a_non_finite_result_goes_sample_by_sample_and_is_held_back(monkeypatch):
+    """The fast path checks the batch as a whole: a NaN anywhere in it declines the
+    batch with nothing changed, and `step_samples` then holds the muscle back per step."""
+    b = bank(n=2)
+    b.advance_to(1.0)
+    times_ns, activation, length = ramp(b, 10)
+    real_step = b.model.step
+
+    def step_with_a_nan(state, activation, length, dt):
+        out = real_step(state, activation, length, dt)
+        out[:, 1] = np.nan  # the second muscle's step fails
+        return out
+
+    def series_with_a_nan(state, activation, length, dt):
+        last, forces = real_series(state, activation, length, dt)
+        forces[4, 0, 1] = np.nan
+        return last, forces
+
+    real_series = b.model.step_outputs_series
+    monkeypatch.setattr(b.model, "step_outputs_series", series_with_a_nan)
+    before = b.state.copy()
+    assert b.step_through(times_ns, activation, length, 0.0) is None
+    np.testing.assert_array_equal(b.state, before)
+    assert b.model_time == 1.0
+    monkeypatch.setattr(b.model, "step", step_with_a_nan)
+    steps, produced_ns, columns = b.step_samples(times_ns, activation, length, np.zeros(10), 0.0)
+    assert steps == 10 and len(produced_ns) == 10
+    assert np.isfinite(columns["force"]).all() and b.nonfinite_outputs == 10
+    np.testing.assert_array_equal(b.state[:, 1], before[:, 1])
 
 
 def test_a_clock_jump_rebases_without_integrating():

@@ -147,6 +147,28 @@ class MuscleModel:
                                   self._decay_for(dt), self.variant, out, forces)
         return out
 
+    def step_outputs_series(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                            dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """K steps of dt from `state` through activation and length (K, N): returns the
+        last state (n_states, N) and every step's outputs (K, len(output_names), N), the
+        same numbers as K calls of `step_outputs`. The arguments are checked once, not
+        at every step: a replay's batch of samples costs the compiled step and little
+        more."""
+        state, following, n = self._step_arrays(state, None)
+        activation = np.ascontiguousarray(activation, dtype=float)
+        length = np.ascontiguousarray(length, dtype=float)
+        if activation.ndim != 2 or activation.shape[1] != n or length.shape != activation.shape:
+            raise ValueError(f"activation and length must both be (K, {n}), got {activation.shape} and {length.shape}")
+        dt = float(dt)
+        physics_step, records, decay, variant = self.physics.step_outputs, self.records, self._decay_for(dt), \
+            self.variant
+        current = state.copy()
+        forces = np.empty((activation.shape[0], len(self.output_names), n))
+        for k in range(activation.shape[0]):
+            physics_step(current, activation[k], length[k], dt, records, decay, variant, following, forces[k])
+            current, following = following, current
+        return current, forces
+
     def _step_arrays(self, state: np.ndarray, out: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, int]:
         """The state as a contiguous float64 array, the array the next state goes into
         (`out`, checked, or a new one) and the number of muscles."""

@@ -131,3 +131,28 @@ def test_step_and_outputs_into_given_arrays_are_the_same_numbers(variant):
         variant.outputs(into, length, out=np.empty((1, n)))
     with pytest.raises(ValueError, match="forces must be"):
         variant.step_outputs(state, 0.8, length, 1e-3, both, np.empty((1, n)))
+
+
+def test_a_series_of_steps_gives_what_step_by_step_gives(variant):
+    """`step_outputs_series` (a replay's batch) is K calls of `step_outputs`, bit for bit,
+    and leaves the state it started from alone; inputs of the wrong shape are refused."""
+    n, k = 3, 40
+    ref = np.broadcast_to(np.asarray(variant.p["reference_length"], dtype=float), (n,))
+    state = variant.initial_state(np.full(n, 0.2), ref.copy())
+    start = state.copy()
+    activation = np.tile(np.linspace(0.2, 1.0, k)[:, None], (1, n))
+    length = ref + np.linspace(0.0, 0.05, k)[:, None] * ref * np.array([1.0, 0.5, -0.2])
+    last, forces = variant.step_outputs_series(state, activation, length, 1e-3)
+    assert forces.shape == (k, len(variant.output_names), n)
+    np.testing.assert_array_equal(state, start)
+    current, following = start.copy(), np.empty_like(start)
+    expected = np.empty_like(forces)
+    for i in range(k):
+        variant.step_outputs(current, activation[i], length[i], 1e-3, following, expected[i])
+        current, following = following, current
+    assert np.array_equal(forces, expected) and np.array_equal(last, current)
+    assert np.ptp(forces[:, variant.output_names.index("total_force"), 0]) > 0.0  # it moved
+    with pytest.raises(ValueError, match=r"\(K, 3\)"):
+        variant.step_outputs_series(state, activation[:, :2], length[:, :2], 1e-3)
+    with pytest.raises(ValueError, match=r"\(K, 3\)"):
+        variant.step_outputs_series(state, activation, length[:-1], 1e-3)
