@@ -23,6 +23,20 @@
     </transport_descriptors>
     <participant profile_name="wfm_loopback_only" is_default_profile="true">
       <rtps>
+        <!-- A participant answers a newcomer's first announcement once, and that answer
+             is at times lost (the newcomer is still setting up); the newcomer then waits
+             for the next periodic announcement, 3 s apart by default: a node started
+             beside a running controller got its first force 0.05 s or 1.5-2.8 s after it
+             was serving. Every 0.25 s bounds that wait, for 0.4 % of a core per idle
+             participant among four (docs/performance.md, "Start-up"). -->
+        <builtin>
+          <discovery_config>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>250000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
         <userTransports>
           <transport_id>wfm_shm</transport_id>
           <transport_id>wfm_udp_loopback</transport_id>
