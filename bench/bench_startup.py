@@ -163,10 +163,10 @@ def main() -> None:
         print(f"| {name} | {spread(values)} | {np.median(values) / floor:.2f} |")
     if parts:
         p = np.asarray(parts)
-        print(f"\nmuscle_node's own breakdown (median): {np.median(p[:, 0]):.3f} s to serving = imports "
-              f"{np.median(p[:, 1]):.3f} s + DDS {np.median(p[:, 2]):.3f} s + the node (parameter set, model, "
-              f"compiled code loaded, topics) {np.median(p[:, 3]):.3f} s; the rest of the first force is discovery "
-              "and the first tick")
+        print(f"\nmuscle_node's own breakdown (median): {np.median(p[:, 0]):.3f} s to the node built and stepping "
+              f"= imports {np.median(p[:, 1]):.3f} s + DDS {np.median(p[:, 2]):.3f} s + the node (parameter set, "
+              f"model, compiled code loaded, topics, its first log line) {np.median(p[:, 3]):.3f} s; the first force "
+              "goes out at its first tick, once DDS has matched the listener")
     if replays:
         print(f"\n| replay of {args.protocol} ({replays[0]['trial_s']:.1f} s of trials) | wall with start-up [s] | "
               "replaying [s] | x real time with start-up | x real time replaying |\n|---|---|---|---|---|")

@@ -164,8 +164,6 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     except UnknownROSArgsError as exc:
         print(f"{name}: unknown ROS arguments {exc} (see --help)", file=sys.stderr)
         return 2
-    if confined:
-        rclpy.logging.get_logger(name).info(confined)
     initialised = process_age_s()
     executor = SingleThreadedExecutor()
     node = None
@@ -176,6 +174,8 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
         made = process_age_s()
         node.get_logger().info(f"started {made:.2f} s after exec: imports {imported:.2f} s, DDS "
                                f"{initialised - imported:.2f} s, the node {made - initialised:.2f} s")
+        if confined:  # said after the node is up, as every line of start-up (MuscleNode)
+            node.get_logger().info(confined)
         guard_services(node)  # every service answers any request (wfm_ros.services)
         warn_misnamed_node_keys(node, argv)
         executor.add_node(node)

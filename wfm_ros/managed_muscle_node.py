@@ -52,6 +52,7 @@ class ManagedMuscleNode(MuscleNodeCore, LifecycleNode):
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         try:
             self._configure()
+            self._say_configured()
         except (*CONFIG_ERRORS, ParameterFileError) as exc:
             self.get_logger().error(f"configure failed: {exc}")
             self._clean_up()

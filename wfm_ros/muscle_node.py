@@ -129,9 +129,11 @@ class MuscleNodeCore:
         self.add_post_set_parameters_callback(self._apply_parameters)
         guard_services(self)
         warn_unknown_parameters(self)
-        self.get_logger().info(
-            f"{model.kind} ({self._pset.source_path}) x {self.muscles.n} muscle(s) at {s.rate_hz:g} Hz, "
-            f"{'following /clock' if s.sim_time else 'real time'}")
+        self._configured_line = (f"{model.kind} ({self._pset.source_path}) x {self.muscles.n} muscle(s) at "
+                                 f"{s.rate_hz:g} Hz, {'following /clock' if s.sim_time else 'real time'}")
+
+    def _say_configured(self) -> None:
+        self.get_logger().info(self._configured_line)
 
     def _activate(self) -> None:
         """Start stepping (timer stepping: the tick thread)."""
@@ -462,6 +464,10 @@ class MuscleNode(MuscleNodeCore, Node):
         Node.__init__(self, node_name, **kwargs)
         self._configure()
         self._activate()
+        # Said once stepping has started: a process's first rclpy log call costs ~40 ms
+        # (rclpy finds its caller through inspect, which first maps every loaded module),
+        # time the first force need not wait for.
+        self._say_configured()
 
 
 def _entities(node: Node) -> list[tuple[object, object]]:

@@ -9,27 +9,30 @@ written with the `mcap` library and read record by record with every CRC checked
   recover  a killed recorder's bag made whole, its original never touched
 """
 
-from wfm_core.bags.layout import MARKER_TOPIC, METADATA_FILE, METADATA_VERSION, BagError, bag_file, mcap_path
-from wfm_core.bags.reader import (
-    BagScan,
-    BagSummary,
-    Damage,
-    bag_summary,
-    before_gap,
-    custom_data,
-    read_bag,
-    read_messages,
-    recorded_model,
-    series_of,
-    state_series,
-    trial_markers,
-    within_trial,
-)
-from wfm_core.bags.recover import Recovery, recover_bag
-from wfm_core.bags.writer import BagWriter, TopicInfo
+from importlib import import_module
 
-__all__ = [
-    "MARKER_TOPIC", "METADATA_FILE", "METADATA_VERSION", "BagError", "BagScan", "BagSummary", "BagWriter", "Damage",
-    "Recovery", "TopicInfo", "bag_file", "bag_summary", "before_gap", "custom_data", "mcap_path", "read_bag",
-    "read_messages", "recorded_model", "recover_bag", "series_of", "state_series", "trial_markers", "within_trial",
-]
+# Each name is loaded from its module on first use (PEP 562): a node that only needs
+# the record layout (wfm_core.bags.records) does not pay for importing the mcap reader
+# and writer at start-up (about 35 ms of its first force).
+_FROM = {
+    "layout": ("MARKER_TOPIC", "METADATA_FILE", "METADATA_VERSION", "BagError", "bag_file", "mcap_path"),
+    "reader": ("BagScan", "BagSummary", "Damage", "bag_summary", "before_gap", "custom_data", "read_bag",
+               "read_messages", "recorded_model", "series_of", "state_series", "trial_markers", "within_trial"),
+    "recover": ("Recovery", "recover_bag"),
+    "writer": ("BagWriter", "TopicInfo"),
+}
+_MODULE_OF = {name: module for module, names in _FROM.items() for name in names}
+
+__all__ = sorted(_MODULE_OF)
+
+
+def __getattr__(name: str):
+    if name not in _MODULE_OF:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(import_module(f"{__name__}.{_MODULE_OF[name]}"), name)
+    globals()[name] = value  # the next lookup is a plain attribute
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
