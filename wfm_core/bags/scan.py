@@ -67,6 +67,17 @@ def _u64(buf, at: int) -> int:
     return struct.unpack_from("<Q", buf, at)[0]
 
 
+MESSAGE_FIXED = struct.Struct("<HIQQ")  # a Message's channel id, sequence, log and publish time [ns]
+
+
+def _message(data: bytes, start: int, end: int) -> Message:
+    """The Message record whose content is data[start:end], at least MESSAGE_FIXED long:
+    what `Message.read` gives, without its stream (a bag holds ~10^5 of them)."""
+    channel_id, sequence, log_time, publish_time = MESSAGE_FIXED.unpack_from(data, start)
+    return Message(channel_id=channel_id, sequence=sequence, log_time=log_time, publish_time=publish_time,
+                   data=data[start + MESSAGE_FIXED.size:end])
+
+
 def _parse(opcode: int, content: bytes):
     """A Schema, Channel, Message or Metadata record from its content bytes."""
     stream = ReadDataStream(BytesIO(content))
@@ -112,7 +123,9 @@ def _inner_records(data: bytes, partial: bool) -> list[tuple[int, object]]:
             if partial:
                 break
             raise _Unreadable("a record inside the chunk runs past its end")
-        if opcode in (Opcode.SCHEMA, Opcode.CHANNEL, Opcode.MESSAGE):
+        if opcode == Opcode.MESSAGE and length >= MESSAGE_FIXED.size:
+            records.append((opcode, _message(data, pos + RECORD_HEADER, end)))
+        elif opcode in (Opcode.SCHEMA, Opcode.CHANNEL, Opcode.MESSAGE):
             try:
                 records.append((opcode, _parse(opcode, bytes(data[pos + RECORD_HEADER:end]))))
             except _Unreadable:

@@ -79,6 +79,20 @@ def test_the_writer_round_trips_in_memory_and_through_two_other_readers(tmp_path
     assert found.finished and not found.corrupt and found.summary_problem is None
 
 
+def test_the_scan_reads_every_message_field_as_the_mcap_library_does():
+    """The scan parses message records itself (no stream per record): channel, sequence,
+    both times and the data of every message of the example bag are what mcap's own
+    reader gives, CRCs checked."""
+    from mcap.reader import make_reader
+
+    with open(bags.bag_file(EXAMPLE), "rb") as fh:
+        by_mcap = [(m.channel_id, m.sequence, m.log_time, m.publish_time, m.data)
+                   for _s, _c, m in make_reader(fh, validate_crcs=True).iter_messages(log_time_order=False)]
+    found = scan(bags.bag_file(EXAMPLE).read_bytes())
+    assert found.finished and not found.corrupt and len(by_mcap) > 10_000
+    assert [(m.channel_id, m.sequence, m.log_time, m.publish_time, m.data) for m in found.messages] == by_mcap
+
+
 @pytest.mark.parametrize("compress", [False, True], ids=["plain", "zstd"])
 def test_a_cut_at_every_byte_keeps_every_complete_message_before_it(tmp_path, compress):
     """The scan of the file cut at every offset: what comes back is the messages in
