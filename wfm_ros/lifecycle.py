@@ -41,6 +41,12 @@ PARENT_PID = "WFM_PARENT_PID"
 PR_SET_PDEATHSIG = 1
 
 
+def orphaned() -> bool:
+    """Whether the process that started this one with PARENT_PID has died."""
+    parent = os.environ.get(PARENT_PID, "")
+    return parent.isdigit() and os.getppid() != int(parent)
+
+
 def die_with_parent() -> None:
     """With PARENT_PID set: ask the kernel for SIGTERM when the parent dies (however it
     dies: a SIGKILL of a replay leaves no orphan node), and exit now if it has already
@@ -54,7 +60,7 @@ def die_with_parent() -> None:
         ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
     except (OSError, AttributeError):
         return  # not Linux: the parent's own signal handling still stops its nodes
-    if os.getppid() != int(parent):
+    if orphaned():
         sys.exit(0)
 
 

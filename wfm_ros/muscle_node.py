@@ -45,6 +45,7 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -58,7 +59,7 @@ from wfm_core.models.base import MuscleModel
 from wfm_core.parameters import ParameterFileError, ParameterSet, load_parameter_set
 from wfm_ros.diagnostics import status_array
 from wfm_ros.intake import Intake
-from wfm_ros.lifecycle import run_node
+from wfm_ros.lifecycle import orphaned, run_node
 from wfm_ros.messages import decode_stamped_inputs
 from wfm_ros.muscles import MAX_CATCH_UP_S, MuscleBank
 from wfm_ros.outputs import StatePublishers, publisher
@@ -76,6 +77,10 @@ from wfm_ros.step_stats import StepStats
 from wfm_ros.throttle import Throttle
 from wfm_ros.ticker import Ticker
 from wfm_ros.time_source import guard_time_source
+
+# At a stop in sim time, the longest wait for subscribers to acknowledge the records [s]
+# (a replay gives each process 20 s to stop).
+RECORDS_DELIVERY_TIMEOUT_S = 5.0
 
 # Per-muscle input topics are polled by the tick up to this many; beyond, each topic's
 # messages are callbacks (polling thousands of empty topics a tick would cost more).
@@ -451,6 +456,21 @@ class MuscleNodeCore:
         self._clean_up()  # the tick thread is joined before the node goes
         super().destroy_node()
 
+    def deliver_records(self, timeout_s: float = RECORDS_DELIVERY_TIMEOUT_S) -> bool:
+        """At a stop, in sim time: wait until every subscriber (a recorder behind the
+        replay) has acknowledged every record published, for timeout_s [s] at most, so
+        that no record dies with the process. Returns whether all were; says so if not."""
+        if not (self.settings.sim_time and getattr(self, "outputs", None) is not None) or orphaned():
+            return True  # orphaned: the replay died, its recorder is stopping too; no one waits for these
+        deadline = time.monotonic() + timeout_s
+        for pub in self.outputs.all():
+            left = max(0.0, deadline - time.monotonic())
+            if not pub.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))):
+                self.get_logger().warning(f"{pub.topic_name}: records not acknowledged by every subscriber within "
+                                          f"{timeout_s:g} s of the stop; a recorder may miss the last of them")
+                return False
+        return True
+
     def snapshot(self) -> dict[str, np.ndarray]:
         """For tests and tools: a copy of what the node would publish now."""
         with self._lock:
@@ -480,7 +500,7 @@ def _entities(node: Node) -> list[tuple[object, object]]:
 
 def main(args: list[str] | None = None) -> int:
     """Console script and `ros2 run wfm_ros muscle_node` entry point."""
-    return run_node("muscle_node", MuscleNode, args, usage=__doc__)
+    return run_node("muscle_node", MuscleNode, args, on_stop=lambda node: node.deliver_records(), usage=__doc__)
 
 
 __all__ = ["MuscleNode", "MuscleNodeCore", "main"]

@@ -17,8 +17,9 @@ records' numbers exactly; metadata.yaml's custom_data says so (wfm.derived_topic
 Every `flush_period_s` (default 0.5 s) the bag's chunks are flushed to the file, so a
 SIGKILL loses at most that much; `wfm bag-recover BAG` makes such a bag whole again.
 SIGINT or SIGTERM finalise the bag: what DDS still holds for the subscriptions is
-written first (a recorder behind its writers has a backlog), for DRAIN_LIMIT_S at most
-while traffic goes on, then the MCAP summary and metadata.yaml. A record no JointState
+written first (a recorder behind its writers has a backlog), for `stop_drain_s` (default
+1 s) at most while traffic goes on, then the MCAP summary and metadata.yaml. A replay
+stops its writers first and gives its recorder 15 s: a backlog is written whole. A record no JointState
 can be made of (a sample time that is not finite, overflows or lies outside
 builtin_interfaces/Time) is recorded as it came, counted in `underived_records`, and
 nothing is derived from it. When the disk fills (any write error), the recorder stops writing at
@@ -53,9 +54,12 @@ from wfm_ros.settings import declare_once, string_list_parameter, warn_unknown_p
 from wfm_ros.throttle import Throttle
 
 DRAIN_QUIET_S = 0.05  # at a stop: the backlog is written until nothing new comes for this long [s]
-# ...or for this long at most while traffic goes on, so that a stop under load ends in
-# a bounded time (the bag is finalised well within 2 s of the signal, as rosbag2's is).
+# ...or for `stop_drain_s` at most, so that a stop under load ends in a bounded time:
+# by default the bag is finalised well within 2 s of the signal, as rosbag2's is. A
+# replay, which stops its writers before its recorder, gives it longer: its backlog is
+# finite, and all of it belongs in the bag.
 DRAIN_LIMIT_S = 1.0
+MAX_STOP_DRAIN_S = 60.0
 # A sample time a JointState message can carry: builtin_interfaces/Time (int32 seconds,
 # non-negative here), within a year of the record's stamp.
 MAX_SAMPLE_OFFSET_S = 365 * 86400.0
@@ -110,6 +114,11 @@ class RecorderNode(Node):
         self.declare_parameter("output", "")
         self.declare_parameter("topics", ["/activation", "/length"])
         declare_once(self, "flush_period_s", 0.5)
+        declare_once(self, "stop_drain_s", DRAIN_LIMIT_S)
+        self.stop_drain_s = self.get_parameter("stop_drain_s").value
+        if not (isinstance(self.stop_drain_s, float) and 0.0 <= self.stop_drain_s <= MAX_STOP_DRAIN_S):
+            raise ValueError(f"stop_drain_s: expected seconds from 0 to {MAX_STOP_DRAIN_S:g}, "
+                             f"got {str(self.stop_drain_s)[:40]}")
         # key=value pairs for metadata.yaml custom_data (what made the bag; the replay sets them).
         self.declare_parameter("custom_data", rclpy.Parameter.Type.STRING_ARRAY)
         self.declare_parameter("joint_states_from", "")
@@ -245,16 +254,17 @@ class RecorderNode(Node):
         """Write what DDS still holds for the subscriptions (a recorder behind its writers
         has a backlog when it is asked to stop), pass after pass until DRAIN_QUIET_S
         passes with nothing new (a writer held back by flow control sends the rest as
-        the backlog goes), or DRAIN_LIMIT_S in all while traffic goes on. Returns the
+        the backlog goes), or `stop_drain_s` in all while traffic goes on. Returns the
         messages written."""
         written, quiet_since, began = 0, None, time.monotonic()
-        while time.monotonic() - began < DRAIN_LIMIT_S:
+        deadline = began + self.stop_drain_s
+        while time.monotonic() < deadline:
             taken = 0
             for topic, sub in self._recording.items():
                 write = self._writer_for(topic)
                 # The limit is checked per message: a writer flooding one topic faster
                 # than it is written would otherwise keep this loop going for ever.
-                while time.monotonic() - began < DRAIN_LIMIT_S:
+                while time.monotonic() < deadline:
                     with sub.handle:
                         message = sub.handle.take_message(sub.msg_type, sub.raw)
                     if message is None:

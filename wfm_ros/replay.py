@@ -59,10 +59,12 @@ class ReplayResult:
         return self.trial_seconds / self.replay_s if self.replay_s > 0 else float("nan")
 
 
-TRIAL_LINE = re.compile(r"trial (\S+) \(.*?, ([0-9.eE+-]+) s, \d+ samples\)")
+TRIAL_LINE = re.compile(r"trial (\S+) \(.*?, ([0-9.eE+-]+) s, (\d+) samples\)")
+# The recorder's JointState topic made from /states: one message per sample recorded.
+SAMPLES_TOPIC = "/muscle_states"
 
 
-def _trial_progress(progress, seen: list[tuple[float, str, float]], done: list[float]):
+def _trial_progress(progress, seen: list[tuple[float, str, float, int]], done: list[float]):
     """A line handler for the protocol node's output: notes when each trial starts."""
     def on_line(line: str) -> None:
         now = time.perf_counter()
@@ -70,7 +72,7 @@ def _trial_progress(progress, seen: list[tuple[float, str, float]], done: list[f
         if match:
             if progress is not None and seen:
                 progress.update(1)
-            seen.append((now, match.group(1), float(match.group(2))))
+            seen.append((now, match.group(1), float(match.group(2)), int(match.group(3))))
             if progress is not None:
                 progress.set_postfix_str(f"trial {match.group(1)}")
         elif "replayed" in line:
@@ -167,7 +169,9 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     params_file = params_file_for({
         "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False,
                         "joint_state_topics": False},
-        "bag_recorder": {"output": str(bag), "topics": recorded, "use_sim_time": True,
+        # The protocol and muscle nodes stop first: what the recorder holds then is a
+        # finite backlog, written whole within the 20 s a process is given to stop.
+        "bag_recorder": {"output": str(bag), "topics": recorded, "use_sim_time": True, "stop_drain_s": 15.0,
                          "joint_states_from": RECORDS_FOR_PLOTTING if RECORDS_FOR_PLOTTING in recorded else "",
                          "custom_data": [f"wfm.model={model}", f"wfm.parameter_set={params}",
                                          f"wfm.protocol={protocol}"]},
@@ -179,7 +183,7 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     log = open(log_path, "w") if log_path else None  # noqa: SIM115
     bar = progress_bar(total, "replay", "trial", enabled=progress)
     nodes: dict[str, NodeOutput] = {}
-    seen: list[tuple[float, str, float]] = []
+    seen: list[tuple[float, str, float, int]] = []
     done: list[float] = []
     start = time.perf_counter()
     codes: dict[str, int] = {}
@@ -235,9 +239,31 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
         raise RuntimeError(f"ramp_protocol_node exited with {ramp_code}: {nodes['ramp_protocol_node'].last_error()}")
     if codes.get("bag_recorder") != 0:
         raise RuntimeError(_recording_report(bag, codes.get("bag_recorder"), log_path))
+    if restarts == 0 and RECORDS_FOR_PLOTTING in recorded:  # after a restart the gap is marked, and said above
+        _check_recorded_whole(bag, sum(n for *_, n in seen), log_path)
     replay_s = (done[0] if done else time.perf_counter()) - (seen[0][0] if seen else start)
-    return ReplayResult(Path(bag), [tid for _, tid, _ in seen], sum(d for _, _, d in seen), replay_s,
+    return ReplayResult(Path(bag), [tid for _, tid, *_ in seen], sum(d for _, _, d, _ in seen), replay_s,
                         time.perf_counter() - start)
+
+
+def _check_recorded_whole(bag: str, samples_sent: int, log_path: str | None) -> None:
+    """Raise unless the bag holds every sample sent. metadata.yaml's count of the
+    per-sample topic settles it at once; when it disagrees (or the recorder made no such
+    topic), the bag is read and the trials not whole are named."""
+    from wfm_core.bags.layout import read_metadata
+    from wfm_core.bags.score import trial_report
+
+    counts = {t["topic_metadata"]["name"]: t.get("message_count")
+              for t in read_metadata(Path(bag)).get("topics_with_message_count", [])
+              if isinstance(t, dict) and isinstance(t.get("topic_metadata"), dict)}
+    if counts.get(SAMPLES_TOPIC) == samples_sent:
+        return
+    whole, incomplete = trial_report(bag)
+    if incomplete:
+        raise RuntimeError(f"{bag}: the bag does not hold every sample sent: "
+                           + "; ".join(f"{t} ({', '.join(p)})" for t, p in incomplete)
+                           + (f"; recorded whole: {', '.join(whole)}" if whole else "")
+                           + (f" (log: {log_path})" if log_path else ""))
 
 
 def _stopped_report(bag: str, stop: ReplayStopped, recorder_code: int | None, log_path: str | None) -> str:

@@ -22,6 +22,7 @@ from builtin_interfaces.msg import Time  # noqa: E402
 from rcl_interfaces.msg import Parameter as ParameterMsg  # noqa: E402
 from rcl_interfaces.msg import ParameterValue  # noqa: E402
 from rcl_interfaces.srv import SetParameters, SetParametersAtomically  # noqa: E402
+from rclpy.duration import Duration  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from sensor_msgs.msg import PointCloud2  # noqa: E402
@@ -168,6 +169,37 @@ def test_the_recorder_stops_within_two_seconds_while_traffic_flows(tmp_path):
         code, out = _stop(proc)
     assert took < 2.0, f"the recorder took {took:.2f} s to stop"
     assert code == 0 and (bag / "metadata.yaml").exists(), out[-2000:]
+
+
+def test_a_backlog_left_when_the_writers_are_gone_is_recorded_whole(tmp_path):
+    """A writer far ahead of the recorder (batch records of 100 samples, each written
+    with its 300 JointState messages) leaves, then SIGTERM: with `stop_drain_s` 15 (what
+    a replay gives its recorder) the bag holds every record, past the default 1 s
+    (before, the drain stopped after 1 s and the tail of a replay was lost)."""
+    from wfm_core.bags.layout import read_metadata
+
+    bag = tmp_path / "behind"
+    proc = _start("wfm_ros.recorder_node", f"output:={bag}", "topics:=[/behind/states]",
+                  "joint_states_from:=/behind/states", "stop_drain_s:=15.0", namespace="behind")
+    records, samples = 1500, 100
+    offsets = (np.arange(samples) - (samples - 1)) * 1e-3
+    try:
+        with ros_context() as ctx:
+            sender = Node("behind_sender", context=ctx)
+            pub = sender.create_publisher(PointCloud2, "/behind/states", REPLAY_QOS)
+            wait_for_subscribers(pub, timeout=30)
+            for k in range(records):
+                pub.publish(_batch(Time(sec=1 + k // 10, nanosec=(k % 10) * 100_000_000), offsets))
+            assert pub.wait_for_all_acked(Duration(seconds=30))  # all in the recorder's queue
+        # The sender's participant is gone (its context shut down): no writer is left.
+        proc.send_signal(signal.SIGTERM)
+    finally:
+        code, out = _stop(proc)
+    assert code == 0 and "Traceback" not in out, out[-2000:]
+    assert "still queued at the stop" in out  # it was behind: the drain did the rest
+    counts = {t["topic_metadata"]["name"]: t["message_count"]
+              for t in read_metadata(bag)["topics_with_message_count"]}
+    assert counts["/behind/states"] == records and counts["/muscle_states"] == records * samples, (counts, out[-1500:])
 
 
 def _stamped(stamp_ns: int, offsets: np.ndarray, activation: float = 0.5, length: float = 0.0733) -> PointCloud2:

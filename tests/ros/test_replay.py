@@ -530,3 +530,30 @@ def test_a_replay_killed_outright_leaves_no_node_behind(short_protocol, tmp_path
     if not (bag / "metadata.yaml").exists():
         assert bags.recover_bag(bag).messages > 0
     assert bags.trial_markers(bag)
+
+
+def test_a_replay_whose_bag_misses_samples_is_not_reported_recorded(tmp_path):
+    """The replay's last check: the example bag holds its trials whole and passes; the
+    same bag with its last records and their JointStates left out (a recorder stopped
+    behind its writers) is refused, naming the trial, instead of "recorded"."""
+    from wfm_ros.replay import _check_recorded_whole
+
+    example = ROOT / "bags" / "example_hl2002_7A50"
+    markers = bags.trial_markers(example)
+    sent = sum(m["samples"] for m in markers)
+    _check_recorded_whole(str(example), sent, None)
+    found = bags.read_bag(example)
+    topics = {c.id: c.topic for c in found.scan.channels.values()}
+    last_ns = max(m.log_time for m in found.scan.messages)
+    short = tmp_path / "short"
+    with bags.BagWriter(short) as out:
+        for channel in found.scan.channels.values():
+            schema = found.scan.schemas[channel.schema_id]
+            out.add_topic(bags.TopicInfo(channel.topic, schema.name, schema.data.decode(), []))
+        for m in found.scan.messages:
+            if topics[m.channel_id] in ("/states", "/muscle_states") and m.log_time > last_ns - 2_000_000_000:
+                continue  # the last 2 s never reached the bag
+            out.write(topics[m.channel_id], m.data, m.log_time)
+    last = max(markers, key=lambda m: m["start_s"])["trial"]
+    with pytest.raises(RuntimeError, match=rf"does not hold every sample sent: {last} \(\d+ of \d+ samples"):
+        _check_recorded_whole(str(short), sent, None)
