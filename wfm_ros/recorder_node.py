@@ -230,11 +230,10 @@ class RecorderNode(Node):
                                              0 if effort is None else effort.shape[-1])
                                for names, (position, effort) in zip(self._joint_layout.names,
                                                                     self._joint_layout.values(cols))]
-        times = [int(t) for t in times_ns]
+        times = times_ns.tolist()
         for topic, cdr, (position, effort) in zip(JointStateLayout.TOPICS, self._joint_cdr,
                                                   self._joint_layout.values(cols)):
-            for t_ns, message in zip(times, cdr.many(times_ns, position, effort)):
-                self.writer.write("/" + topic, message, t_ns)
+            self.writer.write_many("/" + topic, cdr.many(times_ns, position, effort), times)
 
     def _flush(self) -> None:
         if self.failure is None:

@@ -21,6 +21,7 @@ from typing import Any
 from mcap.well_known import MessageEncoding, Profile, SchemaEncoding
 
 from wfm_core.bags.layout import CUSTOM_DATA_RECORD, METADATA_FILE, BagError, mcap_path, write_metadata
+from wfm_core.bags.mcap_out import McapOut
 from wfm_core.safe_io import dump_yaml
 
 # Chunks of at most 32 KiB of records. A zstd chunk is one compressed block: cut short
@@ -50,17 +51,14 @@ class BagWriter:
     def __init__(self, bag_dir: str | Path, *, custom_data: dict[str, str] | None = None,
                  mcap_file: str | Path | None = None, library: str = "wfm_core.bags (mcap python)",
                  chunk_bytes: int = CHUNK_BYTES, compress: bool = True):
-        from mcap.writer import CompressionType, Writer
-
         self.path = Path(bag_dir)
         self.file_path = Path(mcap_file) if mcap_file is not None else mcap_path(self.path)
         if mcap_file is None and self.path.exists() and any(self.path.iterdir()):
             raise BagError(f"{self.path}: exists and is not empty; refusing to overwrite a bag")
         self.path.mkdir(parents=True, exist_ok=True)
         self._file = open(self.file_path, "xb")  # noqa: SIM115 - closed in close(); never over a file
-        self._writer = Writer(self._file, compression=CompressionType.ZSTD if compress else CompressionType.NONE,
-                              chunk_size=chunk_bytes)
-        self._writer.start(profile=Profile.ROS2, library=library)
+        self._writer = McapOut(self._file, profile=Profile.ROS2, library=library, compress=compress,
+                               chunk_bytes=chunk_bytes)
         self.custom_data = {str(k): str(v) for k, v in (custom_data or {}).items()}
         # First in the file, so that a recovery finds it.
         self._writer.add_metadata(CUSTOM_DATA_RECORD, self.custom_data)
@@ -92,11 +90,24 @@ class BagWriter:
     def write(self, topic: str, data: bytes, log_time_ns: int, publish_time_ns: int | None = None) -> None:
         info = self.topics[topic]
         info.count += 1
-        self._writer.add_message(self._channels[topic], log_time=log_time_ns, data=data,
-                                 publish_time=log_time_ns if publish_time_ns is None else publish_time_ns,
-                                 sequence=info.count)
+        self._writer.add_message(self._channels[topic], log_time_ns, data,
+                                 log_time_ns if publish_time_ns is None else publish_time_ns, info.count)
         self._start = log_time_ns if self._start is None else min(self._start, log_time_ns)
         self._end = max(self._end, log_time_ns)
+
+    def write_many(self, topic: str, messages: list[bytes], log_times_ns: list[int]) -> None:
+        """`write` of each message at its time, in order (a record's samples)."""
+        if len(messages) != len(log_times_ns):
+            raise ValueError(f"{len(messages)} messages but {len(log_times_ns)} times")
+        if not messages:
+            return
+        info, channel, add = self.topics[topic], self._channels[topic], self._writer.add_message
+        for data, t_ns in zip(messages, log_times_ns):
+            info.count += 1
+            add(channel, t_ns, data, t_ns, info.count)
+        low, high = min(log_times_ns), max(log_times_ns)
+        self._start = low if self._start is None else min(self._start, low)
+        self._end = max(self._end, high)
 
     def flush(self) -> None:
         """Everything written so far reaches the file as complete chunks (and the disk)."""

@@ -79,6 +79,33 @@ def test_the_writer_round_trips_in_memory_and_through_two_other_readers(tmp_path
     assert found.finished and not found.corrupt and found.summary_problem is None
 
 
+def test_messages_written_many_at_a_time_make_the_same_file(tmp_path):
+    """`write_many` (a record's samples) gives the bytes `write` gives message by
+    message; the summary the mcap library reads says what was written."""
+    from mcap.reader import make_reader
+
+    times = [1_000_000_000 + i * 1_000_000 for i in range(300)]
+    messages = [_text(i) for i in range(300)]
+    files = []
+    for name, many in (("one", False), ("many", True)):
+        with bags.BagWriter(tmp_path / name, chunk_bytes=1024) as writer:
+            writer.add_topic(_topic("/a"))
+            if many:
+                writer.write_many("/a", messages[:150], times[:150])
+                writer.write_many("/a", messages[150:], times[150:])
+            else:
+                for data, t_ns in zip(messages, times):
+                    writer.write("/a", data, t_ns)
+            with pytest.raises(ValueError, match="2 messages but 1 times"):
+                writer.write_many("/a", messages[:2], times[:1])
+        files.append(bags.bag_file(tmp_path / name).read_bytes())
+    assert files[0] == files[1]
+    with open(bags.bag_file(tmp_path / "many"), "rb") as fh:
+        summary = make_reader(fh).get_summary()
+    assert summary.statistics.message_count == 300 and len(summary.chunk_indexes) > 5
+    assert (summary.statistics.message_start_time, summary.statistics.message_end_time) == (times[0], times[-1])
+
+
 def test_the_scan_reads_every_message_field_as_the_mcap_library_does():
     """The scan parses message records itself (no stream per record): channel, sequence,
     both times and the data of every message of the example bag are what mcap's own
