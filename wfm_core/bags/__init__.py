@@ -1,6 +1,6 @@
 """Bags in the rosbag2 (Jazzy) format, without ROS: a folder with `metadata.yaml`
 (version 9) and one unsplit `.mcap` (ros2 profile, CDR messages, ros2msg schemas),
-written with the `mcap` library and read record by record with every CRC checked.
+written by our MCAP encoder (mcap_out) and read record by record with every CRC checked.
 
   records  the muscle-state record layout the node publishes and the analysis reads
   writer   BagWriter: append serialised messages, flush, close (summary, metadata)

@@ -96,7 +96,7 @@ def recover_bag(bag: str | Path) -> Recovery:
 def _write(bag: Path, temp: Path, found: BagScan) -> tuple[int, int, int, list[TopicInfo]]:
     result = found.scan
     writer = BagWriter(bag, mcap_file=temp, custom_data=recorded_custom_data(found),
-                       library="wfm_core.bags (mcap python), recovered")
+                       library="wfm_core.bags, recovered")
     try:
         for channel in result.channels.values():
             schema = result.schemas.get(channel.schema_id)

@@ -49,7 +49,7 @@ class BagWriter:
     and `compress`: the chunks' size and zstd (tests use small, plain chunks)."""
 
     def __init__(self, bag_dir: str | Path, *, custom_data: dict[str, str] | None = None,
-                 mcap_file: str | Path | None = None, library: str = "wfm_core.bags (mcap python)",
+                 mcap_file: str | Path | None = None, library: str = "wfm_core.bags",
                  chunk_bytes: int = CHUNK_BYTES, compress: bool = True):
         self.path = Path(bag_dir)
         self.file_path = Path(mcap_file) if mcap_file is not None else mcap_path(self.path)
