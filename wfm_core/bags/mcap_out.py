@@ -21,6 +21,7 @@ from __future__ import annotations
 import struct
 import zlib
 from collections import defaultdict
+from collections.abc import Callable
 from typing import BinaryIO
 
 MAGIC = b"\x89MCAP0\r\n"
@@ -54,12 +55,11 @@ class McapOut:
     `register_channel`, `add_metadata`, `add_message`, `flush`, `finish`."""
 
     def __init__(self, stream: BinaryIO, *, profile: str, library: str, compress: bool, chunk_bytes: int):
+        self._compress: Callable[[bytes], bytes] | None = None
         if compress:
             import zstandard
 
             self._compress = zstandard.ZstdCompressor().compress
-        else:
-            self._compress = None
         self._stream, self._chunk_bytes = stream, chunk_bytes
         self._position, self._crc = 0, 0
         self._schemas: list[bytes] = []  # records, for the summary
@@ -67,7 +67,8 @@ class McapOut:
         self._chunk_indexes: list[bytes] = []
         self._metadata_indexes: list[bytes] = []
         self._counts: dict[int, int] = defaultdict(int)  # messages per channel
-        self._start, self._end, self._chunks, self._metadata = None, 0, 0, 0
+        self._start: int | None = None  # the file's first and last log time [ns]
+        self._end, self._chunks, self._metadata = 0, 0, 0
         self._open_chunk()
         self._emit(MAGIC + _record(OP_HEADER, _string(profile) + _string(library)))
 
@@ -80,7 +81,8 @@ class McapOut:
     def _open_chunk(self) -> None:
         self._records = bytearray()
         self._index: dict[int, list[int]] = defaultdict(list)  # channel -> [log time, offset, ...]
-        self._chunk_start, self._chunk_end, self._chunk_messages = None, 0, 0
+        self._chunk_start: int | None = None  # the open chunk's first and last log time [ns]
+        self._chunk_end, self._chunk_messages = 0, 0
 
     def register_schema(self, name: str, encoding: str, data: bytes) -> int:
         schema_id = len(self._schemas) + 1
@@ -128,7 +130,7 @@ class McapOut:
             return
         data = bytes(self._records)
         compression, body = ("zstd", self._compress(data)) if self._compress is not None else ("", data)
-        start, end = self._chunk_start, self._chunk_end
+        start, end = self._chunk_start or 0, self._chunk_end  # set: the chunk has a message
         chunk = _record(OP_CHUNK, struct.pack("<QQQI", start, end, len(data), zlib.crc32(data))
                         + _string(compression) + struct.pack("<Q", len(body)) + body)
         chunk_offset = self._position

@@ -111,7 +111,8 @@ def _keep(scan: Scan, opcode: int, record) -> None:
 def _inner_records(data: bytes, partial: bool) -> list[tuple[int, object]]:
     """The records inside a chunk's decompressed bytes. A complete chunk must parse
     whole; a partial one gives its complete records and stops at the first that is not."""
-    records, pos = [], 0
+    records: list[tuple[int, object]] = []
+    pos = 0
     while pos < len(data):
         if len(data) - pos < RECORD_HEADER:
             if partial:
