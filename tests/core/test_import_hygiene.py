@@ -15,19 +15,6 @@ def test_core_does_not_import_ros():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-def test_a_node_that_only_needs_the_record_layout_does_not_load_the_bag_library():
-    """The muscle node's start-up (its first force) does not pay for the mcap reader and
-    writer: `wfm_core.bags` loads each name from its module on first use."""
-    code = (
-        "import sys, wfm_ros.muscle_node\n"
-        "loaded = [m for m in ('mcap', 'wfm_core.bags.reader', 'wfm_core.bags.writer', 'wfm_core.bags.recover') "
-        "if m in sys.modules]\n"
-        "print(loaded); sys.exit(1 if loaded else 0)"
-    )
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert result.returncode == 0, result.stdout + result.stderr
-
-
 def test_the_bag_library_names_load_on_first_use():
     from wfm_core import bags
     from wfm_core.bags.layout import BagError

@@ -541,3 +541,17 @@ def test_joint_states_carry_no_spatial_frame():
         with spinning(ctx, node, listener):
             wait_until(lambda: got, what="a JointState")
     assert got[-1].header.frame_id == ""  # REP 105: a muscle's length and forces are not spatial
+
+
+def test_a_node_that_only_needs_the_record_layout_does_not_load_the_bag_library():
+    """The muscle node's start-up (its first force) does not pay for the mcap reader and
+    writer: `wfm_core.bags` loads each name from its module on first use."""
+    code = (
+        "import sys, wfm_ros.muscle_node\n"
+        "loaded = [m for m in ('mcap', 'wfm_core.bags.reader', 'wfm_core.bags.writer', 'wfm_core.bags.recover') "
+        "if m in sys.modules]\n"
+        "print(loaded); sys.exit(1 if loaded else 0)"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+
