@@ -30,3 +30,18 @@ VARIANT_IDS = [f"{k}-{t}" if t else k for k, t in VARIANTS]
 def params_for(kind: str, topology: str | None):
     """The starting set a variant runs on in the tests (VARIANTS)."""
     return load_parameter_set(MOUSE if topology == "literal" else CAT)
+
+
+def modules_loaded_by(imports: str, watched: tuple[str, ...]) -> list[str]:
+    """The modules of `watched` (names, or top-level packages) that `import {imports}`
+    loads in a fresh interpreter: what a process pays for at start-up."""
+    import subprocess
+    import sys
+
+    code = (f"import sys, {imports}\n"
+            f"watched = {watched!r}\n"
+            "print(' '.join(m for m in sys.modules if m in watched or m.split('.')[0] in watched))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    if result.returncode != 0:
+        raise AssertionError(f"import {imports} failed: {result.stderr[-2000:]}")
+    return result.stdout.split()

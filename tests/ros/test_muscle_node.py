@@ -33,7 +33,7 @@ from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 from std_srvs.srv import SetBool, Trigger  # noqa: E402
 
-from tests.helpers import CONFIG  # noqa: E402
+from tests.helpers import CONFIG, modules_loaded_by  # noqa: E402
 from wfm_core.driver import simulate  # noqa: E402
 from wfm_core.models import make_model  # noqa: E402
 from wfm_core.parameters import load_parameter_set  # noqa: E402
@@ -546,12 +546,6 @@ def test_joint_states_carry_no_spatial_frame():
 def test_a_node_that_only_needs_the_record_layout_does_not_load_the_bag_library():
     """The muscle node's start-up (its first force) does not pay for the mcap reader and
     writer: `wfm_core.bags` loads each name from its module on first use."""
-    code = (
-        "import sys, wfm_ros.muscle_node\n"
-        "loaded = [m for m in ('mcap', 'wfm_core.bags.reader', 'wfm_core.bags.writer', 'wfm_core.bags.recover') "
-        "if m in sys.modules]\n"
-        "print(loaded); sys.exit(1 if loaded else 0)"
-    )
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert result.returncode == 0, result.stdout + result.stderr
-
+    loaded = modules_loaded_by("wfm_ros.muscle_node", ("mcap", "wfm_core.bags.reader", "wfm_core.bags.writer",
+                                                       "wfm_core.bags.recover"))
+    assert not loaded, loaded
