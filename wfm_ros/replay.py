@@ -250,15 +250,19 @@ def _check_recorded_whole(bag: str, samples_sent: int, log_path: str | None) -> 
     """Raise unless the bag holds every sample sent. metadata.yaml's count of the
     per-sample topic settles it at once; when it disagrees (or the recorder made no such
     topic), the bag is read and the trials not whole are named."""
-    from wfm_core.bags.layout import read_metadata
+    from wfm_core.bags.layout import BagError, read_metadata
     from wfm_core.bags.score import trial_report
 
-    counts = {t["topic_metadata"]["name"]: t.get("message_count")
-              for t in read_metadata(Path(bag)).get("topics_with_message_count", [])
-              if isinstance(t, dict) and isinstance(t.get("topic_metadata"), dict)}
-    if counts.get(SAMPLES_TOPIC) == samples_sent:
-        return
-    whole, incomplete = trial_report(bag)
+    try:
+        entries = read_metadata(Path(bag)).get("topics_with_message_count")
+        counts = {t["topic_metadata"].get("name"): t.get("message_count")
+                  for t in (entries if isinstance(entries, list) else [])
+                  if isinstance(t, dict) and isinstance(t.get("topic_metadata"), dict)}
+        if counts.get(SAMPLES_TOPIC) == samples_sent:
+            return
+        whole, incomplete = trial_report(bag)
+    except BagError as exc:
+        raise RuntimeError(f"{bag}: recorded, but cannot be checked: {exc}") from None
     if incomplete:
         raise RuntimeError(f"{bag}: the bag does not hold every sample sent: "
                            + "; ".join(f"{t} ({', '.join(p)})" for t, p in incomplete)

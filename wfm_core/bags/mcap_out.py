@@ -110,10 +110,12 @@ class McapOut:
                                               + _string(name)))
 
     def add_message(self, channel_id: int, log_time: int, data: bytes, publish_time: int, sequence: int) -> None:
+        # Packed first: a value out of range (struct.error) leaves the chunk as it was.
+        head = MESSAGE_HEAD.pack(OP_MESSAGE, MESSAGE_FIXED + len(data), channel_id, sequence & U32, log_time,
+                                 publish_time)
         records = self._records
         self._index[channel_id] += (log_time, len(records))
-        records += MESSAGE_HEAD.pack(OP_MESSAGE, MESSAGE_FIXED + len(data), channel_id, sequence & U32, log_time,
-                                     publish_time)
+        records += head
         records += data
         self._counts[channel_id] += 1
         self._chunk_messages += 1

@@ -89,9 +89,9 @@ class BagWriter:
 
     def write(self, topic: str, data: bytes, log_time_ns: int, publish_time_ns: int | None = None) -> None:
         info = self.topics[topic]
-        info.count += 1
         self._writer.add_message(self._channels[topic], log_time_ns, data,
-                                 log_time_ns if publish_time_ns is None else publish_time_ns, info.count)
+                                 log_time_ns if publish_time_ns is None else publish_time_ns, info.count + 1)
+        info.count += 1  # counted once written (a time out of range raises before)
         self._start = log_time_ns if self._start is None else min(self._start, log_time_ns)
         self._end = max(self._end, log_time_ns)
 
@@ -103,8 +103,8 @@ class BagWriter:
             return
         info, channel, add = self.topics[topic], self._channels[topic], self._writer.add_message
         for data, t_ns in zip(messages, log_times_ns):
+            add(channel, t_ns, data, t_ns, info.count + 1)
             info.count += 1
-            add(channel, t_ns, data, t_ns, info.count)
         low, high = min(log_times_ns), max(log_times_ns)
         self._start = low if self._start is None else min(self._start, low)
         self._end = max(self._end, high)

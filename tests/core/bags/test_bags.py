@@ -8,6 +8,7 @@ import json
 import os
 import random
 import shutil
+import struct
 import subprocess
 import sys
 from pathlib import Path
@@ -344,3 +345,21 @@ def test_non_utf8_metadata_names_the_file(tmp_path):
     meta.write_bytes(meta.read_bytes().replace(b"jazzy", b"jazz\xff"))
     result = _wfm("bag-info", str(bag))
     assert result.returncode == 2 and f"{meta}: not UTF-8" in result.stderr
+
+
+def test_a_time_the_format_cannot_hold_is_refused_and_writes_nothing(tmp_path):
+    """A negative log time (a hostile /clock) raises before anything is written: the
+    bag's messages, counts and indexes are those of the messages that were written."""
+    bag = tmp_path / "refused"
+    with bags.BagWriter(bag) as writer:
+        writer.add_topic(_topic("/a"))
+        writer.write("/a", _text(0), 1_000_000_000)
+        with pytest.raises(struct.error):
+            writer.write("/a", _text(1), -1)
+        with pytest.raises(struct.error):
+            writer.write_many("/a", [_text(2), _text(3)], [2_000_000_000, -5])
+        writer.write("/a", _text(4), 3_000_000_000)
+    assert [text for _, text in _contents(bag)] == ["message 000", "message 002", "message 004"]
+    found = scan(bags.bag_file(bag).read_bytes())
+    assert found.finished and not found.corrupt and [m.sequence for m in found.messages] == [1, 2, 3]
+    assert bags.read_bag(bag, require_whole=True).scan.messages
