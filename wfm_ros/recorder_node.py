@@ -47,7 +47,7 @@ from sensor_msgs.msg import PointCloud2
 
 from wfm_core.bags import BagWriter, TopicInfo
 from wfm_core.bags.records import TIME_OFFSET, RecordError, decode_samples
-from wfm_ros.lifecycle import run_node
+from wfm_ros.lifecycle import orphaned, run_node
 from wfm_ros.messages import JointStateCdr, JointStateLayout
 from wfm_ros.services import guard_services
 from wfm_ros.settings import declare_once, string_list_parameter, warn_unknown_parameters
@@ -256,7 +256,9 @@ class RecorderNode(Node):
         the backlog goes), or `stop_drain_s` in all while traffic goes on. Returns the
         messages written."""
         written, quiet_since, began = 0, None, time.monotonic()
-        deadline = began + self.stop_drain_s
+        # Orphaned (the replay that asked for a long drain died): the default bound, as
+        # at any stop under load; what is left unwritten is for `wfm bag-recover`.
+        deadline = began + (min(self.stop_drain_s, DRAIN_LIMIT_S) if orphaned() else self.stop_drain_s)
         while time.monotonic() < deadline:
             taken = 0
             for topic, sub in self._recording.items():
