@@ -29,10 +29,12 @@ OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE = 0x01, 0x02, 0x03, 0x04
 OP_CHUNK, OP_MESSAGE_INDEX, OP_CHUNK_INDEX = 0x06, 0x07, 0x08
 OP_STATISTICS, OP_METADATA, OP_METADATA_INDEX, OP_SUMMARY_OFFSET, OP_DATA_END = 0x0B, 0x0C, 0x0D, 0x0E, 0x0F
 
-# A message record up to its data: opcode, record length, channel id, sequence, log and
-# publish time [ns].
-MESSAGE_HEAD = struct.Struct("<BQHIQQ")
-MESSAGE_FIXED = MESSAGE_HEAD.size - 9  # the record's content before the data
+# A message record's content before its data: channel id, sequence, log and publish
+# time [ns] (wfm_core.bags.scan reads it with the same struct); and the record up to its
+# data, opcode and record length first.
+MESSAGE_FIELDS = struct.Struct("<HIQQ")
+MESSAGE_HEAD = struct.Struct("<BQ" + MESSAGE_FIELDS.format[1:])
+MESSAGE_FIXED = MESSAGE_FIELDS.size
 U32 = 0xFFFFFFFF
 
 

@@ -21,7 +21,8 @@ from io import BytesIO
 
 from mcap.records import Channel, Message, Metadata, Opcode, ReadDataStream, Schema
 
-MAGIC = b"\x89MCAP0\r\n"
+from wfm_core.bags.mcap_out import MAGIC, MESSAGE_FIELDS
+
 RECORD_HEADER = 9  # opcode u8 + content length u64
 # Chunk content before its records: start, end, uncompressed size (u64 each), CRC (u32).
 CHUNK_FIXED = 28
@@ -67,15 +68,14 @@ def _u64(buf, at: int) -> int:
     return struct.unpack_from("<Q", buf, at)[0]
 
 
-MESSAGE_FIXED = struct.Struct("<HIQQ")  # a Message's channel id, sequence, log and publish time [ns]
 
 
 def _message(data: bytes, start: int, end: int) -> Message:
-    """The Message record whose content is data[start:end], at least MESSAGE_FIXED long:
+    """The Message record whose content is data[start:end], at least MESSAGE_FIELDS long:
     what `Message.read` gives, without its stream (a bag holds ~10^5 of them)."""
-    channel_id, sequence, log_time, publish_time = MESSAGE_FIXED.unpack_from(data, start)
+    channel_id, sequence, log_time, publish_time = MESSAGE_FIELDS.unpack_from(data, start)
     return Message(channel_id=channel_id, sequence=sequence, log_time=log_time, publish_time=publish_time,
-                   data=data[start + MESSAGE_FIXED.size:end])
+                   data=data[start + MESSAGE_FIELDS.size:end])
 
 
 def _parse(opcode: int, content: bytes):
@@ -124,7 +124,7 @@ def _inner_records(data: bytes, partial: bool) -> list[tuple[int, object]]:
             if partial:
                 break
             raise _Unreadable("a record inside the chunk runs past its end")
-        if opcode == Opcode.MESSAGE and length >= MESSAGE_FIXED.size:
+        if opcode == Opcode.MESSAGE and length >= MESSAGE_FIELDS.size:
             records.append((opcode, _message(data, pos + RECORD_HEADER, end)))
         elif opcode in (Opcode.SCHEMA, Opcode.CHANNEL, Opcode.MESSAGE):
             try:
