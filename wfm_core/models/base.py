@@ -95,6 +95,14 @@ class MuscleModel:
         `consistent` recomputes them, `derivatives` returns 0 for them."""
         return self.physics.ALGEBRAIC
 
+    def state_bounds(self) -> dict[str, tuple[np.ndarray | float, np.ndarray | float]]:
+        """Physical bounds of the states that have them (the physics' STATE_BOUNDS), as
+        values: a bound that names a parameter this variant lacks is 0 (the state is
+        that mechanism's, and stays 0 without it)."""
+        def value(bound: float | str) -> np.ndarray | float:
+            return bound if not isinstance(bound, str) else self.p.get(bound, 0.0)
+        return {name: (value(lo), value(hi)) for name, (lo, hi) in self.physics.STATE_BOUNDS.items()}
+
     @property
     def n_states(self) -> int:
         return len(self.state_names)

@@ -37,6 +37,8 @@ DECAYS = muscle.ACTIVATION_TIME_CONSTANTS
 
 STATES = ("activation", "fiber_length", "fiber_velocity")
 ALGEBRAIC = ("fiber_velocity",)
+# Physical bounds of the states that have them (wfm_core.physics.wfm.STATE_BOUNDS).
+STATE_BOUNDS = {"activation": (0.0, 1.0)}
 OUTPUTS = ("total_force", "titin_force", "ce_force", "ce_force_active", "ce_force_damping", "passive_force",
            "series_force")
 # Tolerance of the continuous form's velocity solve, relative to v_max l_opt.

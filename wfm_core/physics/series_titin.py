@@ -116,6 +116,8 @@ DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "pev
 STATES = ("activation", "fiber_length", "fiber_velocity", "titin_length", "titin_velocity", "pevk_bound",
           "pevk_rest")
 ALGEBRAIC = ()
+# Physical bounds of the states that have them (wfm_core.physics.wfm.STATE_BOUNDS).
+STATE_BOUNDS = {"activation": (0.0, 1.0), "pevk_bound": (0.0, 1.0)}
 OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
            "ce_force_active", "ce_force_damping", "passive_force", "series_force")
 # The variant (a tuple of one flag):

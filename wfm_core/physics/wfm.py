@@ -151,6 +151,12 @@ STATES = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound
 # The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form
 # dX_ce/dt itself; the step reads it only as its first guess.
 ALGEBRAIC = ("titin_stretch", "ce_velocity")
+# The physical bounds of the states that have them (a number, or a parameter's name; a
+# parameter the variant lacks means its state stays 0). Each state's step keeps it
+# inside by construction: exact exponential steps towards targets inside the bounds.
+# The passive relaxation has its own, length-dependent upper bound (relaxation_step).
+STATE_BOUNDS = {"activation": (0.0, 1.0), "titin_bound": (0.0, 1.0), "ce_memory": (0.0, "ce_memory_max"),
+                "sarcomere_shift": (0.0, "nonuniformity_max"), "passive_relaxation": (0.0, math.inf)}
 OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
            "ce_force_active", "ce_force_damping", "passive_force", "series_force")
 
@@ -268,6 +274,29 @@ def passive_elastic(length, q):
 
 
 @jit
+def passive_force(length, relaxation, q):
+    """The parallel element's force [N] at musculotendon length `length` [m] with
+    relaxation state `relaxation` [N]: F_pe - g w, never below 0 (a relaxed tissue
+    shortened quickly goes slack; it does not push)."""
+    return max(passive_elastic(length, q) - q["passive_relaxation_fraction"] * relaxation, 0.0)
+
+
+@jit
+def relaxation_step(relaxation_old, elastic, decay, q):
+    """The relaxation state w [N] after a step: the exact exponential step of dw/dt =
+    (F_pe - w) / tau_r towards the elastic force `elastic` [N] at the new length, then
+    at most F_pe / g, where the relaxed force F_pe - g w reaches 0. Beyond that the
+    tissue is slack: linear viscoelasticity would make its force negative after a quick
+    shortening from a long stretch (-1.6e7 N after 1 s at twice the reference length),
+    and a slack tissue keeps no memory of the load it shed, so the state is cut back."""
+    relaxation = elastic + (relaxation_old - elastic) * decay
+    g = q["passive_relaxation_fraction"]
+    if relaxation * g > elastic:
+        return elastic / g
+    return relaxation
+
+
+@jit
 def force_velocity(v_norm, q, ce_law):
     """f_V at normalised CE velocity and its derivative; (1, 0) under the damper law."""
     if ce_law == DAMPER:
@@ -371,7 +400,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
                              decay["titin_release_time_constant"])
     uptake = newly_bound_share(bound_old, bound)
     elastic = passive_elastic(length, q)
-    relaxation = elastic + (relaxation_old - elastic) * decay["passive_relaxation_time_constant"]
+    relaxation = relaxation_step(relaxation_old, elastic, decay["passive_relaxation_time_constant"], q)
     inv_v_dt = 1.0 / (dt * q["max_contraction_velocity"] * l_opt)
     if variant[1] == LITERAL:
         rest = rest_old + stretch_old * uptake
@@ -414,7 +443,7 @@ def outputs_one(s, length, q, variant):
     length = clip_length(length, q)
     a, ce, stretch, bound, memory, shift = s[0], s[1], s[3], s[4], s[7], s[8]
     active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"] - shift, q)[0] * (1.0 + memory)
-    passive = passive_elastic(length, q) - q["passive_relaxation_fraction"] * s[5]
+    passive = passive_force(length, s[5], q)
     series, titin = _series_and_titin(ce, stretch, bound, a, length, q, variant)
     ce_force = q["titin_radius_ratio"] * titin if variant[1] == LITERAL else series - titin
     return series + passive, titin, titin, 0.0, ce_force, active, ce_force - active, passive, series
@@ -425,7 +454,7 @@ def total_force_one(s, length, q, variant):
     """outputs_one's total force alone."""
     length = clip_length(length, q)
     series = _series_and_titin(s[1], s[3], s[4], s[0], length, q, variant)[0]
-    return series + passive_elastic(length, q) - q["passive_relaxation_fraction"] * s[5]
+    return series + passive_force(length, s[5], q)
 
 
 @jit
