@@ -273,6 +273,21 @@ def test_a_fifo_parameter_set_is_refused_and_sigterm_still_works(tmp_path):
     assert time.monotonic() - began < 30.0
 
 
+@pytest.mark.parametrize("node", ["muscle_node", "body_node"])
+def test_a_body_that_includes_a_fifo_is_refused_by_the_nodes_as_by_wfm_body(tmp_path, node):
+    """`body` naming an MJCF whose include is a FIFO: one line naming the file, exit 2
+    (the nodes hung opening it, as `wfm body` did: tests/core/cli/test_hostile_bodies.py)."""
+    pytest.importorskip("mujoco")
+    os.mkfifo(tmp_path / "part.xml")
+    body = tmp_path / "body.xml"
+    body.write_text('<mujoco><include file="part.xml"/><worldbody/></mujoco>')
+    result = subprocess.run([sys.executable, "-m", f"wfm_ros.{node}", "--ros-args", "-p", f"body:={body}"],
+                            cwd=ROOT, capture_output=True, text=True, timeout=60)
+    lines = [line for line in result.stderr.splitlines() if "DDS kept" not in line and line.strip()]
+    assert result.returncode == 2 and len(lines) == 1, result.stderr
+    assert f"{body}: <include file='part.xml'>" in lines[0] and "not a regular file (a FIFO)" in lines[0]
+
+
 @pytest.mark.parametrize(("args", "needle"), [
     (["-p", "muscles:=[with space]"], "is not a ROS name token"),
     (["-p", "muscles:=[a, 'b/c']"], "is not a ROS name token"),

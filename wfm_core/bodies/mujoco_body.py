@@ -42,6 +42,7 @@ from wfm_core.bodies.architecture import (
     is_mujoco_muscle,
     mujoco_muscle_architecture,
 )
+from wfm_core.bodies.mjcf_files import check_mjcf_files
 from wfm_core.bodies.scaling import per_muscle_overrides
 from wfm_core.models import MuscleModel, make_model
 from wfm_core.parameters import ParameterSet
@@ -93,19 +94,31 @@ class BodyMuscle:
 
 
 def _load_spec(path: Path) -> Any:
+    """The model's spec, once every file it names is checked (wfm_core.bodies.mjcf_files)."""
     import mujoco
 
+    check_mjcf_files(path)
     try:
         return mujoco.MjSpec.from_file(str(path))
     except Exception as exc:  # MuJoCo's parser raises ValueError with its own message
-        raise BodyModelError(f"{path}: MuJoCo cannot read it: {shown(str(exc)[:300], quote=False)}") from None
+        raise BodyModelError(f"{path}: MuJoCo cannot read it: {mujoco_message(exc)}") from None
+
+
+def mujoco_message(exc: Exception) -> str:
+    """MuJoCo's own error text on one line: printable ASCII, at most 240 characters (it
+    names the element, attribute, file and line; the file's text is never in it)."""
+    text = " ".join("".join(c if " " <= c <= "~" else " " for c in str(exc)).split())
+    return (text[:240] + " ...") if len(text) > 240 else (text or type(exc).__name__)
 
 
 def _compile(spec: Any, path: Path) -> Any:
     try:
-        return spec.compile()
+        model = spec.compile()
     except Exception as exc:
-        raise BodyModelError(f"{path}: MuJoCo cannot compile it: {shown(str(exc)[:300], quote=False)}") from None
+        raise BodyModelError(f"{path}: MuJoCo cannot compile it: {mujoco_message(exc)}") from None
+    if not (math.isfinite(model.opt.timestep) and model.opt.timestep > 0.0):
+        raise BodyModelError(f"{path}: <option timestep>: {model.opt.timestep!r} s; a positive number is needed")
+    return model
 
 
 def load_body_model(mjcf: str | Path) -> tuple[Path, Any]:
