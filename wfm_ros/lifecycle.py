@@ -25,7 +25,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
-from wfm_ros.network import confine, refusal
+from wfm_ros.network import NetworkRuleError, check_receiving, confine, refusal
 from wfm_ros.services import guard_services
 from wfm_ros.settings import warn_misnamed_node_keys
 
@@ -130,6 +130,17 @@ def _without_blas_probe() -> Iterator[None]:
         sys.meta_path.remove(finder)
 
 
+def _check_network_effect() -> None:
+    """Bring DDS up (rmw makes the context's participant with its first node: a hidden
+    one, '_'-prefixed, destroyed at once) and check which sockets it receives on
+    (wfm_ros.network.check_receiving), before the node is built or says anything."""
+    probe = rclpy.create_node("_wfm_network_check")
+    try:
+        check_receiving()
+    finally:
+        probe.destroy_node()
+
+
 def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None,
              on_stop: Callable[[Node], None] | None = None, usage: str | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
@@ -175,6 +186,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     node = None
     code = 0
     try:
+        _check_network_effect()
         with _without_blas_probe():
             node = make_node()
         made = process_age_s()
@@ -198,7 +210,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
                 executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except CONFIG_ERRORS as exc:
+    except (*CONFIG_ERRORS, NetworkRuleError) as exc:
         print(f"{name}: {exc}", file=sys.stderr)
         code = 2
     except Exception:

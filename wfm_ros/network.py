@@ -177,3 +177,87 @@ def profile_problems(path: str) -> list[str]:
                 problems.append(f"{path}: the default participant names a locator or peer at "
                                 f"{element.text.strip()[:45]!r}, not on this machine")
     return problems
+
+
+# ---- the effect: which sockets the process receives on ---------------------------------
+# RTPS's well-known ports (the DDS-RTPS specification's defaults, which Fast DDS keeps
+# when a profile it rejects leaves it on its builtin transport): port base PB, domain
+# gain DG, participant gain PG, and the offsets d0 (discovery multicast), d1 (discovery
+# unicast), d2 (user multicast), d3 (user unicast).
+RTPS_PORTS = {"PB": 7400, "DG": 250, "PG": 2, "d0": 0, "d1": 10, "d2": 1, "d3": 11}
+MAX_PARTICIPANTS = 120  # participant ids Fast DDS tries on one host
+
+
+class NetworkRuleError(RuntimeError):
+    """DDS receives off loopback though the rule says it must not (the message says where)."""
+
+
+def dds_receive_ports(domain: int) -> set[int]:
+    """The UDP ports a DDS participant of `domain` receives on by default."""
+    p = RTPS_PORTS
+    base = p["PB"] + p["DG"] * domain
+    ports = {base + p["d0"], base + p["d2"]}
+    for i in range(MAX_PARTICIPANTS):
+        ports |= {base + p["d1"] + p["PG"] * i, base + p["d3"] + p["PG"] * i}
+    return ports
+
+
+def _socket_inodes(pid: str) -> set[str]:
+    inodes = set()
+    for fd in os.listdir(f"/proc/{pid}/fd"):
+        try:
+            target = os.readlink(f"/proc/{pid}/fd/{fd}")
+        except OSError:  # closed meanwhile
+            continue
+        if target.startswith("socket:["):
+            inodes.add(target[8:-1])
+    return inodes
+
+
+def _address(hex_address: str) -> tuple[ipaddress.IPv4Address | ipaddress.IPv6Address, int]:
+    """An address of /proc/net/{udp,tcp}[6]: host-order words of hex, then the port."""
+    ip, port = hex_address.split(":")
+    raw = bytes.fromhex(ip)
+    # Each 32-bit word is in the host's (little-endian) order.
+    words = b"".join(raw[i:i + 4][::-1] for i in range(0, len(raw), 4))
+    return ipaddress.ip_address(words), int(port, 16)
+
+
+def receiving_off_loopback(domain: int, pid: str = "self") -> list[str]:
+    """The process's sockets that take DDS traffic from other machines: UDP sockets on a
+    DDS receive port of `domain` (dds_receive_ports) bound to an address that is not
+    loopback (the wildcard included), and TCP sockets listening off loopback. Read from
+    /proc: the process's socket descriptors and the kernel's socket tables."""
+    inodes = _socket_inodes(pid)
+    ports = dds_receive_ports(domain)
+    found = []
+    for table in ("udp", "udp6", "tcp", "tcp6"):
+        try:
+            lines = Path(f"/proc/{pid}/net/{table}").read_text().splitlines()[1:]
+        except OSError:  # no IPv6 in this kernel or namespace
+            continue
+        for line in lines:
+            fields = line.split()
+            if len(fields) < 10 or fields[9] not in inodes:
+                continue
+            address, port = _address(fields[1])
+            if address.is_loopback or (table.startswith("tcp") and fields[3] != "0A"):  # 0A: LISTEN
+                continue
+            if table.startswith("tcp") or port in ports:
+                found.append(f"{table.upper()} {address}:{port}")
+    return sorted(found)
+
+
+def check_receiving(env: Mapping[str, str] = os.environ) -> None:
+    """Raise NetworkRuleError if this process, DDS started, receives DDS traffic off
+    loopback, unless the network was opened on purpose (WFM_OPEN_NETWORK=1): the check of
+    the effect, after `confine` judged the profile."""
+    if env.get(OPEN_NETWORK) == "1" or not Path("/proc/self/net/udp").exists():
+        return
+    domain = env.get("ROS_DOMAIN_ID", "")
+    found = receiving_off_loopback(int(domain) if domain.isdigit() else 0)
+    if found:
+        raise NetworkRuleError(
+            f"DDS receives off loopback ({', '.join(found[:4])}{' ...' if len(found) > 4 else ''}): the DDS profile "
+            f"was not applied as given (Fast DDS falls back to UDP on every interface for a profile it rejects); "
+            f"fix the profile, or set {OPEN_NETWORK}=1 to open the node to a network on purpose (docs/ros.md)")

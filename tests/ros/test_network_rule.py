@@ -111,3 +111,83 @@ def test_a_node_process_refuses_a_profile_that_does_not_confine_dds(node):
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and "refusing to start DDS" in lines[0] and "/etc/hostname" in lines[0]
+
+
+def _variant(text: str, case: str) -> str:
+    """The shipped profile changed as one of the nine that passed the XML check while
+    Fast DDS rejected them (and fell back to UDP on every interface)."""
+    rtps = "<rtps>"
+    changes = {
+        "default_TRUE": lambda t: t.replace('is_default_profile="true"', 'is_default_profile="TRUE"'),
+        "duplicate_transport_id": lambda t: t.replace("<transport_id>wfm_udp_loopback</transport_id>\n        <type>",
+                                                      "<transport_id>wfm_shm</transport_id>\n        <type>"),
+        "two_useBuiltinTransports": lambda t: t.replace(
+            "<useBuiltinTransports>false</useBuiltinTransports>",
+            "<useBuiltinTransports>false</useBuiltinTransports><useBuiltinTransports>false</useBuiltinTransports>"),
+        "spaced_FALSE": lambda t: t.replace("<useBuiltinTransports>false<", "<useBuiltinTransports> FALSE <"),
+        "unknown_element": lambda t: t.replace(rtps, rtps + "<wfm_unknown>1</wfm_unknown>", 1),
+        "prefixed_profiles": lambda t: t.replace("<profiles>", '<x:profiles xmlns:x="http://www.eprosima.com/'
+                                                 'XMLSchemas/fastRTPS_Profiles">').replace("</profiles>",
+                                                                                            "</x:profiles>"),
+        "whitelist_localhost": lambda t: t.replace("<address>127.0.0.1</address>", "<address>localhost</address>"),
+        "two_rtps": lambda t: t.replace("</rtps>", "</rtps><rtps></rtps>", 1),
+        "entity_false": lambda t: t.replace('<?xml version="1.0" encoding="UTF-8"?>',
+                                            '<?xml version="1.0" encoding="UTF-8"?>\n<!DOCTYPE dds [<!ENTITY no '
+                                            '"false">]>').replace("<useBuiltinTransports>false<",
+                                                                  "<useBuiltinTransports>&no;<"),
+    }
+    changed = changes[case](text)
+    assert changed != text, case
+    return changed
+
+
+NINE = ["default_TRUE", "duplicate_transport_id", "two_useBuiltinTransports", "spaced_FALSE", "unknown_element",
+        "prefixed_profiles", "whitelist_localhost", "two_rtps", "entity_false"]
+
+
+@pytest.mark.parametrize("case", NINE)
+def test_a_profile_fast_dds_rejects_never_leaves_a_node_receiving_off_loopback(tmp_path, case):
+    """A node started in a plain shell with the profile either refuses to start, in one
+    line, or runs receiving on loopback only: read from its sockets (/proc/PID/net/udp
+    and its descriptors) once it says it started, not judged from the XML. With the XML
+    check alone, the unknown-element profile let a peer on the LAN read 4,057 /force
+    messages in 10 s."""
+    import threading
+
+    from wfm_ros.network import receiving_off_loopback
+
+    require_local_discovery()
+    profile = tmp_path / "profile.xml"
+    profile.write_text(_variant(SHIPPED_PROFILE.read_text(), case))
+    env = {k: v for k, v in os.environ.items() if k not in ("FASTRTPS_DEFAULT_PROFILES_FILE",
+                                                            "ROS_AUTOMATIC_DISCOVERY_RANGE")}
+    env["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(profile)
+    proc = subprocess.Popen([sys.executable, "-m", "wfm_ros.muscle_node"], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    lines: list[str] = []
+    started = threading.Event()
+
+    def read() -> None:
+        for line in proc.stderr:
+            lines.append(line)
+            if "started" in line:
+                started.set()
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    try:
+        deadline = time.monotonic() + 30.0
+        while proc.poll() is None and not started.is_set() and time.monotonic() < deadline:
+            started.wait(0.1)
+        if started.is_set() and proc.poll() is None:
+            assert receiving_off_loopback(int(env.get("ROS_DOMAIN_ID") or 0), str(proc.pid)) == []
+        else:
+            assert proc.wait(timeout=10) == 2
+    finally:
+        proc.terminate()
+        proc.wait(timeout=20)
+        reader.join(timeout=5)
+    if not started.is_set():
+        said = [line for line in lines if line.strip()]
+        assert len(said) == 1 and ("refusing to start DDS" in said[0] or "DDS receives off loopback" in said[0]), \
+            said
