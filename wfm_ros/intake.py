@@ -6,9 +6,10 @@ effort, so that a controller's publisher is heard whichever it is: a sensor-data
 its messages, which come twice, are taken once (`Newest`: by publication time and
 sequence number). The reliable reader is what keeps a reliable publisher's first
 message: discovery is not symmetric, and a best-effort reader drops what a writer sends
-before the reader has matched it, though the writer has matched the reader already
-(`get_subscription_count()` says 1), while a reliable reader asks for it again once it
-matches. A replay's stamped inputs (sim time) are reliable and complete: one reliable,
+before the reader has matched it, though the writer has matched the reader already,
+while a reliable reader asks for it again once it matches. That holds once the writer
+has matched the reliable reader too: a publisher that waits for one subscription may
+have counted only the twin, so a controller waits for two (docs/ros.md). A replay's stamped inputs (sim time) are reliable and complete: one reliable,
 keep-all subscription.
 
 Latest value wins (real time, timer stepping): the input subscriptions belong to a node

@@ -179,9 +179,11 @@ def test_a_qos_override_lets_a_sensor_data_publisher_step_a_sim_time_node(overri
 
 def test_a_reliable_controllers_first_message_reaches_a_timer_stepped_node_in_another_process():
     """Each fresh reliable publisher, its first message sent as soon as its writer counts
-    the node's reader (discovery is not symmetric: the node's reader may not have matched
-    the writer yet), is answered by a state record that used it. With best-effort readers
-    alone that first message was dropped (bench_node: "no answer from muscle_node")."""
+    the node's two readers (discovery is not symmetric: the node's readers may not have
+    matched the writer yet), is answered by a state record that used it. With best-effort
+    readers alone that first message was dropped (bench_node: "no answer from
+    muscle_node"); sent when the writer counted one reader, it was lost about once in
+    170 runs (the one it counted was the best-effort twin)."""
     import subprocess
     import sys
 
@@ -203,7 +205,10 @@ def test_a_reliable_controllers_first_message_reaches_a_timer_stepped_node_in_an
                            what="the node's first state records")
                 for attempt, value in enumerate((0.125, 0.25, 0.375)):
                     pub = probe.create_publisher(Float64, "/first/activation", QOS)
-                    wait_for_subscribers(pub)  # the writer has matched a reader of the node
+                    # The writer has matched both of the node's readers: the reliable one
+                    # is what keeps the first message, and a writer that counts only the
+                    # best-effort twin sends it best effort (the docs' controller waits so).
+                    wait_for_subscribers(pub, 2)
                     pub.publish(Float64(data=value))  # once
                     wait_until(lambda value=value: value in used, timeout=3.0,
                                what=f"a state record that used the first message of publisher {attempt + 1}")
