@@ -15,7 +15,8 @@
 #  7. studies of the fitted sets (WFM_VALIDATE_STUDIES=0 skips): the 30 s hold prediction,
 #     the sensitivity sweeps, impedance against amplitude, and the bootstrap of the chosen
 #     set (the product's default, docs/validation.md "The choice of model")
-# WFM_VALIDATE_MODELS="spec ..." fits only those (an empty value: none).
+# WFM_VALIDATE_MODELS="spec ..." fits only those (an empty value: none);
+# WFM_VALIDATE_REFIT=0 WFM_VALIDATE_STUDIES=0 scores the committed fits again.
 # Every fit is `wfm fit`'s default: 16 starts (the set's own values, then a Latin
 # hypercube over the bounds) each run to scipy's stopping rule, on a LocalCluster of
 # WFM_VALIDATE_WORKERS (default 2) workers; each fitted set records how it converged.
@@ -35,7 +36,18 @@ default_start=config/parameter_sets/herzog_leonard2002_cat_soleus.yaml
 out=docs/validation
 left_out=6   # mm: the stretch amplitude the interpolation check leaves out (3 -> 9 mm)
 mkdir -p "$out/loso" "$out/loao" "$out/traces"
-fit() { .venv/bin/wfm fit --workers "$workers" "$@"; }
+# WFM_VALIDATE_REFIT=0 keeps the committed fitted sets and scores them again, for a
+# change to the scores alone (about 6 min here): `fit` then only checks its --out exists.
+fit() {
+  if [[ ${WFM_VALIDATE_REFIT:-1} != 0 ]]; then .venv/bin/wfm fit --workers "$workers" "$@"; return; fi
+  local args=("$@") i
+  for ((i = 0; i < ${#args[@]}; i++)); do
+    if [[ ${args[i]} == --out ]]; then
+      [[ -f ${args[i + 1]} ]] || { echo "[validate] WFM_VALIDATE_REFIT=0: no ${args[i + 1]} to score" >&2; exit 1; }
+    fi
+  done
+}
+plots=1; [[ ${WFM_VALIDATE_REFIT:-1} == 0 ]] && plots=0  # the traces of unchanged fits are unchanged
 
 # The recordings-alone ceilings (`wfm baseline`): each file predicted by the other
 # file's traces of the same trials (a speed nine times different: extrapolation, so
@@ -82,8 +94,9 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
   echo "[validate] $name: in-sample fit on both speeds"
   fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \
     --out "config/parameter_sets/fitted/$name.yaml"
+  plot_args=(); [[ $plots == 1 ]] && plot_args=(--plot "$out/traces/$name")
   .venv/bin/wfm evaluate --model "$model" --params "config/parameter_sets/fitted/$name.yaml" \
-    --data "$slow" "$fast" --json --plot "$out/traces/$name" > "$out/in-sample_$name.json"
+    --data "$slow" "$fast" --json "${plot_args[@]}" > "$out/in-sample_$name.json"
   for direction in 3:27 27:3; do
     fit_speed=${direction%%:*}; score_speed=${direction#*:}
     if [[ $fit_speed == 3 ]]; then fit_file=$slow; score_file=$fast; else fit_file=$fast; score_file=$slow; fi
@@ -130,7 +143,7 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
   done
 fi
 if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
-  chosen=wfm-exp_parallel_nonuniformity   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  chosen=wfm-linear_parallel_ce_memory   # rank 1 of the choice table (tests/ros/test_defaults.py)
   fitted=config/parameter_sets/fitted
   echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $chosen"
   .venv/bin/wfm hold-prediction --params "$fitted"/*.yaml > "$out/hold_prediction.md"
@@ -139,9 +152,9 @@ if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
   .venv/bin/wfm sweep --model wfm-linear --params "$fitted/wfm-linear_parallel.yaml" \
     --param titin_linear_stiffness --from 0.01 --to 5.0 --n 50 --json "$out/sweep_wfm-linear_titin_linear_stiffness.json"
   .venv/bin/wfm anova "$out"/sweep_*.json --plot "$out/sweep_fig3.png" > "$out/sweep_anova.txt"
-  .venv/bin/wfm impedance-table --model wfm-exp --params "$fitted/$chosen.yaml" > "$out/impedance_$chosen.txt"
+  .venv/bin/wfm impedance-table --model "${chosen%%_*}" --params "$fitted/$chosen.yaml" > "$out/impedance_$chosen.txt"
   for name in "$chosen" series-titin_pevk_binding_impedance_w4; do
-    model=wfm-exp; [[ $name == series-titin* ]] && model=series-titin
+    model=${name%%_*}  # the file names begin with the model
     .venv/bin/wfm impedance-amplitude --model "$model" --params "$fitted/$name.yaml" > "$out/impedance_amplitude_$name.txt"
   done
   for name in series-titin series-titin_pevk_binding series-titin_impedance series-titin_pevk_binding_impedance_w4; do
@@ -149,7 +162,7 @@ if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
       > "$out/frequency_response_$name.txt"
   done
   mkdir -p "$out/uncertainty"
-  .venv/bin/wfm uncertainty --model wfm-exp --params "$fitted/$chosen.yaml" --n "${WFM_VALIDATE_BOOTSTRAP:-100}" \
+  .venv/bin/wfm uncertainty --model "${chosen%%_*}" --params "$fitted/$chosen.yaml" --n "${WFM_VALIDATE_BOOTSTRAP:-100}" \
     --workers "$workers" --out "$out/uncertainty/bootstrap_$chosen.json" > "$out/uncertainty/bootstrap_$chosen.md"
 fi
 echo "[validate] done in $(( ($(date +%s) - began) / 60 )) min: config/parameter_sets/fitted/, $out/"

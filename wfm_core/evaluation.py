@@ -16,9 +16,11 @@ import numpy as np
 from wfm_core.driver import REALTIME_DT, TrialInputs, TrialRun, check_lengths, run_inputs, sample_count, trial_inputs
 from wfm_core.experiments import MeasuredTrial, describe_trial, load_herzog_leonard, smoothed_length_change
 from wfm_core.metrics import (
+    end_reading_time,
     force_before_deactivation,
     force_enhancement,
     hold_scores,
+    kept_fraction,
     mean_force_from,
     passive_reading_time,
     windowed_r_squared,
@@ -29,7 +31,7 @@ from wfm_core.protocols import Protocol, Stimulation, Trial
 WINDOWS = ("r2_stretch", "r2_hold", "r2_stimulated")
 # Per-trial figures summarised over the trials: their mean (errors: of the absolute
 # value) and their worst (the lowest R^2, the largest RMSE or absolute error).
-SCORES = (*WINDOWS, "r2_hold_offset_removed", "hold_rmse_N", "fe_error_N", "pfe_error_N")
+SCORES = (*WINDOWS, "r2_hold_offset_removed", "hold_rmse_N", "fe_error_N", "pfe_error_N", "pfe_end_error_N")
 LOWER_IS_WORSE = {"r2_stretch", "r2_hold", "r2_stimulated", "r2_hold_offset_removed"}
 
 
@@ -221,7 +223,8 @@ def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: l
                "speed_mm_s": round(exp.trial.stretch_speed * 1e3, 3)}
         row.update({k: _none_if_nan(v) for k, v in windowed_r_squared(t, measured, simulated[i], exp.trial).items()})
         row.update({k: _none_if_nan(v) for k, v in hold_scores(t, measured, simulated[i], exp.trial).items()})
-        row.update({"fe_measured_N": None, "fe_simulated_N": None, "pfe_measured_N": None, "pfe_simulated_N": None})
+        row.update({f"{kind}_{source}_N": None for kind in ("fe", "pfe", "pfe_end")
+                    for source in ("measured", "simulated")})
         if exp.trial.kind == "active_stretch":
             j = partner(exp, experiments, "isometric")
             k = partner(exp, experiments, "passive_stretch")
@@ -256,18 +259,23 @@ def evaluate_forces(model_name: str, experiments: list[Experiment], simulated: l
             at = passive_reading_time(t, exp.trial)
             if k is not None:
                 # Passive force enhancement: after deactivation, above the passive stretch
-                # read at the same moment.
+                # read at the same moment, 2 s after deactivation and at the end both
+                # records cover.
                 tk = experiments[k].measured.time - experiments[k].measured.time[0]
-                row["pfe_measured_N"] = mean_force_from(t, measured, at) - mean_force_from(
-                    tk, experiments[k].measured.force, at)
-                row["pfe_simulated_N"] = _none_if_nan(mean_force_from(t, simulated[i], at)
-                                                      - mean_force_from(tk, simulated[k], at))
+                for kind, when in (("pfe", at), ("pfe_end", end_reading_time(t, tk))):
+                    row[f"{kind}_measured_N"] = mean_force_from(t, measured, when) - mean_force_from(
+                        tk, experiments[k].measured.force, when)
+                    row[f"{kind}_simulated_N"] = _none_if_nan(mean_force_from(t, simulated[i], when)
+                                                              - mean_force_from(tk, simulated[k], when))
             elif subtracted and i not in unusable:
                 # With the passive force taken out, what remains after deactivation is the
                 # enhancement itself.
-                row["pfe_measured_N"] = mean_force_from(t, measured, at)
-                row["pfe_simulated_N"] = _none_if_nan(mean_force_from(t, simulated[i], at))
-        for kind in ("fe", "pfe"):
+                for kind, when in (("pfe", at), ("pfe_end", end_reading_time(t))):
+                    row[f"{kind}_measured_N"] = mean_force_from(t, measured, when)
+                    row[f"{kind}_simulated_N"] = _none_if_nan(mean_force_from(t, simulated[i], when))
+        for source in ("measured", "simulated"):
+            row[f"pfe_kept_{source}"] = kept_fraction(row[f"pfe_{source}_N"], row[f"pfe_end_{source}_N"])
+        for kind in ("fe", "pfe", "pfe_end"):
             sim, meas = row[f"{kind}_simulated_N"], row[f"{kind}_measured_N"]
             row[f"{kind}_error_N"] = None if sim is None or meas is None else _none_if_nan(float(sim) - float(meas))
         rows.append(row)
@@ -445,19 +453,22 @@ def amplitude_interpolation(experiments: list[Experiment], scored: list[int]) ->
 
 
 def format_table(result: dict) -> str:
-    """The evaluation as a fixed-width text table."""
+    """The evaluation as a fixed-width text table (PFE 2 s after deactivation, and at
+    the record's end)."""
     def f(x, spec):
         width = int(spec.split(".")[0])
         return f"{'-':>{width}}" if x is None else format(x, spec)
     lines = [f"model: {result['model']}",
              f"{'trial':<8} {'kind':<16} {'speed':>7} {'R2 stretch':>10} {'R2 hold':>8} {'R2 stim':>8} "
-             f"{'FE meas':>8} {'FE sim':>8} {'PFE meas':>9} {'PFE sim':>8}",
-             f"{'':<8} {'':<16} {'[mm/s]':>7} {'':>10} {'':>8} {'':>8} {'[N]':>8} {'[N]':>8} {'[N]':>9} {'[N]':>8}"]
+             f"{'FE meas':>8} {'FE sim':>8} {'PFE meas':>9} {'PFE sim':>8} {'end meas':>9} {'end sim':>8}",
+             f"{'':<8} {'':<16} {'[mm/s]':>7} {'':>10} {'':>8} {'':>8} {'[N]':>8} {'[N]':>8} {'[N]':>9} {'[N]':>8} "
+             f"{'[N]':>9} {'[N]':>8}"]
     for r in result["trials"]:
         lines.append(f"{r['trial']:<8} {r['kind']:<16} {r['speed_mm_s']:>7.2f} {f(r['r2_stretch'], '10.3f')} "
                      f"{f(r['r2_hold'], '8.3f')} {f(r['r2_stimulated'], '8.3f')} {f(r['fe_measured_N'], '8.2f')} "
                      f"{f(r['fe_simulated_N'], '8.2f')} {f(r['pfe_measured_N'], '9.2f')} "
-                     f"{f(r['pfe_simulated_N'], '8.2f')}")
+                     f"{f(r['pfe_simulated_N'], '8.2f')} {f(r.get('pfe_end_measured_N'), '9.2f')} "
+                     f"{f(r.get('pfe_end_simulated_N'), '8.2f')}")
     m = result["mean"]
     lines.append(f"{'mean':<8} {'':<16} {'':>7} {f(m['r2_stretch'], '10.3f')} {f(m['r2_hold'], '8.3f')} "
                  f"{f(m['r2_stimulated'], '8.3f')}")
@@ -467,5 +478,6 @@ def format_table(result: dict) -> str:
                          f"{f(figures['r2_hold_offset_removed'], '6.3f')}, "
                          f"hold RMSE {f(figures['hold_rmse_N'], '5.2f')} N, "
                          f"|FE error| {f(figures['fe_error_N'], '5.2f')} N, "
-                         f"|PFE error| {f(figures['pfe_error_N'], '5.2f')} N")
+                         f"|PFE error| {f(figures['pfe_error_N'], '5.2f')} N (at the end "
+                         f"{f(figures.get('pfe_end_error_N'), '5.2f')} N)")
     return "\n".join(lines)

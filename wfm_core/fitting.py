@@ -31,6 +31,7 @@ workers. Deterministic throughout: seeded starts, fixed step sizes.
 from __future__ import annotations
 
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from types import MappingProxyType
@@ -56,8 +57,10 @@ FTOL, XTOL, GTOL = 1e-8, 1e-6, 1e-8
 # has not converged, and says so.
 DEFAULT_MAX_EVALUATIONS = 500
 DEFAULT_STARTS = 16
-# A parameter whose search coordinate ends within this of 0 or 1 sits on its bound.
-AT_BOUND = 1e-4
+# A parameter whose search coordinate ends within this share of its range of 0 or 1
+# sits on its bound: within 1 %, the data push it there and the bound, not the data,
+# decides its value.
+AT_BOUND = 0.01
 # Starts whose cost is within this share of the best reached the same minimum.
 SAME_MINIMUM = 1e-4
 
@@ -82,6 +85,18 @@ class Coordinate:
         lo, hi = self.param.lower, self.param.upper
         x = np.clip(x, 0.0, 1.0)
         return lo * (hi / lo) ** x if self.logarithmic else lo + x * (hi - lo)
+
+
+def _sides(coordinates) -> dict[str, str]:
+    """{name: "lower" | "upper"} of the (name, search coordinate) pairs within AT_BOUND
+    of a bound."""
+    return {n: ("lower" if x <= AT_BOUND else "upper") for n, x in coordinates if x <= AT_BOUND or x >= 1.0 - AT_BOUND}
+
+
+def bounds_reached(params: ParameterSet, names: Sequence[str]) -> dict[str, str]:
+    """The parameters of `names` whose value in `params` sits on a bound (AT_BOUND, in
+    the search coordinate the fit moves them in), and which bound."""
+    return _sides((n, Coordinate(params[n]).to_unit(params.si(n))) for n in names)
 
 
 @dataclass(frozen=True)
@@ -327,8 +342,7 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     fitted = params.with_values(**values)
     r = fun(result.x)
     force_part = r[:sim.measured.size]
-    at_bounds = {n: ("lower" if x <= AT_BOUND else "upper") for n, x in zip(names, result.x)
-                 if x <= AT_BOUND or x >= 1.0 - AT_BOUND}
+    at_bounds = _sides(zip(names, result.x))
     convergence = Convergence(int(result.status) > 0, int(result.status), str(result.message),
                               float(result.optimality), at_bounds)
     return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(force_part**2))), counts["residuals"],

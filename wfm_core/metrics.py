@@ -17,6 +17,11 @@ BEFORE_DEACTIVATION_S = 0.1
 # Passive force enhancement is read this long after deactivation, once the active
 # force has decayed (deactivation time constants are 0.1-0.2 s).
 AFTER_DEACTIVATION_S = 2.0
+# Passive force enhancement is also read at the record's end (about 5 s after
+# deactivation in Herzog & Leonard's records), where it shows how slowly it fades; a
+# kept fraction is only formed above this early enhancement [N] (the records' noise is
+# about 0.05 N).
+MIN_ENHANCEMENT_N = 0.2
 
 
 def r_squared(measured: np.ndarray, simulated: np.ndarray) -> float:
@@ -114,6 +119,23 @@ def passive_reading_time(time: np.ndarray, trial: Trial, delay: float = AFTER_DE
     before the trial's end, whichever is first."""
     off = trial.stimulation.off if trial.stimulation is not None else 0.0
     return min(off + delay, float(time[-1]) - BEFORE_DEACTIVATION_S)
+
+
+def end_reading_time(*times: np.ndarray) -> float:
+    """When a force is read at the record's end [s]: the start of the last
+    BEFORE_DEACTIVATION_S that every given record covers (a stretch and its passive
+    partner may end apart)."""
+    return min(float(t[-1]) for t in times) - BEFORE_DEACTIVATION_S
+
+
+def kept_fraction(early: float | None, late: float | None) -> float | None:
+    """late / early: the share of an enhancement read early (2 s after deactivation)
+    that is left late (at the record's end); None when either is missing or the early
+    one is below MIN_ENHANCEMENT_N (a ratio of noise)."""
+    if early is None or late is None or not (math.isfinite(early) and math.isfinite(late)) \
+            or abs(early) < MIN_ENHANCEMENT_N:
+        return None
+    return late / early
 
 
 def mean_force_from(time: np.ndarray, force: np.ndarray, start: float) -> float:

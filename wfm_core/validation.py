@@ -160,15 +160,36 @@ RECORDINGS_ALONE = {"fit 3 mm/s, score 27 mm/s": "recordings-alone_on-27mm_s.jso
                     "fit 27 mm/s, score 3 mm/s": "recordings-alone_on-3mm_s.json"}
 
 
-# The targets (issue "Hold-window dynamics"): (key in `mean` or `worst`, which, test).
-TARGETS = (("r2_stimulated", "mean", lambda x: x >= 0.97), ("r2_hold", "mean", lambda x: x >= 0.9),
-           ("hold_rmse_N", "mean", lambda x: x <= 0.5), ("fe_error_N", "worst", lambda x: x <= 0.5),
-           ("pfe_error_N", "worst", lambda x: x <= 0.8))
+# The targets held out: (key, in `mean` or `worst`, limit, whether higher is better).
+# PFE is held to its target 2 s after deactivation and at the record's end alike.
+TARGETS = (("r2_stimulated", "mean", 0.97, True), ("r2_hold", "mean", 0.9, True),
+           ("hold_rmse_N", "mean", 0.5, False), ("fe_error_N", "worst", 0.5, False),
+           ("pfe_error_N", "worst", 0.8, False), ("pfe_end_error_N", "worst", 0.8, False))
+
+
+def _shortfalls(result: dict) -> list[float]:
+    """Each target's value against its limit, 1 at the limit and lower when better: an
+    error over its limit, or an R^2's unexplained share (1 - R^2) over the limit's.
+    A target the result has no value for is left out."""
+    out = []
+    for key, which, limit, higher in TARGETS:
+        value = result[which].get(key)
+        if value is not None:
+            out.append((1.0 - value) / (1.0 - limit) if higher else value / limit)
+    return out
 
 
 def targets_met(result: dict) -> int:
     """How many of the TARGETS a `wfm evaluate --json` result meets."""
-    return sum(1 for key, which, ok in TARGETS if result[which].get(key) is not None and ok(result[which][key]))
+    return sum(1 for ratio in _shortfalls(result) if ratio <= 1.0)
+
+
+def held_out_score(result: dict) -> float:
+    """The continuous score of a `wfm evaluate --json` result: the mean over the TARGETS
+    of value against limit (_shortfalls). 1 or less on average; a model that meets every
+    target scores 1 or less, and a miss by a hair costs a hair, not a whole target."""
+    ratios = _shortfalls(result)
+    return float(np.mean(ratios)) if ratios else math.nan
 
 
 def hold_table(results: Path, emit: Callable[..., None]) -> None:
@@ -177,7 +198,7 @@ def hold_table(results: Path, emit: Callable[..., None]) -> None:
     worst force enhancement errors and how many TARGETS are met, of every model and of
     the recordings-alone predictor (the other session's traces, across speeds)."""
     emit(f"| model | fit / score | {SCORE_HEADER} |")
-    emit("|---|---|" + "---|" * 7)
+    emit("|---|---|" + "---|" * SCORE_COLUMNS)
     calibrated = {label: p.replace(".json", "_calibrated.json") for label, p in RECORDINGS_ALONE.items()}
     rows = [("recordings alone (across speeds)", RECORDINGS_ALONE, ""),
             ("recordings alone (across speeds)", calibrated, ", strength calibrated")]
@@ -194,7 +215,8 @@ def hold_table(results: Path, emit: Callable[..., None]) -> None:
 
 GAINS = (("r2_stimulated", "mean", "stimulated R^2"), ("r2_hold", "mean", "hold R^2"),
          ("r2_hold_offset_removed", "mean", "hold R^2, offset removed"), ("hold_rmse_N", "mean", "hold RMSE [N]"),
-         ("fe_error_N", "worst", "max abs FE error [N]"), ("pfe_error_N", "worst", "max abs PFE error [N]"))
+         ("fe_error_N", "worst", "max abs FE error [N]"), ("pfe_error_N", "worst", "max abs PFE error [N]"),
+         ("pfe_end_error_N", "worst", "max abs PFE error at the end [N]"))
 
 
 def _fitted(p: Parameter, at_bounds: dict[str, str]) -> str:
@@ -225,7 +247,7 @@ def candidates_table(results: Path, fitted_dir: Path, emit: Callable[..., None])
         path = fitted_dir / f"{name}.yaml"
         if path.exists():
             pset = load_parameter_set(path)
-            at_bounds = pset.extra["fitted"].get("convergence", {}).get("at_bounds", {})
+            at_bounds = _at_bounds(pset)
             option = pset.options.get("wfm_hold_mechanism", "none")
             specs = [spec for m in hold_mechanisms(option, str(path)) for spec in HOLD_MECHANISMS[m][1]]
             fitted_values.append(f"{name}: " + ", ".join(_fitted(pset[spec.name], at_bounds) for spec in specs))
@@ -257,6 +279,18 @@ def fit_files(results: Path, fitted_dir: Path, name: str) -> dict[str, Path]:
             f"without {LEFT_OUT_MM} mm": results / "loao" / f"{name}_without-{LEFT_OUT_MM}mm.yaml"}
 
 
+def _at_bounds(pset: ParameterSet) -> dict[str, str]:
+    """The fitted set's free parameters that sit on a bound (wfm_core.fitting.AT_BOUND,
+    within 1 % of the range), judged from the values: the same rule for every committed
+    fit, whenever its convergence record was written."""
+    from wfm_core.fitting import bounds_reached
+    from wfm_core.models import make_model
+
+    fitted = pset.extra["fitted"]
+    model = make_model(fitted["model"], pset, topology=fitted.get("topology"))
+    return bounds_reached(pset, pset.free_parameters(model.required_parameters))
+
+
 def convergence_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) -> None:
     """How every fit of the study ended (`fitted.convergence` of each set)."""
     emit("| model | fit | converged | starts converged | starts at the best cost | first-order optimality | "
@@ -270,7 +304,7 @@ def convergence_table(results: Path, fitted_dir: Path, emit: Callable[..., None]
             if c is None:
                 emit(f"| {name} | {label} | not recorded | - | - | - | - |")
                 continue
-            bounds = ", ".join(f"{n} ({side})" for n, side in c.get("at_bounds", {}).items()) or "none"
+            bounds = ", ".join(f"{n} ({side})" for n, side in _at_bounds(load_parameter_set(path)).items()) or "none"
             emit(f"| {name} | {label} | {'yes' if c.get('converged') else 'NO'} | {c.get('starts_converged', '-')} "
                  f"of {c.get('starts', 1)} | {c.get('starts_at_best', '-')} | {c.get('first_order_optimality', 0):.3g}"
                  f" | {bounds} |")
@@ -281,11 +315,13 @@ def _score_cells(r: dict) -> str:
     m, w = r["mean"], r["worst"]
     return (f"{_f(m['r2_stimulated'])} | {_f(m['r2_hold'])} | {_f(m['r2_hold_offset_removed'])} | "
             f"{_f(m['hold_rmse_N'], '.2f')} ({_f(w['hold_rmse_N'], '.2f')}) | {_f(w['fe_error_N'], '.2f')} | "
-            f"{_f(w['pfe_error_N'], '.2f')} | {targets_met(r)} of {len(TARGETS)}")
+            f"{_f(w['pfe_error_N'], '.2f')} | {_f(w.get('pfe_end_error_N'), '.2f')} | {held_out_score(r):.2f} | "
+            f"{targets_met(r)} of {len(TARGETS)}")
 
 
 SCORE_HEADER = ("stimulated R^2 | hold R^2 | hold R^2, offset removed | hold RMSE [N] (worst) | max abs FE error [N] "
-                "| max abs PFE error [N] | targets met")
+                "| max abs PFE error [N]: 2 s | at the end | score (mean value / target) | targets met")
+SCORE_COLUMNS = SCORE_HEADER.count("|") + 1
 
 
 def loao_table(results: Path, emit: Callable[..., None]) -> None:
@@ -293,7 +329,7 @@ def loao_table(results: Path, emit: Callable[..., None]) -> None:
     sessions, scored on them (as fitted and with each session's strength calibrated),
     beside the same-session interpolation of the recordings."""
     emit(f"| model | fit / score | {SCORE_HEADER} |")
-    emit("|---|---|" + "---|" * 7)
+    emit("|---|---|" + "---|" * SCORE_COLUMNS)
     ceiling = _load(results / "loao" / LOAO_CEILING)
     if ceiling is not None:
         emit(f"| recordings alone (3 and 9 mm interpolated, same session) | score {LEFT_OUT_MM} mm | "
@@ -344,8 +380,9 @@ def information_criterion(fitted_dir: Path, data_dir: Path) -> tuple[dict[str, t
 
 
 def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable[..., None]) -> list[str]:
-    """Every model ranked: by the TARGETS met held out (CHOICE, summed), then by the mean
-    hold RMSE there, then by the information criterion. Returns the names, best first."""
+    """Every model ranked: by its held-out score (held_out_score, the mean over the CHOICE
+    checks), then by the TARGETS met there (summed), then by the information criterion.
+    Returns the names, best first."""
     aic, n_eff = information_criterion(fitted_dir, data_dir)
     rows = []
     for name in MODELS:
@@ -356,21 +393,21 @@ def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable
             continue
         met = sum(targets_met(r) for r in scores.values())
         rmse = float(np.mean([r["mean"]["hold_rmse_N"] for r in scores.values()]))
-        rows.append((name, met, rmse, *aic[name], scores))
+        score = float(np.mean([held_out_score(r) for r in scores.values()]))
+        rows.append((name, met, rmse, *aic[name], scores, score))
     if not rows:
         emit("(no model has all its held-out scores: run scripts/validate.sh)")
         emit()
         return []
     best_aic = min(r[4] for r in rows)
-    rows.sort(key=lambda r: (-r[1], r[2], r[4]))
-    emit(f"| rank | model | targets met held out (of {len(TARGETS) * len(CHOICE)}) | mean hold RMSE held out [N] | "
-         + " | ".join(f"targets met: {label}" for label in CHOICE)
+    rows.sort(key=lambda r: (r[6], -r[1], r[4]))
+    emit(f"| rank | model | held-out score | targets met held out (of {len(TARGETS) * len(CHOICE)}) | "
+         "mean hold RMSE held out [N] | " + " | ".join(f"targets met: {label}" for label in CHOICE)
          + f" | free parameters | AIC - best (n_eff {n_eff:.0f}) |")
-    emit("|---|---|---|---|" + "---|" * len(CHOICE) + "---|---|")
-    for rank, (name, met, rmse, k, value, scores) in enumerate(rows, start=1):
-        emit(f"| {rank} | {name} | {met} | {rmse:.2f} | " + " | ".join(str(targets_met(scores[label]))
-                                                               for label in CHOICE)
-             + f" | {k} | {value - best_aic:.1f} |")
+    emit("|---|---|---|---|---|" + "---|" * len(CHOICE) + "---|---|")
+    for rank, (name, met, rmse, k, value, scores, score) in enumerate(rows, start=1):
+        emit(f"| {rank} | {name} | {score:.2f} | {met} | {rmse:.2f} | "
+             + " | ".join(str(targets_met(scores[label])) for label in CHOICE) + f" | {k} | {value - best_aic:.1f} |")
     emit()
     return [r[0] for r in rows]
 

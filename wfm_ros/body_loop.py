@@ -3,7 +3,7 @@
 on one joint) as three processes; the joint's trajectory is recorded from
 `joint_states` and written as CSV.
 
-  python -m wfm_ros.body_loop --model wfm-exp --params parameter_sets/fitted/wfm-exp_parallel_nonuniformity.yaml \\
+  python -m wfm_ros.body_loop --model wfm-linear --params parameter_sets/fitted/wfm-linear_parallel_ce_memory.yaml \\
       --start-deg 60 --target-deg 100 --seconds 6 --out runs/elbow_loop.csv
 
 The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors.
@@ -131,9 +131,11 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m wfm_ros.body_loop", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--model", default="wfm-exp")
-    parser.add_argument("--params", default="parameter_sets/fitted/wfm-exp_parallel_nonuniformity.yaml",
-                        help="parameter set (a path, or one relative to config/)")
+    from wfm_ros.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
+
+    parser.add_argument("--model", default=DEFAULT_MODEL, help="muscle model (default: the product's default)")
+    parser.add_argument("--params", default=DEFAULT_PARAMETER_SET,
+                        help="parameter set (a path, or one relative to config/; default: the product's default)")
     parser.add_argument("--body", default="myoelbow", help="MJCF file or MyoSuite model name")
     parser.add_argument("--joint", default="r_elbow_flex")
     parser.add_argument("--start-deg", type=float, default=60.0, help="the joint's starting angle [deg]")

@@ -9,8 +9,9 @@ message: discovery is not symmetric, and a best-effort reader drops what a write
 before the reader has matched it, though the writer has matched the reader already,
 while a reliable reader asks for it again once it matches. That holds once the writer
 has matched the reliable reader too: a publisher that waits for one subscription may
-have counted only the twin, so a controller waits for two (docs/ros.md). A replay's stamped inputs (sim time) are reliable and complete: one reliable,
-keep-all subscription.
+have counted only the twin, so a controller waits for two (docs/ros.md). A replay's
+stamped inputs (sim time) are reliable and complete: one reliable, keep-all
+subscription.
 
 Latest value wins (real time, timer stepping): the input subscriptions belong to a node
 of their own that no executor spins, with a history of one message; each tick takes

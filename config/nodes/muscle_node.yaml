@@ -4,8 +4,8 @@
 # Physical parameters may be overridden here too, in SI units (e.g. max_isometric_force: 25.0).
 muscle_node:
   ros__parameters:
-    model: wfm-exp                                               # wfm-exp, wfm-linear, series-titin, hill
-    parameter_set: parameter_sets/fitted/wfm-exp_parallel_nonuniformity.yaml   # relative to config/, or a path
+    model: wfm-linear                                            # wfm-exp, wfm-linear, series-titin, hill
+    parameter_set: parameter_sets/fitted/wfm-linear_parallel_ce_memory.yaml   # relative to config/, or a path
     topology: ""                                                 # "" = the set's options.wfm_topology
     muscles: [soleus]                                            # topics under each name: soleus/activation ...
     rate_hz: 1000.0                                              # Hz

@@ -22,6 +22,7 @@ from wfm_core.evaluation import (
     simulate_experiments,
 )
 from wfm_core.experiments import ExperimentFileError, load_herzog_leonard
+from wfm_core.metrics import kept_fraction
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 
@@ -72,13 +73,43 @@ def test_evaluate_json_on_the_real_files(hl_files, capsys):
             assert row["fe_measured_N"] > 1.0
     assert set(result["mean"]) == set(result["worst"]) == {"r2_stretch", "r2_hold", "r2_stimulated",
                                                            "r2_hold_offset_removed", "hold_rmse_N",
-                                                           "fe_error_N", "pfe_error_N"}
+                                                           "fe_error_N", "pfe_error_N", "pfe_end_error_N"}
     assert all(np.isfinite(v) for v in result["mean"].values())
     for row in result["trials"]:
         if row["fe_error_N"] is not None:
             assert row["fe_error_N"] == pytest.approx(row["fe_simulated_N"] - row["fe_measured_N"], abs=1e-12)
     assert result["worst"]["fe_error_N"] == max(abs(r["fe_error_N"]) for r in result["trials"]
                                                 if r["fe_error_N"] is not None)
+
+
+def test_pfe_is_read_2_s_after_deactivation_and_at_the_records_end(hl_files):
+    """A planted record: the measured traces as the 'simulation', but the 9 mm stretch's
+    force fading by 0.2 N/s from deactivation. Its PFE error is the fade at 2 s and at
+    the end both records cover; the kept fractions are the measured one (82.5 % for
+    7A/50: 4.35 N at 2 s, 3.59 N at the end) and the planted one."""
+    experiments = load_experiments([str(hl_files[0])])
+    ids = [e.trial.id for e in experiments]
+    i = ids.index("7A/50")
+    k = partner(experiments[i], experiments, "passive_stretch")
+    t = experiments[i].measured.time - experiments[i].measured.time[0]
+    tk = experiments[k].measured.time - experiments[k].measured.time[0]
+    off = experiments[i].trial.stimulation.off
+    forces = [e.measured.force.copy() for e in experiments]
+    forces[i] -= np.where(t > off, 0.2 * (t - off), 0.0)
+    row = evaluate_forces("planted", experiments, forces)["trials"][i]
+    dt = t[1] - t[0]
+    end = min(t[-1], tk[-1]) - 0.1
+    assert row["pfe_error_N"] == pytest.approx(-0.2 * (2.05 - dt / 2), abs=2e-3)
+    assert row["pfe_end_error_N"] == pytest.approx(-0.2 * (end + 0.05 - dt / 2 - off), abs=2e-3)
+    assert row["pfe_measured_N"] == pytest.approx(4.35, abs=0.01)
+    assert row["pfe_end_measured_N"] == pytest.approx(3.59, abs=0.01)
+    assert row["pfe_kept_measured"] == pytest.approx(0.825, abs=0.005)
+    assert row["pfe_kept_simulated"] == pytest.approx(
+        (row["pfe_end_measured_N"] + row["pfe_end_error_N"]) / (row["pfe_measured_N"] + row["pfe_error_N"]), rel=1e-12)
+    assert row["pfe_kept_simulated"] < row["pfe_kept_measured"] - 0.05
+    # Too little early enhancement to form a ratio of (below 0.2 N), or none: no fraction.
+    assert kept_fraction(0.19, 0.18) is None and kept_fraction(None, 1.0) is None
+    assert kept_fraction(-0.5, -0.25) == 0.5
 
 
 def test_partner_finds_the_reference_at_the_final_or_a_given_length(hl_files):

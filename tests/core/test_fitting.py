@@ -176,6 +176,24 @@ def test_a_fit_says_it_converged_and_which_parameters_end_on_a_bound(planted):
     assert held.params.si("ce_damping") == pytest.approx(50.0, rel=1e-3)
 
 
+def test_a_value_within_1_percent_of_its_range_of_a_bound_is_on_it(planted):
+    """bounds_reached: 0.5 % of the range from the upper bound is on it, 2 % is not; on a
+    logarithmic coordinate (range over 20x) the share is of the log range."""
+    from wfm_core.fitting import bounds_reached
+
+    start = planted[0]
+    damping = replace(start["ce_damping"], lower=0.0, upper=100.0)
+    on, off = (replace(start, parameters={**start.parameters, "ce_damping": replace(damping, value=v)})
+               for v in (99.5, 98.0))
+    assert bounds_reached(on, ["ce_damping"]) == {"ce_damping": "upper"}
+    assert bounds_reached(off, ["ce_damping"]) == {}
+    wide = replace(start["ce_damping"], lower=1.0, upper=1e4)  # 4 decades: 1 % is a factor 10^0.04
+    near, far = (replace(start, parameters={**start.parameters, "ce_damping": replace(wide, value=v)})
+                 for v in (1.08, 1.2))
+    assert bounds_reached(near, ["ce_damping"]) == {"ce_damping": "lower"}
+    assert bounds_reached(far, ["ce_damping"]) == {}
+
+
 def test_multistart_keeps_the_lowest_cost_and_gives_the_same_fit_on_a_cluster(planted):
     from wfm_core.cluster import connect
 

@@ -65,15 +65,23 @@ def test_series_titin_variant_candidate_sets_the_option_and_frees_the_pevk_param
         base.free_parameters(make_model("series-titin", base).required_parameters))
 
 
-def test_targets_are_counted_at_their_limits():
-    from wfm_core.validation import TARGETS, targets_met
+def test_targets_are_counted_at_their_limits_and_scored_continuously():
+    """At every limit: all six met, score 1. Just past each: none met, and the score
+    moves by as little as the values did (a count would drop by six)."""
+    from wfm_core.validation import TARGETS, held_out_score, targets_met
 
     at_limits = {"mean": {"r2_stimulated": 0.97, "r2_hold": 0.9, "hold_rmse_N": 0.5},
-                 "worst": {"fe_error_N": 0.5, "pfe_error_N": 0.8}}
-    assert targets_met(at_limits) == len(TARGETS) == 5
+                 "worst": {"fe_error_N": 0.5, "pfe_error_N": 0.8, "pfe_end_error_N": 0.8}}
+    assert targets_met(at_limits) == len(TARGETS) == 6
+    assert held_out_score(at_limits) == pytest.approx(1.0, abs=1e-12)
     just_out = {"mean": {"r2_stimulated": 0.9699, "r2_hold": 0.8999, "hold_rmse_N": 0.5001},
-                "worst": {"fe_error_N": 0.5001, "pfe_error_N": None}}
+                "worst": {"fe_error_N": 0.5001, "pfe_error_N": 0.8001, "pfe_end_error_N": None}}
     assert targets_met(just_out) == 0
+    assert 1.0 < held_out_score(just_out) < 1.004
+    # Half the allowed unexplained variance and half each allowed error: 0.5.
+    half = {"mean": {"r2_stimulated": 0.985, "r2_hold": 0.95, "hold_rmse_N": 0.25},
+            "worst": {"fe_error_N": 0.25, "pfe_error_N": 0.4, "pfe_end_error_N": 0.4}}
+    assert held_out_score(half) == pytest.approx(0.5, abs=1e-12)
 
 
 def test_a_control_without_a_change_is_refused(tmp_path, capsys):
