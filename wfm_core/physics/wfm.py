@@ -418,7 +418,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
         args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant)
         # The CE keeps its last velocity to first order: the guess that saves Newton the
         # walk along f_V's steep lengthening branch (half the residual evaluations).
-        ce = _solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt)
+        ce = max(_solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt), shortest_ce(q))
         stretch = q["titin_radius_ratio"] * (ce - rest)
         if variant[3] & SLIP and stretch > q["titin_slip_stretch"]:
             # The attachment slips along actin: the bound titin keeps the slip stretch.
@@ -463,8 +463,18 @@ def rest_one(a, length, q, variant):
     bound as activation asks; its rest coordinate is a titin length in `literal`
     (X_ts = X_ce when theta = 0) and a CE length in `parallel`."""
     length = clip_length(length, q)
-    ce = length - q["series_slack_length"]
+    ce = max(length - q["series_slack_length"], shortest_ce(q))
     return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0
+
+
+@jit
+def shortest_ce(q):
+    """The shortest CE length [m]: where active force reaches zero on the short side, as
+    short as sarcomeres go (thick filaments against the Z-discs). A musculotendon
+    shorter than its tendon's slack length would otherwise put the CE at a negative
+    length (and titin's rest coordinate with it, whose stretch back to a real length
+    then held the force up for minutes)."""
+    return q["active_fl_zero_short"] * q["optimal_fiber_length"]
 
 
 # ---- the continuous model, for the reference integration (wfm_core.reference) --------

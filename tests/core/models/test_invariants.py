@@ -202,8 +202,8 @@ def test_any_history_keeps_the_invariants_and_a_long_rest_forgets_it(source, wha
             assert _negative(model, forces, TENDON) >= -TOLERANCE_N
         after, rested = _run(model, states[-1], np.zeros(rest_steps), np.full(rest_steps, ref), rest_dt)
         assert _out_of_bounds(model, after) == []
-        beyond_overlap = states[:, model.state_index("ce_length")].max() >= overlap_end
-        if getattr(model, "topology", None) == "literal" and beyond_overlap:
+        literal = getattr(model, "topology", None) == "literal"
+        if literal and states[:, model.state_index("ce_length")].max() >= overlap_end:
             return
         recovered = rested[-1, model.output_names.index("total_force"), 0]
         assert abs(recovered - rest_force) <= RECOVERED * float(np.max(model.p["max_isometric_force"])), \
