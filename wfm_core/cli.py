@@ -589,7 +589,7 @@ def cmd_body(args: argparse.Namespace) -> int:
                 run = run_body(body, protocol, on_step=lambda done, total: bar.update(1))
             runs.append(run)
             print(f"{label or args.model}: {summary(run)}")
-            if run.interrupted_at is not None:
+            if run.interrupted_at is not None or run.unstable is not None:
                 break
         header = {"mjcf": str(body.path), "model": args.model, "parameter_set": str(args.params),
                   "protocol": str(args.activation), "dt_s": f"{body.dt:g}",
@@ -626,6 +626,9 @@ def cmd_body(args: argparse.Namespace) -> int:
         print(f"wfm body: interrupted at {runs[-1].interrupted_at:.3f} s; what ran until then was written",
               file=sys.stderr)
         return 130
+    if runs[-1].unstable is not None:
+        print(f"wfm body: error: {body.path}: {runs[-1].unstable}; every step before it was written", file=sys.stderr)
+        return 3
     return 0
 
 

@@ -49,13 +49,15 @@ from wfm_ros.qos import QOS
 from wfm_ros.services import guard_services
 from wfm_ros.settings import declare_once, descriptor, string_list_parameter, warn_unknown_parameters
 from wfm_ros.step_stats import StepStats
+from wfm_ros.throttle import Throttle
 from wfm_ros.ticker import Ticker
 
 
 class ForceInput:
     """The newest forces by muscle name, as an array in the body's muscle order."""
 
-    def __init__(self, names: list[str], what: str):
+    def __init__(self, names: list[str], what: str, limit: float | None = None):
+        self.limit = limit  # the largest magnitude taken (None: any finite value)
         self.index_of = {name: i for i, name in enumerate(names)}
         self.values = np.zeros(len(names))
         self.received_at: float | None = None
@@ -80,6 +82,9 @@ class ForceInput:
         if not np.all(np.isfinite(values)):
             self.refused += 1
             return f"{self.what}: a value that is not finite; message dropped"
+        if self.limit is not None and np.any(np.abs(values) > self.limit):
+            self.refused += 1
+            return f"{self.what}: a value beyond {self.limit:.0e}, which MuJoCo would discard; message dropped"
         self.values[self._index] = values
         self.received_at = now_s
         return None
@@ -88,7 +93,7 @@ class ForceInput:
 class BodyNode(Node):
     def __init__(self, node_name: str = "body_node", **kwargs):
         super().__init__(node_name, **kwargs)
-        from wfm_core.bodies.mujoco_body import MuJoCoBody
+        from wfm_core.bodies.mujoco_body import MUJOCO_MAX_VALUE, MuJoCoBody
 
         ro = {"read_only": True}
         declare_once(self, "body", "myoelbow", descriptor(
@@ -130,7 +135,7 @@ class BodyNode(Node):
 
         self._others = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, i) for i in range(m.nu)
                         if i not in set(self.body.actuators.tolist())]
-        self.forces = ForceInput(self.muscle_names, "muscle_states")
+        self.forces = ForceInput(self.muscle_names, "muscle_states", limit=MUJOCO_MAX_VALUE)
         self.controls = ForceInput(self._others, "actuator_controls") if self._others else None
         self._other_index = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in self._others],
                                      dtype=int)
@@ -146,6 +151,9 @@ class BodyNode(Node):
         self._joints_msg = JointState(name=self.joint_names)
         self.stats = StepStats(self.body.dt)
         self.refusals_said = 0
+        self.instabilities = 0  # steps in which MuJoCo found the body unstable (InstabilityWatch)
+        self.last_instability: str | None = None
+        self._say_unstable = Throttle(self.get_logger().error)
         self._wait_for_forces = bool(value("wait_for_forces"))
         self.create_timer(value("diagnostics_period_s"), self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -188,8 +196,11 @@ class BodyNode(Node):
             if self.controls is not None:
                 d.ctrl[self._other_index] = self.controls.values
             mujoco.mj_step(body.mj_model, d)
-            if not np.all(np.isfinite(d.qpos)):  # MuJoCo's own divergence check reset the state
-                self.get_logger().error("the body's state diverged; MuJoCo reset it")
+            news = body.instability.news()
+            if news is not None:  # MuJoCo discarded the controls or reset the body, and went on
+                self.instabilities += 1
+                self.last_instability = news
+                self._say_unstable(news)
         self._publish_state()
         self.stats.record(start, time.perf_counter() - start)
 
@@ -225,11 +236,14 @@ class BodyNode(Node):
             problems.append(f"stepping stopped: {self._ticker.failure!r}")
         if (shortfall := self.stats.shortfall()) is not None:
             problems.append(shortfall)
+        errors = [] if self.last_instability is None else [
+            f"{self.instabilities} unstable step(s), the last: {self.last_instability}"]
         values = {"body_time_s": float(self.body.mj_data.time), "muscle_force_age_s": -1.0 if age is None else age,
+                  "unstable_steps": self.instabilities,
                   "refused_messages": self.forces.refused + (self.controls.refused if self.controls else 0),
                   "ticks_skipped_after_stalls": self._ticker.skipped, **self.stats.summary()}
         self._diag_pub.publish(status_array(self.get_clock().now().to_msg(), f"{self.get_fully_qualified_name()}: body",
-                                            self.body.path.name, problems, "stepping", values))
+                                            self.body.path.name, problems, "stepping", values, errors))
 
     def destroy_node(self) -> None:
         self._ticker.stop()  # the tick thread is joined before the node goes

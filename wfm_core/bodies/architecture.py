@@ -42,6 +42,12 @@ class BodyModelError(ValueError):
     element and the reason."""
 
 
+# The strongest muscle a body may give a muscle model [N]: a hundred times a human
+# quadriceps'. Beyond it a number is a typo or an attack, and its forces would reach
+# MuJoCo's limit on a control (1e10), where MuJoCo discards them as unstable.
+MAX_MUSCLE_FORCE_N = 1e6
+
+
 @dataclass(frozen=True)
 class MuscleArchitecture:
     """One muscle's architecture, SI: what a parameter set is scaled to."""
@@ -60,6 +66,9 @@ class MuscleArchitecture:
             if not (math.isfinite(value) and value > 0.0):
                 raise BodyModelError(f"{self.source}: {field_name} must be a positive number of {unit}, "
                                      f"got {value!r}")
+        if self.max_isometric_force > MAX_MUSCLE_FORCE_N:
+            raise BodyModelError(f"{self.source}: max_isometric_force {self.max_isometric_force:.3g} N is beyond "
+                                 f"{MAX_MUSCLE_FORCE_N:.0e} N, no muscle's")
         if not (math.isfinite(self.tendon_slack_length) and self.tendon_slack_length >= 0.0):
             raise BodyModelError(f"{self.source}: tendon_slack_length must be a number of m >= 0, "
                                  f"got {self.tendon_slack_length!r}")

@@ -51,6 +51,67 @@ from wfm_core.safe_io import InputFileError, check_regular, shown
 
 # An MJCF file with its includes is a few MB at most; MuJoCo reads it itself.
 MAX_MJCF_BYTES = 64 * 1024 * 1024
+# MuJoCo's warnings that the simulation went unstable: it then discards the control
+# (a value beyond its limit of 1e10, mjMAXVAL) or resets the body to its initial state,
+# and goes on. A step that raises any of them is refused (BodyInstability).
+INSTABILITY_WARNINGS = ("mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADQACC", "mjWARN_BADCTRL")
+MUJOCO_MAX_VALUE = 1e10
+
+
+class BodyInstability(RuntimeError):
+    """MuJoCo found the body unstable in a step (INSTABILITY_WARNINGS); the message says
+    which warning and when."""
+
+
+# How far a limited joint may pass its range before the body counts as unstable [rad or
+# m]: MuJoCo's soft limits let a joint pass its range a little under load; a joint that
+# passes it by this much has been driven through it.
+JOINT_RANGE_SLACK = 0.5
+
+
+class InstabilityWatch:
+    """Counts of MuJoCo's instability warnings in an MjData, and what is new since the
+    last look (four integer reads a step); and the limited one-dof joints, which a body
+    driven through its limits leaves far behind without MuJoCo saying so (an elbow at
+    -14235 deg under a 1e6 N m load)."""
+
+    def __init__(self, data: Any, model: Any):
+        import mujoco
+
+        self._data = data
+        self._index = [int(getattr(mujoco.mjtWarning, name)) for name in INSTABILITY_WARNINGS]
+        self.seen = self.counts()
+        one_dof = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+        limited = [j for j in range(model.njnt) if int(model.jnt_type[j]) in one_dof and bool(model.jnt_limited[j])]
+        self._joints = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in limited]
+        self._qpos = np.array([int(model.jnt_qposadr[j]) for j in limited], dtype=int)
+        self._low = np.array([model.jnt_range[j][0] for j in limited]) - JOINT_RANGE_SLACK
+        self._high = np.array([model.jnt_range[j][1] for j in limited]) + JOINT_RANGE_SLACK
+
+    def counts(self) -> tuple[int, ...]:
+        warning = self._data.warning
+        return tuple(int(warning[i].number) for i in self._index)
+
+    def news(self) -> str | None:
+        """Which warnings MuJoCo raised since the last call, or which joint is far past
+        its range (None: neither), with the time."""
+        now = self.counts()
+        if now == self.seen:
+            if self._qpos.size:
+                q = self._data.qpos[self._qpos]
+                outside = (q < self._low) | (q > self._high)
+                if outside.any():
+                    k = int(np.argmax(outside))
+                    lo, hi = self._low[k] + JOINT_RANGE_SLACK, self._high[k] - JOINT_RANGE_SLACK
+                    return (f"the body went unstable at t = {float(self._data.time):.4f} s: joint "
+                            f"{self._joints[k]} at {q[k]:.4g}, beyond its range [{lo:.4g}, {hi:.4g}] (rad or m) "
+                            f"by more than {JOINT_RANGE_SLACK}")
+            return None
+        raised = [name.removeprefix("mjWARN_") for name, a, b in zip(INSTABILITY_WARNINGS, self.seen, now) if b > a]
+        self.seen = now
+        return (f"MuJoCo found the body unstable at t = {float(self._data.time):.4f} s ({', '.join(raised)}: a "
+                f"control beyond {MUJOCO_MAX_VALUE:.0e} is discarded, non-finite positions, velocities or "
+                "accelerations reset the body)")
 
 
 def myosim_models() -> dict[str, Path]:
@@ -230,6 +291,7 @@ class MuJoCoBody:
                 actuator.actlimited = mujoco.mjtLimited.mjLIMITED_FALSE
             self.mj_model = _compile(spec, self.path)
         self.mj_data = mujoco.MjData(self.mj_model)
+        self.instability = InstabilityWatch(self.mj_data, self.mj_model)
         self.actuators = np.array([m.actuator for m in self.muscles], dtype=int)
         self._shape = (len(self.muscles),)
         # A slice where the driven actuators are consecutive (the common case): a view,
@@ -308,6 +370,7 @@ class MuJoCoBody:
             d.qpos[self.joint_address(name)[0]] = value
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
+        self.instability.seen = self.instability.counts()  # a reset clears MuJoCo's counts
         a = self.check_activation(activation)
         length = d.actuator_length[self.actuators].copy()
         if self.native:
@@ -355,6 +418,9 @@ class MuJoCoBody:
             self._step2(m, d)
             out = dict(zip(self.muscle_model.output_names, forces.copy()))
         self.time = d.time
+        news = self.instability.news()
+        if news is not None:
+            raise BodyInstability(news)
         return out
 
     def lengths(self) -> np.ndarray:

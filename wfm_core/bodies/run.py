@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wfm_core.bodies.mujoco_body import MuJoCoBody
+from wfm_core.bodies.mujoco_body import BodyInstability, MuJoCoBody
 from wfm_core.bodies.protocol import BodyProtocol
 from wfm_core.driver import sample_count
 
@@ -35,6 +35,7 @@ class BodyRun:
     activation: np.ndarray  # (T, N) commanded activation, 1
     forces: dict[str, np.ndarray]  # (T, N) N
     interrupted_at: float | None = None  # s, when Ctrl-C ended the run early
+    unstable: str | None = None  # why MuJoCo's instability ended the run early (BodyInstability)
 
     def muscle(self, name: str) -> int:
         return self.muscle_names.index(name)
@@ -72,7 +73,7 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
     record = {k: np.full((rows, n), np.nan) for k in ("length", "velocity", "activation", *forces)}
     time, joint_pos = np.full(rows, np.nan), np.full((rows, len(joints)), np.nan)
     d = body.mj_data
-    done, interrupted = 0, None
+    done, interrupted, unstable = 0, None, None
     try:
         for k in range(rows):
             t = body.time
@@ -92,12 +93,16 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
                 on_step(done, rows)
     except KeyboardInterrupt:
         interrupted = float(time[done - 1]) if done else 0.0
+    except BodyInstability as exc:
+        # The step that went unstable is not recorded: MuJoCo discarded its control or
+        # reset the body, so its forces were never applied.
+        unstable = str(exc)
     keep = slice(0, done)
     return BodyRun(time=time[keep], joint_names=joints,
                    joint_units=tuple("rad" if hinge[j] else "m" for j in joints), joints=joint_pos[keep],
                    muscle_names=muscles, length=record["length"][keep], velocity=record["velocity"][keep],
                    activation=record["activation"][keep], forces={k: record[k][keep] for k in forces},
-                   interrupted_at=interrupted)
+                   interrupted_at=interrupted, unstable=unstable)
 
 
 def csv_columns(run: BodyRun) -> list[tuple[str, np.ndarray]]:
@@ -117,6 +122,8 @@ def write_body_csv(run: BodyRun, path: str | Path, header: dict[str, str]) -> No
     notes = dict(header)
     if run.interrupted_at is not None:
         notes["interrupted_at_s"] = f"{run.interrupted_at:.6g} (the run was stopped; every step until then is here)"
+    if run.unstable is not None:
+        notes["unstable"] = f"{run.unstable}; every step before it is here"
     with open(path, "w", encoding="utf-8") as fh:
         for key, value in notes.items():
             fh.write(f"# wfm.body.{key}: {value}\n")

@@ -37,6 +37,13 @@ HOSTILE = {
     "timestep_nan": (f'<mujoco><option timestep="nan"/>{WORLD}</mujoco>', None,
                      "<option timestep>: nan s; a positive number is needed"),
     "garbage": ("\x00\x01not xml at all", None, "MuJoCo cannot read it: XML parse error"),
+    "muscle_of_1e300_N": ('<mujoco><worldbody><body><joint name="j" type="hinge" axis="0 1 0" range="-2 2" '
+                          'limited="true"/><geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.02" mass="1"/>'
+                          '<site name="a" pos="0.1 0 0.05"/></body><site name="o" pos="0 0 0.3"/></worldbody>'
+                          '<tendon><spatial name="t"><site site="o"/><site site="a"/></spatial></tendon><actuator>'
+                          + "".join(f'<muscle name="{m}" tendon="t" force="1e300" lengthrange="0.2 0.4"/>'
+                                    for m in ("BIClong", "BICshort", "BRA")) + '</actuator></mujoco>',
+                          None, "(MuJoCo muscle normalisation): max_isometric_force 1e+300 N is beyond"),
 }
 
 
@@ -69,3 +76,27 @@ def test_the_myosuite_bodies_pass_the_checks():
     assert len(models) >= 5
     for path in models.values():
         check_mjcf_files(path)
+
+
+def test_a_run_that_goes_unstable_stops_says_so_and_keeps_what_was_applied(tmp_path):
+    """The elbow protocol with its load raised to 1e6 N m at 0.6 s: the body is thrown
+    through its joint limit (MuJoCo says nothing: the elbow ended at -14235 deg, exit 0).
+    Now the run stops at the first step far past the range, exit 3 with one line; the
+    CSV holds every step before it, each inside the range, and says why it ends."""
+    protocol = tmp_path / "unstable.yaml"
+    protocol.write_text(ECCENTRIC.read_text().replace("r_elbow_flex: [-12.0, -12.0, -24.0]",
+                                                      "r_elbow_flex: [-12.0, -12.0, -1.0e+6]"))
+    out = tmp_path / "run.csv"
+    result = subprocess.run([sys.executable, "-m", "wfm_core.cli", "body", "--model", "wfm-exp", "--params",
+                             str(WFM_SET), "--activation", str(protocol), "--duration", "2", "--out", str(out)],
+                            cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 3, result.stderr
+    last = [line for line in result.stderr.splitlines() if line.strip()][-1]
+    assert last.startswith("wfm body: error: ") and "the body went unstable at t = 0.5" in last
+    assert "joint r_elbow_flex" in last and "every step before it was written" in last
+    text = out.read_text()
+    assert "# wfm.body.unstable: the body went unstable" in text
+    rows = [line.split(",") for line in text.splitlines() if line and not line.startswith("#")]
+    angles = [float(r[1]) for r in rows[1:]]
+    assert 0.5 / 0.002 < len(angles) < 2.0 / 0.002  # stopped early, after the load rose
+    assert min(angles) > -0.5 - 1e-9  # the myoelbow's range starts at 0 rad
