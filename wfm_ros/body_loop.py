@@ -60,7 +60,7 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
 
     flexors, extensors = flexors or FLEXORS, extensors or EXTENSORS
     muscles = [*flexors, *extensors]
-    _, reference = load_body_model(body)
+    _, reference = load_body_model(body, "--body")
     rate_hz = 1.0 / float(reference.opt.timestep)
     params_file = params_file_for({
         "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start]},
@@ -153,6 +153,9 @@ def main(argv: list[str] | None = None) -> int:
     except RuntimeError as exc:
         print(f"body_loop: {exc}", file=sys.stderr)
         return 1
+    except ValueError as exc:  # a body or muscle that is not there (BodyModelError), in one line
+        print(f"body_loop: {exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("body_loop: interrupted; the nodes were stopped", file=sys.stderr)
         return 130

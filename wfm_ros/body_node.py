@@ -119,7 +119,7 @@ class BodyNode(Node):
         # The muscles' models live in muscle_node: the body only turns their actuators into
         # force actuators.
         self.body = MuJoCoBody(resolve_config(body_name) if body_name.endswith(".xml") else body_name, None, None,
-                               muscle_names=names)
+                               muscle_names=names, named="body")
         joints = string_list_parameter(self, "initial_joints")
         positions = list(self.get_parameter("initial_positions").value or []) if joints else []
         if len(positions) != len(joints):

@@ -82,7 +82,33 @@ def params_file_problems(argv: list[str]) -> list[str]:
             elif path.stat().st_size > MAX_PARAMS_FILE_BYTES:
                 problems.append(f"--params-file {value}: larger than {MAX_PARAMS_FILE_BYTES // 2**20} MiB; not a "
                                 "parameters file")
+            else:
+                problem = _yaml_syntax_problem(path)
+                if problem:  # rcl's parser would log its own two lines (C file and line) first
+                    problems.append(f"--params-file {value}: not YAML: {problem}")
     return problems
+
+
+def _yaml_syntax_problem(path: Path) -> str | None:
+    """Why the file is not YAML (None when it parses); aliases are let through, as rcl
+    takes them."""
+    import yaml
+
+    from wfm_core.safe_io import yaml_problem
+
+    try:
+        for _ in yaml.parse(path.read_text(encoding="utf-8", errors="replace")):
+            pass
+    except yaml.YAMLError as exc:
+        return yaml_problem(exc)
+    return None
+
+
+def unknown_arguments(argv: list[str]) -> list[str]:
+    """Arguments before `--ros-args` other than -h/--help: a node takes none (a ROS
+    parameter given without `--ros-args -p` would be dropped silently)."""
+    own = argv[:argv.index("--ros-args")] if "--ros-args" in argv else argv
+    return [a for a in own if a not in ("-h", "--help")]
 
 
 def process_age_s() -> float:
@@ -166,6 +192,11 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
     missing = params_file_problems(argv)
     if missing:
         print(f"{name}: {'; '.join(missing)}", file=sys.stderr)
+        return 2
+    unknown = unknown_arguments(argv)
+    if unknown:
+        print(f"{name}: unknown argument {unknown[0][:40]!r}: parameters go after --ros-args (`--ros-args -p "
+              "NAME:=VALUE`; see --help)", file=sys.stderr)
         return 2
     stop = threading.Event()  # set by our own signal handlers (with on_stop)
     try:

@@ -190,7 +190,7 @@ class MuscleNodeCore:
 
         from wfm_core.bodies.mujoco_body import body_muscles, load_body_model
 
-        path, reference = load_body_model(resolve_config(s.body) if s.body.endswith(".xml") else s.body)
+        path, reference = load_body_model(resolve_config(s.body) if s.body.endswith(".xml") else s.body, "body")
         named = s.muscle_names if s.prefixes != [""] else None
         muscles, left = body_muscles(reference, path, named)
         self._body_muscles = (reference, muscles)

@@ -288,6 +288,27 @@ def test_a_body_that_includes_a_fifo_is_refused_by_the_nodes_as_by_wfm_body(tmp_
     assert f"{body}: <include file='part.xml'>" in lines[0] and "not a regular file (a FIFO)" in lines[0]
 
 
+@pytest.mark.parametrize(("module", "args", "needle"), [
+    ("wfm_ros.muscle_node", ["--foo"], "unknown argument '--foo': parameters go after --ros-args"),
+    ("wfm_ros.muscle_node", ["--ros-args", "--params-file", "{bad_yaml}"], "not YAML: expected ',' or ']'"),
+    ("wfm_ros.body_node", ["--ros-args", "-p", "body:=/nowhere/body.xml"], "body /nowhere/body.xml: no such file"),
+    ("wfm_ros.body_loop", ["--body", "nosuch"], "'nosuch': neither an MJCF file nor a MyoSuite model"),
+])
+def test_small_mistakes_are_one_line_naming_what_was_given(tmp_path, module, args, needle):
+    """An argument outside --ros-args (ignored silently before), a parameters file that
+    is not YAML (rcl's two-line parser trace before), a missing body named as the node
+    calls it (`body`, not `--mjcf`), a body_loop body that is not there (18 lines of
+    traceback before)."""
+    bad_yaml = tmp_path / "params.yaml"
+    bad_yaml.write_text("muscle_node:\n  ros__parameters:\n    rate_hz: [1, 2\n")
+    args = [a.format(bad_yaml=bad_yaml) for a in args]
+    result = subprocess.run([sys.executable, "-m", module, *args], cwd=ROOT, capture_output=True, text=True,
+                            timeout=60)
+    assert result.returncode == 2, result.stderr
+    lines = [line for line in result.stderr.splitlines() if "DDS kept" not in line and line.strip()]
+    assert len(lines) == 1 and needle in lines[0] and "Traceback" not in result.stderr, result.stderr
+
+
 @pytest.mark.parametrize(("args", "needle"), [
     (["-p", "muscles:=[with space]"], "is not a ROS name token"),
     (["-p", "muscles:=[a, 'b/c']"], "is not a ROS name token"),

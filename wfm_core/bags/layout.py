@@ -10,7 +10,7 @@ from typing import Any
 from mcap.well_known import MessageEncoding
 
 from wfm_core.atomic import atomic_write
-from wfm_core.safe_io import InputFileError, describe, dump_yaml, load_yaml
+from wfm_core.safe_io import InputFileError, check_regular, describe, dump_yaml, load_yaml
 
 METADATA_FILE = "metadata.yaml"
 METADATA_VERSION = 9  # rosbag2 Jazzy
@@ -76,7 +76,11 @@ def bag_file(bag: str | Path) -> Path:
         raise BagError(f"{meta}: relative_file_paths: {name!r} is not a file name in the bag folder")
     path = bag / name
     if not path.is_file():
-        raise BagError(f"{bag}: {name} listed in {METADATA_FILE} is missing")
+        try:
+            check_regular(path, f"{bag}: {name} listed in {METADATA_FILE}")
+        except InputFileError as exc:  # missing, or there but not a regular file (a FIFO, a folder)
+            raise BagError(str(exc).replace(": no such file", " is missing")) from None
+        raise BagError(f"{bag}: {name} listed in {METADATA_FILE} is not a regular file")
     return path
 
 

@@ -122,14 +122,15 @@ def myosim_models() -> dict[str, Path]:
             if (myo_sim.MODELS_DIR / rel).is_file()}
 
 
-def resolve_mjcf(name_or_path: str | Path) -> Path:
+def resolve_mjcf(name_or_path: str | Path, named: str = "--mjcf") -> Path:
     """An MJCF path, or a MyoSuite model named as myo-sim names it ('myoelbow', 'osl',
-    ...). A path that is neither is an error listing the names."""
+    ...). A path that is neither is an error listing the names; `named` is what the
+    caller calls it (the CLI's --mjcf, a node's `body` parameter)."""
     text = str(name_or_path)
     path = Path(text)
     if path.suffix.lower() == ".xml" or path.exists():
         try:
-            check_regular(path, f"--mjcf {text}")
+            check_regular(path, f"{named} {text}")
         except InputFileError as exc:
             raise BodyModelError(str(exc)) from None
         if path.stat().st_size > MAX_MJCF_BYTES:
@@ -182,9 +183,10 @@ def _compile(spec: Any, path: Path) -> Any:
     return model
 
 
-def load_body_model(mjcf: str | Path) -> tuple[Path, Any]:
-    """The MJCF path (or MyoSuite name) resolved, and the model compiled as it is."""
-    path = resolve_mjcf(mjcf)
+def load_body_model(mjcf: str | Path, named: str = "--mjcf") -> tuple[Path, Any]:
+    """The MJCF path (or MyoSuite name) resolved, and the model compiled as it is
+    (`named`: resolve_mjcf)."""
+    path = resolve_mjcf(mjcf, named)
     return path, _compile(_load_spec(path), path)
 
 
@@ -261,10 +263,10 @@ class MuJoCoBody:
                  topology: str | None = None,
                  muscle_names: Sequence[str] | None = None, native: bool = False,
                  lock_joints: Sequence[str] = (), overrides: Mapping[str, np.ndarray] | None = None,
-                 passive: str = "set"):
+                 passive: str = "set", named: str = "--mjcf"):
         import mujoco
 
-        self.path = resolve_mjcf(mjcf)
+        self.path = resolve_mjcf(mjcf, named)
         self.native = native
         spec = _load_spec(self.path)
         for joint in lock_joints:

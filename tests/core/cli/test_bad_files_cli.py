@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -115,8 +116,13 @@ def test_bad_bags(tmp_path):
         "rosbag2_bagfile_information:\n  version: 9\n  storage_identifier: mcap\n"
         "  relative_file_paths: [garbage_mcap_0.mcap]\n")
     (garbage / "garbage_mcap_0.mcap").write_bytes(b"not an mcap file at all")
+    fifo = tmp_path / "fifo_mcap"  # was called "missing"
+    fifo.mkdir()
+    (fifo / "metadata.yaml").write_text((garbage / "metadata.yaml").read_text().replace("garbage", "fifo"))
+    os.mkfifo(fifo / "fifo_mcap_0.mcap")
     for bag, message in ((empty, "no metadata.yaml"), (metadata_only, "is missing"),
                          (bad_metadata, "not valid YAML"), (garbage, "not an MCAP file"),
+                         (fifo, "fifo_mcap_0.mcap listed in metadata.yaml: not a regular file (a FIFO)"),
                          (tmp_path / "absent", "not a bag folder")):
         for command in (["bag-info", str(bag)], ["bag-eval", str(bag), "--data", "x.csv"]):
             result = _wfm(*command)
