@@ -38,7 +38,7 @@ from wfm_core.driver import simulate  # noqa: E402
 from wfm_core.models import make_model  # noqa: E402
 from wfm_core.parameters import load_parameter_set  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
-from wfm_ros.settings import DEFAULT_PARAMETER_SET  # noqa: E402
+from wfm_ros.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 FITTED = CONFIG / DEFAULT_PARAMETER_SET
@@ -98,7 +98,7 @@ def _node(context, **overrides):
     return MuscleNode(context=context, parameter_overrides=params)
 
 
-def _driver_forces(activation, length, dt, params_path=FITTED, kind="wfm-exp"):
+def _driver_forces(activation, length, dt, params_path=FITTED, kind=DEFAULT_MODEL):
     model = make_model(kind, load_parameter_set(params_path))
     t = np.arange(len(activation)) * dt
     return simulate(model, t, np.asarray(activation), np.asarray(length)).outputs
@@ -262,7 +262,7 @@ def test_the_shipped_node_configuration_loads():
         node = MuscleNode(context=ctx, cli_args=["--ros-args", "--params-file",
                                                  str(CONFIG / "nodes" / "muscle_node.yaml")])
         try:
-            assert node.settings.muscle_names == ["soleus"] and node.muscles.model.kind == "wfm-exp"
+            assert node.settings.muscle_names == ["soleus"] and node.muscles.model.kind == DEFAULT_MODEL
             # In real time the inputs belong to the node's intake node (wfm_ros.intake).
             topics = {name for owner in (node.get_name(), f"{node.get_name()}_intake")
                       for name, _ in node.get_subscriber_names_and_types_by_node(owner, "/")}
@@ -307,7 +307,7 @@ def test_rejected_parameter_changes_leave_the_state_untouched():
                 assert result.reason
                 assert node.muscles.model is model
                 np.testing.assert_array_equal(node.muscles.state, state)
-            assert node.get_parameter("model").value == "wfm-exp"
+            assert node.get_parameter("model").value == DEFAULT_MODEL
             # An accepted change takes effect from the next step and keeps the state.
             f_o = node.get_parameter("max_isometric_force").value
             result = node.set_parameters([Parameter("max_isometric_force", value=f_o * 1.2)])[0]
@@ -423,7 +423,7 @@ def test_reset_and_pause_services():
             assert response.success
             # Reset: the equilibrium under the inputs held (activation 1, stretched by 4 mm).
             snap = node.snapshot()
-            model = make_model("wfm-exp", load_parameter_set(FITTED))
+            model = make_model(DEFAULT_MODEL, load_parameter_set(FITTED))
             state = model.initial_state(snap["activation"], snap["length"])
             np.testing.assert_allclose(node.muscles.state, state, rtol=0, atol=1e-15)
             expected = model.outputs(state, snap["length"])["total_force"]
