@@ -1,7 +1,8 @@
 """Independent tasks (multi-start fits, bootstrap refits, profile points) on Dask
 distributed: a LocalCluster of this machine's cores by default, or an existing
 scheduler (`--scheduler tcp://host:8786`) for a real cluster. One engine for every job
-that outgrows one process (DEVELOPERS.md: never a home-made pool).
+that outgrows one process: never a home-made pool, which would lack the retries,
+scheduling and dashboards distributed has.
 
 Each task is a pure function of its arguments, so the same job gives the same numbers
 on one worker or fifty, inline or on a cluster, and a task retried after its worker

@@ -1,6 +1,6 @@
-"""Scores of simulated against measured force: R^2 in the three windows MODELS.md
-names, and force enhancement. One module, used by the library, the nodes and the bag
-analysis alike. Times in s, forces in N.
+"""Scores of simulated against measured force: R^2 in three windows (the stretch, the
+hold, the whole stimulation) and force enhancement. One module, used by the library,
+the nodes and the bag analysis alike. Times in s, forces in N.
 """
 
 from __future__ import annotations

@@ -1,5 +1,6 @@
-"""joint_controller: a PID controller from one joint's angle to muscle activations, the
-example that closes a body's loop (wfm_ros.body_node, muscle_node).
+"""joint_controller: a PID controller (proportional, integral, derivative) from one
+joint's angle to muscle activations, the example that closes a body's loop
+(wfm_ros.body_node, muscle_node).
 
     joint_controller --ros-args -p joint:=r_elbow_flex -p target:=1.57 \\
         -p "flexors:=[BIClong, BICshort, BRA]" -p "extensors:=[TRIlong, TRIlat, TRImed]"
@@ -68,7 +69,7 @@ class JointController(Node):
         self._last_stamp: float | None = None
         guard_services(self)
         warn_unknown_parameters(self)
-        self.get_logger().info(f"PD on {self.joint}: {len(flexors)} flexors, {len(extensors)} extensors")
+        self.get_logger().info(f"PID on {self.joint}: {len(flexors)} flexors, {len(extensors)} extensors")
 
     def _on_joint_states(self, msg: JointState) -> None:
         try:

@@ -23,7 +23,7 @@ DISCOVERY_TIMEOUT_S = 10.0
 
 
 def require_local_discovery() -> None:
-    """The network rule (DEVELOPERS.md): never start DDS unless discovery stays on this machine."""
+    """The network rule (docs/ros.md, "Network"): never start DDS unless discovery stays on this machine."""
     if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE") != "LOCALHOST":
         pytest.fail("ROS_AUTOMATIC_DISCOVERY_RANGE must be LOCALHOST for ROS tests (source scripts/env.sh)")
     if not os.environ.get("ROS_DOMAIN_ID", "").isdigit():

@@ -1,4 +1,4 @@
-"""The network rule (DEVELOPERS.md): no ROS test may start DDS unless discovery stays on
+"""The network rule (docs/ros.md, "Network"): no ROS test may start DDS unless discovery stays on
 this machine, in a domain of our own; inside the test namespace only loopback exists."""
 
 from __future__ import annotations

@@ -4,10 +4,10 @@ The `mcap` library's writer takes about 9 us a message here (a dataclass, a reco
 builder and several stream writes per message); a replay's recorder writes three
 JointState messages a sample, half a million for the main job, and fell behind the
 muscle node. This encoder appends each message record to the open chunk with one
-struct call (about 1 us) and otherwise writes what the library's writer writes, in
-the same order: the magic and a header; schemas and channels into the open chunk; a
-metadata record outside chunks; chunks (zstd or plain, CRC of the uncompressed
-records), each followed by its message indexes; then a data-end record with the data
+struct call (1.5 us a message, measured when it was written) and otherwise writes what
+the library's writer writes, in the same order: the magic and a header; schemas and
+channels into the open chunk; a metadata record outside chunks; chunks (zstd or plain,
+CRC of the uncompressed records), each followed by its message indexes; then a data-end record with the data
 section's CRC, the summary (schemas, channels, statistics, chunk and metadata indexes),
 the summary offsets, the footer with the summary's CRC, and the magic again. What it
 writes is read back by the `mcap` library, rosbags and wfm_core.bags.scan alike

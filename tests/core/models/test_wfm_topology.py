@@ -1,4 +1,4 @@
-"""MODELS.md's warning about the literal WFM topology, checked.
+"""The literal WFM topology's known flaw (docs/wfm_derivation.md), checked.
 
 With a massless pulley, torque balance ties titin force to CE force, so after a stretch
 on the descending limb the literal model shows force depression; the parallel variant
