@@ -75,7 +75,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation wfm-exp:parallel:ce_memory \
     wfm-exp:parallel:nonuniformity wfm-linear:parallel:ce_memory wfm-linear:parallel:nonuniformity \
     wfm-exp:parallel:ce_memory+nonuniformity wfm-linear:parallel:ce_memory+nonuniformity \
-    wfm-exp:parallel:ce_memory+titin_slip}; do
+    wfm-exp:parallel:ce_memory+titin_slip wfm-linear:parallel:titin_slow_pool \
+    wfm-linear:parallel:ce_memory+titin_slow_pool}; do
   IFS=: read -r model topology control <<< "$spec"
   label=${control//+/_and_}
   name=$model${topology:+_$topology}${label:+_$label}
@@ -143,7 +144,7 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
   done
 fi
 if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
-  chosen=wfm-linear_parallel_ce_memory   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool   # rank 1 of the choice table (tests/ros/test_defaults.py)
   fitted=config/parameter_sets/fitted
   echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $chosen"
   .venv/bin/wfm hold-prediction --params "$fitted"/*.yaml > "$out/hold_prediction.md"

@@ -381,7 +381,12 @@ def cmd_impedance_table(args: argparse.Namespace) -> int:
           f"(mean of digitised points within {KIRSCH_WINDOW_N:g} N)")
     print(f"{'force [N]':>9} {'K [N/mm]':>9} {'Kirsch K':>9} {'B [N s/mm]':>11} {'Kirsch B':>9} {'VAF':>6}")
     for force in args.forces:
-        r = impedance(model, force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
+        try:
+            r = impedance(model, force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
+        except ValueError as exc:  # below the passive force at optimal length, or above the peak
+            print(f"{force:9.2f} {'-':>9} {near(k_data, force):>9} {'-':>11} {near(b_data, force):>9} {'-':>6}  "
+                  f"({str(exc).removeprefix('--force: ')})")
+            continue
         print(f"{r.mean_force_N:9.2f} {r.stiffness_N_per_mm:9.3f} {near(k_data, force):>9} "
               f"{r.damping_Ns_per_mm:11.4f} {near(b_data, force):>9} {r.vaf:6.3f}")
     return 0

@@ -62,6 +62,10 @@ CANDIDATES = {
     # titin_slip changes no held-out score of the plain model by more than noise
     # (docs/validation.md): combined with ce_memory on exponential titin only.
     "wfm-exp_parallel_ce_memory_and_titin_slip": "wfm-exp_parallel",
+    # A slow pool of bound titin, for how long PFE lasts: alone, and added to the
+    # chosen set (compared with it).
+    "wfm-linear_parallel_titin_slow_pool": "wfm-linear_parallel",
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool": "wfm-linear_parallel_ce_memory",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 

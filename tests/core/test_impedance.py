@@ -60,6 +60,22 @@ def test_impedance_command(capsys):
     assert main(["impedance", "--model", "hill", "--params", str(CAT), "--force", "500"]) == 2
 
 
+def test_the_impedance_table_says_which_forces_the_muscle_cannot_make_and_goes_on(capsys):
+    """Kirsch's forces run from 1 N; a muscle whose passive force at optimal length is
+    above that (the default set's, 1.02 N) gets a row saying so, and the rest of the
+    table (the command stopped at the first such force)."""
+    from tests.helpers import CONFIG
+    from wfm_core.cli import main
+
+    pset = CONFIG / "parameter_sets" / "fitted" / "wfm-linear_parallel_ce_memory_and_titin_slow_pool.yaml"
+    assert main(["impedance-table", "--model", "wfm-linear", "--params", str(pset), "--forces", "1", "5", "500"]) == 0
+    rows = capsys.readouterr().out.splitlines()[2:]
+    assert len(rows) == 3
+    assert rows[0].split()[:2] == ["1.00", "-"] and "1 N is outside what the muscle makes at optimal length" in rows[0]
+    assert float(rows[1].split()[1]) > 0.0  # K at 5 N
+    assert "500 N is outside" in rows[2]
+
+
 def test_the_gain_spectrum_of_a_spring_damper_is_its_impedance_modulus():
     """|F / X| of F = K x + B v is sqrt(K^2 + (2 pi f B)^2), in the perturbation's band."""
     t, x = perturbation(1.6e-3, 90.0, seed=1)

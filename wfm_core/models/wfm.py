@@ -21,6 +21,7 @@ HOLD_MECHANISMS = {
     "titin_activation": (physics.ACTIVATION_STIFFENING, physics.TITIN_ACTIVATION),
     "ce_memory": (physics.MEMORY, physics.CE_MEMORY),
     "nonuniformity": (physics.NONUNIFORM, physics.NONUNIFORMITY),
+    "titin_slow_pool": (physics.SLOW_POOL, physics.TITIN_SLOW_POOL),
 }
 TOPOLOGIES, CE_LAWS = tuple(TOPOLOGY_FLAGS), tuple(CE_LAW_FLAGS)
 

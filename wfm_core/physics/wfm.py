@@ -131,6 +131,12 @@ NONUNIFORMITY = (
     _S("nonuniformity_recovery_time_constant", "time", "time constant over which relaxed sarcomeres even out "
        "(WFM nonuniformity)"),
 )
+TITIN_SLOW_POOL = (
+    _S("titin_slow_pool_share", "dimensionless", "share of bound titin in the pool that releases slowly after "
+       "deactivation (WFM titin_slow_pool)", 0.0, 1.0, True),
+    _S("titin_slow_pool_release_time_constant", "time", "time constant of the slow pool's unbinding after "
+       "deactivation (WFM titin_slow_pool)"),
+)
 DERIVED = (
     *muscle.DERIVED,
     Derived("f_ce_max", "the CE's peak force [N]: max_isometric_force rho / (1 + rho) literal, itself parallel"),
@@ -141,13 +147,13 @@ DERIVED = (
 # Every group any variant reads (a variant's parameter set gives those it uses), and
 # the record's fields.
 PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, EXPONENTIAL_SPRING, LINEAR_SPRING, FORCE_VELOCITY_CE, TITIN_SLIP,
-                    TITIN_ACTIVATION, CE_MEMORY, NONUNIFORMITY)
+                    TITIN_ACTIVATION, CE_MEMORY, NONUNIFORMITY, TITIN_SLOW_POOL)
 LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
 DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "titin_release_time_constant",
-          "passive_relaxation_time_constant")
+          "passive_relaxation_time_constant", "titin_slow_pool_release_time_constant")
 
 STATES = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound", "passive_relaxation",
-          "ce_velocity", "ce_memory", "sarcomere_shift")
+          "ce_velocity", "ce_memory", "sarcomere_shift", "titin_bound_slow")
 # The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form
 # dX_ce/dt itself; the step reads it only as its first guess.
 ALGEBRAIC = ("titin_stretch", "ce_velocity")
@@ -156,7 +162,8 @@ ALGEBRAIC = ("titin_stretch", "ce_velocity")
 # inside by construction: exact exponential steps towards targets inside the bounds.
 # The passive relaxation has its own, length-dependent upper bound (relaxation_step).
 STATE_BOUNDS = {"activation": (0.0, 1.0), "titin_bound": (0.0, 1.0), "ce_memory": (0.0, "ce_memory_max"),
-                "sarcomere_shift": (0.0, "nonuniformity_max"), "passive_relaxation": (0.0, math.inf)}
+                "sarcomere_shift": (0.0, "nonuniformity_max"), "passive_relaxation": (0.0, math.inf),
+                "titin_bound_slow": (0.0, 1.0)}
 OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
            "ce_force_active", "ce_force_damping", "passive_force", "series_force")
 
@@ -165,7 +172,7 @@ OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_dam
 EXPONENTIAL, LINEAR = 0, 1
 PARALLEL, LITERAL = 0, 1
 DAMPER, FORCE_VELOCITY = 0, 1
-NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM = 0, 1, 2, 4, 8
+NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM, SLOW_POOL = 0, 1, 2, 4, 8, 16
 
 # Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
 # v_max l_opt for velocities): far below the step's, as a reference should be.
@@ -211,6 +218,43 @@ def bound_titin_force(bound, stretch, a, q, variant):
         gain = 1.0 + q["titin_activation_stiffening"] * a
         return f * gain, df * gain
     return f, df
+
+
+@jit
+def titin_binding_step(bound_old, slow_old, target, q, decay, variant):
+    """The bound fraction b after a step, and the slow pool's own bound fraction: one
+    exact first-order step towards the binding target, binding with
+    titin_binding_time_constant and releasing with titin_release_time_constant; with
+    titin_slow_pool a share phi of the titin releases with the slow pool's time
+    constant instead, b = (1 - phi) b_fast + phi b_slow (the slow pool is 0 without it).
+    The muscle keeps 80-91 % of its passive force enhancement from 2 s after
+    deactivation to about 5 s after it, where one release time constant that lets PFE
+    fall as it does in the first 2 s keeps 30-70 %."""
+    bind = decay["titin_binding_time_constant"]
+    if not variant[3] & SLOW_POOL:
+        return first_order_step(bound_old, target, bind, decay["titin_release_time_constant"]), 0.0
+    share = q["titin_slow_pool_share"]
+    fast_old = (bound_old - share * slow_old) / (1.0 - share) if share < 1.0 else bound_old
+    fast = first_order_step(min(max(fast_old, 0.0), 1.0), target, bind, decay["titin_release_time_constant"])
+    slow = first_order_step(slow_old, target, bind, decay["titin_slow_pool_release_time_constant"])
+    return (1.0 - share) * fast + share * slow, slow
+
+
+@jit
+def titin_binding_rates(bound, slow, target, q, variant):
+    """d/dt of titin_binding_step's b and slow pool (the continuous form)."""
+    if not variant[3] & SLOW_POOL:
+        return _first_order_rate(bound, target, q["titin_release_time_constant"]), 0.0
+    share = q["titin_slow_pool_share"]
+    fast = (bound - share * slow) / (1.0 - share) if share < 1.0 else bound
+    d_slow = _first_order_rate(slow, target, q["titin_slow_pool_release_time_constant"])
+    return (1.0 - share) * _first_order_rate(fast, target, q["titin_release_time_constant"]) + share * d_slow, d_slow
+
+
+@jit
+def _first_order_rate(x, target, tau_falling):
+    """(target - x) / tau: binding (TITIN_BINDING_TIME_CONSTANT) or releasing."""
+    return (target - x) / (TITIN_BINDING_TIME_CONSTANT if target > x else tau_falling)
 
 
 @jit
@@ -386,7 +430,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
     """One muscle's state after dt [s] of `activation` [1] at musculotendon length
     `length` [m], from state s (STATES); decay holds exp(-dt / tau) of DECAYS."""
     length = clip_length(length, q)
-    a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old, memory_old, shift_old = s
+    a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old, memory_old, shift_old, slow_old = s
     l_opt = q["optimal_fiber_length"]
     a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
                          decay["deactivation_time_constant"])
@@ -396,8 +440,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
     fl_old, dfl_old = active_force_length(ce_old / l_opt - shift, q)
     a_f = a * q["f_ce_max"]
     c_dt = q["ce_damping"] / dt
-    bound = first_order_step(bound_old, binding_target(a), decay["titin_binding_time_constant"],
-                             decay["titin_release_time_constant"])
+    bound, slow = titin_binding_step(bound_old, slow_old, binding_target(a), q, decay, variant)
     uptake = newly_bound_share(bound_old, bound)
     elastic = passive_elastic(length, q)
     relaxation = relaxation_step(relaxation_old, elastic, decay["passive_relaxation_time_constant"], q)
@@ -424,7 +467,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
             # The attachment slips along actin: the bound titin keeps the slip stretch.
             stretch = q["titin_slip_stretch"]
             rest = ce - stretch / q["titin_radius_ratio"]
-    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift
+    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift, slow
 
 
 # ---- forces ----------------------------------------------------------------------------
@@ -464,7 +507,8 @@ def rest_one(a, length, q, variant):
     (X_ts = X_ce when theta = 0) and a CE length in `parallel`."""
     length = clip_length(length, q)
     ce = max(length - q["series_slack_length"], shortest_ce(q))
-    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0
+    slow = binding_target(a) if variant[3] & SLOW_POOL else 0.0
+    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0, slow
 
 
 @jit
@@ -548,25 +592,24 @@ def consistent_one(s, activation, length, q, variant):
         series = q["series_stiffness"] * (length - ce - q["series_slack_length"])
         path_force = series - bound_titin_force(bound, stretch, a, q, variant)[0]
     return a, ce, rest, stretch, bound, s[5], _ce_velocity(path_force, ce, a, memory, shift, q, variant[2]), \
-        memory, shift
+        memory, shift, s[9]
 
 
 @jit
 def rates_one(s, activation, length, q, variant):
     """d(state)/dt of the continuous model (0 for the ALGEBRAIC rows)."""
-    a, ce, rest, stretch, bound, relaxation, velocity, memory, shift = consistent_one(s, activation, length, q,
-                                                                                      variant)
+    a, ce, rest, stretch, bound, relaxation, velocity, memory, shift, slow = consistent_one(s, activation, length,
+                                                                                            q, variant)
     length = clip_length(length, q)
-    target = binding_target(a)
-    tau = TITIN_BINDING_TIME_CONSTANT if target > bound else q["titin_release_time_constant"]
-    d_bound = (target - bound) / tau
+    d_bound, d_slow = titin_binding_rates(bound, slow, binding_target(a), q, variant)
     rate = max(d_bound, 0.0) / bound if bound > UNBOUND_FRACTION else 1.0 / UNBOUND_FOLLOW_TIME_CONSTANT
     d_rest = rate * (stretch if variant[1] == LITERAL else ce - rest)
     if variant[3] & SLIP and stretch >= q["titin_slip_stretch"] and velocity > 0.0:
         d_rest += velocity  # slipping: the attachment moves with the filament
     d_relaxation = (passive_elastic(length, q) - relaxation) / q["passive_relaxation_time_constant"]
     d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, q, variant)
-    return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0, d_memory, d_shift
+    return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0, d_memory, d_shift, \
+        d_slow
 
 
 # ---- over muscles: records repeat every m muscles (declare.next_record) -------------
@@ -574,7 +617,7 @@ def rates_one(s, activation, length, q, variant):
 def _column(state, i):
     """Muscle i's state as a tuple (faster to pass than a column view)."""
     return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i], state[5, i], state[6, i], state[7, i], \
-        state[8, i]
+        state[8, i], state[9, i]
 
 
 @jit

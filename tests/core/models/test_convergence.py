@@ -56,7 +56,9 @@ def test_fixed_step_converges_to_reference(cat_params, kind, topology):
 ENGAGED = {"titin_slip": {"titin_slip_force": 0.2}, "titin_activation": {"titin_activation_stiffening": 2.0},
            "ce_memory": {"ce_memory_gain": 2.0, "ce_memory_max": 0.3, "ce_memory_time_constant": 1.0},
            "nonuniformity": {"nonuniformity_gain": 0.5, "nonuniformity_max": 0.05,
-                             "nonuniformity_recovery_time_constant": 0.3}}
+                             "nonuniformity_recovery_time_constant": 0.3},
+           "titin_slow_pool": {"titin_slow_pool_share": 0.5, "titin_slow_pool_release_time_constant": 20.0,
+                               "titin_release_time_constant": 0.5}}
 DESCENDING_LIMB_OFFSET = 6e-3  # m
 
 

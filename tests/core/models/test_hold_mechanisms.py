@@ -15,11 +15,12 @@ from wfm_core.models import make_model
 from wfm_core.physics.wfm import titin_force
 
 DT = 1e-3
-MECHANISMS = ("titin_slip", "titin_activation", "ce_memory", "nonuniformity")
+MECHANISMS = ("titin_slip", "titin_activation", "ce_memory", "nonuniformity", "titin_slow_pool")
 # Values at which each mechanism does nothing (the slip force far above any titin force
 # of the harness's 6 mm stretch).
 NEUTRAL = {"titin_slip": {"titin_slip_force": 1e6}, "titin_activation": {"titin_activation_stiffening": 0.0},
-           "ce_memory": {"ce_memory_gain": 0.0}, "nonuniformity": {"nonuniformity_gain": 0.0}}
+           "ce_memory": {"ce_memory_gain": 0.0}, "nonuniformity": {"nonuniformity_gain": 0.0},
+           "titin_slow_pool": {"titin_slow_pool_share": 0.0}}
 
 
 def _model(cat_params, mechanism="none", **overrides):
@@ -126,6 +127,41 @@ def test_the_sarcomere_shift_grows_on_the_descending_limb_alone_and_evens_out_at
     ascending = cached_protocol(-0.35 * l_opt_mm, 6.0, round(l_opt_mm, 6))
     short = _runs(model, ascending)["stretch"]
     assert np.all(short.state_of(model, "sarcomere_shift") == 0.0)
+
+
+def test_a_slow_pool_of_titin_keeps_bound_titin_and_passive_enhancement_longer(cat_params):
+    """A 3 mm stretch at full activation, deactivation at 2 s, 6 s at rest. Once
+    activation has fallen (titin's binding target below 1e-6), the bound fraction falls as
+    (1 - phi) exp(-t / tau) + phi exp(-t / tau_slow) of its two pools, and the force
+    above the same model without the slow pool grows as titin stays bound. Binding is
+    one process: while stimulated, the bound fraction is the one-pool model's."""
+    from wfm_core.driver import simulate
+    from wfm_core.physics.binding import TITIN_BINDING_ACTIVATION
+
+    phi, tau, tau_slow = 0.6, 0.8, 20.0
+    slow_model = _model(cat_params, "titin_slow_pool", titin_slow_pool_share=phi,
+                        titin_slow_pool_release_time_constant=tau_slow, titin_release_time_constant=tau)
+    one_pool = _model(cat_params, titin_release_time_constant=tau)
+    ref = cat_params.si("reference_length")
+    t = np.arange(0.0, 8.0, DT)
+    activation = np.where(t < 2.0, 1.0, 0.0)
+    length = ref + np.clip((t - 1.0) / 0.3, 0.0, 1.0) * 3e-3
+    runs = {name: simulate(m, t, activation, length) for name, m in (("slow", slow_model), ("one", one_pool))}
+    bound = {name: r.state[:, slow_model.state_index("titin_bound"), 0] for name, r in runs.items()}
+    slow = runs["slow"].state[:, slow_model.state_index("titin_bound_slow"), 0]
+    k_off = _k(2.0)
+    np.testing.assert_allclose(bound["slow"][:k_off], bound["one"][:k_off], rtol=0, atol=1e-12)
+    a = runs["slow"].state[:, slow_model.state_index("activation"), 0]
+    # From here on the binding target (3 x^2 - 2 x^3 of a over the threshold) is below 1e-6.
+    k0 = int(np.argmax((t > 2.0) & (a < 6e-4 * TITIN_BINDING_ACTIVATION))) + 1
+    k1 = len(t) - 1
+    span = (k1 - k0) * DT
+    fast0 = (bound["slow"][k0] - phi * slow[k0]) / (1.0 - phi)
+    expected = (1.0 - phi) * fast0 * np.exp(-span / tau) + phi * slow[k0] * np.exp(-span / tau_slow)
+    assert bound["slow"][k1] == pytest.approx(expected, rel=1e-3)
+    assert bound["slow"][k1] > 50.0 * bound["one"][k1]
+    gain = runs["slow"].outputs["total_force"][:, 0] - runs["one"].outputs["total_force"][:, 0]
+    assert abs(gain[k_off - 1]) < 1e-9 and gain[k1] > 0.2
 
 
 def test_a_hold_mechanism_outside_the_parallel_topology_or_unknown_is_refused(cat_params):
