@@ -259,10 +259,15 @@ def format_convergence(record: dict) -> str:
     starts = record.get("starts", 1)
     many = (f"; {starts} starts: {record['starts_converged']} converged, {record['starts_at_best']} at the best "
             f"cost, {record['starts_failed']} failed, best was start {record['best_start']}" if starts > 1 else "")
+    unidentified = ""
+    if "unidentified" in record:
+        unidentified = (f"; spread over more than a tenth of its range by the "
+                        f"{record['starts_within_1_percent_of_best']} starts within 1 % of the best cost (not "
+                        f"identified by these data): {', '.join(record['unidentified']) or 'none'}")
     return (f"{'converged' if record.get('converged') else 'NOT converged'} ({record.get('message', '?')}; "
             f"first-order optimality {record.get('first_order_optimality', float('nan')):.3g}; "
             f"{record['evaluations']} residual evaluations, {record['jacobians']} Jacobians{many}); "
-            f"at a bound: {bounds}")
+            f"at a bound: {bounds}{unidentified}")
 
 
 def cmd_uncertainty(args: argparse.Namespace) -> int:

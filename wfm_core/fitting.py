@@ -63,6 +63,11 @@ DEFAULT_STARTS = 16
 AT_BOUND = 0.01
 # Starts whose cost is within this share of the best reached the same minimum.
 SAME_MINIMUM = 1e-4
+# Starts within this share of the best cost fit the data as well as it, to what the data
+# can tell; a parameter they spread over more than UNIDENTIFIED_SPREAD of its range (in
+# the search coordinate) is not decided by the data.
+NEAR_BEST = 0.01
+UNIDENTIFIED_SPREAD = 0.1
 
 
 @dataclass(frozen=True)
@@ -124,6 +129,9 @@ class Starts:
     converged: tuple[bool, ...]
     failures: tuple[str, ...]  # why each failed start failed ("" for the others)
     best: int  # index of the start that won
+    # Over the starts within NEAR_BEST of the best cost, per free parameter: the lowest
+    # and highest value (SI) and their distance as a share of its range (search coordinate).
+    spread: dict[str, tuple[float, float, float]] | None = None
 
     def record(self) -> dict:
         best = self.costs[self.best]
@@ -132,7 +140,18 @@ class Starts:
                 "starts_converged": sum(self.converged), "starts_failed": sum(1 for c in self.costs if c is None),
                 "starts_at_best": same,
                 "start_costs_N2": [None if c is None else float(f"{c:.9g}") for c in self.costs],
-                **({"failures": {str(i): f for i, f in enumerate(self.failures) if f}} if any(self.failures) else {})}
+                **({"failures": {str(i): f for i, f in enumerate(self.failures) if f}} if any(self.failures) else {}),
+                **({} if self.spread is None else self._spread_record())}
+
+    def _spread_record(self) -> dict:
+        assert self.spread is not None
+        best = self.costs[self.best]
+        near = sum(1 for c in self.costs if c is not None and best is not None and c <= best * (1 + NEAR_BEST))
+        return {"starts_within_1_percent_of_best": near,
+                "spread_within_1_percent_of_best": {n: {"low": float(f"{lo:.6g}"), "high": float(f"{hi:.6g}"),
+                                                        "share_of_range": round(share, 4)}
+                                                    for n, (lo, hi, share) in self.spread.items()},
+                "unidentified": [n for n, (_, _, share) in self.spread.items() if share > UNIDENTIFIED_SPREAD]}
 
 
 @dataclass(frozen=True)
@@ -439,10 +458,16 @@ def multistart_fit(problem: FitProblem, starts: int = DEFAULT_STARTS, seed: int 
         raise ValueError(f"{problem.params.source_path}: every one of {len(tasks)} starts failed; the first: "
                          f"{ordered[0]['failed']}")
     best = min(finished, key=lambda r: (r["cost"], r["index"]))
+    near = [r for r in finished if r["cost"] <= best["cost"] * (1.0 + NEAR_BEST)]
+    spread = {}
+    for n in names:
+        values = [float(r["values"][n]) for r in near]
+        units = [Coordinate(problem.params[n]).to_unit(v) for v in values]
+        spread[n] = (min(values), max(values), max(units) - min(units))
     record = Starts("own values, then Latin hypercube" if starts > 1 else "own values", seed,
                     tuple(r.get("cost") for r in ordered),
                     tuple(bool("convergence" in r and r["convergence"].converged) for r in ordered),
-                    tuple(r.get("failed", "") for r in ordered), best["index"])
+                    tuple(r.get("failed", "") for r in ordered), best["index"], spread)
     return FitResult(problem.params.with_values(**best["values"]), best["cost"], best["rms_N"], best["evaluations"],
                      best["message"], best["jacobians"], best["impedance"], best["convergence"], record)
 

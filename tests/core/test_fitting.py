@@ -194,6 +194,25 @@ def test_a_value_within_1_percent_of_its_range_of_a_bound_is_on_it(planted):
     assert bounds_reached(far, ["ce_damping"]) == {}
 
 
+def test_a_parameter_the_data_cannot_see_is_reported_unidentified(planted):
+    """With the passive relaxation switched off (fraction 0), its time constant changes
+    no force: the starts that reach the best cost end wherever they began in it, so it
+    spreads over its range and is named unidentified, while the planted ones are not."""
+    start, experiments, truth = planted
+    params = dict(start.parameters)
+    params["passive_relaxation_fraction"] = replace(params["passive_relaxation_fraction"], value=0.0, fit=False)
+    params["passive_relaxation_time_constant"] = replace(params["passive_relaxation_time_constant"], fit=True)
+    blind = replace(start, parameters=params)
+    result = multistart_fit(FitProblem("wfm-exp", blind, experiments, "parallel"), starts=4, seed=2, progress=None)
+    record = result.record()
+    assert record["starts_within_1_percent_of_best"] >= 2
+    spread = record["spread_within_1_percent_of_best"]
+    assert record["unidentified"] == ["passive_relaxation_time_constant"]
+    assert spread["passive_relaxation_time_constant"]["share_of_range"] > 0.1
+    for name in truth:
+        assert spread[name]["share_of_range"] < 0.01, name
+
+
 def test_multistart_keeps_the_lowest_cost_and_gives_the_same_fit_on_a_cluster(planted):
     from wfm_core.cluster import connect
 
