@@ -69,14 +69,15 @@ done
 # the paper's CE law; `no-titin`, the WFM with titin switched off; `pevk_binding`, the
 # series-titin model's variant (options.series_titin_variant); any other, that hold
 # mechanism, or several joined by '+' (options.wfm_hold_mechanism, docs/models.md),
-# with its parameters fitted. A '+' is spelt '_and_' in file names.
+# with its parameters fitted; a last '+tendon' makes the series element a tendon
+# (options.wfm_series_element). A '+' is spelt '_and_' in file names.
 for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
     wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: \
     wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation wfm-exp:parallel:ce_memory \
     wfm-exp:parallel:nonuniformity wfm-linear:parallel:ce_memory wfm-linear:parallel:nonuniformity \
     wfm-exp:parallel:ce_memory+nonuniformity wfm-linear:parallel:ce_memory+nonuniformity \
     wfm-exp:parallel:ce_memory+titin_slip wfm-linear:parallel:titin_slow_pool \
-    wfm-linear:parallel:ce_memory+titin_slow_pool}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool wfm-linear:parallel:ce_memory+titin_slow_pool+tendon}; do
   IFS=: read -r model topology control <<< "$spec"
   label=${control//+/_and_}
   name=$model${topology:+_$topology}${label:+_$label}
@@ -84,11 +85,15 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
   start=$default_start
   if [[ -n $control ]]; then
     start=$out/start_$label.yaml
-    case $control in
-      no-titin) variant=(--titin-off) ;;
-      damper|force_velocity) variant=(--ce-law "$control") ;;
-      pevk_binding) variant=(--series-titin-variant "$control") ;;
-      *) variant=(--hold-mechanism "$control") ;;
+    mechanisms=$control; variant=()
+    if [[ $control == *+tendon ]]; then  # the WFM's series element as a tendon, slack in compression
+      mechanisms=${control%+tendon}; variant=(--series-element tendon)
+    fi
+    case $mechanisms in
+      no-titin) variant+=(--titin-off) ;;
+      damper|force_velocity) variant+=(--ce-law "$mechanisms") ;;
+      pevk_binding) variant+=(--series-titin-variant "$mechanisms") ;;
+      *) variant+=(--hold-mechanism "$mechanisms") ;;
     esac
     .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
   fi
@@ -144,7 +149,7 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
   done
 fi
 if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
-  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon   # rank 1 of the choice table (tests/ros/test_defaults.py)
   fitted=config/parameter_sets/fitted
   echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $chosen"
   .venv/bin/wfm hold-prediction --params "$fitted"/*.yaml > "$out/hold_prediction.md"

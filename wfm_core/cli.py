@@ -515,11 +515,12 @@ def cmd_control_start(args: argparse.Namespace) -> int:
     from wfm_core.parameters import save_parameter_set
     from wfm_core.validation import control_start
 
-    if not (args.ce_law or args.titin_off or args.hold_mechanism or args.series_titin_variant):
-        raise ValueError("nothing to change: give --ce-law, --titin-off, --hold-mechanism and/or "
-                         "--series-titin-variant")
+    if not (args.ce_law or args.titin_off or args.hold_mechanism or args.series_titin_variant
+            or args.series_element):
+        raise ValueError("nothing to change: give --ce-law, --titin-off, --hold-mechanism, --series-element "
+                         "and/or --series-titin-variant")
     save_parameter_set(control_start(load_parameter_set(args.source), args.ce_law, args.titin_off,
-                                     args.hold_mechanism, args.series_titin_variant), args.out)
+                                     args.hold_mechanism, args.series_titin_variant, args.series_element), args.out)
     load_parameter_set(args.out)  # what we write must read back
     print(f"wrote {args.out}")
     return 0
@@ -875,6 +876,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="a candidate hold mechanism (options.wfm_hold_mechanism, docs/models.md: "
                          f"{', '.join(m for m in HOLD_MECHANISMS if m != 'none')}), or several joined by '+', their "
                          "parameters fitted as the source marks them")
+    cs.add_argument("--series-element", choices=("tendon",),
+                    help="the WFM's series element as a tendon, slack in compression (options.wfm_series_element)")
     cs.add_argument("--series-titin-variant", choices=[v for v in SERIES_TITIN_VARIANTS if v != "as_written"],
                     help="the series-titin model's variant (options.series_titin_variant, docs/models.md)")
     cs.set_defaults(func=cmd_control_start)

@@ -66,14 +66,20 @@ CANDIDATES = {
     # chosen set (compared with it).
     "wfm-linear_parallel_titin_slow_pool": "wfm-linear_parallel",
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool": "wfm-linear_parallel_ce_memory",
+    # The chosen set with a tendon for a series element, which never pushes.
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon": "wfm-linear_parallel_ce_memory_and_titin_slow_pool",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
 
 def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool = False,
-                  hold_mechanism: str | None = None, series_titin_variant: str | None = None) -> ParameterSet:
+                  hold_mechanism: str | None = None, series_titin_variant: str | None = None,
+                  series_element: str | None = None) -> ParameterSet:
     """`pset` with only the asked-for change (ValueError when none is asked for)."""
     changes = []
+    if series_element:
+        pset = pset.with_options(wfm_series_element=series_element)
+        changes.append(f"options.wfm_series_element = {series_element}")
     if ce_law:
         pset = pset.with_options(wfm_ce_law=ce_law)
         changes.append(f"options.wfm_ce_law = {ce_law}")
@@ -383,10 +389,22 @@ def information_criterion(fitted_dir: Path, data_dir: Path) -> tuple[dict[str, t
     return out, n_eff
 
 
+def never_pushes(pset: ParameterSet) -> bool:
+    """Whether the fitted set's model keeps a muscle's tension >= 0 whatever it is given:
+    not the parallel WFM whose series element is the papers' spring, which pushes once
+    compressed (docs/models.md; tests/core/models/test_invariants.py)."""
+    from wfm_core.models import make_model
+
+    fitted = pset.extra["fitted"]
+    model = make_model(fitted["model"], pset, topology=fitted.get("topology"))
+    return not (getattr(model, "topology", None) == "parallel" and getattr(model, "series_element", "") == "spring")
+
+
 def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable[..., None]) -> list[str]:
-    """Every model ranked: by its held-out score (held_out_score, the mean over the CHOICE
-    checks), then by the TARGETS met there (summed), then by the information criterion.
-    Returns the names, best first."""
+    """Every model ranked: those that never push first (never_pushes: a product default
+    must keep that invariant), each group by its held-out score (held_out_score, the mean
+    over the CHOICE checks), then by the TARGETS met there (summed), then by the
+    information criterion. Returns the names, best first."""
     aic, n_eff = information_criterion(fitted_dir, data_dir)
     rows = []
     for name in MODELS:
@@ -398,19 +416,20 @@ def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable
         met = sum(targets_met(r) for r in scores.values())
         rmse = float(np.mean([r["mean"]["hold_rmse_N"] for r in scores.values()]))
         score = float(np.mean([held_out_score(r) for r in scores.values()]))
-        rows.append((name, met, rmse, *aic[name], scores, score))
+        rows.append((name, met, rmse, *aic[name], scores, score, never_pushes(load_parameter_set(fitted_dir /
+                                                                                                 f"{name}.yaml"))))
     if not rows:
         emit("(no model has all its held-out scores: run scripts/validate.sh)")
         emit()
         return []
     best_aic = min(r[4] for r in rows)
-    rows.sort(key=lambda r: (r[6], -r[1], r[4]))
-    emit(f"| rank | model | held-out score | targets met held out (of {len(TARGETS) * len(CHOICE)}) | "
+    rows.sort(key=lambda r: (not r[7], r[6], -r[1], r[4]))
+    emit(f"| rank | model | never pushes | held-out score | targets met held out (of {len(TARGETS) * len(CHOICE)}) | "
          "mean hold RMSE held out [N] | " + " | ".join(f"targets met: {label}" for label in CHOICE)
          + f" | free parameters | AIC - best (n_eff {n_eff:.0f}) |")
-    emit("|---|---|---|---|---|" + "---|" * len(CHOICE) + "---|---|")
-    for rank, (name, met, rmse, k, value, scores, score) in enumerate(rows, start=1):
-        emit(f"| {rank} | {name} | {score:.2f} | {met} | {rmse:.2f} | "
+    emit("|---|---|---|---|---|---|" + "---|" * len(CHOICE) + "---|---|")
+    for rank, (name, met, rmse, k, value, scores, score, safe) in enumerate(rows, start=1):
+        emit(f"| {rank} | {name} | {'yes' if safe else 'no'} | {score:.2f} | {met} | {rmse:.2f} | "
              + " | ".join(str(targets_met(scores[label])) for label in CHOICE) + f" | {k} | {value - best_aic:.1f} |")
     emit()
     return [r[0] for r in rows]

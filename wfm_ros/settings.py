@@ -25,7 +25,7 @@ if TYPE_CHECKING:
 # The validation study's first choice held out (docs/validation.md, "The choice of model";
 # tests/ros/test_defaults.py keeps them together).
 DEFAULT_MODEL = "wfm-linear"
-DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool.yaml"
+DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon.yaml"
 MUSCLE_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,63}$")
 STEP_MODES = ("timer", "input")
 

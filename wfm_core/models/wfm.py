@@ -24,6 +24,10 @@ HOLD_MECHANISMS = {
     "titin_slow_pool": (physics.SLOW_POOL, physics.TITIN_SLOW_POOL),
 }
 TOPOLOGIES, CE_LAWS = tuple(TOPOLOGY_FLAGS), tuple(CE_LAW_FLAGS)
+# The series element (options.wfm_series_element): the papers' linear spring, which keeps
+# its stiffness in compression and so pushes, or a tendon, slack in compression.
+SERIES_ELEMENTS = {"spring": 0, "tendon": physics.SLACK_TENDON}
+DEFAULT_SERIES_ELEMENT = "spring"  # a set without options.wfm_series_element (the fits before it)
 
 
 def hold_mechanisms(option: str, where: str) -> tuple[str, ...]:
@@ -66,6 +70,14 @@ class WindingFilamentModel(MuscleModel):
         flags = 0
         for name in self.hold_mechanisms:
             flags |= HOLD_MECHANISMS[name][0]
+        self.series_element = params.options.get("wfm_series_element", DEFAULT_SERIES_ELEMENT)
+        if self.series_element not in SERIES_ELEMENTS:
+            raise ValueError(f"{params.source_path}: options.wfm_series_element: {self.series_element!r} is not one "
+                             f"of {tuple(SERIES_ELEMENTS)}")
+        if self.series_element == "tendon" and self.topology != "parallel":
+            raise ValueError(f"{params.source_path}: options.wfm_series_element: 'tendon' needs the parallel "
+                             f"topology, not {self.topology!r}")
+        flags |= SERIES_ELEMENTS[self.series_element]
         super().__init__(params, overrides, (self.spring_law, TOPOLOGY_FLAGS[self.topology],
                                              CE_LAW_FLAGS[self.ce_law], flags))
 

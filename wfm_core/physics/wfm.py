@@ -173,6 +173,9 @@ EXPONENTIAL, LINEAR = 0, 1
 PARALLEL, LITERAL = 0, 1
 DAMPER, FORCE_VELOCITY = 0, 1
 NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM, SLOW_POOL = 0, 1, 2, 4, 8, 16
+# A structural bit beside them (options.wfm_series_element = tendon): the series element
+# is a tendon, slack in compression, not a spring that pushes as it is compressed.
+SLACK_TENDON = 32
 
 # Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
 # v_max l_opt for velocities): far below the step's, as a reference should be.
@@ -318,6 +321,19 @@ def passive_elastic(length, q):
 
 
 @jit
+def series_spring(span, q, variant):
+    """Force [N] of the series element over `span` [m] (pin to muscle end, its slack
+    length included), and d/d(span): K_ss times its extension, which the linear spring
+    of the WFM papers keeps in compression too (a negative force: the muscle pushes,
+    after its end moved in faster than the CE could follow). As a tendon
+    (SLACK_TENDON) it is slack there: 0."""
+    extension = span - q["series_slack_length"]
+    if extension < 0.0 and variant[3] & SLACK_TENDON:
+        return 0.0, 0.0
+    return q["series_stiffness"] * extension, q["series_stiffness"]
+
+
+@jit
 def passive_force(length, relaxation, q):
     """The parallel element's force [N] at musculotendon length `length` [m] with
     relaxation state `relaxation` [N]: F_pe - g w, never below 0 (a relaxed tissue
@@ -365,11 +381,11 @@ def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, ce_
 def _parallel_residual(x, args):
     """Force balance on the CE at CE length x (parallel)."""
     bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant = args
-    rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
+    rho = q["titin_radius_ratio"]
     f, df = bound_titin_force(bound, rho * (x - rest), a, q, variant)
     active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
-    g = c_dt * (x - ce_old) + active + f - k_ss * (length - x - q["series_slack_length"])
-    return g, c_dt + d_active + rho * df + k_ss
+    series, d_series = series_spring(length - x, q, variant)
+    return c_dt * (x - ce_old) + active + f - series, c_dt + d_active + rho * df + d_series
 
 
 @jit
@@ -477,7 +493,7 @@ def _series_and_titin(ce, stretch, bound, a, length, q, variant):
     titin = bound_titin_force(bound, stretch, a, q, variant)[0]
     if variant[1] == LITERAL:
         return (1.0 + q["titin_radius_ratio"]) * titin, titin
-    return q["series_stiffness"] * (length - ce - q["series_slack_length"]), titin
+    return series_spring(length - ce, q, variant)[0], titin
 
 
 @jit
@@ -589,8 +605,7 @@ def consistent_one(s, activation, length, q, variant):
         path_force = q["titin_radius_ratio"] * titin_force(bound, stretch, q, variant[0])[0]
     else:
         stretch = q["titin_radius_ratio"] * (ce - rest)
-        series = q["series_stiffness"] * (length - ce - q["series_slack_length"])
-        path_force = series - bound_titin_force(bound, stretch, a, q, variant)[0]
+        path_force = series_spring(length - ce, q, variant)[0] - bound_titin_force(bound, stretch, a, q, variant)[0]
     return a, ce, rest, stretch, bound, s[5], _ce_velocity(path_force, ce, a, memory, shift, q, variant[2]), \
         memory, shift, s[9]
 

@@ -6,11 +6,12 @@ The committed fitted sets are the product's muscles (muscle_node's default among
 the hypothesis test drives every one of them, and the starting set of each variant,
 through random length and activation histories.
 
-One invariant does not hold yet, and its tests say so (strict xfail: they fail once it
-holds): the parallel WFM's series spring is linear in compression too, so after a quick
-return from a long stretch it pushes until the CE has shortened (-67 N for the default
-set after 1 s at 0.15 m). A tendon slack in compression changes every committed WFM fit
-(the fits use up to 0.37 N of push at rest), so it lands with their refit."""
+One invariant does not hold for every set, and its tests say so (strict xfail: they fail
+once it holds): the parallel WFM's series element as the papers have it, a spring linear
+in compression too, pushes after a quick return from a long stretch until the CE has
+shortened (-67 N for wfm-exp_parallel_nonuniformity after 1 s at 0.15 m). As a tendon
+(options.wfm_series_element: tendon) it never pushes, and its sets are held to that; the
+fits with the spring use up to 0.37 N of push at rest, so they keep it until refitted."""
 
 from __future__ import annotations
 
@@ -45,8 +46,9 @@ def _fitted_model(path: Path):
 
 
 def _pushing_tendon(model) -> bool:
-    """The known exception (module docstring): the parallel WFM's linear series spring."""
-    return getattr(model, "topology", None) == "parallel"
+    """The known exception (module docstring): the parallel WFM's linear series spring
+    (options.wfm_series_element spring; a tendon never pushes)."""
+    return getattr(model, "topology", None) == "parallel" and getattr(model, "series_element", "") == "spring"
 
 
 def _run(model, state, activation, length, dt):
@@ -210,3 +212,27 @@ def test_any_history_keeps_the_invariants_and_a_long_rest_forgets_it(source, wha
             f"after the rest {recovered:.6g} N, at rest {rest_force:.6g} N"
 
     check()
+
+
+def test_a_tendon_never_pushes_where_the_papers_spring_does(cat_params):
+    """The cat set through the excursion, its series element a spring and a tendon: the
+    spring pushes after the return, the tendon never does; both agree before the
+    excursion, where the element is taut; a tendon on the literal topology is refused."""
+    spring = make_model("wfm-exp", cat_params)
+    tendon = make_model("wfm-exp", cat_params.with_options(wfm_series_element="tendon"))
+    ref = float(spring.p["reference_length"])
+    n = int(round(7.0 / DT))
+    length = np.full(n, ref)
+    length[int(2.0 / DT):int(3.0 / DT)] = 0.15
+    runs = {}
+    for name, model in (("spring", spring), ("tendon", tendon)):
+        runs[name] = _run(model, model.initial_state(0.5, ref), np.full(n, 0.5), length, DT)[1]
+    row = spring.output_names.index("series_force")
+    assert runs["spring"][:, row].min() < -1.0
+    assert runs["tendon"][:, row].min() >= 0.0
+    taut = int(2.0 / DT)
+    np.testing.assert_array_equal(runs["tendon"][:taut], runs["spring"][:taut])
+    with pytest.raises(ValueError, match="wfm_series_element: 'tendon' needs the parallel topology"):
+        make_model("wfm-exp", cat_params.with_options(wfm_series_element="tendon"), topology="literal")
+    with pytest.raises(ValueError, match="wfm_series_element: 'rope' is not one of"):
+        make_model("wfm-exp", cat_params.with_options(wfm_series_element="rope"))

@@ -1,0 +1,585 @@
+name: herzog_leonard2002_cat_soleus_variant_fitted_wfm-linear
+description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog (VEXAT,
+  2023) and the OpenSim Millard2012EquilibriumMuscle defaults, with WFM and series-titin
+  constants derived from them where the literature gives none. Variant for the validation
+  controls: options.wfm_series_element = tendon; options.wfm_hold_mechanism = ce_memory+titin_slow_pool
+  (wfm control-start).'
+options:
+  wfm_topology: parallel
+  wfm_ce_law: force_velocity
+  wfm_series_element: tendon
+  wfm_hold_mechanism: ce_memory+titin_slow_pool
+references:
+- Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
+- Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
+- Millard M, Uchida T, Seth A, Delp SL (2013) J Biomech Eng 135:021005
+- Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
+- Thelen DG (2003) J Biomech Eng 125:70-77
+- LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
+fitted:
+  model: wfm-linear
+  topology: parallel
+  data:
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/47
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
+  command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_ce_memory_and_titin_slow_pool_and_tendon.yaml
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --max-evals 500 --starts 16 --seed 0
+  rms_residual_N: 0.770754
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 1.53927
+    at_bounds:
+      titin_release_time_constant: lower
+      fv_eccentric_slope: upper
+      ce_memory_time_constant: upper
+    evaluations: 67
+    jacobians: 56
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 6
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 4
+    start_costs_N2:
+    - 5707.59779
+    - 5940.10717
+    - 5707.59774
+    - 5566.18014
+    - 4954.47535
+    - 5707.59866
+    - 4954.47523
+    - 4962.7852
+    - 5906.37883
+    - 5707.59779
+    - 5707.59313
+    - 5707.59779
+    - 4954.47564
+    - 5707.59779
+    - 4954.47525
+    - 5566.18042
+    starts_within_1_percent_of_best: 5
+    spread_within_1_percent_of_best:
+      max_isometric_force:
+        low: 22.0394
+        high: 22.0574
+        share_of_range: 0.0003
+      reference_length:
+        low: 0.0785995
+        high: 0.0786148
+        share_of_range: 0.0004
+      activation_time_constant:
+        low: 0.0295337
+        high: 0.0299057
+        share_of_range: 0.0027
+      deactivation_time_constant:
+        low: 0.14433
+        high: 0.145406
+        share_of_range: 0.0016
+      passive_strain_at_one_norm_force:
+        low: 0.41724
+        high: 0.425728
+        share_of_range: 0.0047
+      passive_shape:
+        low: 5.62906
+        high: 5.72558
+        share_of_range: 0.0053
+      series_stiffness:
+        low: 2393.17
+        high: 2397.07
+        share_of_range: 0.0003
+      ce_damping:
+        low: 111.994
+        high: 112.143
+        share_of_range: 0.0001
+      titin_release_time_constant:
+        low: 0.01
+        high: 0.01
+        share_of_range: 0.0
+      passive_relaxation_fraction:
+        low: 0.0370471
+        high: 0.131888
+        share_of_range: 0.1054
+      passive_relaxation_time_constant:
+        low: 0.05
+        high: 8.10715
+        share_of_range: 0.7955
+      titin_linear_stiffness:
+        low: 5675.89
+        high: 5832.08
+        share_of_range: 0.0025
+      fv_eccentric_slope:
+        low: 30.0
+        high: 30.0
+        share_of_range: 0.0
+      fv_eccentric_max:
+        low: 1.18048
+        high: 1.18257
+        share_of_range: 0.0023
+      ce_memory_gain:
+        low: 1.27074
+        high: 1.35292
+        share_of_range: 0.0082
+      ce_memory_max:
+        low: 0.189163
+        high: 0.19365
+        share_of_range: 0.0051
+      ce_memory_time_constant:
+        low: 30.0
+        high: 30.0
+        share_of_range: 0.0
+      titin_slow_pool_share:
+        low: 0.141335
+        high: 0.143107
+        share_of_range: 0.0019
+      titin_slow_pool_release_time_constant:
+        low: 4.19345
+        high: 4.28811
+        share_of_range: 0.0039
+    unidentified:
+    - passive_relaxation_fraction
+    - passive_relaxation_time_constant
+  mean_r2:
+    r2_stretch: 0.554844
+    r2_hold: 0.58347
+    r2_stimulated: 0.959876
+    r2_hold_offset_removed: 0.920073
+    hold_rmse_N: 0.684526
+    fe_error_N: 0.581424
+    pfe_error_N: 0.595523
+    pfe_end_error_N: 0.65596
+parameters:
+  max_isometric_force:
+    value: 22.0573756678
+    unit: N
+    bounds:
+    - 5.0
+    - 60.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  optimal_fiber_length:
+    value: 42.86
+    unit: mm
+    bounds:
+    - 30.0
+    - 60.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  reference_length:
+    value: 78.5995014492
+    unit: mm
+    bounds:
+    - 55.0
+    - 95.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  activation_time_constant:
+    value: 0.029537342563
+    unit: s
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  deactivation_time_constant:
+    value: 0.14540204784
+    unit: s
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  active_fl_zero_short:
+    value: 0.524
+    unit: '1'
+    bounds:
+    - 0.3
+    - 0.7
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_shallow_start:
+    value: 0.701
+    unit: '1'
+    bounds:
+    - 0.5
+    - 0.9
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_plateau_start:
+    value: 0.965
+    unit: '1'
+    bounds:
+    - 0.85
+    - 0.99
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_plateau_end:
+    value: 1.035
+    unit: '1'
+    bounds:
+    - 1.01
+    - 1.15
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_zero_long:
+    value: 1.625
+    unit: '1'
+    bounds:
+    - 1.3
+    - 2.0
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_shallow_slope:
+    value: 0.8616
+    unit: '1'
+    bounds:
+    - 0.0
+    - 2.0
+    fit: false
+    source: OpenSim Millard2012 default shallow ascending slope
+  passive_strain_at_one_norm_force:
+    value: 0.42572791917
+    unit: '1'
+    bounds:
+    - 0.2
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_shape:
+    value: 5.7255845338
+    unit: '1'
+    bounds:
+    - 0.5
+    - 12.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.0370471329165
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 8.10033363886
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  max_contraction_velocity:
+    value: 4.65
+    unit: l_opt/s
+    bounds:
+    - 1.0
+    - 15.0
+    fit: false
+    source: Scott, Brown & Loeb 1996, cat soleus
+  fv_curvature:
+    value: 0.25
+    unit: '1'
+    bounds:
+    - 0.05
+    - 1.0
+    fit: false
+    source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
+  fv_eccentric_slope:
+    value: 30.0
+    unit: '1'
+    bounds:
+    - 0.1
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.18048652051
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  tendon_slack_length:
+    value: 30.45
+    unit: mm
+    bounds:
+    - 20.0
+    - 45.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  tendon_strain_at_one_norm_force:
+    value: 0.0458
+    unit: '1'
+    bounds:
+    - 0.01
+    - 0.15
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  pennation_angle_at_optimal:
+    value: 7.0
+    unit: deg
+    bounds:
+    - 0.0
+    - 30.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  fiber_damping:
+    value: 0.1
+    unit: '1'
+    bounds:
+    - 0.001
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  series_stiffness:
+    value: 2.39318177515
+    unit: N/mm
+    bounds:
+    - 0.5
+    - 200.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  series_slack_length:
+    value: 30.45
+    unit: mm
+    bounds:
+    - 20.0
+    - 45.0
+    fit: false
+    source: tendon slack length, Millard et al. 2023
+  ce_damping:
+    value: 0.112140796044
+    unit: N/(mm/s)
+    bounds:
+    - 0.0005
+    - 5.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_exp_force_scale:
+    value: 1.0
+    unit: N
+    bounds:
+    - 0.001
+    - 100.0
+    fit: false
+    source: 'LeMoyne et al. 2014: c = 1 N'
+  titin_exp_rate:
+    value: 0.183
+    unit: 1/mm
+    bounds:
+    - 0.005
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_linear_stiffness:
+    value: 5.67625399202
+    unit: N/mm
+    bounds:
+    - 0.001
+    - 50.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_radius_ratio:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.05
+    - 20.0
+    fit: false
+    source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
+  titin_release_time_constant:
+    value: 0.01
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slip_force:
+    value: 10.0
+    unit: N
+    bounds:
+    - 0.5
+    - 60.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_activation_stiffening:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.0
+    - 10.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  ce_memory_gain:
+    value: 1.27089101942
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  ce_memory_max:
+    value: 0.189168243842
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  ce_memory_time_constant:
+    value: 30.0
+    unit: s
+    bounds:
+    - 0.1
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_gain:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_max:
+    value: 0.1
+    unit: '1'
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_recovery_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slow_pool_share:
+    value: 0.143101642604
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.95
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slow_pool_release_time_constant:
+    value: 4.2880055693
+    unit: s
+    bounds:
+    - 1.0
+    - 300.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slack_length:
+    value: 8.57
+    unit: mm
+    bounds:
+    - 1.0
+    - 40.0
+    fit: false
+    source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
+      free segments)'
+  titin_strain_at_one_norm_force:
+    value: 2.0
+    unit: '1'
+    bounds:
+    - 0.1
+    - 10.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_shape:
+    value: 3.0
+    unit: '1'
+    bounds:
+    - 0.1
+    - 10.0
+    fit: false
+    source: assumed exponential shape
+  titin_damping:
+    value: 0.1
+    unit: s
+    bounds:
+    - 0.001
+    - 5.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_damping_onset_strain:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.0
+    - 5.0
+    fit: false
+    source: 'assumed: f^D centre'
+  titin_damping_step_width:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.05
+    - 5.0
+    fit: false
+    source: 'assumed: f^D width'
+  pevk_stiffness:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  pevk_release_time_constant:
+    value: 5.0
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  myosin_mass:
+    value: 0.0001
+    unit: kg
+    bounds:
+    - 1.0e-07
+    - 0.1
+    fit: false
+    source: 'assumed small mass (series-titin paper: ''small masses'')'
+  titin_actin_mass:
+    value: 0.0001
+    unit: kg
+    bounds:
+    - 1.0e-07
+    - 0.1
+    fit: false
+    source: 'assumed small mass (series-titin paper: ''small masses'')'
+  zline_contact_stiffness:
+    value: 1000.0
+    unit: '1'
+    bounds:
+    - 1.0
+    - 100000.0
+    fit: false
+    source: assumed stiff contact
