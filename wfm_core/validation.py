@@ -63,7 +63,7 @@ CANDIDATES = {
     # (docs/validation.md): combined with ce_memory on exponential titin only.
     "wfm-exp_parallel_ce_memory_and_titin_slip": "wfm-exp_parallel",
     # A slow pool of bound titin, for how long PFE lasts: alone, and added to the
-    # chosen set (compared with it).
+    # linear ce_memory set (compared with it).
     "wfm-linear_parallel_titin_slow_pool": "wfm-linear_parallel",
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool": "wfm-linear_parallel_ce_memory",
     # The chosen set with a tendon for a series element, which never pushes.
