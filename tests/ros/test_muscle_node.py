@@ -248,8 +248,11 @@ def test_parameter_file_configures_the_node(tmp_path):
             assert node.muscles.model.p["max_isometric_force"] == 25.0
             assert node.settings.muscle_names == ["soleus", "gastrocnemius"]
             assert node.muscles.dt == pytest.approx(2e-3)
-            topics = {name for name, _ in node.get_publisher_names_and_types_by_node(node.get_name(), "/")}
-            assert {"/soleus/force", "/gastrocnemius/titin_force", "/states"} <= topics
+            # The graph is DDS's view of the node's own writers: it fills in shortly after
+            # they are made (the assert that read it at once failed once in a fresh clone).
+            wanted = {"/soleus/force", "/gastrocnemius/titin_force", "/states"}
+            wait_until(lambda: wanted <= {name for name, _ in node.get_publisher_names_and_types_by_node(
+                node.get_name(), "/")}, timeout=10.0, what="the node's publishers in the graph")
             descriptor = node.describe_parameter("max_isometric_force")
             assert "[N]" in descriptor.description
             assert descriptor.floating_point_range[0].from_value == pytest.approx(5.0)
@@ -263,10 +266,12 @@ def test_the_shipped_node_configuration_loads():
                                                  str(CONFIG / "nodes" / "muscle_node.yaml")])
         try:
             assert node.settings.muscle_names == ["soleus"] and node.muscles.model.kind == DEFAULT_MODEL
-            # In real time the inputs belong to the node's intake node (wfm_ros.intake).
-            topics = {name for owner in (node.get_name(), f"{node.get_name()}_intake")
-                      for name, _ in node.get_subscriber_names_and_types_by_node(owner, "/")}
-            assert {"/soleus/activation", "/soleus/length", "/inputs", "/inputs_stamped"} <= topics
+            # In real time the inputs belong to the node's intake node (wfm_ros.intake); the
+            # graph fills in shortly after the readers are made.
+            wanted = {"/soleus/activation", "/soleus/length", "/inputs", "/inputs_stamped"}
+            wait_until(lambda: wanted <= {name for owner in (node.get_name(), f"{node.get_name()}_intake")
+                                          for name, _ in node.get_subscriber_names_and_types_by_node(owner, "/")},
+                       timeout=10.0, what="the node's subscriptions in the graph")
         finally:
             node.destroy_node()
 
