@@ -16,6 +16,7 @@ import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
@@ -62,6 +63,26 @@ def die_with_parent() -> None:
         return  # not Linux: the parent's own signal handling still stops its nodes
     if orphaned():
         sys.exit(0)
+    threading.Thread(target=_exit_when_orphaned_too_long, name="orphan_watch", daemon=True).start()
+
+
+# How long an orphan may take to stop on its SIGTERM before it is ended outright [s]: a
+# node whose graceful stop stalls (a replay's SIGKILL once left one alive after 20 s)
+# must not outlive its parent.
+ORPHAN_GRACE_S = 8.0
+
+
+def _exit_when_orphaned_too_long() -> None:
+    since = None
+    while True:
+        time.sleep(0.5)
+        if not orphaned():
+            continue
+        since = time.monotonic() if since is None else since
+        if time.monotonic() - since > ORPHAN_GRACE_S:
+            print(f"its parent gone for {ORPHAN_GRACE_S:g} s and the graceful stop not done: exiting",
+                  file=sys.stderr, flush=True)
+            os._exit(1)
 
 
 def params_file_problems(argv: list[str]) -> list[str]:
