@@ -71,7 +71,7 @@ class WindingFilamentModel(MuscleModel):
         for name in self.hold_mechanisms:
             flags |= HOLD_MECHANISMS[name][0]
         self.series_element = params.options.get("wfm_series_element", DEFAULT_SERIES_ELEMENT)
-        if self.series_element not in SERIES_ELEMENTS:
+        if not isinstance(self.series_element, str) or self.series_element not in SERIES_ELEMENTS:
             raise ValueError(f"{params.source_path}: options.wfm_series_element: {self.series_element!r} is not one "
                              f"of {tuple(SERIES_ELEMENTS)}")
         if self.series_element == "tendon" and self.topology != "parallel":

@@ -236,3 +236,6 @@ def test_a_tendon_never_pushes_where_the_papers_spring_does(cat_params):
         make_model("wfm-exp", cat_params.with_options(wfm_series_element="tendon"), topology="literal")
     with pytest.raises(ValueError, match="wfm_series_element: 'rope' is not one of"):
         make_model("wfm-exp", cat_params.with_options(wfm_series_element="rope"))
+    for hostile in (["tendon"], float("nan"), 1e300):  # a list was a TypeError (unhashable)
+        with pytest.raises(ValueError, match="wfm_series_element: .* is not one of"):
+            make_model("wfm-exp", cat_params.with_options(wfm_series_element=hostile))
