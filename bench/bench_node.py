@@ -98,18 +98,35 @@ def wait(predicate, timeout: float, what: str) -> None:
 
 
 class Probe:
-    """The controller side, spinning in a thread of the bench process."""
+    """The controller side, spinning in a thread of the bench process. Its entities are
+    destroyed only while that thread waits (`destroy`): destroying one of a node another
+    thread spins can make the executor raise InvalidHandle and stop (ros2/rclpy#1284),
+    and every later part of the bench would hear nothing."""
 
     def __init__(self, context):
         self.node = Node("bench_probe", context=context)
         self.executor = SingleThreadedExecutor(context=context)
         self.executor.add_node(self.node)
-        self.thread = threading.Thread(target=self.executor.spin, daemon=True)
+        self._stop = threading.Event()
+        self._spin_lock = threading.Lock()
+        self.thread = threading.Thread(target=self._spin, daemon=True)
         self.thread.start()
 
+    def _spin(self) -> None:
+        while not self._stop.is_set():
+            with self._spin_lock:
+                self.executor.spin_once(timeout_sec=0.01)
+            time.sleep(0)  # let a waiting `destroy` take the lock
+
+    def destroy(self, *entities) -> None:
+        with self._spin_lock:
+            for entity in entities:
+                (self.node.destroy_publisher if hasattr(entity, "publish") else self.node.destroy_subscription)(entity)
+
     def close(self) -> None:
-        self.executor.shutdown()
+        self._stop.set()
         self.thread.join()
+        self.executor.shutdown()
         self.node.destroy_node()
 
 
@@ -167,10 +184,7 @@ def latency(probe: Probe, targets: list[Target], samples: int) -> tuple[dict[str
             elif k >= WARM_UP:  # warm-up excluded
                 times[target.name].append(time.perf_counter() - t0)
             time.sleep(0.002 + 0.001 * rng.random())  # de-phase from a node's timer
-    for pub in pubs:
-        probe.node.destroy_publisher(pub)
-    for sub in subs:
-        probe.node.destroy_subscription(sub)
+    probe.destroy(*pubs, *subs)
     return {name: np.asarray(v) for name, v in times.items()}, missed
 
 
@@ -234,9 +248,7 @@ def rate_and_jitter(probe: Probe, n: int, seconds: float, joint_states: bool = F
         step_us = [float(kv.value) for d in diags[-3:] for s in d.status for kv in s.values
                    if kv.key == "step_time_mean_us"]
         rss = memory_mib(proc.pid, "VmHWM")
-        probe.node.destroy_subscription(sub)
-        probe.node.destroy_subscription(dsub)
-        probe.node.destroy_publisher(inputs)
+        probe.destroy(sub, dsub, inputs)
         return {
             "rate_hz": len(periods) / (window[-1] - window[0]),
             "jitter_p99_ms": float(np.percentile(np.abs(periods - 1e-3), 99)) * 1e3,

@@ -1,6 +1,8 @@
 """What every ROS test needs: the network rule enforced, a private rclpy Context, an
-executor spinning in a thread (shut down and joined before any node is destroyed), and
-waits with timeouts instead of fixed sleeps."""
+executor spinning in a thread (shut down and joined before any node is destroyed; its
+death fails the test), and waits with timeouts instead of fixed sleeps. A test never
+destroys an entity of a node that thread spins (ros2/rclpy#1284: the executor can raise
+InvalidHandle and stop); it makes such entities on a node nobody spins."""
 
 from __future__ import annotations
 
@@ -71,10 +73,14 @@ def spinning(context, *nodes):
     for node in nodes:
         executor.add_node(node)
     stop = threading.Event()
+    died: list[BaseException] = []
 
     def spin() -> None:
-        while not stop.is_set() and context.ok():
-            executor.spin_once(timeout_sec=0.05)
+        try:
+            while not stop.is_set() and context.ok():
+                executor.spin_once(timeout_sec=0.05)
+        except BaseException as error:  # said at exit: a test whose callbacks stopped fails for it
+            died.append(error)
 
     thread = threading.Thread(target=spin, daemon=True)
     thread.start()
@@ -86,6 +92,8 @@ def spinning(context, *nodes):
         executor.shutdown(timeout_sec=5.0)
         for node in nodes:
             node.destroy_node()
+        if died:
+            raise AssertionError(f"the test's executor thread died: {died[0]!r}") from died[0]
 
 
 def decode_state(msg) -> dict[str, np.ndarray]:

@@ -200,11 +200,15 @@ def test_a_reliable_controllers_first_message_reaches_a_timer_stepped_node_in_an
             used: list[float] = []
             probe.create_subscription(PointCloud2, "/first/state",
                                       lambda m: used.append(float(decode_record(m)["activation"][0])), QOS)
+            # The publishers live on a node no executor spins: destroying an entity of a
+            # node another thread spins can kill that thread (ros2/rclpy#1284), and the
+            # probe would then hear nothing more.
+            controller = Node("first_message_controller", context=ctx)
             with spinning(ctx, probe):
                 wait_until(lambda: probe.count_publishers("/first/state") > 0 and used, timeout=30,
                            what="the node's first state records")
                 for attempt, value in enumerate((0.125, 0.25, 0.375)):
-                    pub = probe.create_publisher(Float64, "/first/activation", QOS)
+                    pub = controller.create_publisher(Float64, "/first/activation", QOS)
                     # The writer has matched both of the node's readers: the reliable one
                     # is what keeps the first message, and a writer that counts only the
                     # best-effort twin sends it best effort (the docs' controller waits so).
@@ -212,7 +216,8 @@ def test_a_reliable_controllers_first_message_reaches_a_timer_stepped_node_in_an
                     pub.publish(Float64(data=value))  # once
                     wait_until(lambda value=value: value in used, timeout=3.0,
                                what=f"a state record that used the first message of publisher {attempt + 1}")
-                    probe.destroy_publisher(pub)
+                    controller.destroy_publisher(pub)
+            controller.destroy_node()
     finally:
         node.terminate()
         node.wait(timeout=10)
