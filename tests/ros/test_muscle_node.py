@@ -59,8 +59,9 @@ class Controller:
         self.records: list[tuple[float, dict[str, np.ndarray]]] = []
         self.forces: list[float] = []
         self._lock = threading.Lock()
-        self.node.create_subscription(PointCloud2, prefix + "state", self._on_state, QOS)
-        self.node.create_subscription(Float64, prefix + "force", lambda m: self.forces.append(m.data), QOS)
+        self.outputs_heard = (self.node.create_subscription(PointCloud2, prefix + "state", self._on_state, QOS),
+                              self.node.create_subscription(Float64, prefix + "force",
+                                                            lambda m: self.forces.append(m.data), QOS))
         self.diagnostics: list[DiagnosticArray] = []
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self.diagnostics.append, 10)
 
@@ -71,6 +72,14 @@ class Controller:
     def wait_connected(self) -> None:
         for pub in (self.activation, self.length) + ((self.clock,) if self.clock else ()):
             wait_for_subscribers(pub)
+
+    def wait_hearing(self) -> None:
+        """Until this controller's readers of state and force have matched the node's
+        writers. Discovery is not symmetric: a writer that counts the reader may send
+        before the reader knows the writer, and what the writer's history (the node's
+        QoS keeps 100) no longer holds when the reader matches is lost to it."""
+        for sub in self.outputs_heard:
+            wait_until(lambda sub=sub: sub.get_publisher_count() > 0, what=f"a publisher matched on {sub.topic_name}")
 
     def send(self, activation: float | None = None, length: float | None = None) -> None:
         if activation is not None:
@@ -140,13 +149,18 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
     with ros_context() as ctx:
         node = _node(ctx)
         # The tick thread steps from construction on: held until the controller hears
-        # the records, so that every step's record reaches it.
+        # the records, so that every step's record reaches it. The steps before the pause
+        # (at rest, at the reference length: the equilibrium the driver starts from)
+        # reached no one: tens of them when this is the process's first node, whose
+        # first log line takes ~40 ms.
         node.set_paused(True)
+        unheard = node.stats.total_steps
         ctl = Controller(ctx)
         with spinning(ctx, node, ctl.node):
             ctl.wait_connected()
             wait_for_subscribers(node.outputs.states[0])
             wait_for_subscribers(node.outputs.scalars[0]["force"])
+            ctl.wait_hearing()
             node.set_paused(False)
             wait_until(lambda: len(ctl.records) > 10, what="first records")
             ctl.send(1.0)
@@ -161,9 +175,9 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
             n = len(ctl.records)
             wait_until(lambda: len(ctl.records) > n + 200, what="the hold")
             node.set_paused(True)  # stop stepping; then every step's record must arrive
-            wait_until(lambda: len(ctl.records) == node.stats.total_steps == len(ctl.forces), 5.0,
-                       "the last records")
-            total_steps = node.stats.total_steps
+            wait_until(lambda: len(ctl.records) == node.stats.total_steps - unheard == len(ctl.forces), 5.0,
+                       "the last records (a step's record and force each)")
+            total_steps = node.stats.total_steps - unheard
     rec = {k: np.concatenate([r[k] for _, r in ctl.records]) for k in ctl.records[0][1]}
     assert len(ctl.records) == total_steps  # nothing lost between node and controller
     assert math.isclose(rec["length"][-1], ref + 5e-3, rel_tol=1e-12)
