@@ -7,7 +7,9 @@ on one joint) as three processes; the joint's trajectory is recorded from
       --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon.yaml \\
       --start-deg 60 --target-deg 100 --seconds 6 --out runs/elbow_loop.csv
 
-The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors.
+The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors;
+`--body`, `--joint`, `--flexors` and `--extensors` choose others, checked against the
+body before any node starts.
 The nodes die with this process, DDS stays on this machine (wfm_ros.network.confine).
 """
 
@@ -43,6 +45,24 @@ class LoopResult:
         return float(np.mean(tail) - target), float(np.ptp(tail))
 
 
+def check_loop(path: Path, model, joint: str, flexors: list[str], extensors: list[str]) -> None:
+    """The loop's joint and muscle groups exist in the compiled body `model` (from
+    `path`), each muscle once: a ValueError in one line naming what is missing and what
+    the body has, before any node starts."""
+    from wfm_core.bodies.mujoco_body import body_muscles
+
+    joints = [model.joint(i).name for i in range(model.njnt)]
+    if joint not in joints:
+        raise ValueError(f"--joint: {path.name} has no joint named {joint!r} (it has {len(joints)}: "
+                         f"{', '.join(joints[:12])}{', ...' if len(joints) > 12 else ''})")
+    if not flexors or not extensors:
+        raise ValueError("--flexors and --extensors: each group needs at least one muscle")
+    twice = sorted(set(flexors) & set(extensors))
+    if twice:
+        raise ValueError(f"--flexors and --extensors: {', '.join(twice)} in both groups")
+    body_muscles(model, path, [*flexors, *extensors])  # each an actuator, a muscle, named once
+
+
 def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "r_elbow_flex",
               flexors: list[str] | None = None, extensors: list[str] | None = None, start: float = 1.0472,
               target: float = 1.5708, seconds: float = 6.0, kp: float = 2.0, kd: float = 0.2,
@@ -61,7 +81,8 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
 
     flexors, extensors = flexors or FLEXORS, extensors or EXTENSORS
     muscles = [*flexors, *extensors]
-    _, reference = load_body_model(body, "--body")
+    body_path, reference = load_body_model(body, "--body")
+    check_loop(body_path, reference, joint, flexors, extensors)
     rate_hz = 1.0 / float(reference.opt.timestep)
     params_file = params_file_for({
         "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start]},
@@ -138,7 +159,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--params", default=DEFAULT_PARAMETER_SET,
                         help="parameter set (a path, or one relative to config/; default: the product's default)")
     parser.add_argument("--body", default="myoelbow", help="MJCF file or MyoSuite model name")
-    parser.add_argument("--joint", default="r_elbow_flex")
+    parser.add_argument("--joint", default="r_elbow_flex", help="the joint the controller drives")
+    parser.add_argument("--flexors", nargs="+", default=FLEXORS, metavar="ACTUATOR",
+                        help="muscles that raise the joint's angle (default: the elbow's %(default)s)")
+    parser.add_argument("--extensors", nargs="+", default=EXTENSORS, metavar="ACTUATOR",
+                        help="muscles that lower it (default: the elbow's %(default)s)")
     parser.add_argument("--start-deg", type=float, default=60.0, help="the joint's starting angle [deg]")
     parser.add_argument("--target-deg", type=float, default=90.0, help="the controller's target [deg]")
     parser.add_argument("--seconds", type=float, default=6.0, help="how long the loop runs [s]")
@@ -148,8 +173,9 @@ def main(argv: list[str] | None = None) -> int:
     if not (math.isfinite(args.seconds) and 0.0 < args.seconds <= 3600.0):
         parser.error("--seconds: expected a number of seconds in (0, 3600]")
     try:
-        result = body_loop(args.model, args.params, body=args.body, joint=args.joint,
-                           start=math.radians(args.start_deg), target=math.radians(args.target_deg),
+        result = body_loop(args.model, args.params, body=args.body, joint=args.joint, flexors=args.flexors,
+                           extensors=args.extensors, start=math.radians(args.start_deg),
+                           target=math.radians(args.target_deg),
                            seconds=args.seconds, log_path=args.log)
     except RuntimeError as exc:
         print(f"body_loop: {exc}", file=sys.stderr)

@@ -30,3 +30,17 @@ def test_the_elbow_reaches_and_holds_its_target_angle(tmp_path):
     assert result.time.size > 1000, log.read_text()[-2000:]  # about 500 joint states a second
     assert result.position[0] < math.radians(65.0)  # it started low, and rose
     assert abs(math.degrees(error)) < 1.5 and math.degrees(spread) < 0.5, log.read_text()[-2000:]
+
+
+@pytest.mark.parametrize(("args", "said"), [
+    (["--joint", "knee"], "--joint: myoelbow_1dof6muscles.xml has no joint named 'knee' (it has 1: r_elbow_flex)"),
+    (["--flexors", "BIClong", "NOPE"], "no actuator named 'NOPE'"),
+    (["--flexors", "BIClong", "--extensors", "BIClong"], "--flexors and --extensors: BIClong in both groups"),
+])
+def test_a_joint_or_muscle_the_body_lacks_is_one_line_before_any_node_starts(capsys, args, said):
+    from wfm_ros.body_loop import main
+
+    require_local_discovery()
+    assert main([*args, "--seconds", "1"]) == 2
+    err = capsys.readouterr().err
+    assert said in err and err.count("\n") == 1 and err.startswith("body_loop: ")
