@@ -68,6 +68,10 @@ CANDIDATES = {
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool": "wfm-linear_parallel_ce_memory",
     # The chosen set with a tendon for a series element, which never pushes.
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon": "wfm-linear_parallel_ce_memory_and_titin_slow_pool",
+    # Titin's force sharing the stretch memory's capacity, for FE that saturates with
+    # amplitude; compared with the memory alone (whose set has the papers' spring: a
+    # tendon changes nothing the ramps load, 0.002 N RMS on the slow-pool sets).
+    "wfm-linear_parallel_ce_memory_and_shared_capacity_and_tendon": "wfm-linear_parallel_ce_memory",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 

@@ -22,6 +22,9 @@ HOLD_MECHANISMS = {
     "ce_memory": (physics.MEMORY, physics.CE_MEMORY),
     "nonuniformity": (physics.NONUNIFORM, physics.NONUNIFORMITY),
     "titin_slow_pool": (physics.SLOW_POOL, physics.TITIN_SLOW_POOL),
+    # A change to ce_memory, with no parameter of its own: titin's force shares the
+    # memory's capacity, so FE saturates with amplitude as PFE grows.
+    "shared_capacity": (physics.SHARED_CAPACITY, ()),
 }
 TOPOLOGIES, CE_LAWS = tuple(TOPOLOGY_FLAGS), tuple(CE_LAW_FLAGS)
 # The series element (options.wfm_series_element): the papers' linear spring, which keeps
@@ -64,6 +67,9 @@ class WindingFilamentModel(MuscleModel):
                              f"{CE_LAWS}")
         self.hold_mechanism = params.options.get("wfm_hold_mechanism", "none")
         self.hold_mechanisms = hold_mechanisms(self.hold_mechanism, f"{params.source_path}: options.wfm_hold_mechanism")
+        if "shared_capacity" in self.hold_mechanisms and "ce_memory" not in self.hold_mechanisms:
+            raise ValueError(f"{params.source_path}: options.wfm_hold_mechanism: {self.hold_mechanism!r}: "
+                             "shared_capacity changes ce_memory and needs it too (ce_memory+shared_capacity)")
         if self.hold_mechanisms and self.topology != "parallel":
             raise ValueError(f"{params.source_path}: options.wfm_hold_mechanism: {self.hold_mechanism!r} needs the "
                              f"parallel topology, not {self.topology!r}")

@@ -176,6 +176,9 @@ NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM, SLOW_POOL = 
 # A structural bit beside them (options.wfm_series_element = tendon): the series element
 # is a tendon, slack in compression, not a spring that pushes as it is compressed.
 SLACK_TENDON = 32
+# A change to the stretch memory (MEMORY): bound titin's force takes its share of the
+# memory's capacity (occupied_capacity).
+SHARED_CAPACITY = 64
 
 # Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
 # v_max l_opt for velocities): far below the step's, as a reference should be.
@@ -261,14 +264,17 @@ def _first_order_rate(x, target, tau_falling):
 
 
 @jit
-def saturating_memory_step(m_old, drive, m_max, recovery_rate, dt):
-    """Exact step over dt of dm/dt = drive (1 - m / m_max) - recovery_rate m, drive
-    and recovery rate [1/s] held: the CE's stretch memory and the sarcomere shift."""
+def saturating_memory_step(m_old, drive, m_max, recovery_rate, dt, occupied):
+    """Exact step over dt of dm/dt = drive (1 - (m + occupied) / m_max) - recovery_rate m,
+    drive, recovery rate [1/s] and the capacity others occupy held, never below 0: the
+    CE's stretch memory (which titin's force shares, shared_capacity) and the sarcomere
+    shift (occupied 0). Once more than the whole capacity is occupied, active
+    lengthening lowers the memory instead of raising it."""
     rate = drive / m_max + recovery_rate
     if rate <= 0.0:
         return m_old
-    settled = drive / rate
-    return settled + (m_old - settled) * math.exp(-rate * dt)
+    settled = drive * (1.0 - occupied / m_max) / rate
+    return max(settled + (m_old - settled) * math.exp(-rate * dt), 0.0)
 
 
 @jit
@@ -284,27 +290,45 @@ def _lengthening_drive(gain, a, ce, ce_velocity, shift, q, descending_only):
 
 
 @jit
-def hold_states_step(memory, shift, a, ce, ce_velocity, dt, q, variant):
+def occupied_capacity(titin, q, variant):
+    """The share of the stretch memory's capacity (ce_memory_max) that bound titin's
+    force `titin` [N] takes, in units of max_isometric_force (shared_capacity; else 0):
+    the muscle's FE saturates with stretch amplitude while its PFE keeps growing (after
+    a 9 mm stretch nearly all FE is passive), so the active enhancement must give way
+    as titin bears more."""
+    if not variant[3] & SHARED_CAPACITY:
+        return 0.0
+    return max(titin, 0.0) / q["max_isometric_force"]
+
+
+@jit
+def hold_states_step(memory, shift, a, ce, ce_velocity, titin, dt, q, variant):
     """The stretch memory and sarcomere shift after dt, driven by the last step's CE
-    velocity: the memory relaxes with its time constant, the shift only as activation
-    falls (relaxed sarcomeres even out)."""
+    velocity (and, shared_capacity, its titin force `titin` [N]): the memory relaxes
+    with its time constant, the shift only as activation falls (relaxed sarcomeres even
+    out)."""
     if variant[3] & MEMORY:
         drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, False)
-        memory = saturating_memory_step(memory, drive, q["ce_memory_max"], 1.0 / q["ce_memory_time_constant"], dt)
+        memory = saturating_memory_step(memory, drive, q["ce_memory_max"], 1.0 / q["ce_memory_time_constant"], dt,
+                                        occupied_capacity(titin, q, variant))
     if variant[3] & NONUNIFORM:
         drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, True)
         shift = saturating_memory_step(shift, drive, q["nonuniformity_max"],
-                                       (1.0 - a) / q["nonuniformity_recovery_time_constant"], dt)
+                                       (1.0 - a) / q["nonuniformity_recovery_time_constant"], dt, 0.0)
     return memory, shift
 
 
 @jit
-def hold_states_rates(memory, shift, a, ce, ce_velocity, q, variant):
-    """d/dt of the stretch memory and the sarcomere shift (continuous form)."""
+def hold_states_rates(memory, shift, a, ce, ce_velocity, titin, q, variant):
+    """d/dt of the stretch memory and the sarcomere shift (continuous form), titin's
+    force `titin` [N] taking its share of the memory's capacity (shared_capacity)."""
     d_memory = d_shift = 0.0
     if variant[3] & MEMORY:
         drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, False)
-        d_memory = drive * (1.0 - memory / q["ce_memory_max"]) - memory / q["ce_memory_time_constant"]
+        occupied = occupied_capacity(titin, q, variant)
+        d_memory = drive * (1.0 - (memory + occupied) / q["ce_memory_max"]) - memory / q["ce_memory_time_constant"]
+        if memory <= 0.0 and d_memory < 0.0:
+            d_memory = 0.0  # the memory's floor (saturating_memory_step)
     if variant[3] & NONUNIFORM:
         drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, True)
         d_shift = drive * (1.0 - shift / q["nonuniformity_max"]) - \
@@ -450,7 +474,8 @@ def step_one(s, activation, length, dt, q, decay, variant):
     l_opt = q["optimal_fiber_length"]
     a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
                          decay["deactivation_time_constant"])
-    memory, shift = hold_states_step(memory_old, shift_old, a, ce_old, velocity_old, dt, q, variant)
+    titin_old = bound_titin_force(bound_old, stretch_old, a_old, q, variant)[0] if variant[3] & SHARED_CAPACITY else 0.0
+    memory, shift = hold_states_step(memory_old, shift_old, a, ce_old, velocity_old, titin_old, dt, q, variant)
     # f_L (of the still-overlapping sarcomeres, `shift` shorter than the CE's mean): rising
     # part of its slope implicit, falling part lagged (keeps the residual monotone).
     fl_old, dfl_old = active_force_length(ce_old / l_opt - shift, q)
@@ -622,7 +647,8 @@ def rates_one(s, activation, length, q, variant):
     if variant[3] & SLIP and stretch >= q["titin_slip_stretch"] and velocity > 0.0:
         d_rest += velocity  # slipping: the attachment moves with the filament
     d_relaxation = (passive_elastic(length, q) - relaxation) / q["passive_relaxation_time_constant"]
-    d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, q, variant)
+    titin = bound_titin_force(bound, stretch, a, q, variant)[0] if variant[3] & SHARED_CAPACITY else 0.0
+    d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, titin, q, variant)
     return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0, d_memory, d_shift, \
         d_slow
 

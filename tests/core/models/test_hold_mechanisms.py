@@ -164,6 +164,70 @@ def test_a_slow_pool_of_titin_keeps_bound_titin_and_passive_enhancement_longer(c
     assert abs(gain[k_off - 1]) < 1e-9 and gain[k1] > 0.2
 
 
+def _amplitude_series(amplitudes_mm):
+    """For each amplitude A: a stretch by A [mm] at full activation centred on the
+    reference length, its isometric reference at the final length and its passive
+    stretch; the muscle deactivated at 2.5 s, 5 s a trial."""
+    from wfm_core.protocols import protocol_from_document
+
+    def q(v, u):
+        return {"value": v, "unit": u}
+
+    def trial(tid, kind, start, end=None, stim=True):
+        ramps = [] if end is None else [{"start": q(RAMP_START, "s"), "velocity": q((end - start) / 0.3, "mm/s"),
+                                         "end_length_change": q(end, "mm")}]
+        return {"id": tid, "kind": kind, "duration": q(5.0, "s"), "start_length_change": q(start, "mm"),
+                "stimulation": {"start": q(0.1, "s"), "end": q(STIM_END, "s"), "activation": 1.0} if stim else None,
+                "ramps": ramps}
+    trials = [t for a in amplitudes_mm for t in (trial(f"stretch {a}", "active_stretch", -a / 2, a / 2),
+                                                 trial(f"isometric {a}", "isometric", a / 2),
+                                                 trial(f"passive {a}", "passive_stretch", -a / 2, a / 2, False))]
+    return protocol_from_document({"name": "amplitudes", "sample_rate": q(1000, "Hz"),
+                                   "rest_between_trials": q(1, "s"), "trials": trials}, "<amplitude series>")
+
+
+def test_with_a_shared_capacity_the_active_enhancement_gives_way_as_titin_bears_more(cat_params):
+    """The muscle's FE - PFE falls from about 1.3 N after 3 mm to about 0 after 9 mm
+    while PFE grows (docs/validation.md). On a synthetic series of 2-8 mm stretches the
+    stretch memory alone makes FE - PFE grow with amplitude; sharing its capacity with
+    titin's force makes it fall, to nearly nothing once titin fills the capacity, with
+    PFE (titin bound after deactivation) the same."""
+    amplitudes = (2.0, 4.0, 6.0, 8.0)
+    protocol = _amplitude_series(amplitudes)
+    values = {"ce_memory_gain": 5.0, "ce_memory_max": 0.08}
+    active, passive = {}, {}
+    for option in ("ce_memory", "ce_memory+shared_capacity"):
+        model = _model(cat_params, option, **values)
+        runs = _runs(model, protocol)
+        for a in amplitudes:
+            force = {kind: runs[f"{kind} {a}"].outputs["total_force"] for kind in ("stretch", "isometric", "passive")}
+            fe = force["stretch"][_k(STIM_END - 0.05)] - force["isometric"][_k(STIM_END - 0.05)]
+            pfe = force["stretch"][_k(4.5)] - force["passive"][_k(4.5)]
+            active[option, a], passive[option, a] = fe - pfe, pfe
+    alone = [active["ce_memory", a] for a in amplitudes]
+    shared = [active["ce_memory+shared_capacity", a] for a in amplitudes]
+    assert np.all(np.diff(alone) > 0.0)  # the memory alone: more active enhancement, the more stretch
+    assert np.all(np.diff(shared) < 0.0)  # shared: less, the more titin bears
+    assert shared[0] > 0.5 and shared[-1] < 0.2 * shared[0]
+    assert alone[-1] > 5.0 * shared[-1]
+    # PFE is titin's after deactivation, where the memory has gone with activation: alike.
+    for a in amplitudes:
+        assert passive["ce_memory+shared_capacity", a] == pytest.approx(passive["ce_memory", a], abs=0.02)
+    assert passive["ce_memory", amplitudes[-1]] > 4.0 * passive["ce_memory", amplitudes[0]]
+
+
+def test_a_shared_capacity_with_no_memory_is_the_plain_model_and_alone_is_refused(cat_params, plain):
+    """It changes the stretch memory only: at ce_memory_gain 0 the plain model to the last
+    bit; without ce_memory it is refused, naming what it needs."""
+    runs = _runs(_model(cat_params, "ce_memory+shared_capacity", ce_memory_gain=0.0))
+    for trial, run in runs.items():
+        for name, force in run.outputs.items():
+            np.testing.assert_array_equal(force, plain[trial].outputs[name], err_msg=f"{trial} {name}")
+    for option in ("shared_capacity", "titin_slip+shared_capacity"):
+        with pytest.raises(ValueError, match="shared_capacity changes ce_memory and needs it too"):
+            _model(cat_params, option)
+
+
 def test_a_hold_mechanism_outside_the_parallel_topology_or_unknown_is_refused(cat_params):
     with pytest.raises(ValueError, match="options.wfm_hold_mechanism: 'ce_memory' needs the parallel topology"):
         make_model("wfm-exp", cat_params.with_options(wfm_hold_mechanism="ce_memory"), topology="literal")
