@@ -93,6 +93,13 @@ class ForceInput:
 class BodyNode(Node):
     def __init__(self, node_name: str = "body_node", **kwargs):
         super().__init__(node_name, **kwargs)
+        try:
+            self._start()
+        except BaseException:
+            self.destroy_node()  # a refused node leaves no half-made node in the graph (muscle_node too)
+            raise
+
+    def _start(self) -> None:
         from wfm_core.bodies.mujoco_body import MUJOCO_MAX_VALUE, MuJoCoBody
 
         ro = {"read_only": True}
@@ -160,7 +167,7 @@ class BodyNode(Node):
         guard_services(self)
         warn_unknown_parameters(self)
         self._publish_state()
-        self._ticker = Ticker(self.body.dt, self._on_tick, self._on_tick_failure, f"{node_name}_tick")
+        self._ticker = Ticker(self.body.dt, self._on_tick, self._on_tick_failure, f"{self.get_name()}_tick")
         left = f"; left to MuJoCo: {', '.join(sorted(self.body.left_to_mujoco))}" if self.body.left_to_mujoco else ""
         self.get_logger().info(f"{self.body.path.name}: {len(self.muscle_names)} muscles from muscle_states, "
                                f"{len(self.joint_names)} joints, {self.body.dt * 1e3:g} ms steps in real time{left}")
@@ -246,8 +253,11 @@ class BodyNode(Node):
                                             self.body.path.name, problems, "stepping", values, errors))
 
     def destroy_node(self) -> None:
-        self._ticker.stop()  # the tick thread is joined before the node goes
-        self.intake.destroy()
+        # (either may be missing when the node refused to start)
+        if getattr(self, "_ticker", None) is not None:
+            self._ticker.stop()  # the tick thread is joined before the node goes
+        if getattr(self, "intake", None) is not None:
+            self.intake.destroy()
         super().destroy_node()
 
 

@@ -482,8 +482,15 @@ class MuscleNode(MuscleNodeCore, Node):
 
     def __init__(self, node_name: str = "muscle_node", **kwargs):
         Node.__init__(self, node_name, **kwargs)
-        self._configure()
-        self._activate()
+        try:
+            self._configure()
+            self._activate()
+        except BaseException:
+            # A node that refused to start leaves nothing behind: a half-made node would
+            # stay in the graph of a process that goes on (or retries), under the name
+            # the next one takes.
+            self.destroy_node()
+            raise
         # Said once stepping has started: a process's first rclpy log call costs ~40 ms
         # (rclpy finds its caller through inspect, which first maps every loaded module),
         # time the first force need not wait for.

@@ -240,8 +240,15 @@ def test_an_incompatible_subscriber_is_reported():
     ({"step_on": "input", "muscles": ["a", "b"], "aggregate_topics": False}, "set aggregate_topics to true"),
 ])
 def test_bad_stepping_settings_refuse_to_start(overrides, message):
-    with ros_context() as ctx, pytest.raises(rclpy.exceptions.ParameterException, match=message):
-        _node(ctx, **overrides)
+    """Refused in construction, and the half-made node is gone from the graph: left
+    there, a later node of the same name in the process was read through it."""
+    with ros_context() as ctx:
+        observer = Node("refusal_observer", context=ctx)
+        with pytest.raises(rclpy.exceptions.ParameterException, match=message):
+            _node(ctx, **overrides)
+        wait_until(lambda: "refusal_observer" in observer.get_node_names(), what="the observer in the graph")
+        wait_until(lambda: "muscle_node" not in observer.get_node_names(), what="the refused node gone")
+        observer.destroy_node()
 
 
 def test_parameter_file_configures_the_node(tmp_path):
