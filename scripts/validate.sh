@@ -78,7 +78,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-exp:parallel:ce_memory+nonuniformity wfm-linear:parallel:ce_memory+nonuniformity \
     wfm-exp:parallel:ce_memory+titin_slip wfm-linear:parallel:titin_slow_pool \
     wfm-linear:parallel:ce_memory+titin_slow_pool wfm-linear:parallel:ce_memory+titin_slow_pool+tendon \
-    wfm-linear:parallel:ce_memory+shared_capacity+tendon}; do
+    wfm-linear:parallel:ce_memory+shared_capacity+tendon wfm-linear:parallel:ce_memory+titin_slow_pool+titin_winding+tendon \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+shared_capacity+titin_winding+tendon}; do
   IFS=: read -r model topology control <<< "$spec"
   label=${control//+/_and_}
   name=$model${topology:+_$topology}${label:+_$label}

@@ -72,6 +72,13 @@ CANDIDATES = {
     # amplitude; compared with the memory alone (whose set has the papers' spring: a
     # tendon changes nothing the ramps load, 0.002 N RMS on the slow-pool sets).
     "wfm-linear_parallel_ce_memory_and_shared_capacity_and_tendon": "wfm-linear_parallel_ce_memory",
+    # Titin winding up its slack as the CE shortens, on the slow-pool set with a tendon
+    # (where titin bound at onset was slack while active), with and without the shared
+    # capacity, which acts only where titin bears force while active.
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_titin_winding_and_tendon":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon",
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_shared_capacity_and_titin_winding_and_tendon":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 

@@ -25,6 +25,9 @@ HOLD_MECHANISMS = {
     # A change to ce_memory, with no parameter of its own: titin's force shares the
     # memory's capacity, so FE saturates with amplitude as PFE grows.
     "shared_capacity": (physics.SHARED_CAPACITY, ()),
+    # No parameter either: bound titin takes up its slack as the CE shortens (the thin
+    # filament's rotation winds it), so it bears force from the first lengthening on.
+    "titin_winding": (physics.WINDING, ()),
 }
 TOPOLOGIES, CE_LAWS = tuple(TOPOLOGY_FLAGS), tuple(CE_LAW_FLAGS)
 # The series element (options.wfm_series_element): the papers' linear spring, which keeps

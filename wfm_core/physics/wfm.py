@@ -179,6 +179,13 @@ SLACK_TENDON = 32
 # A change to the stretch memory (MEMORY): bound titin's force takes its share of the
 # memory's capacity (occupied_capacity).
 SHARED_CAPACITY = 64
+# Bound titin winds on the thin filament as the CE shortens: it takes up its slack
+# instead of going slack (titin_winding).
+WINDING = 128
+# In the continuous form, how fast wound titin takes up its slack [s]: a stiff but
+# continuous rate (a switched one lets the integrator keep the slack it crossed into),
+# far below any time of the muscle (a CE shortening at 30 mm/s lags 3e-5 mm).
+WINDING_FOLLOW_TIME_CONSTANT = 1e-6
 
 # Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
 # v_max l_opt for velocities): far below the step's, as a reference should be.
@@ -508,6 +515,10 @@ def step_one(s, activation, length, dt, q, decay, variant):
             # The attachment slips along actin: the bound titin keeps the slip stretch.
             stretch = q["titin_slip_stretch"]
             rest = ce - stretch / q["titin_radius_ratio"]
+        if variant[3] & WINDING and stretch < 0.0:
+            # The CE shortened past titin's rest: the rotating thin filament winds the
+            # slack up (titin's force is 0 at and below its rest, so the solve is the same).
+            stretch, rest = 0.0, ce
     return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift, slow
 
 
@@ -646,6 +657,8 @@ def rates_one(s, activation, length, q, variant):
     d_rest = rate * (stretch if variant[1] == LITERAL else ce - rest)
     if variant[3] & SLIP and stretch >= q["titin_slip_stretch"] and velocity > 0.0:
         d_rest += velocity  # slipping: the attachment moves with the filament
+    if variant[3] & WINDING:
+        d_rest += min(ce - rest, 0.0) / WINDING_FOLLOW_TIME_CONSTANT  # winding (the step: at once)
     d_relaxation = (passive_elastic(length, q) - relaxation) / q["passive_relaxation_time_constant"]
     titin = bound_titin_force(bound, stretch, a, q, variant)[0] if variant[3] & SHARED_CAPACITY else 0.0
     d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, titin, q, variant)

@@ -60,7 +60,9 @@ ENGAGED = {"titin_slip": {"titin_slip_force": 0.2}, "titin_activation": {"titin_
            "titin_slow_pool": {"titin_slow_pool_share": 0.5, "titin_slow_pool_release_time_constant": 20.0,
                                "titin_release_time_constant": 0.5},
            # titin's 0.4 N is about a third of this capacity (0.05 max_isometric_force)
-           "ce_memory+shared_capacity": {"ce_memory_gain": 5.0, "ce_memory_max": 0.05, "ce_memory_time_constant": 1.0}}
+           "ce_memory+shared_capacity": {"ce_memory_gain": 5.0, "ce_memory_max": 0.05, "ce_memory_time_constant": 1.0},
+           # a compliant series element: the CE shortens past titin's rest as force rises
+           "titin_winding": {"series_stiffness": 2000.0}}  # [N/m]
 DESCENDING_LIMB_OFFSET = 6e-3  # m
 
 

@@ -228,6 +228,28 @@ def test_a_shared_capacity_with_no_memory_is_the_plain_model_and_alone_is_refuse
             _model(cat_params, option)
 
 
+def test_wound_titin_takes_up_its_slack_as_the_ce_shortens_and_bears_the_stretch_from_its_start(cat_params):
+    """With a compliant series element (2 N/mm) the CE shortens by millimetres as force
+    rises after activation, below the length titin bound at. Without winding the bound
+    titin is slack until the stretch brings the CE back there; wound, its rest follows
+    the shortening CE (its stretch never below 0), so it bears the whole stretch: more
+    titin force in the hold, the same force before the ramp (titin's is 0 either way
+    while the CE shortens)."""
+    compliant = {"series_stiffness": 2000.0}  # [N/m]
+    plain_model = _model(cat_params, **compliant)
+    wound_model = _model(cat_params, "titin_winding", **compliant)
+    plain_run, wound_run = _runs(plain_model)["stretch"], _runs(wound_model)["stretch"]
+    k_ramp = _k(RAMP_START)
+    ce, rest = (plain_run.state_of(plain_model, n) for n in ("ce_length", "titin_rest"))
+    assert rest[k_ramp] - ce[k_ramp] > 1e-3  # the plain model's titin is over 1 mm slack at the ramp
+    assert plain_run.outputs["titin_force"][k_ramp] == 0.0
+    wound_stretch = wound_run.state_of(wound_model, "titin_stretch")
+    assert np.all(wound_stretch >= 0.0)
+    np.testing.assert_array_equal(wound_run.outputs["total_force"][:k_ramp], plain_run.outputs["total_force"][:k_ramp])
+    k_hold = _k(STIM_END - 0.05)
+    assert wound_run.outputs["titin_force"][k_hold] > plain_run.outputs["titin_force"][k_hold] + 1.0
+
+
 def test_a_hold_mechanism_outside_the_parallel_topology_or_unknown_is_refused(cat_params):
     with pytest.raises(ValueError, match="options.wfm_hold_mechanism: 'ce_memory' needs the parallel topology"):
         make_model("wfm-exp", cat_params.with_options(wfm_hold_mechanism="ce_memory"), topology="literal")
