@@ -80,8 +80,11 @@ def _exit_when_orphaned_too_long() -> None:
             continue
         since = time.monotonic() if since is None else since
         if time.monotonic() - since > ORPHAN_GRACE_S:
-            print(f"its parent gone for {ORPHAN_GRACE_S:g} s and the graceful stop not done: exiting",
-                  file=sys.stderr, flush=True)
+            try:
+                print(f"its parent gone for {ORPHAN_GRACE_S:g} s and the graceful stop not done: exiting",
+                      file=sys.stderr, flush=True)
+            except Exception:  # noqa: BLE001 - stderr is often a pipe the dead parent read (BrokenPipeError)
+                pass
             os._exit(1)
 
 

@@ -217,7 +217,7 @@ def test_malformed_messages_over_dds_leave_node_processes_up_with_finite_outputs
         with ros_context() as ctx:
             sender = Node("dds_fuzzer", context=ctx)
             forces: list[float] = []
-            sender.create_subscription(Float64, "/dds_fuzz/force", lambda m: forces.append(m.data), QOS)
+            heard = sender.create_subscription(Float64, "/dds_fuzz/force", lambda m: forces.append(m.data), QOS)
             pubs = {"activation": sender.create_publisher(Float64, "/dds_fuzz/activation", QOS),
                     "length": sender.create_publisher(Float64, "/dds_fuzz/length", QOS),
                     "inputs": sender.create_publisher(Float64MultiArray, "/dds_fuzz/inputs", QOS),
@@ -225,6 +225,7 @@ def test_malformed_messages_over_dds_leave_node_processes_up_with_finite_outputs
             with spinning(ctx, sender):
                 for pub in pubs.values():
                     wait_for_subscribers(pub, timeout=30)
+                wait_until(lambda: heard.get_publisher_count() > 0, timeout=30, what="the node's /force matched")
                 for k in range(300):
                     wild = [1e300, -1e300, math.nan, math.inf, -math.inf, 0.0, -1.0, 2.0, 0.0733][k % 9]
                     pubs["activation"].publish(Float64(data=wild))
@@ -239,7 +240,13 @@ def test_malformed_messages_over_dds_leave_node_processes_up_with_finite_outputs
                     assert client.call(request, timeout_sec=10) is not None
                 forces.clear()
                 pubs["activation"].publish(Float64(data=0.5))
-                wait_until(lambda: len(forces) > 10, what="forces after the fuzz")
+                try:
+                    wait_until(lambda: len(forces) > 10, what="forces after the fuzz")
+                except AssertionError as exc:  # say what the node said (its output is read only at the end)
+                    node.terminate()
+                    out, _ = node.communicate(timeout=20)
+                    raise AssertionError(f"{exc}; node exit {node.returncode}, heard {len(forces)}; its output: "
+                                         f"{out[-3000:]}") from None
                 assert all(math.isfinite(f) for f in forces)
                 assert node.poll() is None
     finally:
