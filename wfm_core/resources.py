@@ -30,3 +30,9 @@ HERZOG_LEONARD_FILES = (HERZOG_LEONARD_DIR / "dataHerzogLeonard2002Figure7A.csv"
                         HERZOG_LEONARD_DIR / "dataHerzogLeonard2002Figure7C.csv")
 KIRSCH_DIR = DATA_DIR / "kirsch_1994"
 CAT_SOLEUS_SET = CONFIG_DIR / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
+
+# The product's default muscle: the validation study's first choice held out
+# (docs/validation.md, "The choice of model"; tests/ros/test_defaults.py keeps it so),
+# for the nodes (wfm_ros.settings), the main job and the gymnasium environments.
+DEFAULT_MODEL = "wfm-linear"
+DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon.yaml"

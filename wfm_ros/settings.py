@@ -17,15 +17,14 @@ from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
+# The product's default muscle, re-exported for the nodes.
+from wfm_core.resources import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
+
 if TYPE_CHECKING:
     from wfm_core.parameters import ParameterSet
 # The model registry and parameter schema are imported where they are used: a node that
 # reads only its list parameters (the recorder) never loads the physics and its compiler.
 
-# The validation study's first choice held out (docs/validation.md, "The choice of model";
-# tests/ros/test_defaults.py keeps them together).
-DEFAULT_MODEL = "wfm-linear"
-DEFAULT_PARAMETER_SET = "parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon.yaml"
 MUSCLE_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,63}$")
 STEP_MODES = ("timer", "input")
 

@@ -1,0 +1,127 @@
+"""The gymnasium environments (wfm_core.envs): gymnasium's own checker passes, a seeded
+episode is the same episode, the observation means what it says, bad actions are
+refused, the reward is MyoSuite's pose reward, and a vector of them steps."""
+
+from __future__ import annotations
+
+import json
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+gym = pytest.importorskip("gymnasium")
+pytest.importorskip("mujoco")
+
+ENV_ID = "wfm_core.envs:wfm/ElbowPose-v0"
+
+
+@pytest.fixture(scope="module")
+def env():
+    e = gym.make(ENV_ID)
+    yield e
+    e.close()
+
+
+def _episode(env, seed, steps=30):
+    obs, info = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    trace = [obs]
+    rewards = []
+    for _ in range(steps):
+        obs, reward, terminated, truncated, _ = env.step(rng.uniform(0.0, 1.0, env.action_space.shape))
+        trace.append(obs)
+        rewards.append(reward)
+    return np.array(trace), np.array(rewards), info["target_rad"]
+
+
+@pytest.mark.parametrize("env_id", [ENV_ID, "wfm_core.envs:wfm/ElbowPoseMuJoCo-v0"])
+def test_gymnasium_s_checker_passes(env_id):
+    from gymnasium.utils.env_checker import check_env
+
+    e = gym.make(env_id)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*infinity.*")  # velocities are unbounded, on purpose
+        check_env(e.unwrapped, skip_render_check=True)
+    e.close()
+
+
+def test_a_seeded_episode_is_the_same_episode_and_another_seed_another(env):
+    a, ra, target_a = _episode(env, 7)
+    b, rb, target_b = _episode(env, 7)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(ra, rb)
+    c, _, target_c = _episode(env, 8)
+    assert target_c != target_a and not np.array_equal(a[0], c[0])
+
+
+def test_the_observation_is_angle_velocity_error_and_each_muscle_s_state(env):
+    obs, info = env.reset(seed=1)
+    n = env.action_space.shape[0]
+    assert n == 6 and obs.shape == (3 + 4 * n,)
+    lo, hi = env.unwrapped.joint_range
+    assert lo <= obs[0] <= hi and obs[1] == 0.0
+    assert obs[2] == pytest.approx(info["target_rad"] - obs[0])
+    lengths = obs[3:3 + n]
+    assert np.all((lengths > 0.05) & (lengths < 1.0))  # the elbow's musculotendons, in metres
+    for _ in range(20):  # the flexors on: force, titin's included, and never a push
+        obs, *_ = env.step(np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0]))
+        forces, titin = obs[3 + 2 * n:3 + 3 * n], obs[3 + 3 * n:]
+        assert np.all(forces >= 0.0) and np.all(titin >= 0.0)
+    assert forces[:3].min() > 10.0  # N, three active flexors
+
+
+def test_an_action_that_is_no_activation_is_refused_and_one_outside_0_1_clipped(env):
+    env.reset(seed=2)
+    with pytest.raises(ValueError, match="finite"):
+        env.step(np.array([math.nan, 0, 0, 0, 0, 0]))
+    with pytest.raises(ValueError, match="expected 6 activations"):
+        env.step(np.zeros(5))
+    clipped = gym.make(ENV_ID)
+    same = gym.make(ENV_ID)
+    clipped.reset(seed=4)
+    same.reset(seed=4)
+    np.testing.assert_array_equal(clipped.step(np.array([2.0, -1.0, 1.0, 0.5, 5.0, -3.0]))[0],
+                                  same.step(np.array([1.0, 0.0, 1.0, 0.5, 1.0, 0.0]))[0])
+
+
+def test_the_reward_is_myosuite_s_pose_reward():
+    """PoseEnvV0 at its default weights: -distance + 4 (within 0.35 rad) + 4 (within
+    0.525 rad) - |a| / n - 50 (beyond 2 pi)."""
+    from wfm_core.envs.elbow import pose_reward
+
+    a = np.full(6, 0.5)
+    act = np.linalg.norm(a) / 6
+    assert pose_reward(0.1, a) == pytest.approx(-0.1 + 8.0 - act)
+    assert pose_reward(0.4, a) == pytest.approx(-0.4 + 4.0 - act)
+    assert pose_reward(1.0, a) == pytest.approx(-1.0 - act)
+    assert pose_reward(7.0, a) == pytest.approx(-7.0 - act - 50.0)
+
+
+def test_a_vector_of_environments_steps_them_all():
+    envs = gym.make_vec(ENV_ID, num_envs=3, vectorization_mode="sync")
+    obs, _ = envs.reset(seed=[0, 1, 2])
+    assert obs.shape == (3, 27)
+    obs2, rewards, terminated, truncated, _ = envs.step(np.full((3, 6), 0.2))
+    assert obs2.shape == (3, 27) and rewards.shape == (3,) and not terminated.any()
+    assert len({round(float(o[2]), 9) for o in obs}) == 3  # three targets
+    envs.close()
+
+
+def test_an_unknown_muscle_source_is_refused():
+    from wfm_core.envs.elbow import ElbowPoseEnv
+
+    with pytest.raises(ValueError, match="muscles: 'hill' is not one of"):
+        ElbowPoseEnv(muscles="hill")
+
+
+def test_the_env_bench_prints_each_size_for_both_muscles(capsys):
+    from bench.bench_env import main
+
+    assert main(["--envs", "1", "2", "--steps", "3", "--rounds", "1", "--json"]) == 0
+    out = capsys.readouterr().out
+    rows = [line.split() for line in out.splitlines() if line.startswith(("titin", "mujoco"))]
+    assert [(r[0], r[1]) for r in rows] == [("titin", "1"), ("mujoco", "1"), ("titin", "2"), ("mujoco", "2")]
+    figures = json.loads(out.splitlines()[-1])
+    assert set(figures) == {"titin_1", "mujoco_1", "titin_2", "mujoco_2"} and min(figures.values()) > 0.0
