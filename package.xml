@@ -36,6 +36,7 @@
   <exec_depend>python3-mujoco-pip</exec_depend>
   <exec_depend>python3-myo-sim-pip</exec_depend>
   <exec_depend>python3-defusedxml-pip</exec_depend>
+  <exec_depend>python3-gymnasium-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

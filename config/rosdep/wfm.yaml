@@ -65,3 +65,10 @@ python3-defusedxml-pip:
   ubuntu:
     pip:
       packages: [defusedxml]
+python3-gymnasium-pip:
+  debian:
+    pip:
+      packages: [gymnasium]
+  ubuntu:
+    pip:
+      packages: [gymnasium]

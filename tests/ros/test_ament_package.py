@@ -196,7 +196,8 @@ ROSDEP_KEYS = {"numpy": "python3-numpy", "scipy": "python3-scipy", "pyyaml": "py
                "mcap": "python3-mcap-pip", "mcap-ros2-support": "python3-mcap-ros2-support-pip",
                "rosbags": "python3-rosbags-pip", "distributed": "python3-distributed-pip",
                "threadpoolctl": "python3-threadpoolctl-pip", "mujoco": "python3-mujoco-pip",
-               "myo-sim": "python3-myo-sim-pip", "defusedxml": "python3-defusedxml-pip"}
+               "myo-sim": "python3-myo-sim-pip", "defusedxml": "python3-defusedxml-pip",
+               "gymnasium": "python3-gymnasium-pip"}
 
 
 def test_package_xml_lists_every_run_dependency():

@@ -244,10 +244,13 @@ def test_bad_stepping_settings_refuse_to_start(overrides, message):
     there, a later node of the same name in the process was read through it."""
     with ros_context() as ctx:
         observer = Node("refusal_observer", context=ctx)
+        params = [Parameter(k, value=v) for k, v in overrides.items()]
         with pytest.raises(rclpy.exceptions.ParameterException, match=message):
-            _node(ctx, **overrides)
+            # A name of its own: other processes' muscle_nodes (and the ghosts of killed
+            # ones, until their lease ends) are in the graph too.
+            MuscleNode("refused_muscle_node", context=ctx, parameter_overrides=params)
         wait_until(lambda: "refusal_observer" in observer.get_node_names(), what="the observer in the graph")
-        wait_until(lambda: "muscle_node" not in observer.get_node_names(), what="the refused node gone")
+        wait_until(lambda: "refused_muscle_node" not in observer.get_node_names(), what="the refused node gone")
         observer.destroy_node()
 
 
