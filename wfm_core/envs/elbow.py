@@ -1,7 +1,9 @@
 """The elbow pose task with titin muscles: MyoSuite's myoElbowPose task on its one-dof
 elbow (six muscles), where our muscle model makes the forces.
 
-Action: the six muscles' activations [1], clipped to [0, 1] (a NaN is an error).
+Action: the six muscles' activations [1], clipped to [0, 1] (a NaN is an error), in
+the body's actuator order (`muscle_names`: the extensors TRIlong, TRIlat, TRImed, then
+the flexors BIClong, BICshort, BRA).
 Observation (float64, units per entry): elbow angle [rad], angular velocity [rad/s],
 target minus angle [rad], then per muscle its musculotendon length [m], lengthening
 velocity [m/s], total force [N] and titin force [N] (0 with MuJoCo's muscles).
@@ -55,7 +57,8 @@ class ElbowPoseEnv(gym.Env):
         pset = None if native else _parameter_set(params)
         self.body = MuJoCoBody(BODY, None if native else model, pset, native=native, passive="body", named="body")
         self.muscles = muscles
-        n = self.n_muscles = len(self.body.muscle_names)
+        self.muscle_names = self.body.muscle_names
+        n = self.n_muscles = len(self.muscle_names)
         self._qpos, self._qvel = self.body.joint_address(JOINT)
         joint = self.body.mj_model.joint(JOINT)
         self.joint_range = (float(joint.range[0]), float(joint.range[1]))
