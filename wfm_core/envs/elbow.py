@@ -75,8 +75,7 @@ class ElbowPoseEnv(gym.Env):
         self.target = float(self.np_random.uniform(low, high))
         start = float(self.np_random.uniform(low, high))
         self.body.reset({JOINT: start})
-        self._forces[:] = 0.0
-        self._titin[:] = 0.0
+        self._forces, self._titin = self._forces_at_rest()
         return self._observation(), {"target_rad": self.target}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
@@ -102,6 +101,14 @@ class ElbowPoseEnv(gym.Env):
         return self._observation(), reward, bool(distance > FAR_RAD), False, info
 
     # ---- parts -----------------------------------------------------------------------------
+    def _forces_at_rest(self) -> tuple[np.ndarray, np.ndarray]:
+        """Total and titin force [N] of the muscles as reset (passive, at rest)."""
+        body = self.body
+        if body.muscle_model is None:  # MuJoCo's muscles: its own force after the reset's mj_forward
+            return -body.mj_data.actuator_force[body.actuators].copy(), np.zeros(self.n_muscles)
+        out = body.muscle_model.outputs(body.state, body.lengths())
+        return out["total_force"].copy(), out["titin_force"].copy()
+
     def _angle(self) -> float:
         return float(self.body.mj_data.qpos[self._qpos])
 

@@ -65,6 +65,8 @@ def test_the_observation_is_angle_velocity_error_and_each_muscle_s_state(env):
     assert obs[2] == pytest.approx(info["target_rad"] - obs[0])
     lengths = obs[3:3 + n]
     assert np.all((lengths > 0.05) & (lengths < 1.0))  # the elbow's musculotendons, in metres
+    at_rest = obs[3 + 2 * n:3 + 3 * n]
+    assert np.all(at_rest >= 0.0) and at_rest.max() > 0.0  # passive force at rest, already in the reset's
     assert env.unwrapped.muscle_names == ("TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA")
     for _ in range(20):  # the extensors on: force, titin's included, and never a push
         obs, *_ = env.step(np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0]))
