@@ -50,6 +50,18 @@ def harness_protocol(offset_mm: float = 0.0, long_hold_s: float = 3.0, l_opt_mm:
     return protocol_from_document(doc, "<physics harness>")
 
 
+def amplitude_series(amplitudes_mm: tuple[float, ...], duration_s: float = 5.0) -> Protocol:
+    """For each amplitude A [mm]: a stretch by A at full activation centred on the
+    reference length, its isometric reference at the final length and its passive
+    stretch (trial ids "stretch A", "isometric A", "passive A")."""
+    trials = [t for a in amplitudes_mm for t in (
+        _trial(f"stretch {a}", "active_stretch", -a / 2, a / 2, duration=duration_s),
+        _trial(f"isometric {a}", "isometric", a / 2, duration=duration_s),
+        _trial(f"passive {a}", "passive_stretch", -a / 2, a / 2, stim=False, duration=duration_s))]
+    return protocol_from_document({"name": "amplitudes", "sample_rate": _q(1000, "Hz"),
+                                   "rest_between_trials": _q(1, "s"), "trials": trials}, "<amplitude series>")
+
+
 @cache
 def cached_protocol(offset_mm: float = 0.0, long_hold_s: float = 3.0, l_opt_mm: float = 42.86) -> Protocol:
     return harness_protocol(offset_mm, long_hold_s, l_opt_mm)

@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from tests.helpers.protocols import RAMP_END, RAMP_START, STIM_END, cached_protocol, protocol_for
+from tests.helpers.protocols import RAMP_END, RAMP_START, STIM_END, amplitude_series, cached_protocol, protocol_for
 from wfm_core.driver import run_protocol
 from wfm_core.models import make_model
 from wfm_core.physics.wfm import titin_force
@@ -164,28 +164,6 @@ def test_a_slow_pool_of_titin_keeps_bound_titin_and_passive_enhancement_longer(c
     assert abs(gain[k_off - 1]) < 1e-9 and gain[k1] > 0.2
 
 
-def _amplitude_series(amplitudes_mm):
-    """For each amplitude A: a stretch by A [mm] at full activation centred on the
-    reference length, its isometric reference at the final length and its passive
-    stretch; the muscle deactivated at 2.5 s, 5 s a trial."""
-    from wfm_core.protocols import protocol_from_document
-
-    def q(v, u):
-        return {"value": v, "unit": u}
-
-    def trial(tid, kind, start, end=None, stim=True):
-        ramps = [] if end is None else [{"start": q(RAMP_START, "s"), "velocity": q((end - start) / 0.3, "mm/s"),
-                                         "end_length_change": q(end, "mm")}]
-        return {"id": tid, "kind": kind, "duration": q(5.0, "s"), "start_length_change": q(start, "mm"),
-                "stimulation": {"start": q(0.1, "s"), "end": q(STIM_END, "s"), "activation": 1.0} if stim else None,
-                "ramps": ramps}
-    trials = [t for a in amplitudes_mm for t in (trial(f"stretch {a}", "active_stretch", -a / 2, a / 2),
-                                                 trial(f"isometric {a}", "isometric", a / 2),
-                                                 trial(f"passive {a}", "passive_stretch", -a / 2, a / 2, False))]
-    return protocol_from_document({"name": "amplitudes", "sample_rate": q(1000, "Hz"),
-                                   "rest_between_trials": q(1, "s"), "trials": trials}, "<amplitude series>")
-
-
 def test_with_a_shared_capacity_the_active_enhancement_gives_way_as_titin_bears_more(cat_params):
     """The muscle's FE - PFE falls from about 1.3 N after 3 mm to about 0 after 9 mm
     while PFE grows (docs/validation.md). On a synthetic series of 2-8 mm stretches the
@@ -193,7 +171,7 @@ def test_with_a_shared_capacity_the_active_enhancement_gives_way_as_titin_bears_
     titin's force makes it fall, to nearly nothing once titin fills the capacity, with
     PFE (titin bound after deactivation) the same."""
     amplitudes = (2.0, 4.0, 6.0, 8.0)
-    protocol = _amplitude_series(amplitudes)
+    protocol = amplitude_series(amplitudes)
     values = {"ce_memory_gain": 5.0, "ce_memory_max": 0.08}
     active, passive = {}, {}
     for option in ("ce_memory", "ce_memory+shared_capacity"):
