@@ -14,7 +14,7 @@
 #  6. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips)
 #  7. studies of the fitted sets (WFM_VALIDATE_STUDIES=0 skips): the 30 s hold prediction,
 #     the sensitivity sweeps, impedance against amplitude, and the bootstrap of the chosen
-#     set (the product's default, docs/validation.md "The choice of model")
+#     set's form (the product's default, docs/validation.md "The choice of model")
 # WFM_VALIDATE_MODELS="spec ..." fits only those (an empty value: none);
 # WFM_VALIDATE_REFIT=0 WFM_VALIDATE_STUDIES=0 scores the committed fits again.
 # Every fit is `wfm fit`'s default: 16 starts (the set's own values, then a Latin
@@ -79,10 +79,17 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-exp:parallel:ce_memory+titin_slip wfm-linear:parallel:titin_slow_pool \
     wfm-linear:parallel:ce_memory+titin_slow_pool wfm-linear:parallel:ce_memory+titin_slow_pool+tendon \
     wfm-linear:parallel:ce_memory+shared_capacity+tendon wfm-linear:parallel:ce_memory+titin_slow_pool+titin_winding+tendon \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+shared_capacity+titin_winding+tendon}; do
-  IFS=: read -r model topology control <<< "$spec"
+    wfm-linear:parallel:ce_memory+titin_slow_pool+shared_capacity+titin_winding+tendon \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:per_session}; do
+  # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
+  # strength and activation dynamics once per file, the mechanism shared), and a scored
+  # session calibrated on all three (`evaluate --calibrate-session`).
+  IFS=: read -r model topology control pipeline <<< "$spec"
   label=${control//+/_and_}
-  name=$model${topology:+_$topology}${label:+_$label}
+  name=$model${topology:+_$topology}${label:+_$label}${pipeline:+_$pipeline}
+  sessions=(); calibrate=--calibrate-strength
+  if [[ $pipeline == per_session ]]; then sessions=(--per-session); calibrate=--calibrate-session
+  elif [[ -n $pipeline ]]; then echo "[validate] $spec: unknown pipeline $pipeline" >&2; exit 1; fi
   topo_args=(); [[ -n $topology ]] && topo_args=(--topology "$topology")
   start=$default_start
   if [[ -n $control ]]; then
@@ -100,7 +107,7 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
   fi
   echo "[validate] $name: in-sample fit on both speeds"
-  fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" \
+  fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" "${sessions[@]}" \
     --out "config/parameter_sets/fitted/$name.yaml"
   plot_args=(); [[ $plots == 1 ]] && plot_args=(--plot "$out/traces/$name")
   .venv/bin/wfm evaluate --model "$model" --params "config/parameter_sets/fitted/$name.yaml" \
@@ -110,12 +117,13 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     if [[ $fit_speed == 3 ]]; then fit_file=$slow; score_file=$fast; else fit_file=$fast; score_file=$slow; fi
     set_file=$out/loso/${name}_fit-${fit_speed}mm_s.yaml
     echo "[validate] $name: fit on $fit_speed mm/s, score on $score_speed mm/s"
-    fit --model "$model" "${topo_args[@]}" --params "$start" --data "$fit_file" --out "$set_file"
+    fit --model "$model" "${topo_args[@]}" --params "$start" --data "$fit_file" "${sessions[@]}" --out "$set_file"
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json \
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${score_speed}mm_s.json"
-    # The same, with the muscle's strength first refitted to the scored file's isometric
-    # trials (its session); and the fitted set scored on the file it was fitted to.
-    .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json --calibrate-strength \
+    # The same, with the muscle's strength (and with per_session its activation dynamics)
+    # first refitted to the scored file's isometric trials (its session); and the fitted
+    # set scored on the file it was fitted to.
+    .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json "$calibrate" \
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${score_speed}mm_s_calibrated.json"
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$fit_file" --json \
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${fit_speed}mm_s.json"
@@ -123,8 +131,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
   echo "[validate] $name: fit without the $left_out mm stretches, score them"
   set_file=$out/loao/${name}_without-${left_out}mm.yaml
   fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" --leave-out-stretch "$left_out" \
-    --out "$set_file"
-  for calibration in "" --calibrate-strength; do
+    "${sessions[@]}" --out "$set_file"
+  for calibration in "" "$calibrate"; do
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$slow" "$fast" --score-stretch "$left_out" \
       --json $calibration > "$out/loao/${name}_without-${left_out}mm_on-${left_out}mm${calibration:+_calibrated}.json"
   done
@@ -151,7 +159,10 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
   done
 fi
 if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
-  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  # The bootstrap refits every free parameter shared by the sessions: it is run on the
+  # chosen form fitted so (the same set without per_session).
+  bootstrapped=${chosen%_per_session}
   fitted=config/parameter_sets/fitted
   echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $chosen"
   .venv/bin/wfm hold-prediction --params "$fitted"/*.yaml > "$out/hold_prediction.md"
@@ -170,7 +181,8 @@ if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
       > "$out/frequency_response_$name.txt"
   done
   mkdir -p "$out/uncertainty"
-  .venv/bin/wfm uncertainty --model "${chosen%%_*}" --params "$fitted/$chosen.yaml" --n "${WFM_VALIDATE_BOOTSTRAP:-100}" \
-    --workers "$workers" --out "$out/uncertainty/bootstrap_$chosen.json" > "$out/uncertainty/bootstrap_$chosen.md"
+  .venv/bin/wfm uncertainty --model "${bootstrapped%%_*}" --params "$fitted/$bootstrapped.yaml" \
+    --n "${WFM_VALIDATE_BOOTSTRAP:-100}" --workers "$workers" --out "$out/uncertainty/bootstrap_$bootstrapped.json" \
+    > "$out/uncertainty/bootstrap_$bootstrapped.md"
 fi
 echo "[validate] done in $(( ($(date +%s) - began) / 60 )) min: config/parameter_sets/fitted/, $out/"

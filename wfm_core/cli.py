@@ -14,7 +14,7 @@ import numpy as np
 
 from wfm_core import __version__
 from wfm_core.atomic import atomic_write, check_output, outputs_together
-from wfm_core.driver import REALTIME_DT, TrialRun, run_protocol
+from wfm_core.driver import REALTIME_DT, run_protocol
 from wfm_core.experiments import ExperimentFileError, protocol_document_from_data
 from wfm_core.io import write_runs_csv
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
@@ -101,7 +101,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from wfm_core.evaluation import evaluate, load_experiments, simulate_experiments, stretch_indices
+    from wfm_core.evaluation import evaluate, load_experiments, stretch_indices
+    from wfm_core.fitting import simulate_by_session
 
     params = load_set_for(args)
     model = make_model(args.model, params, topology=args.topology)
@@ -109,10 +110,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     scored = stretch_indices(experiments, args.score_stretch) if args.score_stretch else None
     protocol = load_protocol(args.protocol) if args.protocol else None
     calibration = None
-    if args.calibrate_strength:
-        runs, calibration = _strength_calibrated_runs(args, params, experiments, protocol)
+    if args.calibrate_strength or args.calibrate_session:
+        runs, calibration = _session_calibrated_runs(args, params, experiments, protocol)
     else:
-        runs = simulate_experiments(model, experiments, dt=args.dt, protocol=protocol)
+        runs = simulate_by_session(args.model, params, experiments, topology=args.topology, dt=args.dt,
+                                   protocol=protocol)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     result = evaluate(name, experiments, runs, scored)
     result["params"] = str(args.params)
@@ -124,30 +126,31 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         if not args.json:
             for c in calibration:
                 print(f"calibrated {c['parameter']} to {c['value_N']:.3f} N ({c['scale']:.4f} x the set's) "
-                      f"on {', '.join(c['trials'])} of {c['file']} (rms {c['rms_residual_N']:.3f} N)")
+                      + "".join(f", {n} to {v * 1e3:.1f} ms" for n, v in c.get("time_constants_s", {}).items())
+                      + f" on {', '.join(c['trials'])} of {c['file']} (rms {c['rms_residual_N']:.3f} N)")
     return _report_evaluation(args, result, experiments, runs, f"{name} | {params.name}")
 
 
-def _strength_calibrated_runs(args: argparse.Namespace, params, experiments, protocol):
-    """`evaluate --calibrate-strength`: each file's trials simulated with the set whose
-    strength was refitted to that file's isometric trials; and what was calibrated."""
-    from wfm_core.evaluation import simulate_experiments
-    from wfm_core.fitting import STRENGTH, calibrate_strength
+def _session_calibrated_runs(args: argparse.Namespace, params, experiments, protocol):
+    """`evaluate --calibrate-strength` (or `--calibrate-session`): each file's trials
+    simulated with the set whose strength (and activation dynamics) were refitted to
+    that file's isometric trials; and what was calibrated."""
+    from wfm_core.fitting import SESSION_PARAMETERS, STRENGTH, calibrate_session, simulate_by_session
 
-    fits = calibrate_strength(args.model, params, experiments, topology=args.topology, dt=args.dt, progress=None)
-    runs: list[TrialRun | None] = [None] * len(experiments)
+    names = SESSION_PARAMETERS if args.calibrate_session else (STRENGTH,)
+    fits = calibrate_session(args.model, params, experiments, names=names, topology=args.topology, dt=args.dt,
+                             progress=None)
+    runs = simulate_by_session(args.model, params, experiments, sets={f: r.params for f, r in fits.items()},
+                               topology=args.topology, dt=args.dt, protocol=protocol)
     calibration = []
     for file, result in fits.items():
-        mine = [i for i, e in enumerate(experiments) if e.file == file]
-        own = make_model(args.model, result.params, topology=args.topology)
-        for i, run in zip(mine, simulate_experiments(own, [experiments[i] for i in mine], dt=args.dt,
-                                                     protocol=protocol)):
-            runs[i] = run
-        calibration.append({"file": file, "parameter": STRENGTH, "value_N": result.params.si(STRENGTH),
-                            "scale": result.params.si(STRENGTH) / params.si(STRENGTH),
-                            "trials": [experiments[i].trial.id for i in mine
-                                       if experiments[i].trial.kind == "isometric"],
-                            "rms_residual_N": result.rms_N})
+        entry = {"file": file, "parameter": STRENGTH, "value_N": result.params.si(STRENGTH),
+                 "scale": result.params.si(STRENGTH) / params.si(STRENGTH),
+                 "trials": [e.trial.id for e in experiments if e.file == file and e.trial.kind == "isometric"],
+                 "rms_residual_N": result.rms_N}
+        if args.calibrate_session:
+            entry["time_constants_s"] = {n: result.params.si(n) for n in names if n != STRENGTH}
+        calibration.append(entry)
     return runs, calibration
 
 
@@ -199,8 +202,8 @@ def cmd_baseline(args: argparse.Namespace) -> int:
 
 def cmd_fit(args: argparse.Namespace) -> int:
     from wfm_core.cluster import client_for, warm_model
-    from wfm_core.evaluation import evaluate, format_table, load_experiments, select_experiments, simulate_experiments
-    from wfm_core.fitting import FitProblem, multistart_fit, record_fit
+    from wfm_core.evaluation import evaluate, format_table, load_experiments, select_experiments
+    from wfm_core.fitting import SESSION_PARAMETERS, FitProblem, multistart_fit, record_fit, simulate_by_session
     from wfm_core.parameters import save_parameter_set
 
     check_output(args.out)
@@ -213,14 +216,19 @@ def cmd_fit(args: argparse.Namespace) -> int:
         from wfm_core.impedance import kirsch_targets
 
         targets = kirsch_targets(args.impedance_targets, args.impedance_forces)
+    per_session = SESSION_PARAMETERS if args.per_session else ()
     problem = FitProblem(args.model, params, experiments, args.topology, args.dt, args.max_evals, targets,
-                         args.impedance_weight)
+                         args.impedance_weight, per_session)
     workers = 1 if args.starts == 1 else args.workers
     with client_for(args.scheduler, workers, warm=partial(warm_model, args.model, params, args.topology)) as client:
         result = multistart_fit(problem, args.starts, args.seed, client)
     model = make_model(args.model, result.params, topology=args.topology)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
-    scores = evaluate(name, experiments, simulate_experiments(model, experiments, dt=args.dt))
+    sessions = {file: result.params.with_values(**own) for file, own in result.sessions.items()}
+    scores = evaluate(name, experiments, simulate_by_session(
+        args.model, result.params, experiments, sets={e.file: sessions[Path(e.file).name] for e in experiments
+                                                      if Path(e.file).name in sessions},
+        topology=args.topology, dt=args.dt))
     topology = f" --topology {args.topology}" if args.topology else ""
     joint = (f" --impedance-targets {os.path.relpath(args.impedance_targets)} --impedance-weight "
              f"{args.impedance_weight:g} --impedance-forces {' '.join(f'{f:g}' for f in args.impedance_forces)}"
@@ -228,7 +236,7 @@ def cmd_fit(args: argparse.Namespace) -> int:
     left_out = "".join(f" --leave-out-stretch {mm:g}" for mm in args.leave_out_stretch)
     command = (f"wfm fit --model {args.model}{topology} --params {os.path.relpath(args.params)} "
                f"--data {' '.join(args.data)}{left_out} --max-evals {args.max_evals} --starts {args.starts} "
-               f"--seed {args.seed}{joint}")
+               f"--seed {args.seed}{joint}{' --per-session' if args.per_session else ''}")
     fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores, command,
                         trials=[e.trial.id for e in experiments])
     save_parameter_set(fitted, args.out)
@@ -706,9 +714,13 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--score-stretch", type=_positive_float, nargs="+", metavar="MM",
                     help="score only the active stretches of this amplitude [mm] (the other trials are simulated as "
                          "their references): the held-out trials of `fit --leave-out-stretch`")
-    ev.add_argument("--calibrate-strength", action="store_true",
-                    help="first refit max_isometric_force alone, per file, to that file's isometric trials "
-                    "(the session's strength), then score every trial with its file's value")
+    calibration = ev.add_mutually_exclusive_group()
+    calibration.add_argument("--calibrate-strength", action="store_true",
+                             help="first refit max_isometric_force alone, per file, to that file's isometric trials "
+                             "(the session's strength), then score every trial with its file's value")
+    calibration.add_argument("--calibrate-session", action="store_true",
+                             help="as --calibrate-strength, refitting the strength and the activation and "
+                             "deactivation time constants (what a session's isometric trials decide)")
     _step_option(ev)
     ev.set_defaults(func=cmd_evaluate)
 
@@ -772,6 +784,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="an existing Dask scheduler (tcp://host:8786) to run the starts on; default: a LocalCluster "
                          "here")
     ft.add_argument("--workers", type=int, help="LocalCluster worker processes (default: the cores; 1: inline)")
+    ft.add_argument("--per-session", action="store_true",
+                    help="fit the strength and the activation and deactivation time constants once per data file "
+                         "(session), the rest shared; the set keeps each session's values (fitted.sessions) and "
+                         "their mean")
     ft.add_argument("--leave-out-stretch", type=_positive_float, nargs="+", default=[], metavar="MM",
                     help="leave the active stretches of this amplitude [mm] out of the fit (leave-one-amplitude-out: "
                          "score them with `evaluate --score-stretch`)")

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import TextIO
@@ -44,7 +44,7 @@ from wfm_core.driver import REALTIME_DT, sample_count, simulate_total_force
 from wfm_core.evaluation import Experiment, measured_length_change
 from wfm_core.impedance import ImpedanceTargets, impedance, isometric_force_curve, optimal_length
 from wfm_core.models import make_model
-from wfm_core.parameters import Parameter, ParameterSet
+from wfm_core.parameters import Parameter, ParameterSet, session_values
 from wfm_core.progress import progress as progress_bar
 
 JACOBIAN_STEP = 1e-3  # in the [0, 1] search coordinates
@@ -68,6 +68,54 @@ SAME_MINIMUM = 1e-4
 # the search coordinate) is not decided by the data.
 NEAR_BEST = 0.01
 UNIDENTIFIED_SPREAD = 0.1
+# A parameter fitted once per session (`fit(per_session=...)`) is searched as one
+# coordinate per data file, labelled NAME@FILE_NAME: a session is named by its file's
+# name (the fitted set's `fitted.sessions` keys).
+SESSION_MARK = "@"
+
+
+def session_label(name: str, file: str) -> str:
+    return f"{name}{SESSION_MARK}{file}"
+
+
+def split_label(label: str) -> tuple[str, str | None]:
+    """(parameter name, data file name) of a search label; the file is None for a parameter
+    the sessions share. Parameter names never hold SESSION_MARK, so the first one splits."""
+    name, mark, file = label.partition(SESSION_MARK)
+    return name, (file if mark else None)
+
+
+def search_labels(free: Sequence[str], per_session: Sequence[str], experiments: Sequence[Experiment]) -> list[str]:
+    """The fit's search coordinates, in the free parameters' order: a shared one as its
+    name, one of `per_session` as one label per data file of `experiments` (in the
+    files' order). So with one file the coordinates are the shared fit's, in its order,
+    and the fit is the same. Each of `per_session` must be free; two files with one name
+    would be one session's name for two recordings, and are refused."""
+    not_free = [n for n in per_session if n not in free]
+    if not_free:
+        raise ValueError(f"per-session parameters must be free (fit: true) in the set: {', '.join(not_free)}")
+    files = list(dict.fromkeys(e.file for e in experiments))
+    names = list(dict.fromkeys(Path(f).name for f in files))
+    if per_session and len(names) < len(files):
+        raise ValueError(f"per-session fit: two data files share a file name ({', '.join(files)}); a session is "
+                         "named by its file's name")
+    return [label for n in free for label in ([session_label(n, f) for f in names] if n in per_session else [n])]
+
+
+def assemble(params: ParameterSet, values: dict[str, float]) -> tuple[ParameterSet, dict[str, dict[str, float]]]:
+    """The set of a fit's search values [SI, by label], and its sessions' own values
+    ({file name: {name: SI value}}, empty without per-session parameters). A per-session
+    parameter's value in the set is the mean over the sessions: what a session not yet
+    calibrated starts from."""
+    shared = {n: v for n, v in values.items() if split_label(n)[1] is None}
+    sessions: dict[str, dict[str, float]] = {}
+    for label, v in values.items():
+        name, file = split_label(label)
+        if file is not None:
+            sessions.setdefault(file, {})[name] = float(v)
+    names = {n for own in sessions.values() for n in own}
+    means = {n: float(np.mean([own[n] for own in sessions.values()])) for n in names}
+    return params.with_values(**shared, **means), sessions
 
 
 @dataclass(frozen=True)
@@ -166,6 +214,9 @@ class FitResult:
     impedance: dict | None = None
     convergence: Convergence | None = None
     starts: Starts | None = None
+    values: dict[str, float] | None = None  # the search values [SI] by label (`search_labels`)
+    # per data file name, its per-session parameters' own values [SI]; empty when none
+    sessions: dict[str, dict[str, float]] = field(default_factory=dict)
 
     @property
     def converged(self) -> bool:
@@ -187,7 +238,7 @@ class BatchedSimulator:
                  topology: str | None, dt: float):
         self.kind, self.params, self.names, self.topology, self.dt = kind, params, names, topology, dt
         self.experiments = experiments
-        self.coords = [Coordinate(params[n]) for n in names]
+        self.coords = [Coordinate(params[split_label(n)[0]]) for n in names]
         durations = [e.trial.duration for e in experiments]
         self.time = np.arange(sample_count(max(durations), dt, "the fitted trials")) * dt
         # A passive-subtracted record is fitted by total force minus the same muscle's
@@ -195,6 +246,9 @@ class BatchedSimulator:
         # runs are columns after the experiments', one per such record.
         self.subtracted = [j for j, e in enumerate(experiments) if e.measured.passive_subtracted]
         n_exp = len(experiments) + len(self.subtracted)
+        # the session (data file name) of every simulated column
+        self.column_files = [Path(e.file).name for e in experiments] + [Path(experiments[j].file).name
+                                                                         for j in self.subtracted]
         self.activation = np.empty((self.time.size, n_exp))
         self.change = np.empty((self.time.size, n_exp))
         for j, e in enumerate(experiments):
@@ -210,8 +264,22 @@ class BatchedSimulator:
         self.measured = np.concatenate([e.measured.force for e in experiments])
 
     def values(self, x: np.ndarray) -> dict[str, np.ndarray]:
-        """SI values of each parameter for the rows of x (shape (K, P))."""
+        """SI values of each search label for the rows of x (shape (K, P))."""
         return {n: c.from_unit(x[:, i]) for i, (n, c) in enumerate(zip(self.names, self.coords))}
+
+    def overrides(self, x: np.ndarray) -> dict[str, np.ndarray]:
+        """Per parameter, its SI value in every simulated column for the rows of x: row
+        after row, each row's columns in order; a per-session label sets its file's
+        columns alone."""
+        k, columns = x.shape[0], len(self.column_files)
+        files = np.array(self.column_files, dtype=object)
+        grids: dict[str, np.ndarray] = {}
+        for label, v in self.values(x).items():
+            name, file = split_label(label)
+            grid = grids.setdefault(name, np.full((k, columns), self.params.si(name)))
+            mine = np.ones(columns, dtype=bool) if file is None else files == file
+            grid[:, mine] = v[:, None]
+        return {n: g.ravel() for n, g in grids.items()}
 
     def forces(self, x: np.ndarray, dt: float | None = None) -> np.ndarray:
         """Simulated total force [N] at the measured samples, for each row of x (shape
@@ -221,8 +289,7 @@ class BatchedSimulator:
         x = np.atleast_2d(x)
         dt = self.dt if dt is None else dt
         k, n_exp = x.shape[0], self.activation.shape[1]
-        overrides = {n: np.repeat(v, n_exp) for n, v in self.values(x).items()}
-        model = make_model(self.kind, self.params, topology=self.topology, overrides=overrides)
+        model = make_model(self.kind, self.params, topology=self.topology, overrides=self.overrides(x))
         ref = np.broadcast_to(np.asarray(model.p["reference_length"], dtype=float), (k * n_exp,))
         own_grid = dt == self.dt
         if own_grid:
@@ -308,19 +375,24 @@ class ImpedanceObjective:
 
 def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topology: str | None = None,
         dt: float = REALTIME_DT, max_evaluations: int = DEFAULT_MAX_EVALUATIONS, progress: TextIO | None = sys.stderr,
-        impedance_targets: ImpedanceTargets | None = None, impedance_weight: float = 1.0) -> FitResult:
+        impedance_targets: ImpedanceTargets | None = None, impedance_weight: float = 1.0,
+        per_session: Sequence[str] = (), start: dict[str, float] | None = None) -> FitResult:
     """Least-squares fit of `params`' free parameters for model `kind` to `experiments`,
-    from `params`' own values, to scipy's stopping rule or `max_evaluations` residual
-    evaluations (scipy's max_nfev; the Jacobians, each one batched simulation, are
-    counted apart), jointly with `impedance_targets` at `impedance_weight` when given
-    (module docstring). `progress`: a stream for a bar with an ETA over the budget, or
-    None."""
+    from `params`' own values (or `start`'s, SI by search label), to scipy's stopping
+    rule or `max_evaluations` residual evaluations (scipy's max_nfev; the Jacobians, each
+    one batched simulation, are counted apart), jointly with `impedance_targets` at
+    `impedance_weight` when given (module docstring). The parameters of `per_session`
+    are fitted once per data file, the others shared by all (`search_labels`).
+    `progress`: a stream for a bar with an ETA over the budget, or None."""
     if max_evaluations < 1:
         raise ValueError(f"max_evaluations: need at least 1, got {max_evaluations}")
     model = make_model(kind, params, topology=topology)
-    names = params.free_parameters(model.required_parameters)
-    if not names:
+    free = params.free_parameters(model.required_parameters)
+    if not free:
         raise ValueError(f"{params.source_path}: no parameter of model {kind!r} is marked fit: true")
+    if per_session and impedance_targets is not None:
+        raise ValueError("a per-session fit has no impedance targets: Kirsch's muscle is none of the sessions")
+    names = search_labels(free, per_session, experiments)
     sim = BatchedSimulator(kind, params, names, experiments, topology, dt)
     joint = None if impedance_targets is None else ImpedanceObjective(sim, impedance_targets, impedance_weight)
 
@@ -328,7 +400,9 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
         r = sim.residuals(xs)
         return r if joint is None else np.hstack([r, joint.residuals(xs)])
 
-    x0 = np.array([c.to_unit(params.si(n)) for n, c in zip(names, sim.coords)])
+    start = start or {}
+    x0 = np.array([c.to_unit(start[n] if n in start else params.si(split_label(n)[0]))
+                   for n, c in zip(names, sim.coords)])
     cache: dict[bytes, np.ndarray] = {}
     counts = {"residuals": 0, "jacobians": 0}
     bar = progress_bar(max_evaluations, f"fit {kind}", "eval", enabled=progress is not None, stream=progress)
@@ -358,7 +432,7 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     finally:
         bar.close()
     values = {n: float(v[0]) for n, v in sim.values(result.x[None, :]).items()}
-    fitted = params.with_values(**values)
+    fitted, sessions = assemble(params, values)
     r = fun(result.x)
     force_part = r[:sim.measured.size]
     at_bounds = _sides(zip(names, result.x))
@@ -366,7 +440,7 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
                               float(result.optimality), at_bounds)
     return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(force_part**2))), counts["residuals"],
                      str(result.message), counts["jacobians"], None if joint is None else joint.report(values),
-                     convergence)
+                     convergence, values=values, sessions=sessions)
 
 
 # ---- multi-start ---------------------------------------------------------------------------
@@ -382,22 +456,25 @@ class FitProblem:
     max_evaluations: int = DEFAULT_MAX_EVALUATIONS
     impedance_targets: ImpedanceTargets | None = None
     impedance_weight: float = 1.0
+    per_session: tuple[str, ...] = ()
 
     def free(self) -> list[str]:
+        """The search labels (`search_labels`)."""
         model = make_model(self.kind, self.params, topology=self.topology)
-        return self.params.free_parameters(model.required_parameters)
+        return search_labels(self.params.free_parameters(model.required_parameters), self.per_session,
+                             self.experiments)
 
 
 def start_points(params: ParameterSet, names: list[str], starts: int, seed: int) -> np.ndarray:
-    """Starting points (SI values, one row per start, columns `names`): the set's own
+    """Starting points (SI values, one row per start, columns `names`, search labels): the set's own
     values first, then a Latin hypercube of starts - 1 points over the declared bounds in
     the fit's search coordinates (log-scaled where those are), from `seed`."""
     from scipy.stats import qmc
 
     if starts < 1:
         raise ValueError(f"starts: need at least 1, got {starts}")
-    coords = [Coordinate(params[n]) for n in names]
-    own = np.array([[params.si(n) for n in names]])
+    coords = [Coordinate(params[split_label(n)[0]]) for n in names]
+    own = np.array([[params.si(split_label(n)[0]) for n in names]])
     if starts == 1:
         return own
     unit = qmc.LatinHypercube(d=len(names), rng=np.random.default_rng(seed)).random(starts - 1)
@@ -411,14 +488,15 @@ def fit_start(problem: FitProblem, index: int, values: dict[str, float]) -> dict
     """One start of a multi-start fit (a cluster task): the fit from `values` [SI], as a
     plain record; a start whose simulation fails is a record saying why."""
     try:
-        result = fit(problem.kind, problem.params.with_values(**values), problem.experiments,
+        shared = {n: v for n, v in values.items() if split_label(n)[1] is None}
+        result = fit(problem.kind, problem.params.with_values(**shared), problem.experiments,
                      topology=problem.topology, dt=problem.dt, max_evaluations=problem.max_evaluations,
                      progress=None, impedance_targets=problem.impedance_targets,
-                     impedance_weight=problem.impedance_weight)
+                     impedance_weight=problem.impedance_weight, per_session=problem.per_session, start=values)
     except (FloatingPointError, ValueError) as exc:
         return {"index": index, "failed": f"{type(exc).__name__}: {exc}"}
-    assert result.convergence is not None
-    return {"index": index, "values": {n: result.params.si(n) for n in problem.free()}, "cost": result.cost,
+    assert result.convergence is not None and result.values is not None
+    return {"index": index, "values": dict(result.values), "cost": result.cost,
             "rms_N": result.rms_N, "evaluations": result.evaluations, "jacobians": result.jacobians,
             "message": result.message, "impedance": result.impedance, "convergence": result.convergence}
 
@@ -462,37 +540,78 @@ def multistart_fit(problem: FitProblem, starts: int = DEFAULT_STARTS, seed: int 
     spread = {}
     for n in names:
         values = [float(r["values"][n]) for r in near]
-        units = [Coordinate(problem.params[n]).to_unit(v) for v in values]
+        units = [Coordinate(problem.params[split_label(n)[0]]).to_unit(v) for v in values]
         spread[n] = (min(values), max(values), max(units) - min(units))
     record = Starts("own values, then Latin hypercube" if starts > 1 else "own values", seed,
                     tuple(r.get("cost") for r in ordered),
                     tuple(bool("convergence" in r and r["convergence"].converged) for r in ordered),
                     tuple(r.get("failed", "") for r in ordered), best["index"], spread)
-    return FitResult(problem.params.with_values(**best["values"]), best["cost"], best["rms_N"], best["evaluations"],
-                     best["message"], best["jacobians"], best["impedance"], best["convergence"], record)
+    fitted, sessions = assemble(problem.params, best["values"])
+    return FitResult(fitted, best["cost"], best["rms_N"], best["evaluations"], best["message"], best["jacobians"],
+                     best["impedance"], best["convergence"], record, values=best["values"], sessions=sessions)
 
 
-# The one parameter a session calibration refits: the preparation's force capacity.
+# What a session's own isometric trials decide: the preparation's force capacity, which
+# drifts between sessions (Herzog & Leonard 2002: the 9 mm isometric force differs by
+# 0.54 N between the two files), and how fast it activates and deactivates (the
+# bootstrap of docs/validation.md finds both time constants apart between the sessions).
 STRENGTH = "max_isometric_force"
+SESSION_PARAMETERS = (STRENGTH, "activation_time_constant", "deactivation_time_constant")
+
+
+def calibrate_session(kind: str, params: ParameterSet, experiments: list[Experiment], *,
+                      names: Sequence[str] = SESSION_PARAMETERS, topology: str | None = None,
+                      dt: float = REALTIME_DT, progress: TextIO | None = sys.stderr) -> dict[str, FitResult]:
+    """Per data file, `params` with only `names` refitted to that file's isometric
+    trials, from the set's values. A file is one session of one preparation: its
+    isometric references fix what belongs to the session without touching the
+    stretches, which test history dependence, so a new session is predicted from its
+    isometric trials alone, as a lab records them first. Returns file -> fit, in the
+    files' order; a file without an isometric trial is an error naming it."""
+    free = params.with_free(*names)
+    calibrated = {}
+    for file in dict.fromkeys(e.file for e in experiments):
+        isometric = [e for e in experiments if e.file == file and e.trial.kind == "isometric"]
+        if not isometric:
+            raise ValueError(f"{file}: no isometric trial to calibrate {', '.join(names)} to")
+        calibrated[file] = fit(kind, free, isometric, topology=topology, dt=dt, progress=progress)
+    return calibrated
 
 
 def calibrate_strength(kind: str, params: ParameterSet, experiments: list[Experiment], *,
                        topology: str | None = None, dt: float = REALTIME_DT,
                        progress: TextIO | None = sys.stderr) -> dict[str, FitResult]:
-    """Per data file, `params` with only STRENGTH refitted to that file's isometric
-    trials. A file is one session of one preparation, and a preparation's force capacity
-    drifts between sessions (Herzog & Leonard 2002: the 9 mm isometric force differs by
-    0.54 N between the two files): the isometric references fix it without touching the
-    stretches, which test history dependence. Returns file -> fit, in the files' order;
-    a file without an isometric trial is an error naming it."""
-    free = params.with_free(STRENGTH)
-    calibrated = {}
+    """`calibrate_session` of STRENGTH alone."""
+    return calibrate_session(kind, params, experiments, names=(STRENGTH,), topology=topology, dt=dt,
+                             progress=progress)
+
+
+def session_sets(params: ParameterSet) -> dict[str, ParameterSet]:
+    """Per session of a per-session fit (`fitted.sessions`, by the data file's name,
+    checked when the set was loaded: wfm_core.parameters.session_values): the set with
+    that session's own values. Empty for any other set."""
+    return {file: params.with_values(**own) for file, own in session_values(params).items()}
+
+
+def simulate_by_session(kind: str, params: ParameterSet, experiments: list[Experiment], *,
+                        sets: dict[str, ParameterSet] | None = None, topology: str | None = None,
+                        dt: float = REALTIME_DT, protocol=None) -> list:
+    """Each data file's trials simulated with that session's set: `sets[file]` where
+    given (a calibration), else the session's own values in a per-session fit
+    (`session_sets`, by the file's name: the set as fitted), else `params`. Runs in the
+    experiments' order."""
+    from wfm_core.evaluation import simulate_experiments
+
+    own = session_sets(params)
+    runs: list = [None] * len(experiments)
     for file in dict.fromkeys(e.file for e in experiments):
-        isometric = [e for e in experiments if e.file == file and e.trial.kind == "isometric"]
-        if not isometric:
-            raise ValueError(f"{file}: no isometric trial to calibrate {STRENGTH} to")
-        calibrated[file] = fit(kind, free, isometric, topology=topology, dt=dt, progress=progress)
-    return calibrated
+        mine = [i for i, e in enumerate(experiments) if e.file == file]
+        pset = (sets or {}).get(file) or own.get(Path(file).name, params)
+        model = make_model(kind, pset, topology=topology)
+        for i, run in zip(mine, simulate_experiments(model, [experiments[i] for i in mine], dt=dt,
+                                                     protocol=protocol)):
+            runs[i] = run
+    return runs
 
 
 def record_fit(result: FitResult, kind: str, topology: str | None, data: list[str], scores: dict,
@@ -502,9 +621,12 @@ def record_fit(result: FitResult, kind: str, topology: str | None, data: list[st
     each fitted parameter's source saying it was fitted."""
     fitted = result.params
     params = dict(fitted.parameters)
+    per_session = {n for own in result.sessions.values() for n in own}
     for name, p in params.items():
         if p.fit:
-            params[name] = replace(p, source=f"fitted by wfm fit ({kind}) to {', '.join(Path(d).name for d in data)}")
+            params[name] = replace(p, source=f"fitted by wfm fit ({kind}) to {', '.join(Path(d).name for d in data)}"
+                                   + ("; once per session, this value the sessions' mean (fitted.sessions)"
+                                      if name in per_session else ""))
     options = dict(fitted.options)
     if topology is not None:
         options["wfm_topology"] = topology
@@ -517,5 +639,12 @@ def record_fit(result: FitResult, kind: str, topology: str | None, data: list[st
     }
     if result.impedance is not None:
         extra["fitted"]["impedance"] = result.impedance
+    if result.sessions:
+        from wfm_core.units import from_si
+
+        extra["fitted"]["sessions"] = {
+            file: {n: {"value": float(f"{from_si(v, params[n].unit, params[n].quantity):.12g}"),
+                       "unit": params[n].unit} for n, v in own.items()}
+            for file, own in result.sessions.items()}
     return replace(fitted, name=f"{fitted.name}_fitted_{kind}", parameters=MappingProxyType(params),
                    options=MappingProxyType(options), extra=MappingProxyType(extra))

@@ -192,7 +192,7 @@ def parameter_set_from_document(doc: Any, where: str) -> ParameterSet:
             raise ParameterFileError(f"{where}: parameters: a key that is not a name ({describe(key)})")
         params[key] = _parse_entry(key, entry, where)
     extra = {k: doc[k] for k in ("references", "fitted") if k in doc}
-    return ParameterSet(
+    pset = ParameterSet(
         name=str(doc["name"]),
         source_path=where,
         description=str(doc.get("description", "")),
@@ -200,6 +200,43 @@ def parameter_set_from_document(doc: Any, where: str) -> ParameterSet:
         parameters=MappingProxyType(params),
         extra=MappingProxyType(extra),
     )
+    session_values(pset)  # a per-session fit's sessions are input too: refused at load, not at use
+    return pset
+
+
+def session_values(pset: ParameterSet) -> dict[str, dict[str, float]]:
+    """A per-session fit's sessions (`fitted.sessions`: data file name -> parameter ->
+    {value, unit}, wfm_core.fitting.record_fit) as file name -> parameter -> SI value;
+    empty for any other set. A name the set lacks, a value that is not a number, a unit
+    of the wrong quantity or a value outside the parameter's bounds is an error naming
+    the file and key."""
+    fitted = pset.extra.get("fitted")
+    sessions = fitted.get("sessions") if isinstance(fitted, dict) else None
+    if sessions is None:
+        return {}
+    where = f"{pset.source_path}: fitted.sessions"
+    if not isinstance(sessions, dict) or not sessions:
+        raise ParameterFileError(f"{where}: expected a mapping of data file name to that session's values")
+    out: dict[str, dict[str, float]] = {}
+    for file, own in sessions.items():
+        if not isinstance(file, str) or not isinstance(own, dict) or not own:
+            raise ParameterFileError(f"{where}: expected file name -> {{parameter: {{value, unit}}}}, got "
+                                     f"{describe(file)}")
+        values = out[file] = {}
+        for name, entry in own.items():
+            at = f"{where}.{shown(file, quote=False)}.{shown(name, quote=False)}"
+            if name not in pset.parameters or not isinstance(entry, dict) or set(entry) != {"value", "unit"}:
+                raise ParameterFileError(f"{at}: expected a parameter of the set as {{value, unit}}")
+            value, unit = entry["value"], entry["unit"]
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not isinstance(unit, str):
+                raise ParameterFileError(f"{at}: value must be a number and unit a string")
+            try:
+                si = to_si(float(value), unit, pset[name].quantity)
+            except UnitError as exc:
+                raise ParameterFileError(f"{at}: {exc}") from None
+            check_in_bounds(pset[name], si, at)
+            values[name] = si
+    return out
 
 
 def _parse_entry(key: str, entry: Any, where: str) -> Parameter:

@@ -79,6 +79,10 @@ CANDIDATES = {
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon",
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_shared_capacity_and_titin_winding_and_tendon":
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon",
+    # The chosen form with its sessions fitted as sessions (`fit --per-session`) and a
+    # scored session calibrated on its isometric trials (`evaluate --calibrate-session`).
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
@@ -395,6 +399,9 @@ def information_criterion(fitted_dir: Path, data_dir: Path) -> tuple[dict[str, t
         from wfm_core.models import make_model
 
         k = len(fitted.free_parameters(make_model(kind, fitted, topology=topology).required_parameters))
+        sessions = fitted.extra["fitted"].get("sessions") or {}
+        if sessions:  # each per-session parameter is one value per session
+            k += (len(sessions) - 1) * len(next(iter(sessions.values())))
         rss = n * fitted.extra["fitted"]["rms_residual_N"] ** 2
         out[name] = (k, n_eff * float(np.log(rss / n)) + 2 * k)
     return out, n_eff
@@ -452,10 +459,9 @@ PFE_READ_S = (2.0, 4.5)  # after deactivation: where PFE is scored, and near the
 def pfe_decay_table(fitted_dir: Path, data_dir: Path, names: list[str], emit: Callable[..., None]) -> None:
     """How fast passive force enhancement fades after deactivation: PFE (the stretch's
     force above the passive stretch's) at each of PFE_READ_S after deactivation,
-    measured and as each in-sample set simulates it, and the share still there at the
-    last."""
-    from wfm_core.evaluation import simulate_experiments
-    from wfm_core.models import make_model
+    measured and as each in-sample set simulates it (a per-session set with each
+    session's own values), and the share still there at the last."""
+    from wfm_core.fitting import simulate_by_session
 
     experiments = load_experiments([str(f) for f in sorted(data_dir.glob("dataHerzogLeonard2002Figure7*.csv"))])
     forces: dict[str, list[np.ndarray]] = {"measured": [e.measured.force for e in experiments]}
@@ -463,8 +469,8 @@ def pfe_decay_table(fitted_dir: Path, data_dir: Path, names: list[str], emit: Ca
         path = fitted_dir / f"{name}.yaml"
         if path.exists():
             pset = load_parameter_set(path)
-            model = make_model(pset.extra["fitted"]["model"], pset, topology=pset.extra["fitted"]["topology"])
-            runs = simulate_experiments(model, experiments)
+            runs = simulate_by_session(pset.extra["fitted"]["model"], pset, experiments,
+                                       topology=pset.extra["fitted"]["topology"])
             forces[name] = [np.interp(e.measured.time - e.measured.time[0], r.time, r.outputs["total_force"])
                             for e, r in zip(experiments, runs)]
     cells = " | ".join(f"{who}: PFE at {PFE_READ_S[0]:g} s / {PFE_READ_S[1]:g} s [N] (kept)" for who in forces)

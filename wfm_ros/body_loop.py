@@ -4,7 +4,7 @@ on one joint) as three processes; the joint's trajectory is recorded from
 `joint_states` and written as CSV.
 
   python -m wfm_ros.body_loop --model wfm-linear \\
-      --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon.yaml \\
+      --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session.yaml \\
       --start-deg 60 --target-deg 100 --seconds 6 --out runs/elbow_loop.csv
 
 The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors;
