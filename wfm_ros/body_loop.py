@@ -1,7 +1,10 @@
 """Close a body's loop over ROS, launch-free: `body_node` (MuJoCo, real time),
-`muscle_node` (our muscles, scaled to the body's actuators) and `joint_controller` (PD
+`muscle_node` (our muscles, scaled to the body's actuators) and `joint_controller` (PID
 on one joint) as three processes; the joint's trajectory is recorded from
-`joint_states` and written as CSV.
+`joint_states` and written as CSV. With `--lockstep` the body keeps its own time and
+steps as fast as the controller and the muscles answer (body_node `lockstep` and
+`lockstep_commands`, muscle_node with use_sim_time): `--seconds` is then body time,
+and the run says how many times real time it went.
 
   python -m wfm_ros.body_loop --model wfm-linear \\
       --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session.yaml \\
@@ -35,9 +38,16 @@ EXTENSORS = ["TRIlong", "TRIlat", "TRImed"]
 
 @dataclass
 class LoopResult:
-    time: np.ndarray  # s since the first forces moved the body (wall clock)
+    time: np.ndarray  # s since the first forces moved the body (wall clock; lockstep: body time)
     position: np.ndarray  # the joint's position [rad or m]
     start_s: float  # wall time from the start to the first joint_states with forces applied
+    wall_s: float  # wall time the loop ran after that
+    lockstep: bool = False
+
+    @property
+    def real_time_factor(self) -> float:
+        """Body seconds per wall second over the run (1 in real time, by construction)."""
+        return float(self.time[-1] / self.wall_s) if self.lockstep and self.time.size and self.wall_s > 0 else 1.0
 
     def settled(self, target: float, last_s: float = 1.0) -> tuple[float, float]:
         """Mean error and spread (max - min) of the position over the last `last_s` s."""
@@ -66,9 +76,13 @@ def check_loop(path: Path, model, joint: str, flexors: list[str], extensors: lis
 def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "r_elbow_flex",
               flexors: list[str] | None = None, extensors: list[str] | None = None, start: float = 1.0472,
               target: float = 1.5708, seconds: float = 6.0, kp: float = 2.0, kd: float = 0.2,
-              baseline: float = 0.05, log_path: str | None = None, timeout_s: float = 120.0) -> LoopResult:
-    """Run the loop for `seconds` s of forces applied; the joint starts at `start` and
-    the controller's target is `target` (rad or m)."""
+              baseline: float = 0.05, log_path: str | None = None, timeout_s: float = 120.0,
+              lockstep: bool = False, lockstep_commands: bool = True, exchange_every: int = 1) -> LoopResult:
+    """Run the loop for `seconds` s of forces applied (wall time; with `lockstep`, body
+    time); the joint starts at `start` and the controller's target is `target` (rad or
+    m). In lockstep the body also waits for each step's controller command unless
+    `lockstep_commands` is False (the controller then runs behind, on its own), and
+    exchanges with the muscles every `exchange_every` steps (body_node)."""
     problems, _ = confine()
     if problems:
         raise RuntimeError(refusal("body_loop", problems))
@@ -85,9 +99,11 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
     check_loop(body_path, reference, joint, flexors, extensors)
     rate_hz = 1.0 / float(reference.opt.timestep)
     params_file = params_file_for({
-        "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start]},
+        "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start],
+                      "lockstep": lockstep, "lockstep_commands": lockstep and lockstep_commands,
+                      "exchange_every": exchange_every},
         "muscle_node": {"model": model, "parameter_set": params, "body": body, "muscles": muscles,
-                        "rate_hz": rate_hz, "per_muscle_topics": False},
+                        "rate_hz": rate_hz, "per_muscle_topics": False, "use_sim_time": lockstep},
         "joint_controller": {"joint": joint, "target": target, "flexors": flexors, "extensors": extensors,
                              "kp": kp, "kd": kd, "baseline": baseline},
     })
@@ -111,7 +127,8 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
                 last["position"] = position  # held still until the first forces (wait_for_forces)
                 return
             moving.set()
-        samples.append((time.monotonic(), position))
+        now = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec if lockstep else time.monotonic()
+        samples.append((now, position))
 
     listener.create_subscription(JointState, "joint_states", on_joints, 100)
     executor = SingleThreadedExecutor(context=context)
@@ -131,12 +148,22 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
             if time.monotonic() > deadline:
                 raise RuntimeError(f"the body did not move within {timeout_s:g} s (no muscle forces)")
         moved_at = time.monotonic()
-        while time.monotonic() < moved_at + seconds:
+        first = samples[0][0] if lockstep and samples else moved_at
+
+        def done() -> bool:
+            if not lockstep:
+                return time.monotonic() >= moved_at + seconds
+            if time.monotonic() > moved_at + timeout_s:
+                raise RuntimeError(f"the body's time did not reach {seconds:g} s within {timeout_s:g} s")
+            return bool(samples) and samples[-1][0] >= first + seconds
+
+        while not done():
             failed = [n for n, out in nodes.items() if out.proc.poll() is not None]
             if failed:
                 raise RuntimeError(f"{failed[0]} exited with {nodes[failed[0]].proc.returncode}: "
                                    f"{nodes[failed[0]].last_error()}")
-            time.sleep(0.05)
+            time.sleep(0.01 if lockstep else 0.05)
+        wall = time.monotonic() - moved_at
     finally:
         for name in reversed(list(nodes)):
             stop_process(nodes[name].proc)
@@ -148,7 +175,7 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
             log.close()
         os.unlink(params_file)
     data = np.array(samples) if samples else np.empty((0, 2))
-    return LoopResult(data[:, 0] - moved_at, data[:, 1], moved_at - began)
+    return LoopResult(data[:, 0] - first, data[:, 1], moved_at - began, wall, lockstep)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -166,17 +193,27 @@ def main(argv: list[str] | None = None) -> int:
                         help="muscles that lower it (default: the elbow's %(default)s)")
     parser.add_argument("--start-deg", type=float, default=60.0, help="the joint's starting angle [deg]")
     parser.add_argument("--target-deg", type=float, default=90.0, help="the controller's target [deg]")
-    parser.add_argument("--seconds", type=float, default=6.0, help="how long the loop runs [s]")
+    parser.add_argument("--seconds", type=float, default=6.0,
+                        help="how long the loop runs [s] (wall time; with --lockstep, body time)")
+    parser.add_argument("--lockstep", action="store_true",
+                        help="the body keeps its own time and steps as fast as the muscles answer (/clock from "
+                             "body_node, muscle_node with use_sim_time), not in real time")
+    parser.add_argument("--exchange-every", type=int, default=1, metavar="K",
+                        help="lockstep: exchange with the controller and the muscles every K MuJoCo steps, the "
+                             "forces held over them (default 1: every step)")
     parser.add_argument("--out", help="CSV of time_s and the joint's position in rad")
     parser.add_argument("--log", help="the nodes' output (default: none kept)")
     args = parser.parse_args(argv)
     if not (math.isfinite(args.seconds) and 0.0 < args.seconds <= 3600.0):
         parser.error("--seconds: expected a number of seconds in (0, 3600]")
+    if not 1 <= args.exchange_every <= 1000 or (args.exchange_every > 1 and not args.lockstep):
+        parser.error("--exchange-every: 1 to 1000 steps, and only with --lockstep")
     try:
         result = body_loop(args.model, args.params, body=args.body, joint=args.joint, flexors=args.flexors,
                            extensors=args.extensors, start=math.radians(args.start_deg),
                            target=math.radians(args.target_deg),
-                           seconds=args.seconds, log_path=args.log)
+                           seconds=args.seconds, log_path=args.log, lockstep=args.lockstep,
+                           exchange_every=args.exchange_every)
     except RuntimeError as exc:
         print(f"body_loop: {exc}", file=sys.stderr)
         return 1
@@ -192,7 +229,11 @@ def main(argv: list[str] | None = None) -> int:
     error, spread = result.settled(math.radians(args.target_deg))
     print(f"{args.joint}: {args.start_deg:g} deg -> target {args.target_deg:g} deg; over the last second "
           f"{math.degrees(error):+.2f} deg from it, {math.degrees(spread):.2f} deg spread ({result.time.size} "
-          f"samples in {args.seconds:g} s; the loop took {result.start_s:.1f} s to start)")
+          f"samples in {args.seconds:g} s{' of body time' if args.lockstep else ''}; the loop took "
+          f"{result.start_s:.1f} s to start)")
+    if args.lockstep:
+        print(f"lockstep: {result.time[-1]:.3f} s of body time in {result.wall_s:.3f} s, "
+              f"{result.real_time_factor:.1f}x real time")
     if args.out:
         from wfm_core.atomic import atomic_write
 

@@ -20,7 +20,10 @@ Stepping (`step_on`, real time):
          activation it just sent after one round trip, not up to a timer period later.
 With `use_sim_time`, the node steps on every /clock message instead: the model is
 stepped from the last clock time to the new one in steps of 1/rate_hz s, so a replay
-that drives /clock gives the same numbers every time.
+that drives /clock gives the same numbers every time. Once a stamped input arrives it,
+not /clock, steps the model to its stamp: a replay's `inputs_stamped`, or a body's
+`muscle_lengths` (a body_node in lockstep), each answered at once with that stamp, so
+inputs and time cannot race.
 
 Timer stepping runs in a thread of its own on absolute deadlines (wfm_ros.ticker) and
 publishes from there; the executor keeps the inputs, services and parameters.
@@ -252,6 +255,7 @@ class MuscleNodeCore:
         topic = "muscle_lengths" if quantity == "length" else "muscle_activation_commands"
         cache: dict[str, object] = {"names": None, "index": None}
         steps = self.settings.step_on_input and quantity == "activation"
+        stamped = self.settings.sim_time and quantity == "length"
 
         def callback(msg: JointState) -> None:
             names = list(msg.name)
@@ -274,7 +278,33 @@ class MuscleNodeCore:
             self.muscles.offer(quantity, values, cache["index"], time.monotonic())
             if steps:
                 self._on_tick()
+            elif stamped:
+                self._step_to_stamp(msg.header.stamp, topic)
         return callback
+
+    def _step_to_stamp(self, stamp, topic: str) -> None:
+        """Sim time: a stamped input (a body's lengths) steps the model to its stamp and
+        the state goes out at once with that stamp, what a body in lockstep waits for.
+        A stamp already reached is answered again with the state there (the body asks
+        again when an answer was lost); one the stamp gate refuses is dropped, and said."""
+        ns = stamp_ns(stamp.sec, stamp.nanosec)
+        verdict = self.stamps.sim_time(ns, self.get_clock().now().nanoseconds)
+        if verdict not in (ACCEPT, RESTART):
+            self._say_refused(f"{topic}: {verdict}; message dropped")
+            return
+        if not self._active:
+            self._say_inactive(f"{topic}: the node is not active; message dropped")
+            return
+        self._stepped_by_inputs = True
+        with self._lock:
+            if verdict == RESTART:
+                self.muscles.model_time = None  # a new timeline (the body was reset)
+            t0 = time.perf_counter()
+            steps = self.muscles.advance_to(ns * 1e-9)
+            if self.muscles.paused:
+                return
+            self._publish(stamp)
+            self.stats.record(t0, time.perf_counter() - t0, steps or 0)
 
     def _on_inputs(self, msg: Float64MultiArray) -> None:
         data = np.frombuffer(msg.data, dtype=float) if isinstance(msg.data, array.array) else np.asarray(msg.data)

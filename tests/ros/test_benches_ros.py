@@ -77,3 +77,10 @@ def test_body_bench_prints_the_three_rows_and_the_ros_loop():
     ros = next(f for f in figures if f.get("bench") == "body_ros")
     assert ros["nominal_rate_hz"] == 500.0 and ros["rate_hz"] > 0  # myoelbow's 2 ms step
     assert "x MuJoCo's own step" in out
+
+
+def test_lockstep_bench_prints_every_config():
+    out, figures = _figures("bench.bench_lockstep", "--rounds", "1", "--seconds", "0.2", "--json")
+    assert [f["config"] for f in figures] == ["controller in lockstep", "muscles only", "exchange every 5 steps"]
+    assert all(f["median"] > 0 for f in figures)
+    assert "x real time (median)" in out

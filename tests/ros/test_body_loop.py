@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from tests.helpers.ros import require_local_discovery
@@ -44,3 +45,21 @@ def test_a_joint_or_muscle_the_body_lacks_is_one_line_before_any_node_starts(cap
     assert main([*args, "--seconds", "1"]) == 2
     err = capsys.readouterr().err
     assert said in err and err.count("\n") == 1 and err.startswith("body_loop: ")
+
+
+def test_in_lockstep_the_loop_runs_on_the_bodys_time_and_holds_the_target(tmp_path):
+    """The same loop with the body keeping its own time (body_node lockstep, the
+    controller and the muscles answering each step): 6 s of body time, whatever the wall
+    time, and the elbow held as in real time (measured here: +0.12 deg, 0.03 deg of
+    spread, 1.4x real time). Samples are stamped with body time, one per 2 ms step."""
+    require_local_discovery()
+    log = tmp_path / "nodes.log"
+    result = body_loop("wfm-exp", "parameter_sets/fitted/wfm-exp_parallel.yaml", start=math.radians(60.0),
+                       target=math.radians(90.0), seconds=6.0, log_path=str(log), lockstep=True)
+    error, spread = result.settled(math.radians(90.0))
+    print(f"error {math.degrees(error):+.2f} deg, spread {math.degrees(spread):.2f} deg, "
+          f"{result.time.size} samples, {result.real_time_factor:.2f}x real time")
+    steps = np.diff(result.time)
+    assert result.time[-1] >= 6.0 and np.allclose(steps, 0.002, atol=1e-9), log.read_text()[-2000:]
+    assert result.position[0] < math.radians(65.0)
+    assert abs(math.degrees(error)) < 1.5 and math.degrees(spread) < 0.5, log.read_text()[-2000:]

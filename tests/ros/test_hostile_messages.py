@@ -25,7 +25,8 @@ from rcl_interfaces.srv import SetParameters, SetParametersAtomically  # noqa: E
 from rclpy.duration import Duration  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
-from sensor_msgs.msg import PointCloud2  # noqa: E402
+from sensor_msgs.msg import JointState, PointCloud2  # noqa: E402
+from std_msgs.msg import Header  # noqa: E402
 
 from wfm_core.bags.records import INPUT_COLUMNS, RESET, TIME_OFFSET, decode_samples  # noqa: E402
 from wfm_ros.messages import BATCH_COLUMNS, fill_state_record, new_state_record  # noqa: E402
@@ -320,3 +321,36 @@ def test_bad_names_and_arguments_are_one_line(args, needle):
     assert result.returncode == 2, result.stderr
     lines = [line for line in result.stderr.splitlines() if "DDS kept" not in line and line.strip()]
     assert len(lines) == 1 and needle in lines[0] and "Traceback" not in result.stderr, result.stderr
+
+
+def test_a_sim_time_node_steps_on_stamped_lengths_and_refuses_a_stamp_that_is_not_a_time():
+    """Sim time with a body's muscles: muscle_lengths stamped with a time step the model
+    to it and are answered with that stamp; a stamp of negative seconds is refused and
+    counted (no answer, no step), and the node answers the next honest one."""
+    with ros_context() as ctx:
+        node = MuscleNode(context=ctx, parameter_overrides=[
+            Parameter("use_sim_time", value=True), Parameter("body", value="myoelbow"),
+            Parameter("muscles", value=["BIClong"]), Parameter("rate_hz", value=500.0),
+            Parameter("per_muscle_topics", value=False)])
+        sender = Node("lengths_sender", context=ctx)
+        pub = sender.create_publisher(JointState, "muscle_lengths", QOS)
+        answers: list[JointState] = []
+        sender.create_subscription(JointState, "muscle_states", answers.append, QOS)
+        length = float(node.muscles.model.p["reference_length"][0])
+
+        def send(sec: int, nanosec: int) -> None:
+            pub.publish(JointState(header=Header(stamp=Time(sec=sec, nanosec=nanosec)), name=["BIClong"],
+                                   position=[length]))
+
+        with spinning(ctx, node, sender):
+            wait_for_subscribers(pub)
+            wait_until(lambda: (send(1, 0), answers)[1], what="the first answer")
+            assert (answers[-1].header.stamp.sec, answers[-1].header.stamp.nanosec) == (1, 0)
+            invalid = node.stamps.counts.invalid_stamps
+            send(-5, 0)
+            wait_until(lambda: node.stamps.counts.invalid_stamps == invalid + 1, what="the bad stamp counted")
+            send(1, 10_000_000)  # 10 ms on: five steps of 2 ms
+            wait_until(lambda: any((a.header.stamp.sec, a.header.stamp.nanosec) == (1, 10_000_000) for a in answers),
+                       what="the next honest answer")
+            assert {(a.header.stamp.sec, a.header.stamp.nanosec) for a in answers} == {(1, 0), (1, 10_000_000)}
+            assert node.muscles.model_time == pytest.approx(1.01)
