@@ -173,11 +173,32 @@ def mujoco_message(exc: Exception) -> str:
     return (text[:240] + " ...") if len(text) > 240 else (text or type(exc).__name__)
 
 
+# The floor a free-standing body gets when its MJCF has none: MyoSuite's scene floor
+# (myo-sim models/scene/myosuite_scene.xml: a plane at z = 0, 7 m by 7 m, contype and
+# conaffinity 1, condim 3), which its environments add around a leg model. Without it a
+# leg (the `osl` model) falls through the ground from its `stand` keyframe.
+FLOOR_NAME = "wfm_floor"
+
+
 def _compile(spec: Any, path: Path) -> Any:
-    try:
-        model = spec.compile()
-    except Exception as exc:
-        raise BodyModelError(f"{path}: MuJoCo cannot compile it: {mujoco_message(exc)}") from None
+    """The compiled model; a body that stands free (its root a free joint) and has no
+    plane to stand on first gets the floor (FLOOR_NAME) added to `spec`."""
+    import mujoco
+
+    def compiled() -> Any:
+        try:
+            return spec.compile()
+        except Exception as exc:
+            raise BodyModelError(f"{path}: MuJoCo cannot compile it: {mujoco_message(exc)}") from None
+
+    model = compiled()
+    free_root = model.njnt > 0 and model.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE
+    if free_root and not np.any(model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE):
+        floor = spec.worldbody.add_geom()
+        floor.name, floor.type = FLOOR_NAME, mujoco.mjtGeom.mjGEOM_PLANE
+        floor.size = [7.0, 7.0, 0.1]
+        floor.contype, floor.conaffinity, floor.condim = 1, 1, 3
+        model = compiled()
     if not (math.isfinite(model.opt.timestep) and model.opt.timestep > 0.0):
         raise BodyModelError(f"{path}: <option timestep>: {model.opt.timestep!r} s; a positive number is needed")
     return model

@@ -9,7 +9,9 @@ A body protocol file (YAML, `config/bodies/*.yaml`)::
     driven_muscles: [BIClong, BICshort, BRA] # optional: the actuators our muscles drive
                                              # (default all; the others stay MuJoCo's)
     duration: {value: 3.0, unit: s}
+    keyframe: stand                          # optional: start from this MJCF keyframe
     initial_positions:                       # one-dof joints; others as in the MJCF
+                                             # (or the keyframe)
       r_elbow_flex: {value: 80, unit: deg}
     activation:                              # piecewise linear in time, held after
       time: {values: [0.0, 0.3, 3.0], unit: s}
@@ -22,11 +24,12 @@ A body protocol file (YAML, `config/bodies/*.yaml`)::
         r_elbow_flex: [0.0, 0.0, -6.0, -6.0]
 
 or a CSV of activations alone: a `time_s` column and one column per muscle, named as
-its actuator; the run lasts until the last time.
+its actuator, `#` lines being comments; the run lasts until the last time.
 """
 
 from __future__ import annotations
 
+import csv
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -41,6 +44,7 @@ from wfm_core.units import UNITS, UnitError, to_si
 
 # A load of more than a mega-newton (metre) on a human joint is a typo.
 MAX_JOINT_LOAD = 1e6
+MAX_NAME_CHARS = 200  # a keyframe's name
 MAX_KNOTS = 1_000_000
 LOAD_UNITS = {"N*m": ("torque", 1.0), "N": ("force", 1.0)}
 
@@ -94,6 +98,7 @@ class BodyProtocol:
     model: str | None = None
     driven_muscles: tuple[str, ...] | None = None
     source: str = ""
+    keyframe: str | None = None  # the MJCF keyframe the run starts from (None: the model's reference posture)
 
     def check_names(self, muscles: Sequence[str], joints: Sequence[str], hinge: Mapping[str, bool]) -> None:
         """Refuse a protocol that names a muscle or joint the body does not have, or gives
@@ -133,19 +138,21 @@ def load_body_protocol(path: str | Path) -> BodyProtocol:
 
 
 def _from_csv(text: str, where: str) -> BodyProtocol:
-    lines = [line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#")]
+    # (line number in the file, fields) of every line that is neither blank nor a comment
+    lines = [(number, [cell.strip() for cell in fields])
+             for number, fields in enumerate(csv.reader(text.splitlines()), start=1)
+             if fields and any(c.strip() for c in fields) and not fields[0].lstrip().startswith("#")]
     if len(lines) < 2:
         raise ProtocolFileError(f"{where}: expected a header (time_s, then muscle names) and at least one row")
-    header = [h.strip() for h in lines[0].split(",")]
+    at, header = lines[0]
     if header[0] != "time_s" or len(header) < 2:
-        raise ProtocolFileError(f"{where}: line 1: the first column must be time_s, then one column per muscle")
+        raise ProtocolFileError(f"{where}: line {at}: the first column must be time_s, then one column per muscle")
     if len(set(header)) != len(header):
-        raise ProtocolFileError(f"{where}: line 1: a column is named twice")
+        raise ProtocolFileError(f"{where}: line {at}: a column is named twice")
     if len(lines) - 1 > MAX_KNOTS:
         raise ProtocolFileError(f"{where}: more than {MAX_KNOTS} rows")
     rows = []
-    for number, line in enumerate(lines[1:], start=2):
-        cells = line.split(",")
+    for number, cells in lines[1:]:
         if len(cells) != len(header):
             raise ProtocolFileError(f"{where}: line {number}: {len(cells)} fields, the header has {len(header)}")
         try:
@@ -179,8 +186,8 @@ def _activations(values: np.ndarray, loc: str) -> np.ndarray:
 
 def body_protocol_from_document(doc: Any, where: str) -> BodyProtocol:
     r = _Reader(where)
-    top = {"name", "description", "model", "driven_muscles", "duration", "initial_positions", "activation",
-           "joint_loads"}
+    top = {"name", "description", "model", "driven_muscles", "duration", "keyframe", "initial_positions",
+           "activation", "joint_loads"}
     doc = r.mapping(doc, "", top, {"name", "duration", "activation"})
     if not isinstance(doc["name"], str):
         raise r.fail("name", f"expected a string, got {describe(doc['name'])}")
@@ -193,6 +200,9 @@ def body_protocol_from_document(doc: Any, where: str) -> BodyProtocol:
     if driven is not None and not (isinstance(driven, list) and driven and all(isinstance(n, str) for n in driven)):
         raise r.fail("driven_muscles", "expected a list of actuator names")
     duration = r.quantity(doc["duration"], "duration", "time", positive=True, at_most=MAX_TRIAL_DURATION_S)
+    keyframe = doc.get("keyframe")
+    if keyframe is not None and not (isinstance(keyframe, str) and 0 < len(keyframe) <= MAX_NAME_CHARS):
+        raise r.fail("keyframe", f"expected the name of one of the model's keyframes, got {describe(keyframe)}")
     positions: dict[str, tuple[float, str]] = {}
     initial = doc.get("initial_positions") or {}
     if not isinstance(initial, dict):
@@ -220,7 +230,7 @@ def body_protocol_from_document(doc: Any, where: str) -> BodyProtocol:
     description = doc.get("description", "")
     return BodyProtocol(name=doc["name"], description=str(description), duration=duration, activation=activation,
                         joint_loads=loads, load_unit=unit, initial_positions=positions, model=model,
-                        driven_muscles=tuple(driven) if driven else None, source=where)
+                        driven_muscles=tuple(driven) if driven else None, source=where, keyframe=keyframe)
 
 
 def _schedule(r: _Reader, doc: Any, loc: str, names_key: str) -> Schedule:

@@ -1,9 +1,10 @@
 """A run of a body protocol on a `MuJoCoBody`, recorded step by step, and its CSV.
 
 Every MuJoCo step is recorded: time, each one-dof joint's position, and each muscle's
-length, velocity, commanded activation and forces. An interrupt (Ctrl-C) ends the run
-at the last whole step and keeps what was recorded: `BodyRun.interrupted_at` says
-where it stopped, and the CSV says so in its header.
+length, velocity, commanded activation and forces; for a body that stands free (its
+root a free joint: MyoSuite's legs), the root's height, and when it fell. An interrupt
+(Ctrl-C) ends the run at the last whole step and keeps what was recorded:
+`BodyRun.interrupted_at` says where it stopped, and the CSV says so in its header.
 """
 
 from __future__ import annotations
@@ -21,6 +22,10 @@ from wfm_core.driver import sample_count
 
 # Outputs a run records for each muscle ("total_force" alone for MuJoCo's own muscles).
 RECORDED_FORCES = ("titin_force", "ce_force", "total_force")
+# A free-standing body has fallen once its root (a person's pelvis) is below this share
+# of its starting height: half a standing pelvis' height is sitting on the ground or
+# lying, below any squat a standing task asks for.
+FALLEN_HEIGHT_SHARE = 0.5
 
 
 @dataclass
@@ -36,6 +41,16 @@ class BodyRun:
     forces: dict[str, np.ndarray]  # (T, N) N
     interrupted_at: float | None = None  # s, when Ctrl-C ended the run early
     unstable: str | None = None  # why MuJoCo's instability ended the run early (BodyInstability)
+    root_height: np.ndarray | None = None  # (T,) m, a free-standing body's root height; None: fixed to the world
+
+    @property
+    def fell_at(self) -> float | None:
+        """When a free-standing body's root first dropped below FALLEN_HEIGHT_SHARE of its
+        starting height [s]; None if it never did, or has no free root."""
+        if self.root_height is None or not self.root_height.size:
+            return None
+        below = np.flatnonzero(self.root_height < FALLEN_HEIGHT_SHARE * self.root_height[0])
+        return float(self.time[below[0]]) if below.size else None
 
     def muscle(self, name: str) -> int:
         return self.muscle_names.index(name)
@@ -51,19 +66,21 @@ def empty_run(like: BodyRun) -> BodyRun:
 
     return BodyRun(none(like.time), like.joint_names, like.joint_units, none(like.joints), like.muscle_names,
                    none(like.length), none(like.velocity), none(like.activation),
-                   {k: none(v) for k, v in like.forces.items()}, interrupted_at=like.interrupted_at)
+                   {k: none(v) for k, v in like.forces.items()}, interrupted_at=like.interrupted_at,
+                   root_height=None if like.root_height is None else none(like.root_height))
 
 
 def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
              on_step: Callable[[int, int], None] | None = None) -> BodyRun:
-    """Reset the body to the protocol's starting posture (muscles at equilibrium at the
-    first activation), then step it for the protocol's duration."""
+    """Reset the body to the protocol's starting posture (its keyframe, then its initial
+    positions; muscles at equilibrium at the first activation), then step it for the
+    protocol's duration."""
     muscles, joints = body.muscle_names, body.joint_names()
     hinge = {j: body.joint_is_hinge(j) for j in joints}
     protocol.check_names(muscles, joints, hinge)
     steps = sample_count(protocol.duration, body.dt, "body protocol") - 1
     body.reset({name: value for name, (value, _) in protocol.initial_positions.items()},
-               protocol.activation.at(0.0, muscles))
+               protocol.activation.at(0.0, muscles), keyframe=protocol.keyframe)
     qpos_of = [body.joint_address(j)[0] for j in joints]
     loaded = list(protocol.joint_loads.values)
     load_dofs = [body.joint_address(j)[1] for j in loaded]
@@ -72,6 +89,8 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
     n, rows = len(muscles), steps + 1
     record = {k: np.full((rows, n), np.nan) for k in ("length", "velocity", "activation", *forces)}
     time, joint_pos = np.full(rows, np.nan), np.full((rows, len(joints)), np.nan)
+    root = free_root_height_address(body)
+    height = None if root is None else np.full(rows, np.nan)
     d = body.mj_data
     done, interrupted, unstable = 0, None, None
     try:
@@ -81,6 +100,8 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
             if load_dofs:
                 d.qfrc_applied[load_dofs] = loads_at(t)
             joint_pos[k] = d.qpos[qpos_of]
+            if height is not None:
+                height[k] = d.qpos[root]
             time[k] = t
             out = body.step(activation)
             record["length"][k] = body.lengths()
@@ -102,11 +123,24 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
                    joint_units=tuple("rad" if hinge[j] else "m" for j in joints), joints=joint_pos[keep],
                    muscle_names=muscles, length=record["length"][keep], velocity=record["velocity"][keep],
                    activation=record["activation"][keep], forces={k: record[k][keep] for k in forces},
-                   interrupted_at=interrupted, unstable=unstable)
+                   interrupted_at=interrupted, unstable=unstable, root_height=None if height is None else height[keep])
+
+
+def free_root_height_address(body: MuJoCoBody) -> int | None:
+    """Where in qpos the height (z) of a body that stands free lies: its first joint a
+    free joint on a child of the world. None for a body fixed to the world (an arm)."""
+    import mujoco
+
+    m = body.mj_model
+    if m.njnt == 0 or m.jnt_type[0] != mujoco.mjtJoint.mjJNT_FREE or m.body_parentid[m.jnt_bodyid[0]] != 0:
+        return None
+    return int(m.jnt_qposadr[0]) + 2
 
 
 def csv_columns(run: BodyRun) -> list[tuple[str, np.ndarray]]:
     columns = [("time_s", run.time)]
+    if run.root_height is not None:
+        columns.append(("root_height_m", run.root_height))
     columns += [(f"{j}_{u}", run.joints[:, i]) for i, (j, u) in enumerate(zip(run.joint_names, run.joint_units))]
     for i, name in enumerate(run.muscle_names):
         columns += [(f"{name}_length_m", run.length[:, i]), (f"{name}_velocity_m_per_s", run.velocity[:, i]),
@@ -124,6 +158,9 @@ def write_body_csv(run: BodyRun, path: str | Path, header: dict[str, str]) -> No
         notes["interrupted_at_s"] = f"{run.interrupted_at:.6g} (the run was stopped; every step until then is here)"
     if run.unstable is not None:
         notes["unstable"] = f"{run.unstable}; every step before it is here"
+    if run.fell_at is not None and run.root_height is not None:
+        notes["fell_at_s"] = (f"{run.fell_at:.6g} (the root below {FALLEN_HEIGHT_SHARE:g} of its starting height, "
+                              f"{run.root_height[0]:.4g} m)")
     with open(path, "w", encoding="utf-8") as fh:
         for key, value in notes.items():
             fh.write(f"# wfm.body.{key}: {value}\n")
@@ -141,4 +178,8 @@ def summary(run: BodyRun) -> str:
     peak = run.forces["total_force"].max(axis=0)
     top = int(np.argmax(peak))
     parts.append(f"peak force {peak[top]:.4g} N ({run.muscle_names[top]})")
+    if run.root_height is not None:
+        fell = run.fell_at
+        parts.append(f"root from {run.root_height[0]:.3g} m to {run.root_height[-1]:.3g} m"
+                     + (f": it fell at {fell:.3g} s" if fell is not None else ", standing"))
     return ", ".join(parts)

@@ -7,8 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from tests.helpers import CONFIG
+from tests.helpers import CAT, CONFIG
 from wfm_core.bodies.protocol import Schedule, load_body_protocol
+from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import ProtocolFileError
 
 ECCENTRIC = CONFIG / "bodies" / "elbow_eccentric.yaml"
@@ -43,6 +44,8 @@ def test_the_sampler_is_the_schedule():
     (("{value: 110, unit: deg}", "{value: 110, unit: furlong}"), "initial_positions.r_elbow_flex.unit"),
     (("driven_muscles: [BIClong, BICshort, BRA]", "driven_muscles: 3"), "driven_muscles: expected a list"),
     (("name: elbow_eccentric", "name: elbow_eccentric\nspeed: 3"), "speed: unknown field"),
+    (("name: elbow_eccentric", "name: elbow_eccentric\nkeyframe: 3"), "keyframe: expected the name of one"),
+    (("name: elbow_eccentric", "name: elbow_eccentric\nkeyframe: ''"), "keyframe: expected the name of one"),
 ])
 def test_bad_fields_are_refused_by_name(tmp_path, change, message):
     text = ECCENTRIC.read_text()
@@ -67,3 +70,44 @@ def test_csv_activations(tmp_path):
         with pytest.raises(ProtocolFileError, match=None) as info:
             load_body_protocol(path)
         assert message in str(info.value)
+
+
+def test_csv_errors_name_the_files_own_line_numbers(tmp_path):
+    """Comments and blank lines count: the line an error names is the file's."""
+    path = tmp_path / "a.csv"
+    path.write_text("# recorded 2026-12-24\n# by hand\n\ntime_s,BIClong\n0,0\n\n# pause\n1,x\n")
+    with pytest.raises(ProtocolFileError, match="line 8: a field that is not a number"):
+        load_body_protocol(path)
+    path.write_text("# a comment\ntime,BIClong\n0,0\n")
+    with pytest.raises(ProtocolFileError, match="line 2: the first column must be time_s"):
+        load_body_protocol(path)
+    path.write_text('time_s,"BIClong"\n0,0.25\n2,0.5\n')  # quoted as spreadsheets write it
+    assert list(load_body_protocol(path).activation.at(1.0, ["BIClong"])) == [0.375]
+
+
+def test_a_keyframe_starts_the_run_and_an_unknown_one_is_one_line(tmp_path):
+    """A protocol's keyframe is where the body starts (the legs' `osl_forward`: a step
+    forward, the right hip flexed 45 deg more than the reference posture); a name the
+    model lacks is an error naming it."""
+    pytest.importorskip("mujoco")
+    import mujoco
+
+    from wfm_core.bodies.mujoco_body import BodyModelError, MuJoCoBody
+    from wfm_core.bodies.protocol import body_protocol_from_document
+    from wfm_core.bodies.run import run_body
+
+    doc = {"name": "still", "duration": {"value": 0.004, "unit": "s"}, "keyframe": "osl_forward",
+           "activation": {"time": {"values": [0.0], "unit": "s"}, "muscles": {"soleus_l": [0.0]}}}
+    body = MuJoCoBody("osl", "hill", load_parameter_set(CAT), muscle_names=["soleus_l"], named="osl")
+    key = mujoco.mj_name2id(body.mj_model, mujoco.mjtObj.mjOBJ_KEY, "osl_forward")
+    hip = body.joint_address("hip_flexion_r")[0]
+    assert body.mj_model.key_qpos[key][hip] - body.mj_model.qpos0[hip] == pytest.approx(math.radians(45.0), abs=0.01)
+    run = run_body(body, body_protocol_from_document(doc, "still.yaml"))
+    assert run.joints[0][run.joint_names.index("hip_flexion_r")] == pytest.approx(body.mj_model.key_qpos[key][hip],
+                                                                                  abs=1e-3)
+    reference = run_body(body, body_protocol_from_document({k: v for k, v in doc.items() if k != "keyframe"},
+                                                           "reference.yaml"))
+    assert reference.joints[0][run.joint_names.index("hip_flexion_r")] == pytest.approx(body.mj_model.qpos0[hip],
+                                                                                        abs=1e-3)
+    with pytest.raises(BodyModelError, match="no keyframe named 'sit'"):
+        run_body(body, body_protocol_from_document({**doc, "keyframe": "sit"}, "sit.yaml"))
