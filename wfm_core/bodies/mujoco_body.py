@@ -173,16 +173,20 @@ def mujoco_message(exc: Exception) -> str:
     return (text[:240] + " ...") if len(text) > 240 else (text or type(exc).__name__)
 
 
-# The floor a free-standing body gets when its MJCF has none: MyoSuite's scene floor
-# (myo-sim models/scene/myosuite_scene.xml: a plane at z = 0, 7 m by 7 m, contype and
-# conaffinity 1, condim 3), which its environments add around a leg model. Without it a
-# leg (the `osl` model) falls through the ground from its `stand` keyframe.
+# The floor a free-standing body gets when nothing in its MJCF is under its feet:
+# MyoSuite's scene floor (myo-sim models/scene/myosuite_scene.xml: a plane at z = 0,
+# 7 m by 7 m, contype and conaffinity 1, condim 3). The legs (`osl`) have only an
+# invisible heightfield, `terrain`, whose surface lies 1 m below their feet until a
+# MyoSuite environment fills it; from `stand` they fell onto it.
 FLOOR_NAME = "wfm_floor"
+# Ground further below the body's lowest point than this [m], in its reference posture,
+# is not what it stands on.
+GROUND_REACH_M = 0.25
 
 
 def _compile(spec: Any, path: Path) -> Any:
-    """The compiled model; a body that stands free (its root a free joint) and has no
-    plane to stand on first gets the floor (FLOOR_NAME) added to `spec`."""
+    """The compiled model; a body that stands free (its root a free joint) with no ground
+    under its feet (`needs_floor`) first gets the floor (FLOOR_NAME) added to `spec`."""
     import mujoco
 
     def compiled() -> Any:
@@ -192,8 +196,7 @@ def _compile(spec: Any, path: Path) -> Any:
             raise BodyModelError(f"{path}: MuJoCo cannot compile it: {mujoco_message(exc)}") from None
 
     model = compiled()
-    free_root = model.njnt > 0 and model.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE
-    if free_root and not np.any(model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE):
+    if needs_floor(model):
         floor = spec.worldbody.add_geom()
         floor.name, floor.type = FLOOR_NAME, mujoco.mjtGeom.mjGEOM_PLANE
         floor.size = [7.0, 7.0, 0.1]
@@ -202,6 +205,33 @@ def _compile(spec: Any, path: Path) -> Any:
     if not (math.isfinite(model.opt.timestep) and model.opt.timestep > 0.0):
         raise BodyModelError(f"{path}: <option timestep>: {model.opt.timestep!r} s; a positive number is needed")
     return model
+
+
+def needs_floor(model: Any) -> bool:
+    """Whether a compiled body stands free (its first joint a free joint) and has no
+    ground under it: no plane, and no heightfield whose highest point reaches within
+    GROUND_REACH_M of the body's lowest point in its reference posture."""
+    import mujoco
+
+    if model.njnt == 0 or model.jnt_type[0] != mujoco.mjtJoint.mjJNT_FREE:
+        return False
+    kinds = model.geom_type
+    if np.any(kinds == mujoco.mjtGeom.mjGEOM_PLANE):
+        return False
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    solid = (kinds != mujoco.mjtGeom.mjGEOM_HFIELD)
+    if not np.any(solid):
+        return False
+    lowest = float(np.min(data.geom_xpos[solid, 2] - model.geom_rbound[solid]))
+    for g in np.flatnonzero(kinds == mujoco.mjtGeom.mjGEOM_HFIELD):
+        field = int(model.geom_dataid[g])
+        start = int(model.hfield_adr[field])
+        heights = model.hfield_data[start:start + int(model.hfield_nrow[field] * model.hfield_ncol[field])]
+        top = float(data.geom_xpos[g, 2]) + float(model.hfield_size[field, 2]) * float(heights.max(initial=0.0))
+        if top >= lowest - GROUND_REACH_M:
+            return False
+    return True
 
 
 def load_body_model(mjcf: str | Path, named: str = "--mjcf") -> tuple[Path, Any]:

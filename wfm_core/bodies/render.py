@@ -23,6 +23,10 @@ FRAME_PIXELS = 320  # each frame's width and height
 # azimuth 0 it sees MyoSuite's bodies from their right (the myoelbow arm in profile).
 AZIMUTH_DEG, ELEVATION_DEG = 0.0, -15.0
 DISTANCE_OF_EXTENT = 0.5  # camera distance as a fraction of the model's extent
+# A free-standing body is framed by its own size, not the model's extent (which its
+# ground, a 7 m plane or heightfield, sets): the camera stands this many times the body's largest
+# dimension away, so that the body fills most of the frame at MuJoCo's 45 deg field of view.
+DISTANCE_OF_BODY_SIZE = 1.4
 
 
 class RenderError(RuntimeError):
@@ -38,11 +42,17 @@ def frame_times(run: BodyRun, count: int = 6) -> list[float]:
 
 def render_frames(body: MuJoCoBody, run: BodyRun, times: Sequence[float]) -> list[tuple[int, np.ndarray]]:
     """The body at the run's step nearest each of `times`, seen from its right and centred
-    on the run's first joint: (step index, RGB image of FRAME_PIXELS squared) each."""
+    on the run's first joint, or a free-standing body where it stands, framed by its own
+    size: (step index, RGB image of FRAME_PIXELS squared) each."""
     import mujoco
+
+    from wfm_core.bodies.run import free_root_address
 
     model, data = body.mj_model, mujoco.MjData(body.mj_model)
     qpos_of = [body.joint_address(j)[0] for j in run.joint_names]
+    root = free_root_address(body) if run.root_pose is not None else None
+    solid = ((model.geom_type != mujoco.mjtGeom.mjGEOM_PLANE)  # what the body is made of: not its ground
+             & (model.geom_type != mujoco.mjtGeom.mjGEOM_HFIELD))
     try:
         renderer = mujoco.Renderer(model, FRAME_PIXELS, FRAME_PIXELS)
     except Exception as exc:  # the backends' error types differ (EGL, OSMesa, GLFW)
@@ -59,8 +69,15 @@ def render_frames(body: MuJoCoBody, run: BodyRun, times: Sequence[float]) -> lis
             i = int(np.argmin(np.abs(run.time - t)))
             data.qpos[:] = model.qpos0
             data.qpos[qpos_of] = run.joints[i]
+            if root is not None and run.root_pose is not None:
+                data.qpos[root:root + 7] = run.root_pose[i]
             mujoco.mj_forward(model, data)
-            if run.joint_names:
+            if root is not None:
+                low = (data.geom_xpos[solid] - model.geom_rbound[solid, None]).min(axis=0)
+                high = (data.geom_xpos[solid] + model.geom_rbound[solid, None]).max(axis=0)
+                camera.lookat[:] = (low + high) / 2.0
+                camera.distance = DISTANCE_OF_BODY_SIZE * float(np.max(high - low))
+            elif run.joint_names:
                 joint = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, run.joint_names[0])
                 camera.lookat[:] = data.xanchor[joint]
             renderer.update_scene(data, camera=camera)

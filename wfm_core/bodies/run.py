@@ -41,7 +41,14 @@ class BodyRun:
     forces: dict[str, np.ndarray]  # (T, N) N
     interrupted_at: float | None = None  # s, when Ctrl-C ended the run early
     unstable: str | None = None  # why MuJoCo's instability ended the run early (BodyInstability)
-    root_height: np.ndarray | None = None  # (T,) m, a free-standing body's root height; None: fixed to the world
+    # (T, 7) a free-standing body's root pose: position [m], then orientation (unit
+    # quaternion w, x, y, z); None for a body fixed to the world
+    root_pose: np.ndarray | None = None
+
+    @property
+    def root_height(self) -> np.ndarray | None:
+        """(T,) m, the root's height above the world's origin (its free joint's z)."""
+        return None if self.root_pose is None else self.root_pose[:, 2]
 
     @property
     def fell_at(self) -> float | None:
@@ -67,7 +74,7 @@ def empty_run(like: BodyRun) -> BodyRun:
     return BodyRun(none(like.time), like.joint_names, like.joint_units, none(like.joints), like.muscle_names,
                    none(like.length), none(like.velocity), none(like.activation),
                    {k: none(v) for k, v in like.forces.items()}, interrupted_at=like.interrupted_at,
-                   root_height=None if like.root_height is None else none(like.root_height))
+                   root_pose=None if like.root_pose is None else none(like.root_pose))
 
 
 def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
@@ -89,8 +96,8 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
     n, rows = len(muscles), steps + 1
     record = {k: np.full((rows, n), np.nan) for k in ("length", "velocity", "activation", *forces)}
     time, joint_pos = np.full(rows, np.nan), np.full((rows, len(joints)), np.nan)
-    root = free_root_height_address(body)
-    height = None if root is None else np.full(rows, np.nan)
+    root = free_root_address(body)
+    pose = None if root is None else np.full((rows, 7), np.nan)
     d = body.mj_data
     done, interrupted, unstable = 0, None, None
     try:
@@ -100,8 +107,8 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
             if load_dofs:
                 d.qfrc_applied[load_dofs] = loads_at(t)
             joint_pos[k] = d.qpos[qpos_of]
-            if height is not None:
-                height[k] = d.qpos[root]
+            if pose is not None and root is not None:
+                pose[k] = d.qpos[root:root + 7]
             time[k] = t
             out = body.step(activation)
             record["length"][k] = body.lengths()
@@ -123,18 +130,19 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
                    joint_units=tuple("rad" if hinge[j] else "m" for j in joints), joints=joint_pos[keep],
                    muscle_names=muscles, length=record["length"][keep], velocity=record["velocity"][keep],
                    activation=record["activation"][keep], forces={k: record[k][keep] for k in forces},
-                   interrupted_at=interrupted, unstable=unstable, root_height=None if height is None else height[keep])
+                   interrupted_at=interrupted, unstable=unstable, root_pose=None if pose is None else pose[keep])
 
 
-def free_root_height_address(body: MuJoCoBody) -> int | None:
-    """Where in qpos the height (z) of a body that stands free lies: its first joint a
-    free joint on a child of the world. None for a body fixed to the world (an arm)."""
+def free_root_address(body: MuJoCoBody) -> int | None:
+    """Where in qpos the pose of a body that stands free begins (x, y, z, then its
+    quaternion): its first joint a free joint on a child of the world. None for a body
+    fixed to the world (an arm)."""
     import mujoco
 
     m = body.mj_model
     if m.njnt == 0 or m.jnt_type[0] != mujoco.mjtJoint.mjJNT_FREE or m.body_parentid[m.jnt_bodyid[0]] != 0:
         return None
-    return int(m.jnt_qposadr[0]) + 2
+    return int(m.jnt_qposadr[0])
 
 
 def csv_columns(run: BodyRun) -> list[tuple[str, np.ndarray]]:
