@@ -10,11 +10,11 @@ repos:
         language: system
         types: [python]
       - id: mypy
-        name: mypy (wfm_core)
+        name: mypy (wfm_core, wfm_ros)
         entry: .venv/bin/python -m mypy
         language: system
         pass_filenames: false
-        files: ^wfm_core/
+        files: ^wfm_(core|ros)/
       - id: library-tests
         name: library tests (no ROS)
         entry: .venv/bin/python -m pytest -q -x -m "not ros" tests/core

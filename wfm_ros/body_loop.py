@@ -115,7 +115,7 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
     rclpy.init(context=context)
     listener = rclpy.create_node("body_loop_listener", context=context)
     began = time.monotonic()
-    last = {"position": None}
+    last: dict[str, float | None] = {"position": None}
 
     def on_joints(msg: JointState) -> None:
         try:

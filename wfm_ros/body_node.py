@@ -185,6 +185,9 @@ class BodyNode(Node):
         self.lockstep = bool(value("lockstep"))
         self.lockstep_commands = self.lockstep and bool(value("lockstep_commands"))
         self.exchange_every = int(value("exchange_every"))
+        if not self.lockstep and (value("lockstep_commands") or self.exchange_every != 1):
+            self.get_logger().warning("lockstep_commands and exchange_every apply in lockstep only "
+                                      "(lockstep is false): ignored")
         self.command_stamp_ns: int | None = None  # lockstep_commands: the newest command's stamp
         self.response_timeout_s = float(value("response_timeout_s"))
         self._answered = threading.Condition()
@@ -380,13 +383,14 @@ class BodyNode(Node):
 
     def destroy_node(self) -> None:
         # (either may be missing when the node refused to start)
-        if getattr(self, "_ticker", None) is not None:
-            self._ticker.stop()  # the tick thread is joined before the node goes
-        if getattr(self, "_stepper", None) is not None:
+        ticker, stepper = getattr(self, "_ticker", None), getattr(self, "_stepper", None)
+        if ticker is not None:
+            ticker.stop()  # the tick thread is joined before the node goes
+        if stepper is not None:
             self._stopping.set()  # and the lockstep thread, woken from its wait
             with self._answered:
                 self._answered.notify_all()
-            self._stepper.join(timeout=5.0)
+            stepper.join(timeout=5.0)
         if getattr(self, "intake", None) is not None:
             self.intake.destroy()
         super().destroy_node()

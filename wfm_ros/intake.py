@@ -196,12 +196,15 @@ class Intake:
         # rclpy writes the overrides into the profile it is given: a copy, so that the
         # shared profiles (wfm_ros.qos) stay what they say for every later endpoint.
         profile = copy_of(qos) if overridable else qos
-        sub = self._owner.create_subscription(msg_type, topic, counted, profile, qos_overriding_options=options)
+        # rclpy calls a callback of two parameters with (msg, message_info); its type
+        # hints know only the one-parameter form.
+        sub = self._owner.create_subscription(msg_type, topic, counted, profile,  # type: ignore[arg-type]
+                                              qos_overriding_options=options)
         if sub.qos_profile.history != HistoryPolicy.KEEP_ALL and \
                 sub.qos_profile.reliability == ReliabilityPolicy.RELIABLE:
             twin = copy_of(sub.qos_profile)
             twin.reliability = ReliabilityPolicy.BEST_EFFORT
-            self._owner.create_subscription(msg_type, topic, counted, twin)
+            self._owner.create_subscription(msg_type, topic, counted, twin)  # type: ignore[arg-type]
 
     def drain(self) -> None:
         """Polled topics: hand each one's newest message to its handler (no-op otherwise)."""

@@ -19,14 +19,16 @@ import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from types import FrameType
+from typing import TypeVar
 
 import rclpy
-from rclpy._rclpy_pybind11 import RCLError, UnknownROSArgsError
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from wfm_ros.network import NetworkRuleError, check_receiving, confine, refusal
+from wfm_ros.rclpy_private import RCLError, UnknownROSArgsError, version_note
 from wfm_ros.services import guard_services
 from wfm_ros.settings import warn_misnamed_node_keys
 
@@ -34,6 +36,8 @@ CONFIG_ERRORS: tuple[type[BaseException], ...] = (
     ValueError, rclpy.exceptions.ParameterException, rclpy.exceptions.InvalidParameterValueException,
     OSError,
 )
+# The node class a process runs (run_node): its own type reaches `on_stop`.
+NodeT = TypeVar("NodeT", bound=Node)
 
 
 MAX_PARAMS_FILE_BYTES = 4 * 1024 * 1024  # a node's params file is a few kB
@@ -160,7 +164,7 @@ class _NoBlasProbe(importlib.abc.MetaPathFinder):
 
     def find_spec(self, name, path=None, target=None):
         if name == "scipy.linalg" or name.startswith("scipy.linalg."):
-            frame = sys._getframe(1)
+            frame: FrameType | None = sys._getframe(1)
             while frame is not None:
                 code = frame.f_code
                 if code.co_name == "ensure_blas" and code.co_filename.endswith(os.path.join("numba", "np",
@@ -191,8 +195,8 @@ def _check_network_effect() -> None:
         probe.destroy_node()
 
 
-def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = None,
-             on_stop: Callable[[Node], None] | None = None, usage: str | None = None) -> int:
+def run_node(name: str, make_node: Callable[[], NodeT], args: list[str] | None = None,
+             on_stop: Callable[[NodeT], object] | None = None, usage: str | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
     executor has stopped and before the node is destroyed (e.g. to close files).
     With `on_stop`, SIGINT and SIGTERM are the process's own (not rclpy's, which would
@@ -249,6 +253,8 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
                                f"{initialised - imported:.2f} s, the node {made - initialised:.2f} s")
         if confined:  # said after the node is up, as every line of start-up (MuscleNode)
             node.get_logger().info(confined)
+        if (untested := version_note()) is not None:
+            node.get_logger().warning(untested)
         guard_services(node)  # every service answers any request (wfm_ros.services)
         warn_misnamed_node_keys(node, argv)
         executor.add_node(node)
@@ -265,7 +271,7 @@ def run_node(name: str, make_node: Callable[[], Node], args: list[str] | None = 
                 executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except (*CONFIG_ERRORS, NetworkRuleError) as exc:
+    except CONFIG_ERRORS + (NetworkRuleError,) as exc:
         print(f"{name}: {exc}", file=sys.stderr)
         code = 2
     except Exception:

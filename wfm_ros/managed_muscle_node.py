@@ -18,12 +18,12 @@ from __future__ import annotations
 import sys
 
 import rclpy
-from rclpy._rclpy_pybind11 import RCLError
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
 from wfm_core.parameters import ParameterFileError
 from wfm_ros.lifecycle import CONFIG_ERRORS, run_node
 from wfm_ros.muscle_node import MuscleNodeCore
+from wfm_ros.rclpy_private import RCLError
 
 
 class ManagedMuscleNode(MuscleNodeCore, LifecycleNode):
@@ -53,7 +53,7 @@ class ManagedMuscleNode(MuscleNodeCore, LifecycleNode):
         try:
             self._configure()
             self._say_configured()
-        except (*CONFIG_ERRORS, ParameterFileError) as exc:
+        except CONFIG_ERRORS + (ParameterFileError,) as exc:
             self.get_logger().error(f"configure failed: {exc}")
             self._clean_up()
             return TransitionCallbackReturn.FAILURE

@@ -42,7 +42,8 @@ import array
 import sys
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
@@ -90,7 +91,15 @@ RECORDS_DELIVERY_TIMEOUT_S = 5.0
 MAX_POLLED_SCALAR_TOPICS = 16
 
 
-class MuscleNodeCore:
+if TYPE_CHECKING:  # the node class it is mixed into, for the type checker alone
+    from wfm_core.bodies.mujoco_body import BodyMuscle
+
+    _NodeBase = Node
+else:
+    _NodeBase = object
+
+
+class MuscleNodeCore(_NodeBase):
     """What the muscle node does, for a node class that mixes it in with rclpy's Node
     (MuscleNode) or LifecycleNode (wfm_ros.managed_muscle_node): `_configure` loads and
     checks the settings and the parameter set and makes the interfaces, `_activate`
@@ -104,7 +113,7 @@ class MuscleNodeCore:
         self._made_before = {id(entity) for _, entity in _entities(self)}
         self.settings = s = declare_settings(self)
         self._pset = load_parameter_set(resolve_config(s.parameter_set))
-        self._body_muscles = None
+        self._body_muscles: tuple[Any, tuple[BodyMuscle, ...]] | None = None
         if s.body:
             self.settings = s = self._load_body(s)
         # The model's parameter list depends on the set's options (the WFM's CE law), so
@@ -289,7 +298,7 @@ class MuscleNodeCore:
         again when an answer was lost); one the stamp gate refuses is dropped, and said."""
         ns = stamp_ns(stamp.sec, stamp.nanosec)
         verdict = self.stamps.sim_time(ns, self.get_clock().now().nanoseconds)
-        if verdict not in (ACCEPT, RESTART):
+        if verdict not in (ACCEPT, RESTART) or ns is None:  # (a stamp that is not a time is refused)
             self._say_refused(f"{topic}: {verdict}; message dropped")
             return
         if not self._active:
@@ -355,6 +364,8 @@ class MuscleNodeCore:
         if not self._active:
             self._say_inactive("inputs_stamped: the node is not active; message dropped")
             return
+        if ns is None:  # refused above: not a time
+            return
         self._stepped_by_inputs = True
         self.stamps.last_ns = ns  # the last sample's time is the reference for the next message
         with self._lock:
@@ -416,7 +427,7 @@ class MuscleNodeCore:
             problems.append(shortfall)  # real time: model time falls behind the wall clock
         if self._ticker is not None and self._ticker.priority_refused is not None:
             problems.append(f"tick_priority {self._ticker.priority} refused ({self._ticker.priority_refused})")
-        values = {
+        values: dict[str, str | float | int] = {
             "parameter_set": self._pset.source_path, "nominal_rate_hz": f"{self.settings.rate_hz:g}", **figures,
             **self.stats.summary(), **self.stamps.counts.as_dict(),
             "ticks_skipped_after_stalls": self._ticker.skipped if self._ticker is not None else 0,
@@ -527,7 +538,7 @@ class MuscleNode(MuscleNodeCore, Node):
         self._say_configured()
 
 
-def _entities(node: Node) -> list[tuple[object, object]]:
+def _entities(node: Node) -> list[tuple[Callable[[Any], Any], Any]]:
     """(destroy function, entity) of each publisher, subscription, service and timer of
     `node`, for removing what one configuration made."""
     return [(destroy, entity) for entities, destroy in (

@@ -192,7 +192,7 @@ class MuscleBank:
         length = self.guard.values["length"]
         return (length < low) | (length > high)
 
-    def health(self, now_s: float) -> tuple[list[str], dict[str, object]]:
+    def health(self, now_s: float) -> tuple[list[str], dict[str, str | float | int]]:
         """The problems to report (stale inputs, paused, non-finite results held back,
         lengths far outside the muscle's range) and the figures behind them, for
         /diagnostics; a length far outside is also warned about, with the range."""
@@ -211,12 +211,13 @@ class MuscleBank:
                                                (f"{far} length(s) far outside the muscle's range", far))
                     if present]
         ages = self.guard.ages(now_s)
-        figures = {"model": self.model.kind, "muscles": self.n, "paused": str(self.paused).lower(),
-                   "input_age_max_s": max(float(a.max()) for a in ages.values()), "stale_inputs": stale,
-                   **self.guard.counts.as_dict(), "nonfinite_outputs": self.nonfinite_outputs,
-                   "clock_rebases": self.clock_rebases, "input_values_offered": self.values_offered,
-                   "lengths_outside_physiological_range": far,
-                   "physiological_range_warnings": self.physiological_range_warnings}
+        figures: dict[str, str | float | int] = {
+            "model": self.model.kind, "muscles": self.n, "paused": str(self.paused).lower(),
+            "input_age_max_s": max(float(a.max()) for a in ages.values()), "stale_inputs": stale,
+            **self.guard.counts.as_dict(), "nonfinite_outputs": self.nonfinite_outputs,
+            "clock_rebases": self.clock_rebases, "input_values_offered": self.values_offered,
+            "lengths_outside_physiological_range": far,
+            "physiological_range_warnings": self.physiological_range_warnings}
         return problems, figures
 
     def columns(self) -> dict[str, np.ndarray]:

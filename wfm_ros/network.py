@@ -154,19 +154,19 @@ def profile_problems(path: str) -> list[str]:
     if not used:
         problems.append(f"{path}: the default participant names no <userTransports>")
     for transport_id in used:
-        d = descriptors.get(transport_id)
-        if d is None:
+        described = descriptors.get(transport_id)
+        if described is None:
             problems.append(f"{path}: transport {transport_id[:40]!r} is not described")
             continue
-        kind = next(((e.text or "").strip() for e in _find(d, "type")), "")
+        kind = next(((e.text or "").strip() for e in _find(described, "type")), "")
         if kind in LOCAL_TRANSPORTS:
             continue
         if kind not in IP_TRANSPORTS:
             problems.append(f"{path}: transport {transport_id[:40]!r} of type {kind[:20]!r} is not one this check "
                             "knows to be local")
             continue
-        allowed = [(e.text or "") for e in _find(d, "interfaceWhiteList", "address")] + \
-                  [e.get("name", "") for e in _find(d, "interfaces", "allowlist", "interface")]
+        allowed = [(e.text or "") for e in _find(described, "interfaceWhiteList", "address")] + \
+                  [e.get("name", "") for e in _find(described, "interfaces", "allowlist", "interface")]
         if not allowed or not all(_loopback(a) for a in allowed):
             problems.append(f"{path}: {kind} transport {transport_id[:40]!r} is not bound to loopback addresses only "
                             "(its interfaceWhiteList)")

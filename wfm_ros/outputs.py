@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Float64
 
@@ -33,7 +34,7 @@ class StatePublishers:
 
     def __init__(self, node: Node, settings: MuscleNodeSettings):
         frame = node.get_fully_qualified_name()
-        self.scalars: list[dict[str, object]] = []  # per muscle: output column -> publisher
+        self.scalars: list[dict[str, Publisher]] = []  # per muscle: output column -> publisher
         self.states, self._state_msgs = [], []
         if settings.per_muscle_topics:
             for name, prefix in zip(settings.muscle_names, settings.prefixes):

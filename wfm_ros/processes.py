@@ -33,11 +33,13 @@ class NodeOutput:
     that the caller can say why the node failed."""
 
     def __init__(self, name: str, proc: subprocess.Popen, log, on_line=None):
-        self.name, self.proc, self.lines = name, proc, deque(maxlen=50)
+        self.name, self.proc = name, proc
+        self.lines: deque[str] = deque(maxlen=50)
         self._thread = threading.Thread(target=self._follow, args=(log, on_line), daemon=True)
         self._thread.start()
 
     def _follow(self, log, on_line) -> None:
+        assert self.proc.stdout is not None  # started with stdout=PIPE (start_node)
         for line in self.proc.stdout:
             self.lines.append(line.rstrip("\n"))
             if log is not None:

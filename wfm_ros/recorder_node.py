@@ -43,6 +43,7 @@ from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
+from rclpy.subscription import Subscription
 from sensor_msgs.msg import PointCloud2
 
 from wfm_core.bags import BagWriter, TopicInfo
@@ -142,7 +143,7 @@ class RecorderNode(Node):
         self._joint_layout: JointStateLayout | None = None  # made at the first record
         self._joint_cdr: list[JointStateCdr] = []
         self.writer = BagWriter(output, custom_data=custom)
-        self._recording: dict[str, object] = {}
+        self._recording: dict[str, Subscription] = {}
         from rosbags.typesys import Stores, get_typestore
 
         self._typestore = get_typestore(Stores.ROS2_JAZZY)

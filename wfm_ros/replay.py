@@ -104,7 +104,7 @@ class ReplayStopped(Exception):
 def _stop_all(nodes: dict[str, NodeOutput]) -> dict[str, int]:
     """Stop the nodes in order: the protocol node (no more samples), the muscle node,
     then the recorder (it finalises the bag with what came)."""
-    order = [n for n in ("ramp_protocol_node", "muscle_node", "bag_recorder") if n in nodes]
+    order: list[str] = [n for n in ("ramp_protocol_node", "muscle_node", "bag_recorder") if n in nodes]
     codes = {name: stop_process(nodes[name].proc) for name in order}
     for node in nodes.values():
         node.join()
@@ -304,7 +304,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="batches sent before the muscle's record of the oldest is back (default 4)")
     args = parser.parse_args(argv)
 
-    stopping = []
+    stopping: list[int] = []
 
     def stop(signum, frame) -> None:
         if not stopping:  # the first signal stops the replay; the nodes are then stopped in order

@@ -34,9 +34,11 @@ def descriptor(description: str, *, read_only: bool = False, lower: float | None
     """A parameter's description and, with `lower`, its range [lower, upper] (an integer
     range with `integer`): rclpy refuses a value outside it, with the range."""
     d = ParameterDescriptor(description=description, read_only=read_only)
-    if lower is not None and integer:
+    if lower is not None and upper is None:
+        raise ValueError(f"descriptor: a lower bound ({lower!r}) needs an upper one")
+    if lower is not None and upper is not None and integer:
         d.integer_range = [IntegerRange(from_value=int(lower), to_value=int(upper), step=1)]
-    elif lower is not None:
+    elif lower is not None and upper is not None:
         d.floating_point_range = [FloatingPointRange(from_value=float(lower), to_value=float(upper), step=0.0)]
     return d
 

@@ -61,17 +61,15 @@ class StampGate:
     def reset(self) -> None:
         self.last_ns = None
 
-    def _invalid(self, ns: int | None) -> str | None:
-        if ns is None:
-            self.counts.invalid_stamps += 1
-            return "stamp is not a time (negative seconds or nanoseconds >= 1e9)"
-        return None
+    def _invalid(self) -> str:
+        """A stamp that is not a time (stamp_ns gave None): counted, and why it is refused."""
+        self.counts.invalid_stamps += 1
+        return "stamp is not a time (negative seconds or nanoseconds >= 1e9)"
 
     def real_time(self, ns: int | None, now_ns: int) -> str:
         """ACCEPT, or the reason the stamped input is refused."""
-        reason = self._invalid(ns)
-        if reason:
-            return reason
+        if ns is None:
+            return self._invalid()
         if ns > now_ns + self.max_lead_ns:
             self.counts.stamps_far_from_clock += 1
             return (f"stamp {ns / NS_PER_S:.9g} s is more than {self.max_lead_ns / NS_PER_S:g} s ahead of the "
@@ -85,9 +83,8 @@ class StampGate:
     def sim_time(self, ns: int | None, clock_ns: int) -> str:
         """ACCEPT, RESTART (accepted, a new timeline from this stamp), or the reason the
         stamp is refused. `clock_ns`: the node's clock, 0 before the first /clock."""
-        reason = self._invalid(ns)
-        if reason:
-            return reason
+        if ns is None:
+            return self._invalid()
         if clock_ns > 0 and abs(ns - clock_ns) > self.max_lead_ns:
             self.counts.stamps_far_from_clock += 1
             return (f"stamp {ns / NS_PER_S:.9g} s is more than {self.max_lead_ns / NS_PER_S:g} s from the "

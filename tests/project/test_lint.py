@@ -12,8 +12,8 @@ def test_ruff_is_clean():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-def test_mypy_is_clean_over_the_library():
-    """The configuration is pyproject.toml's [tool.mypy]: the library's public API typed."""
+def test_mypy_is_clean_over_both_packages():
+    """The configuration is pyproject.toml's [tool.mypy]: wfm_core and wfm_ros typed."""
     result = subprocess.run([sys.executable, "-m", "mypy"], cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
 

@@ -32,8 +32,24 @@ import hashlib
 import os
 from pathlib import Path
 
+import numba
 from numba import njit, types
-from numba.core.caching import CacheImpl, UserProvidedCacheLocator
+
+# The physics cache leans on two numba internals that are not numba's public API:
+# CacheImpl's list of cache locators and Record's mangling_args. Both are checked here,
+# once, against the numba this was tested with (requirements.lock); a numba without them
+# is refused at import, since without them a cached function can read another model's
+# parameters.
+TESTED_NUMBA = ("0.68.1",)
+try:
+    from numba.core.caching import CacheImpl, UserProvidedCacheLocator
+except ImportError as exc:  # pragma: no cover - a numba that moved its cache internals
+    raise ImportError(f"numba {numba.__version__}: numba.core.caching has no CacheImpl/UserProvidedCacheLocator, "
+                      f"which the physics cache needs (tested with numba {', '.join(TESTED_NUMBA)})") from exc
+if not (isinstance(getattr(CacheImpl, "_locator_classes", None), list)
+        and isinstance(getattr(types.Record, "mangling_args", None), property)):  # pragma: no cover
+    raise ImportError(f"numba {numba.__version__}: CacheImpl._locator_classes or Record.mangling_args is not what "
+                      f"the physics cache relies on (tested with numba {', '.join(TESTED_NUMBA)})")
 
 PHYSICS_DIR = Path(__file__).resolve().parent
 # Everything the compiled code is built from: the physics package, nothing outside it.
