@@ -8,6 +8,8 @@ counts what it refused or changed:
   clamped_length       length outside the model's envelope, clamped to it
   stale_events         an input that went older than the timeout (counted once per
                        lapse; the last value is kept and the lapse reported)
+and which muscles have heard a length at all (`heard_length`): until then a muscle's
+length is the reference length, not its body's.
 """
 
 from __future__ import annotations
@@ -59,6 +61,7 @@ class InputGuard:
         self.timeout_s = float(timeout_s)
         self.counts = InputCounts()
         self._stale = {q: np.zeros(n, dtype=bool) for q in QUANTITIES}
+        self.heard_length = np.zeros(n, dtype=bool)
 
     def reset(self, activation: float, length: float | np.ndarray, now_s: float) -> None:
         self.values["activation"][:] = activation
@@ -78,6 +81,8 @@ class InputGuard:
             self.values[quantity][index] = values
             self.received_at[quantity][index] = now_s
             self._stale[quantity][index] = False
+            if quantity == "length":
+                self.heard_length[index] = True
             return Verdict(accepted=self.n if isinstance(index, slice) else 1)
         idx = np.atleast_1d(np.arange(self.n)[index])
         x = np.array(values, dtype=float, ndmin=1)
@@ -114,6 +119,8 @@ class InputGuard:
         self.values[quantity][target] = clipped[good]
         self.received_at[quantity][target] = now_s
         self._stale[quantity][target] = False
+        if quantity == "length":
+            self.heard_length[target] = True
         return verdict
 
     def accept_samples(self, activation: np.ndarray, length: np.ndarray, now_s: float) -> bool:
@@ -130,6 +137,7 @@ class InputGuard:
             self.values[quantity][:] = values[-1]
             self.received_at[quantity][:] = now_s
             self._stale[quantity][:] = False
+        self.heard_length[:] = True
         return True
 
     def _all_good(self, quantity: str, values, index) -> bool:

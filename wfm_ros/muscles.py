@@ -4,6 +4,12 @@ A MuscleBank is N muscles of one model stepped together at a fixed dt [s]: their
 the forces last computed, the input gate (wfm_ros.inputs) and, in sim time, the model's
 own clock. The node decides when to step and publishes what the bank holds.
 
+A muscle starts at its equilibrium under the reference length; the first length it hears
+settles it afresh, at the next step, to the equilibrium there (with the activation held):
+a body's muscle joins at its body's length instead of being jerked to it, which would
+compress a linear series spring and make the muscle push (about -1 kN for the elbow's
+TRImed joined at 60 deg).
+
 Two rules hold on every path:
 - a non-finite value is never handed out: a muscle whose step gives one keeps its last
   good state and forces, and the event is counted;
@@ -20,6 +26,7 @@ import numpy as np
 
 from wfm_core.bags.records import FORCE_OUTPUTS, STATE_COLUMNS
 from wfm_core.models.base import MuscleModel
+from wfm_core.physics.solver import SolverError
 from wfm_ros.inputs import InputGuard
 
 MAX_CATCH_UP_S = 10.0  # sim time: the most model time one target time may step through [s]
@@ -48,6 +55,9 @@ class MuscleBank:
         self.values_offered = 0
         self.physiological_range_warnings = 0  # health checks that found a muscle far outside
         self._warn = warn
+        self._all_heard = False  # every muscle has heard a length (the guard's heard_length)
+        self._unsettled = np.zeros(n, dtype=bool)  # heard a first length, not yet settled to it
+        self._settle_pending = False  # any of _unsettled
         self.reset()
 
     def _length_limits(self) -> tuple[np.ndarray, np.ndarray]:
@@ -65,9 +75,35 @@ class MuscleBank:
     def offer(self, quantity: str, values, index, now_s: float, count: bool = True) -> None:
         """Values of one input quantity for the muscles `index`, through the gate."""
         self.values_offered += count
+        first_lengths = quantity == "length" and not self._all_heard
+        heard_before = self.guard.heard_length.copy() if first_lengths else None
         verdict = self.guard.offer(quantity, values, now_s, index)
+        if heard_before is not None:
+            first = self.guard.heard_length & ~heard_before
+            if first.any():
+                self._unsettled |= first
+                self._settle_pending = True
+            self._all_heard = bool(self.guard.heard_length.all())
         if verdict.reasons:
             self._warn("; ".join(verdict.reasons))
+
+    def _settled(self, unsettled: np.ndarray, activation: np.ndarray,
+                 length: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray], int]:
+        """The state and forces with the `unsettled` muscles at their equilibrium under
+        `activation` and `length` (N,), the others as they are, and how many muscles'
+        equilibrium could not be found (not finite, or the solve failed: they keep their
+        state). All N are solved, then picked: a body's muscles each have parameters of
+        their own, by position."""
+        try:
+            settled = self.model.initial_state(activation, length)
+            outputs = self.model.outputs(settled, length)
+        except SolverError:
+            return self.state, self.outputs, int(unsettled.sum())
+        use = unsettled & np.isfinite(settled).all(axis=0)
+        for name in FORCE_OUTPUTS.values():
+            use &= np.isfinite(outputs[name])
+        return (np.where(use, settled, self.state), {k: np.where(use, v, self.outputs[k]) for k, v in outputs.items()},
+                int((unsettled & ~use).sum()))
 
     # ---- stepping ----------------------------------------------------------------------
     def reset(self) -> None:
@@ -76,10 +112,17 @@ class MuscleBank:
         a, length = self.guard.values["activation"], self.guard.values["length"]
         self.state = self.model.initial_state(a, length)
         self.outputs = self.model.outputs(self.state, length)
+        self._unsettled[:], self._settle_pending = False, False
 
     def advance(self, steps: int) -> None:
         """`steps` steps of dt under the inputs held."""
         a, length = self.guard.values["activation"], self.guard.values["length"]
+        if self._settle_pending:
+            self.state, self.outputs, failed = self._settled(self._unsettled, a, length)
+            self._unsettled[:], self._settle_pending = False, False
+            if failed:
+                self.nonfinite_outputs += failed
+                self._warn(f"{failed} muscle(s) found no equilibrium at their first length; their state is kept")
         state = self.state
         for _ in range(steps):
             state = self.model.step(state, a, length, self.dt)
@@ -134,12 +177,19 @@ class MuscleBank:
         if not (activation.min() >= 0.0 and activation.max() <= 1.0 and (length >= low).all()
                 and (length <= high).all()):
             return None
-        state, forces = self.model.step_outputs_series(self.state, activation, length, self.dt)
+        unsettled = self._unsettled | ~self.guard.heard_length
+        start = self.state
+        if unsettled.any():  # settled at the first sample, as samples_one_by_one settles
+            start, _, failed = self._settled(unsettled, activation[0], length[0])
+            if failed:
+                return None  # samples_one_by_one keeps and counts them
+        state, forces = self.model.step_outputs_series(start, activation, length, self.dt)
         # A non-finite value anywhere in the batch (NaN carries on from step to step, to
         # the last state) sends it through `samples_one_by_one`, which holds it back.
         if not (np.isfinite(state).all() and np.isfinite(forces).all()):
             return None
         self.guard.accept_samples(activation, length, now_s)
+        self._unsettled[:], self._settle_pending, self._all_heard = False, False, True
         names = self.model.output_names
         self.state, self.outputs, self.model_time = state, dict(zip(names, forces[-1])), model_time
         columns = {"activation": activation, "length": length}

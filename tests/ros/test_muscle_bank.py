@@ -1,6 +1,7 @@
 """The muscles a node steps, without ROS (wfm_ros.muscles): the replay's fast path gives
 what stepping sample by sample gives, clock jumps re-base instead of integrating, and
-a non-finite result is never handed out."""
+a non-finite result is never handed out, and a muscle settles at the first length it
+hears."""
 
 from __future__ import annotations
 
@@ -87,7 +88,9 @@ def test_a_batch_with_a_non_finite_result_goes_sample_by_sample_and_is_held_back
     monkeypatch.setattr(b.model, "step", step_with_a_nan)
     steps, produced_ns, columns = b.step_samples(times_ns, activation, length, np.zeros(10), 0.0)
     assert steps == 10 and len(produced_ns) == 10
-    assert np.isfinite(columns["force"]).all() and b.nonfinite_outputs == 10
+    # 10: the second muscle's step, held back each time; 2: both muscles' first length,
+    # whose equilibrium the patched step cannot reach (its NaN stops the solve).
+    assert np.isfinite(columns["force"]).all() and b.nonfinite_outputs == 10 + 2
     np.testing.assert_array_equal(b.state[:, 1], before[:, 1])
 
 
@@ -139,3 +142,43 @@ def test_a_length_far_outside_the_muscles_range_is_warned_about_and_counted():
     assert len(warnings) == 1 and f"{ref + 0.6 * l_opt:.6g} m" in warnings[0]
     b.offer("length", np.full(2, ref), slice(None), 0.0)
     assert b.health(0.0)[1]["lengths_outside_physiological_range"] == 0
+
+
+def test_a_muscle_settles_at_the_first_length_it_hears_and_does_not_push():
+    """Joined to a body 5 mm short of the reference length (the linear series spring
+    compressed by 5 mm if the muscle were jerked there): the first step starts from the
+    equilibrium at that length, under the activation held, so the force is that
+    equilibrium's (it barely moves in a step) and never below zero."""
+    b = bank(n=2)
+    ref = float(b.model.p["reference_length"])
+    short = np.array([ref - 5e-3, ref + 2e-3])
+    b.offer("activation", np.full(2, 0.3), slice(None), 0.0)
+    b.offer("length", short, slice(None), 0.0)
+    b.advance(1)
+    equilibrium = b.model.outputs(b.model.initial_state(np.full(2, 0.3), short), short)["total_force"]
+    assert equilibrium.min() > 0.0
+    np.testing.assert_allclose(b.outputs["total_force"], equilibrium, rtol=1e-6, atol=1e-6)
+    jerked = bank(n=2)  # what settling prevents: the state of the reference length, stepped at the new one
+    jerked.advance(1)  # (the bank's own first step: nothing heard, nothing settled)
+    jerked_force = jerked.model.outputs(jerked.model.step(jerked.state, np.full(2, 0.3), short, DT), short)
+    assert jerked_force["total_force"][0] < -1.0  # N: the compressed spring pushes
+
+
+def test_settling_one_muscle_leaves_the_others_alone():
+    """Per-muscle topics: muscle 0 hears its length first and is stepped; when muscle 1
+    hears its own, muscle 0's state goes on as if muscle 1 had never been settled."""
+    late, early = bank(n=2), bank(n=2)
+    ref = float(late.model.p["reference_length"])
+    late.offer("length", ref + 1e-3, 0, 0.0)
+    early.offer("length", np.array([ref + 1e-3, ref - 1e-3]), slice(None), 0.0)
+    for b in (late, early):
+        b.offer("activation", np.full(2, 0.5), slice(None), 0.0)
+        b.advance(3)
+    late.offer("length", ref - 1e-3, 1, 0.0)
+    for b in (late, early):
+        b.advance(2)
+    np.testing.assert_array_equal(late.state[:, 0], early.state[:, 0])
+    settled = late.model.initial_state(np.full(2, 0.5), np.array([ref + 1e-3, ref - 1e-3]))
+    np.testing.assert_allclose(late.state[:, 1], late.model.step(
+        late.model.step(settled, 0.5, ref - 1e-3, DT), 0.5, ref - 1e-3, DT)[:, 1], rtol=1e-12, atol=1e-15)
+    assert late.nonfinite_outputs == 0

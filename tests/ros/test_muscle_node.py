@@ -161,7 +161,12 @@ def test_real_time_stepping_matches_the_driver_on_the_inputs_it_used():
             wait_for_subscribers(node.outputs.states[0])
             wait_for_subscribers(node.outputs.scalars[0]["force"])
             ctl.wait_hearing()
+            # The first length a muscle hears settles it there: the reference length,
+            # taken at the first tick and heard before any activation, settles it where
+            # it is, as the driver starts.
+            ctl.send(length=ref)
             node.set_paused(False)
+            wait_until(lambda: bool(node.muscles.guard.heard_length.all()), what="the first length")
             wait_until(lambda: len(ctl.records) > 10, what="first records")
             ctl.send(1.0)
             wait_until(lambda: len(ctl.records) > 300, what="activation to rise")
