@@ -414,8 +414,7 @@ def never_pushes(pset: ParameterSet) -> bool:
     from wfm_core.models import make_model
 
     fitted = pset.extra["fitted"]
-    model = make_model(fitted["model"], pset, topology=fitted.get("topology"))
-    return not (getattr(model, "topology", None) == "parallel" and getattr(model, "series_element", "") == "spring")
+    return not make_model(fitted["model"], pset, topology=fitted.get("topology")).can_push
 
 
 def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable[..., None]) -> list[str]:

@@ -11,8 +11,10 @@ and the run says how many times real time it went.
       --start-deg 60 --target-deg 100 --seconds 6 --out runs/elbow_loop.csv
 
 The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors;
-`--body`, `--joint`, `--flexors` and `--extensors` choose others, checked against the
-body before any node starts.
+`--body`, `--keyframe`, `--joint`, `--flexors` and `--extensors` choose others, checked
+against the body before any node starts (the legs: `--body osl --keyframe stand --joint
+knee_angle_l --passive body ...`, docs/bodies.md: the cat soleus's passive curve, drawn
+to a human thigh's scale, bears kN at standing).
 The nodes die with this process, DDS stays on this machine (wfm_ros.network.confine).
 """
 
@@ -43,6 +45,8 @@ class LoopResult:
     start_s: float  # wall time from the start to the first joint_states with forces applied
     wall_s: float  # wall time the loop ran after that
     lockstep: bool = False
+    lowest_force: float = math.nan  # N: the least total force muscle_node published for any muscle (< 0: a push)
+    highest_force: float = math.nan  # N: the greatest
 
     @property
     def real_time_factor(self) -> float:
@@ -55,12 +59,17 @@ class LoopResult:
         return float(np.mean(tail) - target), float(np.ptp(tail))
 
 
-def check_loop(path: Path, model, joint: str, flexors: list[str], extensors: list[str]) -> None:
-    """The loop's joint and muscle groups exist in the compiled body `model` (from
-    `path`), each muscle once: a ValueError in one line naming what is missing and what
-    the body has, before any node starts."""
+def check_loop(path: Path, model, joint: str, flexors: list[str], extensors: list[str],
+               keyframe: str | None = None) -> None:
+    """The loop's joint, muscle groups and keyframe exist in the compiled body `model`
+    (from `path`), each muscle once: a ValueError in one line naming what is missing and
+    what the body has, before any node starts."""
     from wfm_core.bodies.mujoco_body import body_muscles
 
+    keys = [model.key(i).name for i in range(model.nkey)]
+    if keyframe is not None and keyframe not in keys:
+        raise ValueError(f"--keyframe: {path.name} has no keyframe named {keyframe!r} (it has "
+                         f"{', '.join(keys) if keys else 'none'})")
     joints = [model.joint(i).name for i in range(model.njnt)]
     if joint not in joints:
         raise ValueError(f"--joint: {path.name} has no joint named {joint!r} (it has {len(joints)}: "
@@ -77,12 +86,14 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
               flexors: list[str] | None = None, extensors: list[str] | None = None, start: float = 1.0472,
               target: float = 1.5708, seconds: float = 6.0, kp: float = 2.0, kd: float = 0.2,
               baseline: float = 0.05, log_path: str | None = None, timeout_s: float = 120.0,
-              lockstep: bool = False, lockstep_commands: bool = True, exchange_every: int = 1) -> LoopResult:
+              lockstep: bool = False, lockstep_commands: bool = True, exchange_every: int = 1,
+              keyframe: str | None = None, passive: str = "set") -> LoopResult:
     """Run the loop for `seconds` s of forces applied (wall time; with `lockstep`, body
-    time); the joint starts at `start` and the controller's target is `target` (rad or
-    m). In lockstep the body also waits for each step's controller command unless
-    `lockstep_commands` is False (the controller then runs behind, on its own), and
-    exchanges with the muscles every `exchange_every` steps (body_node)."""
+    time); the body starts from `keyframe` (None: its reference posture) with the joint
+    at `start`, and the controller's target is `target` (rad or m). In lockstep the body
+    also waits for each step's controller command unless `lockstep_commands` is False
+    (the controller then runs behind, on its own), and exchanges with the muscles every
+    `exchange_every` steps (body_node)."""
     problems, _ = confine()
     if problems:
         raise RuntimeError(refusal("body_loop", problems))
@@ -96,14 +107,15 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
     flexors, extensors = flexors or FLEXORS, extensors or EXTENSORS
     muscles = [*flexors, *extensors]
     body_path, reference = load_body_model(body, "--body")
-    check_loop(body_path, reference, joint, flexors, extensors)
+    check_loop(body_path, reference, joint, flexors, extensors, keyframe)
     rate_hz = 1.0 / float(reference.opt.timestep)
     params_file = params_file_for({
         "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start],
                       "lockstep": lockstep, "lockstep_commands": lockstep and lockstep_commands,
-                      "exchange_every": exchange_every},
+                      "exchange_every": exchange_every, "keyframe": keyframe or ""},
         "muscle_node": {"model": model, "parameter_set": params, "body": body, "muscles": muscles,
-                        "rate_hz": rate_hz, "per_muscle_topics": False, "use_sim_time": lockstep},
+                        "rate_hz": rate_hz, "per_muscle_topics": False, "use_sim_time": lockstep,
+                        "body_passive": passive},
         "joint_controller": {"joint": joint, "target": target, "flexors": flexors, "extensors": extensors,
                              "kp": kp, "kd": kd, "baseline": baseline},
     })
@@ -130,7 +142,15 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
         now = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec if lockstep else time.monotonic()
         samples.append((now, position))
 
+    extremes = {"lowest": math.inf, "highest": -math.inf}
+
+    def on_forces(msg: JointState) -> None:
+        if msg.effort:
+            extremes["lowest"] = min(extremes["lowest"], min(msg.effort))
+            extremes["highest"] = max(extremes["highest"], max(msg.effort))
+
     listener.create_subscription(JointState, "joint_states", on_joints, 100)
+    listener.create_subscription(JointState, "muscle_states", on_forces, 100)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(listener)
     spinner = threading.Thread(target=executor.spin, daemon=True)
@@ -175,7 +195,8 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
             log.close()
         os.unlink(params_file)
     data = np.array(samples) if samples else np.empty((0, 2))
-    return LoopResult(data[:, 0] - first, data[:, 1], moved_at - began, wall, lockstep)
+    lowest, highest = (extremes[k] if math.isfinite(extremes[k]) else math.nan for k in ("lowest", "highest"))
+    return LoopResult(data[:, 0] - first, data[:, 1], moved_at - began, wall, lockstep, lowest, highest)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -186,7 +207,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--params", default=DEFAULT_PARAMETER_SET,
                         help="parameter set (a path, or one relative to config/; default: the product's default)")
     parser.add_argument("--body", default="myoelbow", help="MJCF file or MyoSuite model name")
+    parser.add_argument("--keyframe", help="start from this MJCF keyframe (default: the reference posture)")
     parser.add_argument("--joint", default="r_elbow_flex", help="the joint the controller drives")
+    parser.add_argument("--passive", choices=("set", "body"), default="set",
+                        help="the muscles' passive curve: the set's, scaled (default), or each actuator's own "
+                             "MuJoCo curve fitted (muscle_node body_passive)")
     parser.add_argument("--flexors", nargs="+", default=FLEXORS, metavar="ACTUATOR",
                         help="muscles that raise the joint's angle (default: the elbow's %(default)s)")
     parser.add_argument("--extensors", nargs="+", default=EXTENSORS, metavar="ACTUATOR",
@@ -213,7 +238,7 @@ def main(argv: list[str] | None = None) -> int:
                            extensors=args.extensors, start=math.radians(args.start_deg),
                            target=math.radians(args.target_deg),
                            seconds=args.seconds, log_path=args.log, lockstep=args.lockstep,
-                           exchange_every=args.exchange_every)
+                           exchange_every=args.exchange_every, keyframe=args.keyframe, passive=args.passive)
     except RuntimeError as exc:
         print(f"body_loop: {exc}", file=sys.stderr)
         return 1
@@ -230,7 +255,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{args.joint}: {args.start_deg:g} deg -> target {args.target_deg:g} deg; over the last second "
           f"{math.degrees(error):+.2f} deg from it, {math.degrees(spread):.2f} deg spread ({result.time.size} "
           f"samples in {args.seconds:g} s{' of body time' if args.lockstep else ''}; the loop took "
-          f"{result.start_s:.1f} s to start)")
+          f"{result.start_s:.1f} s to start); muscle forces from {result.lowest_force:.3g} to "
+          f"{result.highest_force:.3g} N")
     if args.lockstep:
         print(f"lockstep: {result.time[-1]:.3f} s of body time in {result.wall_s:.3f} s, "
               f"{result.real_time_factor:.1f}x real time")

@@ -192,8 +192,14 @@ class MuscleNodeCore(_NodeBase):
         from wfm_core.bodies.mujoco_body import body_muscle_values
 
         reference, muscles = self._body_muscles
-        return make_model(s.model, pset, topology=s.topology, overrides=body_muscle_values(
+        model = make_model(s.model, pset, topology=s.topology, overrides=body_muscle_values(
             reference, muscles, s.model, pset, s.topology, s.body_passive))
+        if model.can_push:
+            self.get_logger().warning(
+                f"{pset.name}: its series element is the WFM papers' spring, which pushes once the body shortens "
+                "a muscle faster than its CE follows; a set with options.wfm_series_element: tendon (the "
+                "product's default) never pushes")
+        return model
 
     def _load_body(self, s):
         """The body's muscle actuators (`muscles`, or all it has that a model can drive),

@@ -1,6 +1,7 @@
 """A body's loop closed over ROS, launch-free: body_node (MuJoCo's elbow in real time),
 muscle_node (our muscles scaled to its six actuators) and joint_controller (PID on the
-elbow angle), three processes; the elbow reaches its target and holds it."""
+elbow angle), three processes; the elbow reaches its target and holds it; the legs'
+loop runs from their keyframe, every muscle pulling."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from tests.helpers.ros import require_local_discovery
 pytest.importorskip("rclpy")
 pytest.importorskip("mujoco")
 
+from wfm_core.resources import DEFAULT_MODEL, DEFAULT_PARAMETER_SET  # noqa: E402
 from wfm_ros.body_loop import body_loop  # noqa: E402
 
 
@@ -31,12 +33,14 @@ def test_the_elbow_reaches_and_holds_its_target_angle(tmp_path):
     assert result.time.size > 1000, log.read_text()[-2000:]  # about 500 joint states a second
     assert result.position[0] < math.radians(65.0)  # it started low, and rose
     assert abs(math.degrees(error)) < 1.5 and math.degrees(spread) < 0.5, log.read_text()[-2000:]
+    assert -1.0 <= result.lowest_force < 50.0  # N: no muscle pushes (a linear series spring may, by mN)
 
 
 @pytest.mark.parametrize(("args", "said"), [
     (["--joint", "knee"], "--joint: myoelbow_1dof6muscles.xml has no joint named 'knee' (it has 1: r_elbow_flex)"),
     (["--flexors", "BIClong", "NOPE"], "no actuator named 'NOPE'"),
     (["--flexors", "BIClong", "--extensors", "BIClong"], "--flexors and --extensors: BIClong in both groups"),
+    (["--keyframe", "stand"], "--keyframe: myoelbow_1dof6muscles.xml has no keyframe named 'stand' (it has none)"),
 ])
 def test_a_joint_or_muscle_the_body_lacks_is_one_line_before_any_node_starts(capsys, args, said):
     from wfm_ros.body_loop import main
@@ -63,3 +67,30 @@ def test_in_lockstep_the_loop_runs_on_the_bodys_time_and_holds_the_target(tmp_pa
     assert result.time[-1] >= 6.0 and np.allclose(steps, 0.002, atol=1e-9), log.read_text()[-2000:]
     assert result.position[0] < math.radians(65.0)
     assert abs(math.degrees(error)) < 1.5 and math.degrees(spread) < 0.5, log.read_text()[-2000:]
+
+
+def test_the_legs_loop_runs_in_lockstep_from_their_keyframe_and_every_muscle_pulls(tmp_path):
+    """MyoSuite's legs (osl) from `stand`, the left knee's ten muscles ours (the product's
+    default muscle, whose series element is a tendon: the papers' linear spring pushes
+    when a falling knee shortens the vasti faster than the CE follows) and a PID on
+    the knee, in lockstep for 0.5 s of body time (1 ms steps) while the unheld body
+    falls: the body's time advances step by step, the knee moves, and no muscle force
+    muscle_node publishes is a push (the invariant, >= -1 N) or beyond what a muscle
+    could bear."""
+    from bench.bench_lockstep import BODIES
+
+    require_local_discovery()
+    loop = dict(BODIES["leg"])
+    start, target = math.radians(loop.pop("start")), math.radians(loop.pop("target"))
+    log = tmp_path / "nodes.log"
+    model, params = loop.pop("model"), loop.pop("params")
+    assert (model, params) == (DEFAULT_MODEL, DEFAULT_PARAMETER_SET)
+    result = body_loop(model, params, **loop, start=start, target=target, seconds=0.5, log_path=str(log),
+                       lockstep=True)
+    assert result.time[-1] >= 0.5 and np.allclose(np.diff(result.time), 0.001, atol=1e-9), log.read_text()[-2000:]
+    assert result.position[0] == pytest.approx(start, abs=0.02)
+    assert np.ptp(result.position) > 0.01  # rad: the knee moved
+    assert result.lowest_force >= -1.0, log.read_text()[-2000:]
+    # N: and none bears more than the strongest of them (vaslat_l, 5323 N) could: each
+    # muscle joined the body at its equilibrium, on its actuator's own passive curve.
+    assert result.highest_force < 5323.0, log.read_text()[-2000:]

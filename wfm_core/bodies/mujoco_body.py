@@ -28,7 +28,7 @@ activation (MuJoCo's `ctrl`, its excitation): the comparison run.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -71,47 +71,71 @@ JOINT_RANGE_SLACK = 0.5
 
 class InstabilityWatch:
     """Counts of MuJoCo's instability warnings in an MjData, and what is new since the
-    last look (four integer reads a step); and the limited one-dof joints, which a body
-    driven through its limits leaves far behind without MuJoCo saying so (an elbow at
-    -14235 deg under a 1e6 N m load)."""
+    last look; and the limited one-dof joints, which a body driven through its limits
+    leaves far behind without MuJoCo saying so (an elbow at -14235 deg under a 1e6 N m
+    load). A quiet step costs one compiled call on live views of MjData's warning counts
+    and positions (`_quiet`); the message is built only when something is new."""
 
     def __init__(self, data: Any, model: Any):
         import mujoco
 
         self._data = data
-        self._index = [int(getattr(mujoco.mjtWarning, name)) for name in INSTABILITY_WARNINGS]
-        self.seen = self.counts()
+        self._index = np.array([int(getattr(mujoco.mjtWarning, name)) for name in INSTABILITY_WARNINGS])
+        # Views into MjData's own buffers, which live as long as it does: read in place.
+        self._numbers = data.warning.number
+        self._positions = data.qpos
+        self._seen = np.zeros(self._index.size, dtype=np.int64)
+        self.rearm()
         one_dof = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
         limited = [j for j in range(model.njnt) if int(model.jnt_type[j]) in one_dof and bool(model.jnt_limited[j])]
         self._joints = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in limited]
-        self._qpos = np.array([int(model.jnt_qposadr[j]) for j in limited], dtype=int)
-        self._low = np.array([model.jnt_range[j][0] for j in limited]) - JOINT_RANGE_SLACK
-        self._high = np.array([model.jnt_range[j][1] for j in limited]) + JOINT_RANGE_SLACK
+        self._qpos = np.array([int(model.jnt_qposadr[j]) for j in limited], dtype=np.int64)
+        self._low = np.array([model.jnt_range[j][0] for j in limited], dtype=float) - JOINT_RANGE_SLACK
+        self._high = np.array([model.jnt_range[j][1] for j in limited], dtype=float) + JOINT_RANGE_SLACK
 
     def counts(self) -> tuple[int, ...]:
-        warning = self._data.warning
-        return tuple(int(warning[i].number) for i in self._index)
+        return tuple(int(self._numbers[i]) for i in self._index)
+
+    def rearm(self) -> None:
+        """Count from MuJoCo's counts as they are now (after a reset, which clears them)."""
+        self._seen[:] = self._numbers[self._index]
 
     def news(self) -> str | None:
         """Which warnings MuJoCo raised since the last call, or which joint is far past
         its range (None: neither), with the time."""
-        now = self.counts()
-        if now == self.seen:
-            if self._qpos.size:
-                q = self._data.qpos[self._qpos]
-                outside = (q < self._low) | (q > self._high)
-                if outside.any():
-                    k = int(np.argmax(outside))
-                    lo, hi = self._low[k] + JOINT_RANGE_SLACK, self._high[k] - JOINT_RANGE_SLACK
-                    return (f"the body went unstable at t = {float(self._data.time):.4f} s: joint "
-                            f"{self._joints[k]} at {q[k]:.4g}, beyond its range [{lo:.4g}, {hi:.4g}] (rad or m) "
-                            f"by more than {JOINT_RANGE_SLACK}")
+        if _quiet(self._numbers, self._index, self._seen, self._positions, self._qpos, self._low, self._high):
             return None
-        raised = [name.removeprefix("mjWARN_") for name, a, b in zip(INSTABILITY_WARNINGS, self.seen, now) if b > a]
-        self.seen = now
+        now, seen = self.counts(), tuple(int(n) for n in self._seen)
+        if now == seen:
+            q = self._positions[self._qpos]
+            outside = (q < self._low) | (q > self._high)
+            if not outside.any():  # a NaN position: MuJoCo's own warning says it
+                return None
+            k = int(np.argmax(outside))
+            lo, hi = self._low[k] + JOINT_RANGE_SLACK, self._high[k] - JOINT_RANGE_SLACK
+            return (f"the body went unstable at t = {float(self._data.time):.4f} s: joint "
+                    f"{self._joints[k]} at {q[k]:.4g}, beyond its range [{lo:.4g}, {hi:.4g}] (rad or m) "
+                    f"by more than {JOINT_RANGE_SLACK}")
+        raised = [name.removeprefix("mjWARN_") for name, a, b in zip(INSTABILITY_WARNINGS, seen, now) if b > a]
+        self.rearm()
         return (f"MuJoCo found the body unstable at t = {float(self._data.time):.4f} s ({', '.join(raised)}: a "
                 f"control beyond {MUJOCO_MAX_VALUE:.0e} is discarded, non-finite positions, velocities or "
                 "accelerations reset the body)")
+
+
+@jit
+def _quiet(numbers: np.ndarray, index: np.ndarray, seen: np.ndarray, qpos: np.ndarray, joints: np.ndarray,
+           low: np.ndarray, high: np.ndarray) -> bool:
+    """No warning count has moved from `seen` and every limited joint is within its
+    widened range (a NaN position is not)."""
+    for k in range(index.size):
+        if numbers[index[k]] != seen[k]:
+            return False
+    for k in range(joints.size):
+        q = qpos[joints[k]]
+        if not (low[k] <= q <= high[k]):
+            return False
+    return True
 
 
 def myosim_models() -> dict[str, Path]:
@@ -295,6 +319,25 @@ def body_muscle_values(model: Any, muscles: Sequence[BodyMuscle], model_kind: st
     return values
 
 
+class StepForces(Mapping[str, np.ndarray]):
+    """One body step's muscle forces [N] by output name: rows of an array of their own,
+    each made when asked for (a dict of every row costs a microsecond at every step)."""
+
+    __slots__ = ("_rows", "_values")
+
+    def __init__(self, rows: Mapping[str, int], values: np.ndarray):
+        self._rows, self._values = rows, values
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self._values[self._rows[name]]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._rows)
+
+    def __len__(self) -> int:
+        return len(self._rows)
+
+
 class MuJoCoBody:
     """A compiled MuJoCo model, its data, and the muscles that drive its muscle actuators.
 
@@ -352,6 +395,10 @@ class MuJoCoBody:
         first = int(self.actuators[0])
         consecutive = np.array_equal(self.actuators, np.arange(first, first + len(self.actuators)))
         self._index: slice | np.ndarray = slice(first, first + len(self.actuators)) if consecutive else self.actuators
+        # ... and views of the driven actuators' ctrl and length made once: MjData's arrays
+        # stay where they are, and a view made at every step costs a quarter microsecond.
+        self._ctrl = self.mj_data.ctrl[self._index] if consecutive else None
+        self._length = self.mj_data.actuator_length[self._index] if consecutive else None
         self._step1, self._step2 = mujoco.mj_step1, mujoco.mj_step2
         self.dt = float(self.mj_model.opt.timestep)
         self.time = 0.0
@@ -370,7 +417,9 @@ class MuJoCoBody:
         # forces into one of their own: no allocation in the loop (`step`).
         self._spare = np.zeros_like(self.state)
         self._forces = np.zeros((len(self.muscle_model.output_names), len(self.muscles)))
-        self._total_row = self.muscle_model.output_names.index("total_force")
+        self._rows = {name: i for i, name in enumerate(self.muscle_model.output_names)}
+        self._total_row = self._rows["total_force"]
+        self._muscle_step = self.muscle_model.stepper(len(self.muscles), self.dt)
 
     # ---- names ------------------------------------------------------------------------
     @property
@@ -423,7 +472,7 @@ class MuJoCoBody:
             d.qpos[self.joint_address(name)[0]] = value
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
-        self.instability.seen = self.instability.counts()  # a reset clears MuJoCo's counts
+        self.instability.rearm()  # a reset clears MuJoCo's counts
         a = self.check_activation(activation)
         length = d.actuator_length[self.actuators].copy()
         if self.native:
@@ -441,7 +490,7 @@ class MuJoCoBody:
             raise ValueError("activation must be finite and within [0, 1] for every muscle")
         return a
 
-    def step(self, activation: np.ndarray | float) -> dict[str, np.ndarray]:
+    def step(self, activation: np.ndarray | float) -> Mapping[str, np.ndarray]:
         """Advance the body by one MuJoCo timestep with the muscles' commanded activation;
         returns the muscles' forces [N] at the step's start (what was applied during it),
         arrays of their own. `state` is replaced by the next state's array (two arrays
@@ -452,24 +501,26 @@ class MuJoCoBody:
             d.ctrl[index] = a
             self._step1(m, d)
             self._step2(m, d)
-            out = {"total_force": -d.actuator_force[index]}
+            out: Mapping[str, np.ndarray] = {"total_force": -d.actuator_force[index]}
         else:
             if self.muscle_model is None:
                 raise RuntimeError("this body has no muscle model: its forces come from elsewhere (ctrl = -force)")
             self._step1(m, d)
-            length = d.actuator_length[index]
+            length = self._length if self._length is not None else d.actuator_length[index]
             state = self.state
-            if self._spare.shape != state.shape or self._spare is state:  # a state set from outside
+            if not (type(state) is np.ndarray and state.dtype == np.float64 and state.flags.c_contiguous):
+                state = np.ascontiguousarray(state, dtype=float)  # a state set from outside
+            if self._spare.shape != state.shape or self._spare is state:
                 self._spare = np.empty_like(state)
-            forces = self._forces
-            self.state = self.muscle_model.step_outputs(state, a, length, self.dt, self._spare, forces)
-            self._spare = state
-            if isinstance(index, slice):
-                np.negative(forces[self._total_row], out=d.ctrl[index])  # MuJoCo pulls with negative force
+            forces, following = self._forces, self._spare
+            self._muscle_step(state, a, length, following, forces)
+            self.state, self._spare = following, state
+            if self._ctrl is not None:
+                np.negative(forces[self._total_row], out=self._ctrl)  # MuJoCo pulls with negative force
             else:
                 d.ctrl[index] = -forces[self._total_row]
             self._step2(m, d)
-            out = dict(zip(self.muscle_model.output_names, forces.copy()))
+            out = StepForces(self._rows, forces.copy())
         self.time = d.time
         news = self.instability.news()
         if news is not None:

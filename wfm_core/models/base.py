@@ -21,7 +21,7 @@ the step discretises, for the reference integration (wfm_core.reference).
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from types import ModuleType
 from typing import ClassVar
@@ -56,6 +56,9 @@ class MuscleModel:
 
     kind: ClassVar[str]
     physics: ClassVar[ModuleType]
+    # Whether the muscle's tension can go below zero (it pushes): only where a spring in
+    # series with the CE keeps its stiffness in compression (the WFM papers' series spring).
+    can_push: bool = False
 
     def __init__(self, params: ParameterSet, overrides: Mapping[str, np.ndarray | float] | None = None,
                  variant: tuple[int, ...] = ()):
@@ -154,6 +157,29 @@ class MuscleModel:
         self.physics.step_outputs(state, _per_muscle(activation, n), _per_muscle(length, n), dt, self.records,
                                   self._decay_for(dt), self.variant, out, forces)
         return out
+
+    def stepper(self, n: int, dt: float) -> Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+                                                     None]:
+        """`step_outputs` bound to n muscles and dt [s], for a loop that owns its arrays
+        and steps at every call (a body's step): f(state, activation, length, out, forces)
+        with contiguous float64 arrays, state and out (n_states, n) and apart, activation
+        and length (n,), forces (len(output_names), n). Only shapes and apartness are
+        checked per call (what would let the compiled step read or write out of bounds,
+        or read what it writes); `step_outputs` checks everything, at a microsecond more."""
+        self._width(n)
+        dt = float(dt)
+        physics_step, records, decay, variant = self.physics.step_outputs, self.records, self._decay_for(dt), \
+            self.variant
+        state_shape, forces_shape, input_shape = (self.n_states, n), (len(self.output_names), n), (n,)
+
+        def step(state: np.ndarray, activation: np.ndarray, length: np.ndarray, out: np.ndarray,
+                 forces: np.ndarray) -> None:
+            if not (state.shape == out.shape == state_shape and forces.shape == forces_shape
+                    and activation.shape == length.shape == input_shape and out is not state):
+                raise ValueError(f"stepper: expected state and out {state_shape} (apart), activation and length "
+                                 f"{input_shape}, forces {forces_shape}")
+            physics_step(state, activation, length, dt, records, decay, variant, out, forces)
+        return step
 
     def step_outputs_series(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
                             dt: float) -> tuple[np.ndarray, np.ndarray]:

@@ -87,6 +87,7 @@ class WindingFilamentModel(MuscleModel):
             raise ValueError(f"{params.source_path}: options.wfm_series_element: 'tendon' needs the parallel "
                              f"topology, not {self.topology!r}")
         flags |= SERIES_ELEMENTS[self.series_element]
+        self.can_push = self.topology == "parallel" and self.series_element == "spring"
         super().__init__(params, overrides, (self.spring_law, TOPOLOGY_FLAGS[self.topology],
                                              CE_LAW_FLAGS[self.ce_law], flags))
 

@@ -1,6 +1,7 @@
 """The gymnasium environments (wfm_core.envs): gymnasium's own checker passes, a seeded
 episode is the same episode, the observation means what it says, bad actions are
-refused, the reward is MyoSuite's pose reward, and a vector of them steps."""
+refused, the rewards are MyoSuite's (pose, stand), a vector of them steps, and the
+legs' drop protocol runs through the standing env with every force a pull."""
 
 from __future__ import annotations
 
@@ -11,10 +12,13 @@ import warnings
 import numpy as np
 import pytest
 
+from tests.helpers import CONFIG
+
 gym = pytest.importorskip("gymnasium")
 pytest.importorskip("mujoco")
 
 ENV_ID = "wfm_core.envs:wfm/ElbowPose-v0"
+LEG_ID = "wfm_core.envs:wfm/LegStand-v0"
 
 
 @pytest.fixture(scope="module")
@@ -24,7 +28,7 @@ def env():
     e.close()
 
 
-def _episode(env, seed, steps=30):
+def _episode(env, seed, steps=30, target="target_rad"):
     obs, info = env.reset(seed=seed)
     rng = np.random.default_rng(seed)
     trace = [obs]
@@ -33,16 +37,26 @@ def _episode(env, seed, steps=30):
         obs, reward, terminated, truncated, _ = env.step(rng.uniform(0.0, 1.0, env.action_space.shape))
         trace.append(obs)
         rewards.append(reward)
-    return np.array(trace), np.array(rewards), info["target_rad"]
+    return np.array(trace), np.array(rewards), info[target]
 
 
-@pytest.mark.parametrize("env_id", [ENV_ID, "wfm_core.envs:wfm/ElbowPoseMuJoCo-v0"])
+@pytest.fixture(scope="module")
+def leg():
+    e = gym.make(LEG_ID)
+    yield e
+    e.close()
+
+
+@pytest.mark.parametrize("env_id", [ENV_ID, "wfm_core.envs:wfm/ElbowPoseMuJoCo-v0", LEG_ID,
+                                    "wfm_core.envs:wfm/LegStandMuJoCo-v0"])
 def test_gymnasium_s_checker_passes(env_id):
     from gymnasium.utils.env_checker import check_env
 
     e = gym.make(env_id)
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message=".*infinity.*")  # velocities are unbounded, on purpose
+        # The leg's prosthesis motors take their control in their own range, [-2.88, 2.88].
+        warnings.filterwarnings("ignore", message=".*symmetric and normalized space.*")
         check_env(e.unwrapped, skip_render_check=True)
     e.close()
 
@@ -147,3 +161,70 @@ def test_the_env_bench_prints_each_size_for_both_muscles(capsys):
     assert [(r[0], r[1]) for r in rows] == [("titin", "1"), ("mujoco", "1"), ("titin", "2"), ("mujoco", "2")]
     figures = json.loads(out.splitlines()[-1])
     assert set(figures) == {"titin_1", "mujoco_1", "titin_2", "mujoco_2"} and min(figures.values()) > 0.0
+
+
+def test_a_seeded_leg_episode_is_the_same_episode_and_another_seed_another(leg):
+    a, ra, target_a = _episode(leg, 3, steps=10, target="target_m")
+    b, rb, target_b = _episode(leg, 3, steps=10, target="target_m")
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(ra, rb)
+    np.testing.assert_array_equal(target_a, target_b)
+    c, _, target_c = _episode(leg, 4, steps=1, target="target_m")
+    assert not np.array_equal(target_c, target_a) and not np.array_equal(a[0], c[0])
+
+
+def test_the_leg_s_action_is_our_muscles_then_the_body_s_other_actuators(leg):
+    env = leg.unwrapped
+    n = env.n_muscles
+    assert n == 52 and env.action_names[:n] == env.muscle_names
+    assert env.action_names[n:] == ("glmax3_r", "glmax3_l", "osl_knee_torque_actuator", "osl_ankle_torque_actuator")
+    np.testing.assert_array_equal(leg.action_space.low[n:], [0.0, 0.0, -2.88, -2.88])
+    obs, info = leg.reset(seed=0)
+    m = env.body.mj_model
+    assert obs.shape == (m.nq + m.nv + 6 + 4 * n,)
+    pelvis = obs[m.nq + m.nv:m.nq + m.nv + 3]
+    np.testing.assert_allclose(obs[m.nq + m.nv + 3:m.nq + m.nv + 6], info["target_m"] - pelvis)
+    assert abs(info["target_m"][2] - 0.95) < 0.01  # the standing pelvis, moved only horizontally
+    action = np.zeros(n + 4)
+    action[-2:] = [9.0, -1.0]  # the knee motor past its range: clipped to it
+    leg.step(action)
+    np.testing.assert_array_equal(env.body.mj_data.ctrl[[54, 55]], [2.88, -1.0])
+    with pytest.raises(ValueError, match="expected 56 activations and controls"):
+        leg.step(np.zeros(n))
+
+
+def test_the_legs_drop_protocol_through_the_env_falls_with_myosuite_s_penalty_and_muscles_that_pull(leg):
+    """config/bodies/leg_drop_osl.yaml's co-activation (eight left ankle and knee muscles
+    at 0.3, the rest at 0) as the env's action: the unheld body falls, the episode ends
+    before its 150 steps with the fall's penalty, and no muscle force is a push."""
+    from wfm_core.bodies.protocol import load_body_protocol
+
+    protocol = load_body_protocol(CONFIG / "bodies" / "leg_drop_osl.yaml")
+    env = leg.unwrapped
+    action = np.r_[protocol.activation.at(0.0, env.muscle_names), np.zeros(4)]
+    assert np.count_nonzero(action) == 8
+    leg.reset(seed=0)
+    n, steps, terminated, truncated = env.n_muscles, 0, False, False
+    lowest = np.inf
+    while not (terminated or truncated):
+        obs, reward, terminated, truncated, info = leg.step(action)
+        steps += 1
+        lowest = min(lowest, obs[-2 * n:].min())  # total and titin force, every muscle
+        assert "instability" not in info
+    assert terminated and steps < 150
+    assert info["pelvis_distance_m"] > 0.44 and reward < -40.0  # MyoSuite's far penalty, 50
+    assert lowest >= -1.0
+
+
+def test_the_stand_reward_is_myosuite_s_reach_reward():
+    """ReachEnvV0 at its default weights with myoLegStandRandom's 0.44 m: (10 - d - 10 s)
+    + 4 (within 0.1 m) + 4 (within 0.05 m) - 100 |a| / n - 50 (beyond 0.44 m, after two
+    steps), and the episode ends there."""
+    from wfm_core.envs.leg import stand_reward
+
+    a = np.full(4, 0.5)
+    act = 100.0 * np.linalg.norm(a) / 4
+    assert stand_reward(0.01, 0.2, a, True) == (pytest.approx(10.0 - 0.01 - 2.0 + 8.0 - act), False)
+    assert stand_reward(0.08, 0.0, a, True) == (pytest.approx(10.0 - 0.08 + 4.0 - act), False)
+    assert stand_reward(0.5, 0.0, a, True) == (pytest.approx(10.0 - 0.5 - act - 50.0), True)
+    assert stand_reward(0.5, 0.0, a, False) == (pytest.approx(10.0 - 0.5 - act), False)  # the first two steps

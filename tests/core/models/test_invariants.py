@@ -45,12 +45,6 @@ def _fitted_model(path: Path):
     return make_model(pset.extra["fitted"]["model"], pset)
 
 
-def _pushing_tendon(model) -> bool:
-    """The known exception (module docstring): the parallel WFM's linear series spring
-    (options.wfm_series_element spring; a tendon never pushes)."""
-    return getattr(model, "topology", None) == "parallel" and getattr(model, "series_element", "") == "spring"
-
-
 def _run(model, state, activation, length, dt):
     """Every step's state (K, n_states, 1) and outputs (K, n_outputs, 1) from `state`
     through the inputs (K,)."""
@@ -106,11 +100,11 @@ def test_an_excursion_keeps_the_state_bounded_and_the_tissues_pulling(path, far)
     model, states, forces, total, _ = _excursion(path, far)
     assert _out_of_bounds(model, states) == []
     assert _negative(model, forces, NEVER_NEGATIVE) >= -TOLERANCE_N
-    if not _pushing_tendon(model):
+    if not model.can_push:
         assert _negative(model, forces, TENDON) >= -TOLERANCE_N
 
 
-PARALLEL_WFM = [p for p in FITTED if _pushing_tendon(_fitted_model(p))]
+PARALLEL_WFM = [p for p in FITTED if _fitted_model(p).can_push]
 
 
 @pytest.mark.xfail(strict=True, reason="the parallel WFM's series spring pushes in compression (module docstring)")
@@ -200,7 +194,7 @@ def test_any_history_keeps_the_invariants_and_a_long_rest_forgets_it(source, wha
         states, forces = _run(model, model.initial_state(act[0], length[0]), act, length, DT)
         assert _out_of_bounds(model, states) == []
         assert _negative(model, forces, NEVER_NEGATIVE) >= -TOLERANCE_N
-        if not _pushing_tendon(model):
+        if not model.can_push:
             assert _negative(model, forces, TENDON) >= -TOLERANCE_N
         after, rested = _run(model, states[-1], np.zeros(rest_steps), np.full(rest_steps, ref), rest_dt)
         assert _out_of_bounds(model, after) == []
@@ -228,6 +222,7 @@ def test_a_tendon_never_pushes_where_the_papers_spring_does(cat_params):
     for name, model in (("spring", spring), ("tendon", tendon)):
         runs[name] = _run(model, model.initial_state(0.5, ref), np.full(n, 0.5), length, DT)[1]
     row = spring.output_names.index("series_force")
+    assert spring.can_push and not tendon.can_push  # what the nodes warn about, and the choice ranks
     assert runs["spring"][:, row].min() < -1.0
     assert runs["tendon"][:, row].min() >= 0.0
     taut = int(2.0 / DT)

@@ -131,6 +131,18 @@ def test_step_and_outputs_into_given_arrays_are_the_same_numbers(variant):
         variant.outputs(into, length, out=np.empty((1, n)))
     with pytest.raises(ValueError, match="forces must be"):
         variant.step_outputs(state, 0.8, length, 1e-3, both, np.empty((1, n)))
+    # Bound to n and dt once (a body's loop): the same bits, and what would let the
+    # compiled step write out of bounds, or over what it reads, is still refused.
+    step = variant.stepper(n, 1e-3)
+    bound, bound_forces = np.full_like(state, np.nan), np.full_like(forces, np.nan)
+    step(state, np.full(n, 0.8), length, bound, bound_forces)
+    assert np.array_equal(bound, fresh) and np.array_equal(bound_forces, forces)
+    for args in ((state, np.full(n, 0.8), length, state, bound_forces),
+                 (state, np.full(n + 1, 0.8), length, bound, bound_forces),
+                 (state[:, :-1].copy(), np.full(n, 0.8), length, bound, bound_forces),
+                 (state, np.full(n, 0.8), length, bound, bound_forces[:1].copy())):
+        with pytest.raises(ValueError, match="stepper: expected"):
+            step(*args)
 
 
 def test_a_series_of_steps_gives_what_step_by_step_gives(variant):
