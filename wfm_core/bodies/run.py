@@ -10,7 +10,7 @@ root a free joint: MyoSuite's legs), the root's height, and when it fell. An int
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,6 +19,8 @@ import numpy as np
 from wfm_core.bodies.mujoco_body import BodyInstability, MuJoCoBody
 from wfm_core.bodies.protocol import BodyProtocol
 from wfm_core.driver import sample_count
+from wfm_core.parameters import ParameterSet
+from wfm_core.progress import progress
 
 # Outputs a run records for each muscle ("total_force" alone for MuJoCo's own muscles).
 RECORDED_FORCES = ("titin_force", "ce_force", "total_force")
@@ -131,6 +133,43 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
                    muscle_names=muscles, length=record["length"][keep], velocity=record["velocity"][keep],
                    activation=record["activation"][keep], forces={k: record[k][keep] for k in forces},
                    interrupted_at=interrupted, unstable=unstable, root_pose=None if pose is None else pose[keep])
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One run of a body protocol: its label, its parameter set, and whether MuJoCo's
+    own muscles drive the body instead of the set's model."""
+
+    label: str
+    params: ParameterSet
+    native: bool = False
+
+
+def run_variants(mjcf: str | Path, model_kind: str, variants: Sequence[Variant], protocol: BodyProtocol, *,
+                 topology: str | None = None, muscle_names: Sequence[str] | None = None, passive: str = "set",
+                 on_start: Callable[[Variant, MuJoCoBody, int], None] | None = None,
+                 on_end: Callable[[Variant, BodyRun], None] | None = None) -> tuple[list[BodyRun], list[MuJoCoBody]]:
+    """Each variant run in turn on a body of its own built from `mjcf`, with a progress
+    bar on stderr; `on_start` hears each body and its step count before its run,
+    `on_end` each run. A run that was interrupted or went unstable is the last. Returns
+    the runs and their bodies (`wfm body` writes the first, and any beside it)."""
+    runs: list[BodyRun] = []
+    bodies: list[MuJoCoBody] = []
+    for variant in variants:
+        body = MuJoCoBody(mjcf, model_kind, variant.params, topology=topology, muscle_names=muscle_names,
+                          native=variant.native, passive=passive)
+        steps = int(round(protocol.duration / body.dt)) + 1
+        if on_start is not None:
+            on_start(variant, body, steps)
+        with progress(steps, f"body {variant.label}", "step") as bar:
+            run = run_body(body, protocol, on_step=lambda done, total: bar.update(1))
+        runs.append(run)
+        bodies.append(body)
+        if on_end is not None:
+            on_end(variant, run)
+        if run.interrupted_at is not None or run.unstable is not None:
+            break
+    return runs, bodies
 
 
 def free_root_address(body: MuJoCoBody) -> int | None:

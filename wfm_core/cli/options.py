@@ -1,0 +1,103 @@
+"""What the `wfm` commands share: their argument types, the model, data and step options,
+the check that a parameter set suits its model, and an evaluation's report."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from wfm_core.driver import REALTIME_DT
+from wfm_core.models import MODEL_KINDS, TOPOLOGIES
+from wfm_core.parameters import load_parameter_set
+from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_FILES, KIRSCH_DIR
+
+DEFAULT_START = CAT_SOLEUS_SET
+# wfm_core.fitting's defaults, spelt here so that `wfm --help` need not import scipy.
+DEFAULT_MAX_EVALUATIONS, DEFAULT_STARTS = 500, 16
+DEFAULT_KIRSCH = KIRSCH_DIR
+
+
+def hold_mechanism_type(text: str) -> str:
+    from wfm_core.models.wfm import hold_mechanisms
+
+    try:
+        if not hold_mechanisms(text, "--hold-mechanism"):
+            raise ValueError("--hold-mechanism: name a mechanism (none is the plain model)")
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc).removeprefix("--hold-mechanism: ")) from None
+    return text
+
+
+def index_type(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text[:40]!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected 0 or more, got {value}")
+    return value
+
+
+def positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (np.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
+    return value
+
+
+def load_set_for(args: argparse.Namespace):
+    """The parameter set of --params, refused when it is a fitted set of another model
+    than --model (its `fitted.model`): its fitted values mean nothing to that model."""
+    params = load_parameter_set(args.params)
+    fitted_for = (params.extra.get("fitted") or {}).get("model")
+    if isinstance(fitted_for, str) and fitted_for != args.model:
+        raise ValueError(f"{args.params}: fitted.model: the set was fitted for {fitted_for}, not {args.model}; give "
+                         f"--model {fitted_for}, or a starting set (config/parameter_sets/) to use another model")
+    return params
+
+
+def report_evaluation(args: argparse.Namespace, result: dict, experiments, runs, title: str) -> int:
+    """Print an evaluation (table or JSON) and draw its plots: `evaluate` and `bag-eval`."""
+    from wfm_core.evaluation import format_table
+
+    print(json.dumps(result) if args.json else format_table(result))
+    if args.plot:
+        from wfm_core.plotting import plot_evaluation
+
+        for path in plot_evaluation(experiments, runs, args.plot, title):
+            print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
+    return 0
+
+
+def model_options(p: argparse.ArgumentParser, *, params_default: Path | None = None,
+                   params_help: str = "parameter set YAML (config/parameter_sets/)") -> None:
+    p.add_argument("--model", required=True, choices=MODEL_KINDS,
+                   help="muscle model: the winding filament model with exponential or linear titin, the "
+                        "series-titin model, or the Hill-type baseline")
+    if params_default is None:
+        p.add_argument("--params", required=True, help=params_help)
+    else:
+        p.add_argument("--params", default=str(params_default),
+                       help=f"{params_help} (default: the cat soleus set, {os.path.relpath(params_default)})")
+    p.add_argument("--topology", choices=TOPOLOGIES, help="WFM only: override options.wfm_topology")
+
+
+def data_options(p: argparse.ArgumentParser, *, stimulation_override: bool = True) -> None:
+    p.add_argument("--data", nargs="+", default=[os.path.relpath(f) for f in HERZOG_LEONARD_FILES],
+                   help="files in the Herzog & Leonard CSV format (default: the two the repository carries, "
+                        "data/herzog_leonard_2002/)")
+    if stimulation_override:
+        p.add_argument("--stim-on", type=float, help="override the derived stimulation start [s]")
+        p.add_argument("--stim-off", type=float, help="override the derived stimulation end [s]")
+
+
+def step_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--dt", type=positive_float, default=REALTIME_DT, help="step [s] (default 0.001)")
