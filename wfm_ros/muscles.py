@@ -7,8 +7,7 @@ own clock. The node decides when to step and publishes what the bank holds.
 A muscle starts at its equilibrium under the reference length; the first length it hears
 settles it afresh, at the next step, to the equilibrium there (with the activation held):
 a body's muscle joins at its body's length instead of being jerked to it, which would
-compress a linear series spring and make the muscle push (about -1 kN for the elbow's
-TRImed joined at 60 deg).
+compress a linear series spring and make the muscle push (docs/ros.md).
 
 Two rules hold on every path:
 - a non-finite value is never handed out: a muscle whose step gives one keeps its last

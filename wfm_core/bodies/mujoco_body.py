@@ -321,7 +321,8 @@ def body_muscle_values(model: Any, muscles: Sequence[BodyMuscle], model_kind: st
 
 class StepForces(Mapping[str, np.ndarray]):
     """One body step's muscle forces [N] by output name: rows of an array of their own,
-    each made when asked for (a dict of every row costs a microsecond at every step)."""
+    each made when asked for, where a dict would make every row at every step
+    (docs/performance.md, "A body")."""
 
     __slots__ = ("_rows", "_values")
 
@@ -396,7 +397,7 @@ class MuJoCoBody:
         consecutive = np.array_equal(self.actuators, np.arange(first, first + len(self.actuators)))
         self._index: slice | np.ndarray = slice(first, first + len(self.actuators)) if consecutive else self.actuators
         # ... and views of the driven actuators' ctrl and length made once: MjData's arrays
-        # stay where they are, and a view made at every step costs a quarter microsecond.
+        # stay where they are, so the views stay valid, and no step pays for making them.
         self._ctrl = self.mj_data.ctrl[self._index] if consecutive else None
         self._length = self.mj_data.actuator_length[self._index] if consecutive else None
         self._step1, self._step2 = mujoco.mj_step1, mujoco.mj_step2

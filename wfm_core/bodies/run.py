@@ -88,8 +88,6 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
     hinge = {j: body.joint_is_hinge(j) for j in joints}
     protocol.check_names(muscles, joints, hinge)
     steps = sample_count(protocol.duration, body.dt, "body protocol") - 1
-    body.reset({name: value for name, (value, _) in protocol.initial_positions.items()},
-               protocol.activation.at(0.0, muscles), keyframe=protocol.keyframe)
     qpos_of = [body.joint_address(j)[0] for j in joints]
     loaded = list(protocol.joint_loads.values)
     load_dofs = [body.joint_address(j)[1] for j in loaded]
@@ -102,7 +100,9 @@ def run_body(body: MuJoCoBody, protocol: BodyProtocol, *,
     pose = None if root is None else np.full((rows, 7), np.nan)
     d = body.mj_data
     done, interrupted, unstable = 0, None, None
-    try:
+    try:  # a Ctrl-C from here on, even in the reset, ends an interrupted run of what was done
+        body.reset({name: value for name, (value, _) in protocol.initial_positions.items()},
+                   protocol.activation.at(0.0, muscles), keyframe=protocol.keyframe)
         for k in range(rows):
             t = body.time
             activation = activation_at(t)

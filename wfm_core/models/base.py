@@ -165,7 +165,7 @@ class MuscleModel:
         with contiguous float64 arrays, state and out (n_states, n) and apart, activation
         and length (n,), forces (len(output_names), n). Only shapes and apartness are
         checked per call (what would let the compiled step read or write out of bounds,
-        or read what it writes); `step_outputs` checks everything, at a microsecond more."""
+        or read what it writes); `step_outputs` checks everything, at every call."""
         self._width(n)
         dt = float(dt)
         physics_step, records, decay, variant = self.physics.step_outputs, self.records, self._decay_for(dt), \

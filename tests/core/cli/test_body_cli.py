@@ -4,6 +4,7 @@ made, bad inputs are one line and exit 2, and Ctrl-C keeps every step run until 
 from __future__ import annotations
 
 import csv
+import re
 import signal
 import subprocess
 import sys
@@ -93,7 +94,11 @@ def test_ctrl_c_keeps_every_step_run_until_then(tmp_path):
     first = proc.stdout.readline()  # printed when the body is built
     assert "steps of 2 ms" in first
     assert "0/300001" in proc.stderr.readline()  # the progress bar's first line
-    assert "/300001" in proc.stderr.readline()  # its next, some seconds later: steps are running
+    while True:  # its next with steps counted, some seconds later: steps are running
+        line = proc.stderr.readline()
+        assert "/300001" in line, line
+        if re.search(r"\b[1-9]\d*/300001", line):
+            break
     proc.send_signal(signal.SIGINT)
     rest, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
