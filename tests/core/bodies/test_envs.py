@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from tests.helpers import CONFIG
+from tests.helpers.docs import python_block, run_example
 
 gym = pytest.importorskip("gymnasium")
 pytest.importorskip("mujoco")
@@ -228,3 +229,10 @@ def test_the_stand_reward_is_myosuite_s_reach_reward():
     assert stand_reward(0.08, 0.0, a, True) == (pytest.approx(10.0 - 0.08 + 4.0 - act), False)
     assert stand_reward(0.5, 0.0, a, True) == (pytest.approx(10.0 - 0.5 - act - 50.0), True)
     assert stand_reward(0.5, 0.0, a, False) == (pytest.approx(10.0 - 0.5 - act), False)  # the first two steps
+
+
+def test_the_gymnasium_example_of_docs_bodies_runs():
+    """docs/bodies.md's example, in a Python of its own: `gym.make` with the module prefix,
+    a seeded reset, a step, a vector of 16."""
+    result = run_example(python_block("bodies.md", "## Gymnasium"))
+    assert result.returncode == 0, result.stderr[-2000:]
