@@ -428,10 +428,12 @@ def test_a_full_disk_stops_the_recorder_cleanly_and_the_replay_says_what_is_whol
         doc = yaml.safe_load(short_protocol.read_text())
         doc["trials"] = [dict(t, id=f"{t['id']}{k}") for k in range(6) for t in doc["trials"]]
         long_protocol.write_text(dump_yaml(doc))
+        log = tmp_path / "nodes.log"  # kept for a failure's diagnosis (it hung once in 300 s; 3-4 s is usual)
         with pytest.raises(RuntimeError) as failed:
-            replay("wfm-exp", FITTED, str(long_protocol), str(tiny / "bag"), timeout_s=300)
+            replay("wfm-exp", FITTED, str(long_protocol), str(tiny / "bag"), log_path=str(log), timeout_s=120)
         report = str(failed.value)
-        assert "bag_recorder stopped (the disk filled" in report and "recorded whole:" in report
+        assert "bag_recorder stopped (the disk filled" in report and "recorded whole:" in report, \
+            report + "\n" + log.read_text()[-3000:]
         assert "Traceback" not in report
         copy = tmp_path / "bag"
         shutil.copytree(tiny / "bag", copy)
