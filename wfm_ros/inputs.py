@@ -62,6 +62,7 @@ class InputGuard:
         self.counts = InputCounts()
         self._stale = {q: np.zeros(n, dtype=bool) for q in QUANTITIES}
         self.heard_length = np.zeros(n, dtype=bool)
+        self.all_lengths_heard = False  # heard_length.all(), kept: once true, offers skip the bookkeeping
 
     def reset(self, activation: float, length: float | np.ndarray, now_s: float) -> None:
         self.values["activation"][:] = activation
@@ -81,8 +82,8 @@ class InputGuard:
             self.values[quantity][index] = values
             self.received_at[quantity][index] = now_s
             self._stale[quantity][index] = False
-            if quantity == "length":
-                self.heard_length[index] = True
+            if quantity == "length" and not self.all_lengths_heard:
+                self._heard(index)
             return Verdict(accepted=self.n if isinstance(index, slice) else 1)
         idx = np.atleast_1d(np.arange(self.n)[index])
         x = np.array(values, dtype=float, ndmin=1)
@@ -119,8 +120,8 @@ class InputGuard:
         self.values[quantity][target] = clipped[good]
         self.received_at[quantity][target] = now_s
         self._stale[quantity][target] = False
-        if quantity == "length":
-            self.heard_length[target] = True
+        if quantity == "length" and not self.all_lengths_heard:
+            self._heard(target)
         return verdict
 
     def accept_samples(self, activation: np.ndarray, length: np.ndarray, now_s: float) -> bool:
@@ -137,8 +138,12 @@ class InputGuard:
             self.values[quantity][:] = values[-1]
             self.received_at[quantity][:] = now_s
             self._stale[quantity][:] = False
-        self.heard_length[:] = True
+        self._heard(slice(None))
         return True
+
+    def _heard(self, index: slice | np.ndarray | int) -> None:
+        self.heard_length[index] = True
+        self.all_lengths_heard = bool(self.heard_length.all())
 
     def _all_good(self, quantity: str, values, index) -> bool:
         """True for a whole float64 array (index = all) or one float (an int index) whose

@@ -54,7 +54,6 @@ class MuscleBank:
         self.values_offered = 0
         self.physiological_range_warnings = 0  # health checks that found a muscle far outside
         self._warn = warn
-        self._all_heard = False  # every muscle has heard a length (the guard's heard_length)
         self._unsettled = np.zeros(n, dtype=bool)  # heard a first length, not yet settled to it
         self._settle_pending = False  # any of _unsettled
         self.reset()
@@ -74,7 +73,7 @@ class MuscleBank:
     def offer(self, quantity: str, values, index, now_s: float, count: bool = True) -> None:
         """Values of one input quantity for the muscles `index`, through the gate."""
         self.values_offered += count
-        first_lengths = quantity == "length" and not self._all_heard
+        first_lengths = quantity == "length" and not self.guard.all_lengths_heard
         heard_before = self.guard.heard_length.copy() if first_lengths else None
         verdict = self.guard.offer(quantity, values, now_s, index)
         if heard_before is not None:
@@ -82,7 +81,6 @@ class MuscleBank:
             if first.any():
                 self._unsettled |= first
                 self._settle_pending = True
-            self._all_heard = bool(self.guard.heard_length.all())
         if verdict.reasons:
             self._warn("; ".join(verdict.reasons))
 
@@ -176,10 +174,10 @@ class MuscleBank:
         if not (activation.min() >= 0.0 and activation.max() <= 1.0 and (length >= low).all()
                 and (length <= high).all()):
             return None
-        unsettled = self._unsettled | ~self.guard.heard_length
         start = self.state
-        if unsettled.any():  # settled at the first sample, as samples_one_by_one settles
-            start, _, failed = self._settled(unsettled, activation[0], length[0])
+        if self._settle_pending or not self.guard.all_lengths_heard:
+            # settled at the first sample, as samples_one_by_one settles
+            start, _, failed = self._settled(self._unsettled | ~self.guard.heard_length, activation[0], length[0])
             if failed:
                 return None  # samples_one_by_one keeps and counts them
         state, forces = self.model.step_outputs_series(start, activation, length, self.dt)
@@ -188,7 +186,7 @@ class MuscleBank:
         if not (np.isfinite(state).all() and np.isfinite(forces).all()):
             return None
         self.guard.accept_samples(activation, length, now_s)
-        self._unsettled[:], self._settle_pending, self._all_heard = False, False, True
+        self._unsettled[:], self._settle_pending = False, False
         names = self.model.output_names
         self.state, self.outputs, self.model_time = state, dict(zip(names, forces[-1])), model_time
         columns = {"activation": activation, "length": length}
