@@ -187,6 +187,13 @@ WINDING = 128
 # far below any time of the muscle (a CE shortening at 30 mm/s lags 3e-5 mm).
 WINDING_FOLLOW_TIME_CONSTANT = 1e-6
 
+# The stretch memory (ce_memory) is held by the attached cross-bridges: where the thick
+# and thin filaments no longer overlap (f_L = 0) there are none, so active lengthening
+# there builds no memory and what was built is lost at the cross-bridges' detachment
+# rate, within about this time [s]. (No recording here goes beyond overlap; a muscle
+# pulled past it and back otherwise kept its enhancement for the memory's 30 s.)
+UNOVERLAPPED_MEMORY_TIME_CONSTANT = 1e-3
+
 # Tolerance of the continuous form's algebraic solves, relative to l_opt (and to
 # v_max l_opt for velocities): far below the step's, as a reference should be.
 REFERENCE_XTOL = 1e-13
@@ -309,14 +316,27 @@ def occupied_capacity(titin, q, variant):
 
 
 @jit
+def _memory_drive_and_recovery(a, ce, ce_velocity, shift, q):
+    """The stretch memory's drive [1/s] and recovery rate [1/s] at CE length ce: active
+    lengthening's drive and 1 / ce_memory_time_constant where the filaments overlap;
+    beyond overlap no drive, and the memory lost (UNOVERLAPPED_MEMORY_TIME_CONSTANT)."""
+    recovery = 1.0 / q["ce_memory_time_constant"]
+    # Past the long corner of f_L and its rounding, where f_L is 0 (by length: its sum of
+    # corners leaves rounding noise of 1e-16 there).
+    if ce / q["optimal_fiber_length"] - shift >= q["active_fl_zero_long"] + q["active_fl_half_width"]:
+        return 0.0, recovery + 1.0 / UNOVERLAPPED_MEMORY_TIME_CONSTANT
+    return _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, False), recovery
+
+
+@jit
 def hold_states_step(memory, shift, a, ce, ce_velocity, titin, dt, q, variant):
     """The stretch memory and sarcomere shift after dt, driven by the last step's CE
     velocity (and, shared_capacity, its titin force `titin` [N]): the memory relaxes
     with its time constant, the shift only as activation falls (relaxed sarcomeres even
     out)."""
     if variant[3] & MEMORY:
-        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, False)
-        memory = saturating_memory_step(memory, drive, q["ce_memory_max"], 1.0 / q["ce_memory_time_constant"], dt,
+        drive, recovery = _memory_drive_and_recovery(a, ce, ce_velocity, shift, q)
+        memory = saturating_memory_step(memory, drive, q["ce_memory_max"], recovery, dt,
                                         occupied_capacity(titin, q, variant))
     if variant[3] & NONUNIFORM:
         drive = _lengthening_drive(q["nonuniformity_gain"], a, ce, ce_velocity, shift, q, True)
@@ -331,9 +351,9 @@ def hold_states_rates(memory, shift, a, ce, ce_velocity, titin, q, variant):
     force `titin` [N] taking its share of the memory's capacity (shared_capacity)."""
     d_memory = d_shift = 0.0
     if variant[3] & MEMORY:
-        drive = _lengthening_drive(q["ce_memory_gain"], a, ce, ce_velocity, shift, q, False)
+        drive, recovery = _memory_drive_and_recovery(a, ce, ce_velocity, shift, q)
         occupied = occupied_capacity(titin, q, variant)
-        d_memory = drive * (1.0 - (memory + occupied) / q["ce_memory_max"]) - memory / q["ce_memory_time_constant"]
+        d_memory = drive * (1.0 - (memory + occupied) / q["ce_memory_max"]) - recovery * memory
         if memory <= 0.0 and d_memory < 0.0:
             d_memory = 0.0  # the memory's floor (saturating_memory_step)
     if variant[3] & NONUNIFORM:

@@ -106,6 +106,25 @@ def test_the_ce_memory_builds_with_active_stretch_saturates_and_relaxes_with_its
     assert abs(extra[-1]) < 0.1 * extra[k0]
 
 
+def test_the_ce_memory_is_lost_where_the_filaments_no_longer_overlap(cat_params):
+    """Held by attached cross-bridges: pulled past filament overlap (f_L = 0) while
+    active, the memory builds nothing and what it held is gone within milliseconds;
+    where the filaments overlap it keeps its own time constant."""
+    tau, m_max = 30.0, 0.3
+    model = _model(cat_params, "ce_memory", ce_memory_gain=2.0, ce_memory_max=m_max, ce_memory_time_constant=tau)
+    ref = float(model.p["reference_length"])
+    index = model.state_index("ce_memory")
+    for length, kept in ((ref, np.exp(-0.02 / tau)), (3.0 * ref, 0.0)):
+        state = model.initial_state(1.0, length)
+        state[index] = 0.5 * m_max
+        for _ in range(20):  # 20 ms at full activation, the length held
+            state = model.step(state, np.ones(1), np.full(1, length), DT)
+        l_norm = float(state[model.state_index("ce_length"), 0] / model.p["optimal_fiber_length"])
+        beyond = l_norm > float(model.p["active_fl_zero_long"])
+        assert beyond == (length > ref), l_norm
+        assert state[index, 0] == pytest.approx(0.5 * m_max * kept, rel=1e-3, abs=1e-6 * m_max)
+
+
 def test_the_sarcomere_shift_grows_on_the_descending_limb_alone_and_evens_out_at_rest(cat_params, plain):
     model = _model(cat_params, "nonuniformity", nonuniformity_gain=0.5, nonuniformity_max=0.05,
                    nonuniformity_recovery_time_constant=0.3)
