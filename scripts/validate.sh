@@ -80,15 +80,19 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-linear:parallel:ce_memory+titin_slow_pool wfm-linear:parallel:ce_memory+titin_slow_pool+tendon \
     wfm-linear:parallel:ce_memory+shared_capacity+tendon wfm-linear:parallel:ce_memory+titin_slow_pool+titin_winding+tendon \
     wfm-linear:parallel:ce_memory+titin_slow_pool+shared_capacity+titin_winding+tendon \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:per_session}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:per_session \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first}; do
   # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
   # strength and activation dynamics once per file, the mechanism shared), and a scored
-  # session calibrated on all three (`evaluate --calibrate-session`).
+  # session calibrated on all three (`evaluate --calibrate-session`). `measured_first`:
+  # the same, with what the isometric and passive trials decide fitted to them alone
+  # first and held while the stretches decide the rest (`fit --measured-first`).
   IFS=: read -r model topology control pipeline <<< "$spec"
   label=${control//+/_and_}
   name=$model${topology:+_$topology}${label:+_$label}${pipeline:+_$pipeline}
   sessions=(); calibrate=--calibrate-strength
   if [[ $pipeline == per_session ]]; then sessions=(--per-session); calibrate=--calibrate-session
+  elif [[ $pipeline == measured_first ]]; then sessions=(--per-session --measured-first); calibrate=--calibrate-session
   elif [[ -n $pipeline ]]; then echo "[validate] $spec: unknown pipeline $pipeline" >&2; exit 1; fi
   topo_args=(); [[ -n $topology ]] && topo_args=(--topology "$topology")
   start=$default_start

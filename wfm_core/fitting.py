@@ -25,7 +25,9 @@ the parameters that end on a bound). `multistart_fit` runs it from several start
 set's own values, then a Latin hypercube over the declared bounds in the search
 coordinates, `start_points`) as tasks on the Dask cluster of wfm_core.cluster; the
 lowest cost wins, ties to the earlier start, so the result is the same on any number of
-workers. Deterministic throughout: seeded starts, fixed step sizes.
+workers. `measured_first_fit` fits what the isometric and passive trials decide to
+them alone first, then the rest with those held. Deterministic throughout: seeded
+starts, fixed step sizes.
 """
 
 from __future__ import annotations
@@ -217,6 +219,8 @@ class FitResult:
     values: dict[str, float] | None = None  # the search values [SI] by label (`search_labels`)
     # per data file name, its per-session parameters' own values [SI]; empty when none
     sessions: dict[str, dict[str, float]] = field(default_factory=dict)
+    # A measured-first fit (`measured_first_fit`): the first stage's record (`Stage.record`).
+    first_stage: dict | None = None
 
     @property
     def converged(self) -> bool:
@@ -235,8 +239,11 @@ class BatchedSimulator:
     """Simulates every experiment for several parameter vectors in one call."""
 
     def __init__(self, kind: str, params: ParameterSet, names: list[str], experiments: list[Experiment],
-                 topology: str | None, dt: float):
+                 topology: str | None, dt: float, held_sessions: dict[str, dict[str, float]] | None = None):
         self.kind, self.params, self.names, self.topology, self.dt = kind, params, names, topology, dt
+        # per data file name, per-session values [SI] held (not searched): a measured-first
+        # fit's first stage decided them
+        self.held_sessions = held_sessions or {}
         self.experiments = experiments
         self.coords = [Coordinate(params[split_label(n)[0]]) for n in names]
         durations = [e.trial.duration for e in experiments]
@@ -274,6 +281,9 @@ class BatchedSimulator:
         k, columns = x.shape[0], len(self.column_files)
         files = np.array(self.column_files, dtype=object)
         grids: dict[str, np.ndarray] = {}
+        for name in {n for own in self.held_sessions.values() for n in own}:
+            grids[name] = np.tile([self.held_sessions.get(f, {}).get(name, self.params.si(name))
+                                   for f in self.column_files], (k, 1))
         for label, v in self.values(x).items():
             name, file = split_label(label)
             grid = grids.setdefault(name, np.full((k, columns), self.params.si(name)))
@@ -376,13 +386,15 @@ class ImpedanceObjective:
 def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topology: str | None = None,
         dt: float = REALTIME_DT, max_evaluations: int = DEFAULT_MAX_EVALUATIONS, progress: TextIO | None = sys.stderr,
         impedance_targets: ImpedanceTargets | None = None, impedance_weight: float = 1.0,
-        per_session: Sequence[str] = (), start: dict[str, float] | None = None) -> FitResult:
+        per_session: Sequence[str] = (), start: dict[str, float] | None = None,
+        held_sessions: dict[str, dict[str, float]] | None = None) -> FitResult:
     """Least-squares fit of `params`' free parameters for model `kind` to `experiments`,
     from `params`' own values (or `start`'s, SI by search label), to scipy's stopping
     rule or `max_evaluations` residual evaluations (scipy's max_nfev; the Jacobians, each
     one batched simulation, are counted apart), jointly with `impedance_targets` at
     `impedance_weight` when given (module docstring). The parameters of `per_session`
-    are fitted once per data file, the others shared by all (`search_labels`).
+    are fitted once per data file, the others shared by all (`search_labels`);
+    `held_sessions` ({file name: {name: SI value}}) holds per-session values not searched.
     `progress`: a stream for a bar with an ETA over the budget, or None."""
     if max_evaluations < 1:
         raise ValueError(f"max_evaluations: need at least 1, got {max_evaluations}")
@@ -393,7 +405,11 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     if per_session and impedance_targets is not None:
         raise ValueError("a per-session fit has no impedance targets: Kirsch's muscle is none of the sessions")
     names = search_labels(free, per_session, experiments)
-    sim = BatchedSimulator(kind, params, names, experiments, topology, dt)
+    held = held_sessions or {}
+    searched_and_held = [n for n in per_session if any(n in own for own in held.values())]
+    if searched_and_held:
+        raise ValueError(f"per-session parameters both searched and held: {', '.join(searched_and_held)}")
+    sim = BatchedSimulator(kind, params, names, experiments, topology, dt, held)
     joint = None if impedance_targets is None else ImpedanceObjective(sim, impedance_targets, impedance_weight)
 
     def residuals(xs: np.ndarray) -> np.ndarray:
@@ -457,6 +473,8 @@ class FitProblem:
     impedance_targets: ImpedanceTargets | None = None
     impedance_weight: float = 1.0
     per_session: tuple[str, ...] = ()
+    # per data file name, per-session values [SI] held in the fit (`fit(held_sessions=...)`)
+    held_sessions: dict[str, dict[str, float]] = field(default_factory=dict)
 
     def free(self) -> list[str]:
         """The search labels (`search_labels`)."""
@@ -492,7 +510,8 @@ def fit_start(problem: FitProblem, index: int, values: dict[str, float]) -> dict
         result = fit(problem.kind, problem.params.with_values(**shared), problem.experiments,
                      topology=problem.topology, dt=problem.dt, max_evaluations=problem.max_evaluations,
                      progress=None, impedance_targets=problem.impedance_targets,
-                     impedance_weight=problem.impedance_weight, per_session=problem.per_session, start=values)
+                     impedance_weight=problem.impedance_weight, per_session=problem.per_session, start=values,
+                     held_sessions=problem.held_sessions)
     except (FloatingPointError, ValueError) as exc:
         return {"index": index, "failed": f"{type(exc).__name__}: {exc}"}
     assert result.convergence is not None and result.values is not None
@@ -559,6 +578,66 @@ STRENGTH = "max_isometric_force"
 SESSION_PARAMETERS = (STRENGTH, "activation_time_constant", "deactivation_time_constant")
 
 
+# ---- measured first ------------------------------------------------------------------------
+# What the trials without a stretch of the active muscle decide, fitted to them alone
+# before the stretches are: the passive element's elasticity and relaxation (the
+# passive stretches, where no titin is bound and no cross-bridge acts), where the muscle
+# sits on its force-length curve (the isometric force at both lengths beside the
+# passive force), and the strength and activation dynamics (the isometric onsets and
+# offsets; once per session in a per-session fit). An onset is the CE shortening
+# against the series compliance as force rises, so it decides the activation time
+# constant only together with that compliance and the CE's damping (the passive
+# stretch at 27 mm/s shows the damping too): both belong to this stage. The stretches
+# then decide only what these trials cannot: the mechanism of history dependence.
+PASSIVE_ELEMENT = ("passive_strain_at_one_norm_force", "passive_shape", "passive_relaxation_fraction",
+                   "passive_relaxation_time_constant")
+FIRST_STAGE_PARAMETERS = ("reference_length", *PASSIVE_ELEMENT, "series_stiffness", "ce_damping")
+FIRST_STAGE_TRIALS = ("isometric", "passive_stretch", "passive_shortening")
+
+
+def measured_first_split(problem: FitProblem) -> tuple[list[str], list[str]]:
+    """(first stage, second stage): the free parameters of `problem` that its isometric and
+    passive trials decide (FIRST_STAGE_PARAMETERS, SESSION_PARAMETERS and the fit's
+    per-session ones), and the rest."""
+    model = make_model(problem.kind, problem.params, topology=problem.topology)
+    free = problem.params.free_parameters(model.required_parameters)
+    first = [n for n in free if n in FIRST_STAGE_PARAMETERS or n in SESSION_PARAMETERS or n in problem.per_session]
+    return first, [n for n in free if n not in first]
+
+
+def measured_first_fit(problem: FitProblem, starts: int = DEFAULT_STARTS, seed: int = 0, client=None,
+                       progress: TextIO | None = sys.stderr) -> FitResult:
+    """`multistart_fit` in two stages: first the parameters the isometric and passive
+    trials decide, to those trials alone (`measured_first_split`; the per-session ones
+    once per session), then, with those held at what the first stage found, the rest to
+    every trial (jointly with the impedance targets, if any). The result's set has the
+    problem's free parameters free again (a refit starts from it), its sessions are the
+    first stage's, and `first_stage` records that stage."""
+    first, second = measured_first_split(problem)
+    if not first:
+        raise ValueError(f"{problem.params.source_path}: a measured-first fit needs one of "
+                         f"{', '.join(FIRST_STAGE_PARAMETERS)} free (fit: true)")
+    if not second:
+        raise ValueError(f"{problem.params.source_path}: every free parameter is decided by the isometric and passive "
+                         "trials: fit them without --measured-first")
+    records = [e for e in problem.experiments if e.trial.kind in FIRST_STAGE_TRIALS]
+    if not any(e.trial.kind == "isometric" for e in records) or not any(e.trial.kind != "isometric"
+                                                                       for e in records):
+        raise ValueError("a measured-first fit needs an isometric and a passive trial among the fitted trials")
+    stage_one = multistart_fit(replace(problem, params=problem.params.with_free(*first), experiments=records,
+                                       impedance_targets=None), starts, seed, client, progress)
+    stage_two = multistart_fit(replace(problem, params=stage_one.params.with_free(*second), per_session=(),
+                                       held_sessions=stage_one.sessions), starts, seed, client, progress)
+    flags = problem.params.parameters
+    params = {n: replace(p, fit=flags[n].fit) for n, p in stage_two.params.parameters.items()}
+    record = {"parameters": [n for n in first if n not in problem.per_session],
+              "per_session": [n for n in first if n in problem.per_session],
+              "trials": [e.trial.id for e in records], "rms_residual_N": round(stage_one.rms_N, 6),
+              "convergence": stage_one.record()}
+    return replace(stage_two, params=replace(stage_two.params, parameters=MappingProxyType(params)),
+                   sessions=stage_one.sessions, first_stage=record)
+
+
 def calibrate_session(kind: str, params: ParameterSet, experiments: list[Experiment], *,
                       names: Sequence[str] = SESSION_PARAMETERS, topology: str | None = None,
                       dt: float = REALTIME_DT, progress: TextIO | None = sys.stderr) -> dict[str, FitResult]:
@@ -622,11 +701,17 @@ def record_fit(result: FitResult, kind: str, topology: str | None, data: list[st
     fitted = result.params
     params = dict(fitted.parameters)
     per_session = {n for own in result.sessions.values() for n in own}
+    first = set() if result.first_stage is None else {*result.first_stage["parameters"],
+                                                       *result.first_stage["per_session"]}
+    files = ", ".join(Path(d).name for d in data)
     for name, p in params.items():
         if p.fit:
-            params[name] = replace(p, source=f"fitted by wfm fit ({kind}) to {', '.join(Path(d).name for d in data)}"
+            to = " to the isometric and passive trials of" if name in first else " to"
+            params[name] = replace(p, source=f"fitted by wfm fit ({kind}){to} {files}"
                                    + ("; once per session, this value the sessions' mean (fitted.sessions)"
-                                      if name in per_session else ""))
+                                      if name in per_session else "")
+                                   + ("; held in the fit of the stretches (measured first, fitted.first_stage)"
+                                      if name in first else ""))
     options = dict(fitted.options)
     if topology is not None:
         options["wfm_topology"] = topology
@@ -639,6 +724,8 @@ def record_fit(result: FitResult, kind: str, topology: str | None, data: list[st
     }
     if result.impedance is not None:
         extra["fitted"]["impedance"] = result.impedance
+    if result.first_stage is not None:
+        extra["fitted"]["first_stage"] = result.first_stage
     if result.sessions:
         from wfm_core.units import from_si
 

@@ -58,6 +58,21 @@ class Parameter:
     def si_unit(self) -> str:
         return SI_UNIT[self.quantity]
 
+    @property
+    def source_kind(self) -> str:
+        """Where the value comes from, read from its source: "fitted: isometric and
+        passive" (a measured-first fit's first stage, wfm_core.fitting), "fitted"
+        (`wfm fit` wrote the source), "derived" (from other values), "assumed" (no
+        source gives it) or "literature" (a cited value)."""
+        text = self.source.lower()
+        if text.startswith("fitted by"):
+            return "fitted: isometric and passive" if "isometric and passive trials" in text else "fitted"
+        if text.startswith("derived"):
+            return "derived"
+        if "assumed" in text or text.startswith("unused"):
+            return "assumed"
+        return "literature"
+
 
 @dataclass(frozen=True)
 class ParameterSet:

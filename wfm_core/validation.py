@@ -83,7 +83,12 @@ CANDIDATES = {
     # scored session calibrated on its isometric trials (`evaluate --calibrate-session`).
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session":
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon",
+    # The same, measured first: what the isometric and passive trials decide fitted to
+    # them alone and held while the stretches decide the mechanism (`fit --measured-first`).
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_measured_first":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session",
 }
+MEASURED_FIRST = "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_measured_first"
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
 
@@ -490,6 +495,38 @@ def pfe_decay_table(fitted_dir: Path, data_dir: Path, names: list[str], emit: Ca
     emit()
 
 
+def parameter_sources_table(fitted_dir: Path, names: list[str], emit: Callable[..., None]) -> None:
+    """Per parameter the in-sample sets of `names` use: each set's value (in its file's
+    unit), where it comes from (`Parameter.source_kind`) and, for a fitted one at a bound
+    (within 1 % of its range), which."""
+    sets = {n: load_parameter_set(fitted_dir / f"{n}.yaml") for n in names if (fitted_dir / f"{n}.yaml").exists()}
+    if not sets:
+        return
+    from wfm_core.models import make_model
+
+    used: dict[str, None] = {}
+    for pset in sets.values():
+        fitted = pset.extra["fitted"]
+        used.update(dict.fromkeys(make_model(fitted["model"], pset, topology=fitted.get("topology"))
+                                  .required_parameters))
+    bounds = {n: _at_bounds(pset) for n, pset in sets.items()}
+    emit("| parameter | " + " | ".join(f"{n}: value | source" for n in sets) + " |")
+    emit("|---|" + "---|---|" * len(sets))
+    for key in used:
+        cells = []
+        for n, pset in sets.items():
+            if key not in pset.parameters:
+                cells += ["-", "-"]
+                continue
+            p = pset[key]
+            unit = "" if p.unit == "1" else f" {p.unit}"
+            side = bounds[n].get(key)
+            cells += [f"{from_si(p.value, p.unit, p.quantity):.4g}{unit}",
+                      p.source_kind + (f" (at its {side} bound)" if side else "")]
+        emit(f"| {key} | " + " | ".join(cells) + " |")
+    emit()
+
+
 # The series-titin sets fitted jointly to the ramps and Kirsch 1994 Fig. 12 (scripts/
 # validate.sh), each beside its ramp-only fit; the target is K and B within 25 %.
 JOINT_FITS = {"series-titin_impedance": "series-titin",
@@ -604,6 +641,9 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
     emit()
     pfe_decay_table(fitted_dir, data_dir, list(dict.fromkeys([*ranked[:3], "wfm-exp_parallel", "wfm-linear_parallel"])),
                     emit)
+    emit("### Where each parameter comes from")
+    emit()
+    parameter_sources_table(fitted_dir, [n for n in ranked[:1] + [MEASURED_FIRST] if n], emit)
     emit("### The series-titin model fitted to impedance and ramps together")
     emit()
     joint_fit_table(results_dir, fitted_dir, emit)

@@ -48,6 +48,10 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                     help="fit the strength and the activation and deactivation time constants once per data file "
                          "(session), the rest shared; the set keeps each session's values (fitted.sessions) and "
                          "their mean")
+    ft.add_argument("--measured-first", action="store_true",
+                    help="fit what the isometric and passive trials decide (the passive element, the reference "
+                         "length, strength and activation dynamics) to them alone first, then the rest to every "
+                         "trial with those held (wfm_core.fitting.measured_first_fit)")
     ft.add_argument("--leave-out-stretch", type=positive_float, nargs="+", default=[], metavar="MM",
                     help="leave the active stretches of this amplitude [mm] out of the fit (leave-one-amplitude-out: "
                          "score them with `evaluate --score-stretch`)")
@@ -113,7 +117,14 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 def cmd_fit(args: argparse.Namespace) -> int:
     from wfm_core.cluster import client_for, warm_model
     from wfm_core.evaluation import evaluate, format_table, load_experiments, select_experiments
-    from wfm_core.fitting import SESSION_PARAMETERS, FitProblem, multistart_fit, record_fit, simulate_by_session
+    from wfm_core.fitting import (
+        SESSION_PARAMETERS,
+        FitProblem,
+        measured_first_fit,
+        multistart_fit,
+        record_fit,
+        simulate_by_session,
+    )
     from wfm_core.parameters import save_parameter_set
 
     check_output(args.out)
@@ -131,7 +142,8 @@ def cmd_fit(args: argparse.Namespace) -> int:
                          args.impedance_weight, per_session)
     workers = 1 if args.starts == 1 else args.workers
     with client_for(args.scheduler, workers, warm=partial(warm_model, args.model, params, args.topology)) as client:
-        result = multistart_fit(problem, args.starts, args.seed, client)
+        result = (measured_first_fit if args.measured_first else multistart_fit)(problem, args.starts, args.seed,
+                                                                                  client)
     model = make_model(args.model, result.params, topology=args.topology)
     name = f"{args.model} ({model.topology})" if hasattr(model, "topology") else args.model
     sessions = {file: result.params.with_values(**own) for file, own in result.sessions.items()}
@@ -146,7 +158,8 @@ def cmd_fit(args: argparse.Namespace) -> int:
     left_out = "".join(f" --leave-out-stretch {mm:g}" for mm in args.leave_out_stretch)
     command = (f"wfm fit --model {args.model}{topology} --params {os.path.relpath(args.params)} "
                f"--data {' '.join(args.data)}{left_out} --max-evals {args.max_evals} --starts {args.starts} "
-               f"--seed {args.seed}{joint}{' --per-session' if args.per_session else ''}")
+               f"--seed {args.seed}{joint}{' --per-session' if args.per_session else ''}"
+               f"{' --measured-first' if args.measured_first else ''}")
     fitted = record_fit(result, args.model, getattr(model, "topology", None), args.data, scores, command,
                         trials=[e.trial.id for e in experiments])
     save_parameter_set(fitted, args.out)
@@ -159,6 +172,11 @@ def cmd_fit(args: argparse.Namespace) -> int:
         for row in zip(i["forces_N"], i["stiffness_N_per_mm"], i["stiffness_target_N_per_mm"],
                        i["damping_Ns_per_mm"], i["damping_target_Ns_per_mm"]):
             print(f"{row[0]:9.2f} {row[1]:9.3f} {row[2]:9.3f} {row[3]:11.4f} {row[4]:9.4f}")
+    if result.first_stage is not None:
+        stage = result.first_stage
+        print(f"first stage ({', '.join(stage['parameters'] + stage['per_session'])} to "
+              f"{', '.join(stage['trials'])}): rms {stage['rms_residual_N']:.3f} N; "
+              + format_convergence(stage["convergence"]))
     print(format_convergence(result.record()))
     print(f"wrote {args.out} (rms residual {result.rms_N:.3f} N)")
     return 0
