@@ -1,8 +1,10 @@
 """Cost of one real-time step (dt = 1 ms) per muscle-step, for every model, N = 1, 100,
-1000, 10000 muscles, next to OpenSim 4.6 (Millard2012EquilibriumMuscle) and MuJoCo
-(<muscle> actuators) stepped the same way: one call per 1 ms step with new inputs each
-step, during a 2 Hz, 3 mm length oscillation at full activation; only the step call is
-timed. With --against REV, the same models at another commit too (a git worktree of REV,
+1000, 10000 muscles, next to OpenSim 4.6 (Millard2012EquilibriumMuscle), MuJoCo
+(<muscle> actuators) and a C reference of the baseline's own equations
+(bench/c_reference/, compiled here with the system's C compiler; its trajectory is
+checked against ours before it is timed), stepped the same way: one call per 1 ms step
+with new inputs each step, during a 2 Hz, 3 mm length oscillation at full activation;
+only the step call is timed. With --against REV, the same models at another commit too (a git worktree of REV,
 stepped in a process of its own): the old code beside the new on the same machine at
 the same time.
 
@@ -33,6 +35,7 @@ import numpy as np
 
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
+from wfm_core.physics.declare import decay_factors
 
 ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "config" / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
@@ -43,10 +46,16 @@ MODELS = [("wfm-exp", "parallel", None), ("wfm-exp", "parallel", "damper"), ("wf
 BASELINE = "wfm-exp (parallel)"
 DT = 1e-3  # s
 AMPLITUDE, FREQUENCY = 3e-3, 2.0  # m, Hz
-# The "C figure" of the issue: a C implementation of a three-state WFM-like implicit
-# step, about 30 ns per muscle-step on this machine (quoted, not measured here).
-C_FIGURE_NS = 30.0
-ENGINES = ("mujoco", "opensim")
+ENGINES = ("c", "mujoco", "opensim")
+C_SOURCE = ROOT / "bench" / "c_reference" / "wfm_exp_parallel.c"
+# The C build: optimised for this CPU as numba compiles ours, without contracting a * b +
+# c into one rounding (neither does numba), so that both compute the same numbers.
+C_FLAGS = ("-O3", "-march=native", "-ffp-contract=off", "-fno-math-errno", "-shared", "-fPIC")
+# The C reference's trajectory against ours before it is timed: CHECK_STEPS steps of the
+# oscillation from the same state; they must agree within CHECK_TOLERANCE of l_opt in
+# CE length (the solver's own tolerance is 1e-9 l_opt).
+CHECK_STEPS, CHECK_TOLERANCE = 2000, 1e-9
+C_LABEL = "C reference (wfm-exp parallel)"
 
 
 def length_at(k: int, base: np.ndarray) -> np.ndarray:
@@ -170,6 +179,86 @@ class OtherTree:
         subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(self.folder)], check=True)
 
 
+class CReference:
+    """bench/c_reference/wfm_exp_parallel.c built in a temporary folder with `cc`, beside
+    a params.h made from the model's parameter record (one double per field, in the
+    record's order: the record's bytes are the C struct)."""
+
+    def __init__(self, compiler: str):
+        import ctypes
+
+        self.model = make_model("wfm-exp", load_parameter_set(PARAMS), topology="parallel")
+        if self.model.variant != (0, 0, 1, 0):
+            raise SystemExit(f"the C reference is written for variant (0, 0, 1, 0), the set gives {self.model.variant}")
+        self.records = np.ascontiguousarray(self.model.records[:1])
+        self.decay = np.ascontiguousarray(decay_factors(self.records, self.model.physics.DECAYS, DT))
+        self.folder = Path(tempfile.mkdtemp(prefix="bench_step_c_"))
+        header = "".join(self._struct(name, dtype) for name, dtype in (("params", self.records.dtype),
+                                                                       ("decays", self.decay.dtype)))
+        (self.folder / "params.h").write_text(header)
+        library = self.folder / "wfm_exp_parallel.so"
+        subprocess.run([compiler, *C_FLAGS, "-I", str(self.folder), str(C_SOURCE), "-o", str(library), "-lm"],
+                       check=True, capture_output=True, text=True)
+        self.compiler = subprocess.run([compiler, "--version"], capture_output=True, text=True).stdout.split("\n")[0]
+        lib = ctypes.CDLL(str(library))
+        self.function = lib.wfm_exp_parallel_step
+        pointer = ctypes.c_void_p
+        self.function.argtypes = (pointer, pointer, pointer, ctypes.c_double, ctypes.c_size_t, pointer, pointer)
+        self.function.restype = ctypes.c_int
+
+    @staticmethod
+    def _struct(name: str, dtype: np.dtype) -> str:
+        if any(dtype[f] != np.float64 for f in dtype.names) or dtype.itemsize != 8 * len(dtype.names):
+            raise SystemExit(f"the {name} record is not packed doubles: {dtype}")
+        return f"struct {name} {{\n" + "".join(f"    double {f};\n" for f in dtype.names) + "};\n"
+
+    def step(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray) -> None:
+        failed = self.function(state.ctypes.data, activation.ctypes.data, length.ctypes.data, DT, state.shape[1],
+                               self.records.ctypes.data, self.decay.ctypes.data)
+        if failed:
+            raise RuntimeError(f"the C reference's solve found no bracket for {failed} muscles")
+
+    def check(self, n: int) -> dict:
+        """Both from the same state through CHECK_STEPS steps: the largest difference of
+        CE length [m] and of total force [N] (ours, from each side's state)."""
+        base = self.model.p["reference_length"] + np.linspace(-2e-3, 2e-3, n)
+        ours = self.model.initial_state(1.0, base)
+        theirs = np.ascontiguousarray(ours, dtype=np.float64).copy()
+        activation = np.ones(n)
+        worst_ce = worst_force = 0.0
+        for k in range(CHECK_STEPS):
+            length = length_at(k, base)
+            ours = self.model.step(ours, activation, length, DT)
+            self.step(theirs, activation, length)
+            worst_ce = max(worst_ce, float(np.max(np.abs(ours[1] - theirs[1]))))
+            forces = [self.model.outputs(x, length)["total_force"] for x in (ours, theirs)]
+            worst_force = max(worst_force, float(np.max(np.abs(forces[0] - forces[1]))))
+        l_opt = float(self.model.p["optimal_fiber_length"])
+        return {"bench": "step_c_check", "steps": CHECK_STEPS, "n_muscles": n, "max_ce_difference_m": worst_ce,
+                "max_force_difference_N": worst_force, "tolerance_m": CHECK_TOLERANCE * l_opt,
+                "agrees": worst_ce <= CHECK_TOLERANCE * l_opt, "compiler": self.compiler,
+                "flags": " ".join(C_FLAGS)}
+
+    def entry(self, n: int) -> Entry:
+        base = self.model.p["reference_length"] + np.linspace(-2e-3, 2e-3, n)
+        holder = {"state": np.ascontiguousarray(self.model.initial_state(1.0, base), dtype=np.float64).copy(),
+                  "length": base}
+        activation = np.ones(n)
+
+        def prepare(k):
+            holder["length"] = length_at(k, base)
+
+        def step(k):
+            self.step(holder["state"], activation, holder["length"])
+
+        return Entry(C_LABEL, n, step, prepare)
+
+    def close(self) -> None:
+        import shutil
+
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+
 def opensim_entry(n: int) -> Entry:
     """n Millard2012EquilibriumMuscles (cat soleus size), each from ground to a body on a
     prescribed slider (the length), excitation 1 by a PrescribedController; one
@@ -277,6 +366,21 @@ def main() -> None:
     parser.add_argument("--against", metavar="REV", help="also measure our models at this git revision")
     args = parser.parse_args()
 
+    c_reference, c_check = None, None
+    if "c" in args.engines:
+        import shutil
+
+        compiler = shutil.which("cc")
+        if compiler is None:
+            print("# C reference: not run (no C compiler `cc` on PATH)")
+        else:
+            c_reference = CReference(compiler)
+            c_check = c_reference.check(min(args.sizes[-1], 100))
+            print(json.dumps(c_check))
+            if not c_check["agrees"]:
+                c_reference.close()
+                raise SystemExit(f"the C reference differs from ours by {c_check['max_ce_difference_m']:.3g} m of CE "
+                                 f"length over {CHECK_STEPS} steps (tolerance {c_check['tolerance_m']:.3g} m)")
     other = OtherTree(args.against) if args.against else None
     entries: list[Entry] = []
     for n in args.sizes:
@@ -284,6 +388,8 @@ def main() -> None:
             entries.append(our_model(kind, topology, ce_law, n))
             if other is not None:
                 entries.append(other.entry(kind, topology, ce_law, n))
+        if c_reference is not None:
+            entries.append(c_reference.entry(n))
         if "mujoco" in args.engines:
             entries.append(mujoco_entry(n))
         if "opensim" in args.engines and n <= args.opensim_max:
@@ -299,12 +405,18 @@ def main() -> None:
     finally:
         if other is not None:
             other.close()
+        if c_reference is not None:
+            c_reference.close()
     figures = {key: float(np.median(v)) for key, v in rounds.items()}
 
     names = list(dict.fromkeys(e.name for e in entries))
     print(f"# bench_step {time.strftime('%Y-%m-%d')}, {cpu_model()}, {os.cpu_count()} CPUs, "
           + ", ".join(f"{k} {v}" for k, v in versions().items()))
     print(f"# ns per muscle-step (x ratio to {BASELINE} at the same N); median of {args.rounds} rounds")
+    if c_check is not None:
+        print(f"# {C_LABEL}: {c_check['compiler']}, {c_check['flags']}; over {CHECK_STEPS} steps its CE length "
+              f"differs from ours by at most {c_check['max_ce_difference_m']:.3g} m, its force by "
+              f"{c_check['max_force_difference_N']:.3g} N")
     print("| model | " + " | ".join(f"N={n}" for n in args.sizes) + " |")
     print("|---|" + "---|" * len(args.sizes))
     for name in names:
@@ -339,8 +451,9 @@ def main() -> None:
                                   "ratio_to_against": ratio, "best_round_ratio": best_ratio}))
     if 1000 in args.sizes:
         base = figures[(BASELINE, 1000)] / 1000 * 1e9
-        print(json.dumps({"bench": "step_summary", "wfm_exp_ns_at_1000": base,
-                          "x_c_figure": base / C_FIGURE_NS,
+        c_ratio = ({"wfm_exp_x_c_reference_at_1000": figures[(BASELINE, 1000)] / figures[(C_LABEL, 1000)]}
+                   if (C_LABEL, 1000) in figures else {})
+        print(json.dumps({"bench": "step_summary", "wfm_exp_ns_at_1000": base, **c_ratio,
                           **{f"{name}_x_wfm_exp_at_1000": figures[(name, 1000)] / figures[(BASELINE, 1000)]
                              for name in names if (name, 1000) in figures}}))
 

@@ -5,6 +5,7 @@ timings (performance is measured by the benches themselves, not by tests)."""
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 
@@ -33,6 +34,23 @@ def test_step_bench_prints_a_figure_per_model_and_size_beside_another_commit():
     assert "| wfm-exp (parallel) |" in out and "| series-titin @" in out
     worktrees = subprocess.run(["git", "-C", str(ROOT), "worktree", "list"], capture_output=True, text=True).stdout
     assert "bench_step_" not in worktrees  # the other tree is removed again
+
+
+def test_step_bench_runs_its_c_reference_after_checking_it_against_ours():
+    """The C reference of the baseline's equations is built with the system compiler,
+    agrees with our step over the check's steps, and gets a row and a figure per size."""
+    if shutil.which("cc") is None:
+        pytest.skip("no C compiler (cc) on PATH: bench_step runs without its C reference row")
+    out = subprocess.run(
+        [sys.executable, "-m", "bench.bench_step", "--engines", "c", "--sizes", "1", "3", "--rounds", "1",
+         "--seconds", "0.001"], cwd=ROOT, capture_output=True, text=True, timeout=600, check=True).stdout
+    lines = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+    check = next(f for f in lines if f["bench"] == "step_c_check")
+    assert check["agrees"] and check["steps"] >= 1000
+    assert check["max_ce_difference_m"] <= check["tolerance_m"]
+    c_rows = [f for f in lines if f["bench"] == "step" and f["engine"].startswith("C reference")]
+    assert sorted(f["n_muscles"] for f in c_rows) == [1, 3] and all(f["per_muscle_step_ns"] > 0 for f in c_rows)
+    assert "| C reference (wfm-exp parallel) |" in out
 
 
 def test_uncertainty_bench_prints_its_figures_and_the_configurations_agree():
