@@ -1,7 +1,8 @@
 """The nodes' sensor_msgs/PointCloud2 records: the ROS message around the bytes that
 wfm_core.bags.records defines (one row per muscle, float64 columns; a batch record
 carries several samples, each with its time offset); and the same samples as
-sensor_msgs/JointState messages, for plotting tools (JointStateSample).
+sensor_msgs/JointState messages, for plotting tools (JointStateLayout), serialised
+from a template (JointStateCdr) and published as bytes.
 
 A node builds each record message once (`new_state_record`) and refills it for every
 publication (`fill_state_record`): the field list is the costly part of a message.
@@ -15,7 +16,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from sensor_msgs.msg import JointState, PointCloud2, PointField
+from sensor_msgs.msg import PointCloud2, PointField
 
 from wfm_core.bags.records import (
     FLOAT64_DATATYPE,
@@ -120,6 +121,14 @@ class JointStateLayout:
                 (None, forces.reshape(*forces.shape[:-2], -1)),
                 (cols["activation"], None))
 
+    def serialisers(self, frame_id: str = "") -> tuple[JointStateCdr, ...]:
+        """One JointStateCdr per message (TOPICS order), its fields sized as `values` fills them."""
+        zeros = np.zeros(len(self.names[0]))
+        cols = {name: zeros for name in ("length", "force", "titin_force", "ce_force", "activation")}
+        return tuple(JointStateCdr(names, 0 if position is None else position.shape[-1],
+                                   0 if effort is None else effort.shape[-1], frame_id)
+                     for names, (position, effort) in zip(self.names, self.values(cols)))
+
 
 class JointStateCdr:
     """sensor_msgs/JointState messages with fixed names and field sizes, serialised as a
@@ -127,7 +136,9 @@ class JointStateCdr:
     typestore gives, tests/ros/test_messages.py), for a record's samples at once. The
     layout of such a message is the same for every sample, so one template is made and
     only the stamp and the doubles are filled in: a recorder deriving three JointStates
-    per sample at 1 kHz would otherwise spend most of its time making message objects."""
+    per sample at 1 kHz would otherwise spend most of its time making message objects,
+    and a node publishing them as rclpy messages converting every name again at every
+    sample (publishing the bytes instead: docs/performance.md, muscle_node)."""
 
     def __init__(self, names: Sequence[str], position_size: int, effort_size: int, frame_id: str = ""):
         out = bytearray(b"\x00\x01\x00\x00")  # encapsulation header: CDR, little endian
@@ -176,31 +187,3 @@ class JointStateCdr:
                 block = np.ascontiguousarray(values, dtype="<f8").reshape(h, size)
                 buf[:, start:start + 8 * size] = block.view(np.uint8)
         return [row.tobytes() for row in buf]
-
-
-class JointStateSample:
-    """JointStateLayout's messages as rclpy messages, built once and refilled."""
-
-    def __init__(self, muscle_names: Sequence[str], frame_id: str):
-        self.layout = JointStateLayout(muscle_names)
-        self.messages = tuple(JointState(name=names) for names in self.layout.names)
-        for msg in self.messages:
-            msg.header.frame_id = frame_id
-
-    def fill(self, stamp, cols: dict[str, np.ndarray]) -> tuple[JointState, ...]:
-        """The three messages of one sample (columns of shape (N,)), in TOPICS order."""
-        for msg, (position, effort) in zip(self.messages, self.layout.values(cols)):
-            msg.header.stamp = stamp
-            if position is not None:
-                msg.position = doubles(position)
-            if effort is not None:
-                msg.effort = doubles(effort)
-        return self.messages
-
-
-def doubles(values: np.ndarray) -> array.array:
-    """A float64 sequence field's value without a Python float per element (rclpy copies
-    an array.array in one go; a list or ndarray element by element)."""
-    out = array.array("d")
-    out.frombytes(np.ascontiguousarray(values, dtype=np.float64).tobytes())
-    return out

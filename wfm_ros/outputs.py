@@ -22,7 +22,7 @@ from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Float64
 
 from wfm_core.bags.records import FORCE_OUTPUTS, TIME_OFFSET
-from wfm_ros.messages import BATCH_COLUMNS, JointStateLayout, JointStateSample, fill_state_record, new_state_record
+from wfm_ros.messages import BATCH_COLUMNS, JointStateLayout, fill_state_record, new_state_record
 from wfm_ros.qos import NO_EVENT_HANDLERS, QOS, REPLAY_QOS
 from wfm_ros.settings import MuscleNodeSettings
 
@@ -72,10 +72,7 @@ class StatePublishers:
             self.publish(stamp, last)
             return
         if self.joint_states is not None:
-            for k, t_ns in enumerate(times_ns):
-                t_ns = int(t_ns)
-                self.joint_states.publish(TimeMsg(sec=t_ns // NS_PER_S, nanosec=t_ns % NS_PER_S),
-                                          {name: v[k] for name, v in columns.items()})
+            self.joint_states.publish_many(times_ns, columns)
         if self.aggregate is not None:
             cols = dict(columns)
             cols[TIME_OFFSET] = ((times_ns - last_ns) * 1e-9)[:, None]
@@ -90,19 +87,28 @@ class StatePublishers:
 
 class JointStateOutputs:
     """The JointState topics (wfm_ros.messages.JointStateLayout), one message each per
-    sample."""
+    sample, published as their serialised bytes (JointStateCdr): the names, the costly
+    part of a message, are in its template once."""
 
     def __init__(self, node: Node, settings: MuscleNodeSettings):
         qos = REPLAY_QOS if settings.sim_time else QOS
         self.publishers = [publisher(node, JointState, topic, qos) for topic in JointStateLayout.TOPICS]
+        self._layout = JointStateLayout(settings.muscle_names)
         # Empty frame: a muscle's length and forces are not in a spatial frame (REP 105),
         # and one message names all the muscles.
-        self._sample = JointStateSample(settings.muscle_names, "")
+        self._serialisers = self._layout.serialisers("")
 
     def publish(self, stamp, cols: dict[str, np.ndarray]) -> None:
         """One sample: columns of shape (N,)."""
-        for msg, pub in zip(self._sample.fill(stamp, cols), self.publishers):
-            pub.publish(msg)
+        self.publish_many(np.array([stamp.sec * NS_PER_S + stamp.nanosec]), {k: v[None] for k, v in cols.items()})
+
+    def publish_many(self, times_ns: np.ndarray, cols: dict[str, np.ndarray]) -> None:
+        """Samples at times [ns since the epoch]: columns of shape (K, N), one message per
+        sample and topic, in time order on each topic."""
+        for serialiser, (position, effort), pub in zip(self._serialisers, self._layout.values(cols),
+                                                       self.publishers):
+            for data in serialiser.many(times_ns, position, effort):
+                pub.publish(data)
 
 
 def publisher(node: Node, msg_type, topic: str, qos=QOS):

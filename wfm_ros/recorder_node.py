@@ -227,10 +227,7 @@ class RecorderNode(Node):
                 ["muscle"] if msg.width == 1 else [f"muscle_{i}" for i in range(msg.width)])
             self._joint_layout = JointStateLayout(names)
             # frame_id empty, as the muscle node's own JointState topics (REP 105: no spatial frame)
-            self._joint_cdr = [JointStateCdr(names, 0 if position is None else position.shape[-1],
-                                             0 if effort is None else effort.shape[-1])
-                               for names, (position, effort) in zip(self._joint_layout.names,
-                                                                    self._joint_layout.values(cols))]
+            self._joint_cdr = list(self._joint_layout.serialisers(""))
         times = times_ns.tolist()
         for topic, cdr, (position, effort) in zip(JointStateLayout.TOPICS, self._joint_cdr,
                                                   self._joint_layout.values(cols)):
