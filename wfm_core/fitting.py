@@ -219,7 +219,7 @@ class FitResult:
     values: dict[str, float] | None = None  # the search values [SI] by label (`search_labels`)
     # per data file name, its per-session parameters' own values [SI]; empty when none
     sessions: dict[str, dict[str, float]] = field(default_factory=dict)
-    # A measured-first fit (`measured_first_fit`): the first stage's record (`Stage.record`).
+    # A measured-first fit (`measured_first_fit`): its first stage (parameters, trials, rms, convergence).
     first_stage: dict | None = None
 
     @property

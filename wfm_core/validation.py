@@ -52,6 +52,9 @@ from wfm_core.protocols import Protocol
 from wfm_core.units import from_si
 
 TITIN_SPRING = ("titin_exp_force_scale", "titin_exp_rate", "titin_linear_stiffness")
+# The chosen form fitted measured first (`wfm fit --measured-first`): a candidate, and a
+# column of the table of where each parameter comes from.
+MEASURED_FIRST = "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_measured_first"
 # The hold mechanisms scored as candidates (options.wfm_hold_mechanism), alone and
 # combined, each beside the same model without it (scripts/validate.sh fits them all).
 CANDIDATES = {
@@ -85,10 +88,8 @@ CANDIDATES = {
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon",
     # The same, measured first: what the isometric and passive trials decide fitted to
     # them alone and held while the stretches decide the mechanism (`fit --measured-first`).
-    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_measured_first":
-        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session",
+    MEASURED_FIRST: "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session",
 }
-MEASURED_FIRST = "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_measured_first"
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
 

@@ -50,8 +50,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                          "their mean")
     ft.add_argument("--measured-first", action="store_true",
                     help="fit what the isometric and passive trials decide (the passive element, the reference "
-                         "length, strength and activation dynamics) to them alone first, then the rest to every "
-                         "trial with those held (wfm_core.fitting.measured_first_fit)")
+                         "length, the series stiffness, the CE's damping, strength and activation dynamics) to them "
+                         "alone first, then the rest to every trial with those held "
+                         "(wfm_core.fitting.measured_first_fit)")
     ft.add_argument("--leave-out-stretch", type=positive_float, nargs="+", default=[], metavar="MM",
                     help="leave the active stretches of this amplitude [mm] out of the fit (leave-one-amplitude-out: "
                          "score them with `evaluate --score-stretch`)")
