@@ -31,7 +31,7 @@ import numpy as np
 
 from wfm_core.bodies.mujoco_body import MuJoCoBody
 from wfm_core.parameters import load_parameter_set
-from wfm_ros.paths import resolve_config
+from wfm_ros.runtime.paths import resolve_config
 
 ACTIVATION = 0.05  # every muscle, a low tone: the leg is not controlled
 
@@ -93,8 +93,8 @@ def ros_row(body_name: str, model: str, params: str, seconds: float) -> dict:
     from sensor_msgs.msg import JointState
 
     from wfm_core.bodies.mujoco_body import body_muscles, load_body_model
-    from wfm_ros.network import confine, refusal
-    from wfm_ros.processes import params_file_for, start_node, stop_process
+    from wfm_ros.runtime.child_processes import params_file_for, start_node, stop_process
+    from wfm_ros.runtime.network import confine, refusal
 
     problems, _ = confine()
     if problems:

@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from wfm_ros.network import confine, refusal  # noqa: E402
+from wfm_ros.runtime.network import confine, refusal  # noqa: E402
 
 _problems, _ = confine()  # this process starts DDS too: on this machine only, as the nodes
 if _problems:
@@ -36,7 +36,7 @@ from rclpy.node import Node  # noqa: E402
 from sensor_msgs.msg import PointCloud2  # noqa: E402
 
 from bench.bench_node import ROOT, start, stop  # noqa: E402
-from wfm_ros.qos import QOS  # noqa: E402
+from wfm_ros.runtime.qos import QOS  # noqa: E402
 
 BURSTER = r"""
 import array, sys, time
@@ -46,7 +46,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64, Float64MultiArray
-from wfm_ros.messages import fill_state_record, new_state_record
+from wfm_ros.runtime.messages import fill_state_record, new_state_record
 from wfm_core.bags.records import INPUT_COLUMNS
 kind, rate, seconds, publishers = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
 rclpy.init()

@@ -37,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wfm_ros.network import confine, refusal  # noqa: E402
+from wfm_ros.runtime.network import confine, refusal  # noqa: E402
 
 _problems, _ = confine()  # this process starts DDS too: on this machine only, as the nodes
 if _problems:
@@ -52,7 +52,7 @@ from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 
 from wfm_core.bags.records import decode_record  # noqa: E402
-from wfm_ros.qos import QOS  # noqa: E402
+from wfm_ros.runtime.qos import QOS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -26,8 +26,8 @@ from pathlib import Path
 
 from wfm_core import bags
 from wfm_core.protocols import load_protocol
-from wfm_ros.paths import resolve_config
 from wfm_ros.replay import replay
+from wfm_ros.runtime.paths import resolve_config
 
 MODEL, PARAMS = "wfm-exp", "parameter_sets/fitted/wfm-exp_parallel.yaml"
 PROTOCOL = "protocols/herzog_leonard_2002_fig7.yaml"

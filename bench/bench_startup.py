@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wfm_ros.network import confine, refusal
+from wfm_ros.runtime.network import confine, refusal
 
 _problems, _ = confine()  # this process starts DDS too: on this machine only, as the nodes
 if _problems:
@@ -109,7 +109,7 @@ def interpreter_start() -> float:
 
 def replay_once(tmp: Path, k: int, protocol: str) -> dict:
     from wfm_ros.replay import replay
-    from wfm_ros.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
+    from wfm_ros.runtime.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
 
     result = replay(DEFAULT_MODEL, DEFAULT_PARAMETER_SET, protocol, str(tmp / f"bag{k}"), timeout_s=600)
     return {"trial_s": result.trial_seconds, "total_s": result.total_s, "replay_s": result.replay_s,

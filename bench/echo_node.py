@@ -8,8 +8,8 @@ import sys
 from rclpy.node import Node
 from std_msgs.msg import Float64
 
-from wfm_ros.lifecycle import run_node
-from wfm_ros.qos import QOS
+from wfm_ros.runtime.node_process import run_node
+from wfm_ros.runtime.qos import QOS
 
 
 class EchoNode(Node):

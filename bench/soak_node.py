@@ -19,7 +19,7 @@ from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64MultiArray
 
 from bench.bench_node import Probe, as_float64_array, cdr_header_stamp, memory_mib, start, stop, wait
-from wfm_ros.qos import QOS
+from wfm_ros.runtime.qos import QOS
 
 
 def main() -> None:

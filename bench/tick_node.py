@@ -1,5 +1,5 @@
 """tick_node: the floor for the rate and jitter benchmark. The muscle node's tick thread
-(wfm_ros.ticker.Ticker, same period and scheduling) with nothing in the tick but a
+(wfm_ros.stepping.ticker.Ticker, same period and scheduling) with nothing in the tick but a
 stamp and one publication: an empty `states` record, stamped as the muscle node stamps
 its samples. What it shows is the machine's and rclpy's jitter, not the model's."""
 
@@ -10,9 +10,9 @@ import sys
 from rclpy.node import Node
 from sensor_msgs.msg import PointCloud2
 
-from wfm_ros.lifecycle import run_node
-from wfm_ros.qos import QOS
-from wfm_ros.ticker import Ticker
+from wfm_ros.runtime.node_process import run_node
+from wfm_ros.runtime.qos import QOS
+from wfm_ros.stepping.ticker import Ticker
 
 
 class TickNode(Node):

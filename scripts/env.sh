@@ -4,7 +4,7 @@
 # on domain 0), DDS receives on loopback and shared memory only (the Fast DDS profile
 # config/dds/loopback_only.xml, or WFM_DDS_PROFILE), and ament finds the packages
 # installed in .venv. A node started without this applies the same profile and
-# localhost discovery itself, on the user's ROS_DOMAIN_ID (wfm_ros.network).
+# localhost discovery itself, on the user's ROS_DOMAIN_ID (wfm_ros.runtime.network).
 if [ -n "${BASH_SOURCE:-}" ]; then
   WFM_ROOT=$(cd "$(dirname "$BASH_SOURCE")/.." && pwd)
 elif [ -n "${ZSH_VERSION:-}" ]; then

@@ -26,7 +26,7 @@ if [ ! -f "$stamp" ]; then
 fi
 # wfm_ros in .venv's ament index, as a workspace install would register it: with
 # AMENT_PREFIX_PATH=.venv (scripts/env.sh) `ros2 run wfm_ros muscle_node` finds it.
-"$VENV/bin/python" -m wfm_ros.ament_index "$VENV" | sed 's/^/[setup] /'
+"$VENV/bin/python" -m wfm_ros.runtime.ament_index "$VENV" | sed 's/^/[setup] /'
 # Compiled once here (several seconds when the kernel sources are new, well under a
 # second once cached), so that no node start or fit waits for the compiler.
 "$VENV/bin/wfm" compile | sed 's/^/[setup] /'

@@ -33,7 +33,7 @@ CAT_SOLEUS_SET = CONFIG_DIR / "parameter_sets" / "herzog_leonard2002_cat_soleus.
 
 # The product's default muscle: the validation study's first choice held out
 # (docs/validation.md, "The choice of model"; tests/ros/test_defaults.py keeps it so),
-# for the nodes (wfm_ros.settings), the main job and the gymnasium environments.
+# for the nodes (wfm_ros.runtime.settings), the main job and the gymnasium environments.
 DEFAULT_MODEL = "wfm-linear"
 DEFAULT_PARAMETER_SET = ("parameter_sets/fitted/"
                          "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session.yaml")

@@ -15,7 +15,7 @@ The defaults are MyoSuite's one-dof elbow with its three flexors and three exten
 against the body before any node starts (the legs: `--body osl --keyframe stand --joint
 knee_angle_l --passive body ...`, docs/bodies.md: the cat soleus's passive curve, drawn
 to a human thigh's scale, bears kN at standing).
-The nodes die with this process, DDS stays on this machine (wfm_ros.network.confine).
+The nodes die with this process, DDS stays on this machine (wfm_ros.runtime.network.confine).
 """
 
 from __future__ import annotations
@@ -31,8 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
-from wfm_ros.network import confine, refusal
-from wfm_ros.processes import NodeOutput, params_file_for, start_node, stop_process
+from wfm_ros.runtime.child_processes import NodeOutput, params_file_for, start_node, stop_process
+from wfm_ros.runtime.network import confine, refusal
 
 FLEXORS = ["BIClong", "BICshort", "BRA"]
 EXTENSORS = ["TRIlong", "TRIlat", "TRImed"]
@@ -201,7 +201,7 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m wfm_ros.body_loop", description=__doc__.split("\n\n")[0])
-    from wfm_ros.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
+    from wfm_ros.runtime.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
 
     parser.add_argument("--model", default=DEFAULT_MODEL, help="muscle model (default: the product's default)")
     parser.add_argument("--params", default=DEFAULT_PARAMETER_SET,

@@ -4,7 +4,7 @@ muscle node computes for its muscle actuators.
     body_node --ros-args -p body:=myoelbow -p "muscles:=[BIClong, BICshort, BRA]"
     muscle_node --ros-args -p body:=myoelbow -p "muscles:=[BIClong, BICshort, BRA]" -p rate_hz:=500
 
-Every MuJoCo timestep (a thread of its own on absolute deadlines, wfm_ros.ticker):
+Every MuJoCo timestep (a thread of its own on absolute deadlines, wfm_ros.stepping.ticker):
 
     take     the newest `muscle_states` (sensor_msgs/JointState from muscle_node: name =
              muscle, effort = total force [N]) and `actuator_controls` (JointState: name =
@@ -60,18 +60,17 @@ from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 
-from wfm_ros.diagnostics import status_array
-from wfm_ros.intake import Intake
-from wfm_ros.lifecycle import run_node
-from wfm_ros.outputs import publisher
-from wfm_ros.paths import resolve_config
-from wfm_ros.qos import QOS, REPLAY_QOS
-from wfm_ros.services import guard_services
-from wfm_ros.settings import declare_once, descriptor, string_list_parameter, warn_unknown_parameters
-from wfm_ros.stamps import stamp_ns
-from wfm_ros.step_stats import StepStats
-from wfm_ros.throttle import Throttle
-from wfm_ros.ticker import Ticker
+from wfm_ros.runtime.node_process import run_node
+from wfm_ros.runtime.paths import resolve_config
+from wfm_ros.runtime.qos import QOS, REPLAY_QOS, publisher
+from wfm_ros.runtime.services import guard_services
+from wfm_ros.runtime.settings import declare_once, descriptor, string_list_parameter, warn_unknown_parameters
+from wfm_ros.runtime.throttle import Throttle
+from wfm_ros.stepping.diagnostics import status_array
+from wfm_ros.stepping.intake import Intake
+from wfm_ros.stepping.stamps import stamp_ns
+from wfm_ros.stepping.step_stats import StepStats
+from wfm_ros.stepping.ticker import Ticker
 
 
 class ForceInput:

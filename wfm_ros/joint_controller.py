@@ -28,11 +28,10 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import JointState
 
-from wfm_ros.lifecycle import run_node
-from wfm_ros.outputs import publisher
-from wfm_ros.qos import QOS
-from wfm_ros.services import guard_services
-from wfm_ros.settings import declare_once, descriptor, string_list_parameter, warn_unknown_parameters
+from wfm_ros.runtime.node_process import run_node
+from wfm_ros.runtime.qos import QOS, publisher
+from wfm_ros.runtime.services import guard_services
+from wfm_ros.runtime.settings import declare_once, descriptor, string_list_parameter, warn_unknown_parameters
 
 
 class JointController(Node):

@@ -21,9 +21,9 @@ import rclpy
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
 from wfm_core.parameters import ParameterFileError
-from wfm_ros.lifecycle import CONFIG_ERRORS, run_node
 from wfm_ros.muscle_node import MuscleNodeCore
-from wfm_ros.rclpy_private import RCLError
+from wfm_ros.runtime.node_process import CONFIG_ERRORS, run_node
+from wfm_ros.runtime.rclpy_private import RCLError
 
 
 class ManagedMuscleNode(MuscleNodeCore, LifecycleNode):

@@ -25,7 +25,7 @@ not /clock, steps the model to its stamp: a replay's `inputs_stamped`, or a body
 `muscle_lengths` (a body_node in lockstep), each answered at once with that stamp, so
 inputs and time cannot race.
 
-Timer stepping runs in a thread of its own on absolute deadlines (wfm_ros.ticker) and
+Timer stepping runs in a thread of its own on absolute deadlines (wfm_ros.stepping.ticker) and
 publishes from there; the executor keeps the inputs, services and parameters.
 
 Services: `~/reset` (std_srvs/Trigger) to the equilibrium under the inputs held (at
@@ -61,26 +61,26 @@ from wfm_core.bags.records import RecordError
 from wfm_core.models import make_model
 from wfm_core.models.base import MuscleModel
 from wfm_core.parameters import ParameterFileError, ParameterSet, load_parameter_set
-from wfm_ros.diagnostics import status_array
-from wfm_ros.intake import Intake
-from wfm_ros.lifecycle import orphaned, run_node
-from wfm_ros.messages import decode_stamped_inputs
-from wfm_ros.muscles import MAX_CATCH_UP_S, MuscleBank
-from wfm_ros.outputs import StatePublishers, publisher
-from wfm_ros.paths import resolve_config
-from wfm_ros.qos import QOS, REPLAY_QOS, SubscriberQosCheck
-from wfm_ros.services import guard_services
-from wfm_ros.settings import (
+from wfm_ros.muscle.bank import MAX_CATCH_UP_S, MuscleBank
+from wfm_ros.muscle.outputs import StatePublishers
+from wfm_ros.runtime.messages import decode_stamped_inputs
+from wfm_ros.runtime.node_process import orphaned, run_node
+from wfm_ros.runtime.paths import resolve_config
+from wfm_ros.runtime.qos import QOS, REPLAY_QOS, SubscriberQosCheck, publisher
+from wfm_ros.runtime.services import guard_services
+from wfm_ros.runtime.settings import (
     changed_parameter_set,
     declare_physical_parameters,
     declare_settings,
     warn_unknown_parameters,
 )
-from wfm_ros.stamps import ACCEPT, RESTART, StampGate, stamp_ns
-from wfm_ros.step_stats import StepStats
-from wfm_ros.throttle import Throttle
-from wfm_ros.ticker import Ticker
-from wfm_ros.time_source import guard_time_source
+from wfm_ros.runtime.throttle import Throttle
+from wfm_ros.stepping.diagnostics import status_array
+from wfm_ros.stepping.intake import Intake
+from wfm_ros.stepping.stamps import ACCEPT, RESTART, StampGate, stamp_ns
+from wfm_ros.stepping.step_stats import StepStats
+from wfm_ros.stepping.ticker import Ticker
+from wfm_ros.stepping.time_source import guard_time_source
 
 # At a stop in sim time, the longest wait for subscribers to acknowledge the records [s]
 # (a replay gives each process 20 s to stop).
@@ -133,7 +133,7 @@ class MuscleNodeCore(_NodeBase):
         self.malformed_messages = 0  # aggregate messages of the wrong size or shape
         self._stepped_by_inputs = False  # sim time: stamped inputs, once seen, step the model
         self._qos_check = SubscriberQosCheck(self)
-        # Each kind of refused message is said once a second at most (wfm_ros.throttle).
+        # Each kind of refused message is said once a second at most (wfm_ros.runtime.throttle).
         self._say_malformed, self._say_refused, self._say_inactive = (Throttle(self.get_logger().warning)
                                                                       for _ in range(3))
         self._checked: tuple[ParameterSet, MuscleModel] | None = None  # a change checked, not yet applied
@@ -221,7 +221,7 @@ class MuscleNodeCore(_NodeBase):
     def _make_interfaces(self) -> None:
         s = self.settings
         # Timer stepping takes the newest input at each tick; sim time and input stepping
-        # need every message (wfm_ros.intake).
+        # need every message (wfm_ros.stepping.intake).
         self.intake = Intake(self, polled=not s.sim_time and not s.step_on_input)
         self.outputs = StatePublishers(self, s)
         # QoS overrides (qos_overrides.<topic>.subscription.*) for every callback input but

@@ -53,12 +53,12 @@ from wfm_core.bags.records import INPUT_COLUMNS, RESET, TIME_OFFSET
 from wfm_core.driver import sample_count, trial_inputs
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import Trial, load_protocol
-from wfm_ros.lifecycle import run_node
-from wfm_ros.messages import MAX_SAMPLES_PER_MESSAGE, fill_state_record, new_state_record
-from wfm_ros.paths import resolve_config
-from wfm_ros.qos import QOS, REPLAY_QOS
-from wfm_ros.services import guard_services
-from wfm_ros.settings import (
+from wfm_ros.runtime.messages import MAX_SAMPLES_PER_MESSAGE, fill_state_record, new_state_record
+from wfm_ros.runtime.node_process import run_node
+from wfm_ros.runtime.paths import resolve_config
+from wfm_ros.runtime.qos import QOS, REPLAY_QOS
+from wfm_ros.runtime.services import guard_services
+from wfm_ros.runtime.settings import (
     DEFAULT_PARAMETER_SET,
     declare_once,
     descriptor,
@@ -80,7 +80,7 @@ class ReplayFailed(RuntimeError):
 class RampProtocolNode(Node):
     def __init__(self, **kwargs):
         super().__init__("ramp_protocol_node", **kwargs)
-        guard_services(self)  # the parameter services answer any request (wfm_ros.services)
+        guard_services(self)  # the parameter services answer any request (wfm_ros.runtime.services)
         ro = {"read_only": True}
         def declare(name: str, value, d) -> None:
             declare_once(self, name, value, d)

@@ -9,7 +9,7 @@ RIHS01 type hash comes from the installed type description.
 
 With `joint_states_from` (a topic of muscle-state records, e.g. /states), the recorder
 also writes each record's samples as the sensor_msgs/JointState topics /muscle_states,
-/muscle_forces and /muscle_activation (wfm_ros.messages.JointStateLayout), one message
+/muscle_forces and /muscle_activation (wfm_ros.runtime.messages.JointStateLayout), one message
 per sample at the sample's time, muscles named by `muscle_names`: what Foxglove and
 PlotJuggler plot as they are. They are made from the recorded bytes, so they hold the
 records' numbers exactly; metadata.yaml's custom_data says so (wfm.derived_topics).
@@ -48,11 +48,11 @@ from sensor_msgs.msg import PointCloud2
 
 from wfm_core.bags import BagWriter, TopicInfo
 from wfm_core.bags.records import TIME_OFFSET, RecordError, decode_samples
-from wfm_ros.lifecycle import orphaned, run_node
-from wfm_ros.messages import JointStateCdr, JointStateLayout
-from wfm_ros.services import guard_services
-from wfm_ros.settings import declare_once, string_list_parameter, warn_unknown_parameters
-from wfm_ros.throttle import Throttle
+from wfm_ros.runtime.messages import JointStateCdr, JointStateLayout
+from wfm_ros.runtime.node_process import orphaned, run_node
+from wfm_ros.runtime.services import guard_services
+from wfm_ros.runtime.settings import declare_once, string_list_parameter, warn_unknown_parameters
+from wfm_ros.runtime.throttle import Throttle
 
 DRAIN_QUIET_S = 0.05  # at a stop: the backlog is written until nothing new comes for this long [s]
 # ...or for `stop_drain_s` at most, so that a stop under load ends in a bounded time:
@@ -111,7 +111,7 @@ def type_hash(type_name: str) -> str:
 class RecorderNode(Node):
     def __init__(self, **kwargs):
         super().__init__("bag_recorder", **kwargs)
-        guard_services(self)  # the parameter services answer any request (wfm_ros.services)
+        guard_services(self)  # the parameter services answer any request (wfm_ros.runtime.services)
         self.declare_parameter("output", "")
         self.declare_parameter("topics", ["/activation", "/length"])
         declare_once(self, "flush_period_s", 0.5)

@@ -3,7 +3,7 @@
 Starts three processes (launch-free): `muscle_node` following /clock, `bag_recorder`,
 and `ramp_protocol_node` driving /clock in lockstep; waits for the protocol to end,
 then stops the recorder and the muscle node with SIGTERM (the recorder finalises the
-bag). DDS stays on this machine (wfm_ros.network.confine, inherited by the nodes).
+bag). DDS stays on this machine (wfm_ros.runtime.network.confine, inherited by the nodes).
 
 The nodes die with the replay (PR_SET_PDEATHSIG: a replay killed outright leaves no
 orphans), and SIGTERM or SIGINT of the replay stops them in order, the protocol first
@@ -32,9 +32,9 @@ from pathlib import Path
 
 from wfm_core.progress import progress as progress_bar
 from wfm_core.protocols import load_protocol
-from wfm_ros.network import confine, refusal
-from wfm_ros.paths import resolve_config
-from wfm_ros.processes import NodeOutput, params_file_for, start_node, stop_process
+from wfm_ros.runtime.child_processes import NodeOutput, params_file_for, start_node, stop_process
+from wfm_ros.runtime.network import confine, refusal
+from wfm_ros.runtime.paths import resolve_config
 
 # The protocol's samples, the node's outputs (all three forces and the inputs used, per
 # muscle, in one record), the trial markers, time and the node's health. The muscle

@@ -31,7 +31,7 @@ def test_the_pinned_numba_is_the_one_the_physics_cache_was_tested_with():
 
 def test_the_pinned_rclpy_is_the_one_its_private_exceptions_were_tested_with():
     pytest.importorskip("rclpy")
-    from wfm_ros import rclpy_private
+    from wfm_ros.runtime import rclpy_private
 
     assert _pinned("ros-jazzy-rclpy") in rclpy_private.TESTED_RCLPY
     assert rclpy_private.FOUND and rclpy_private.version_note() is None
@@ -45,4 +45,4 @@ def test_only_the_shims_touch_the_private_modules():
     hits = subprocess.run(["git", "grep", "--untracked", "-l", "-E", r"_rclpy_pybind11|numba\.core\.caching", "--",
                            "wfm_core", "wfm_ros", "bench"], cwd=ROOT, capture_output=True, text=True)
     assert hits.returncode in (0, 1), hits.stderr
-    assert sorted(hits.stdout.split()) == ["wfm_core/physics/jit.py", "wfm_ros/rclpy_private.py"]
+    assert sorted(hits.stdout.split()) == ["wfm_core/physics/jit.py", "wfm_ros/runtime/rclpy_private.py"]

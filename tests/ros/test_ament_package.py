@@ -156,7 +156,7 @@ def test_the_project_venv_is_an_ament_prefix_that_ros2_run_resolves():
     """scripts/setup.sh registered wfm_ros in .venv: with AMENT_PREFIX_PATH=.venv every
     console script resolves as `ros2 run` resolves it, to the venv's own script, and the
     share directory holds package.xml and config/."""
-    from wfm_ros.ament_index import console_scripts
+    from wfm_ros.runtime.ament_index import console_scripts
 
     venv = Path(sys.prefix)
     env = {**os.environ, "AMENT_PREFIX_PATH": str(venv)}
@@ -167,7 +167,7 @@ def test_the_project_venv_is_an_ament_prefix_that_ros2_run_resolves():
 
 
 def test_registering_twice_changes_nothing_and_refuses_to_clobber(tmp_path):
-    from wfm_ros.ament_index import console_scripts, register
+    from wfm_ros.runtime.ament_index import console_scripts, register
 
     (tmp_path / "bin").mkdir()
     for name in console_scripts():
@@ -184,7 +184,7 @@ def test_registering_twice_changes_nothing_and_refuses_to_clobber(tmp_path):
 def test_config_is_found_without_ament_prefix_path():
     """A console script run without scripts/env.sh: the checkout's config/, no error."""
     env = {k: v for k, v in os.environ.items() if k != "AMENT_PREFIX_PATH"}
-    out = subprocess.run([sys.executable, "-c", "from wfm_ros.paths import config_dir; print(config_dir())"],
+    out = subprocess.run([sys.executable, "-c", "from wfm_ros.runtime.paths import config_dir; print(config_dir())"],
                          env=env, capture_output=True, text=True, check=True)
     assert Path(out.stdout.strip()) == ROOT / "config"
 

@@ -18,7 +18,7 @@ from rclpy.parameter import Parameter  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 
 from wfm_ros.body_node import BodyNode  # noqa: E402
-from wfm_ros.qos import QOS  # noqa: E402
+from wfm_ros.runtime.qos import QOS  # noqa: E402
 
 
 def test_forces_beyond_what_mujoco_applies_are_refused_and_instability_is_an_error():

@@ -11,7 +11,7 @@ import yaml
 
 from tests.helpers import CONFIG, ROOT
 from wfm_core.validation import choice_table
-from wfm_ros.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
+from wfm_ros.runtime.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
 
 
 def test_the_default_set_is_the_study_s_first_choice():

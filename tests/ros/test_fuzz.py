@@ -32,7 +32,7 @@ from sensor_msgs.msg import PointCloud2, PointField  # noqa: E402
 from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
-from wfm_ros.qos import QOS, REPLAY_QOS  # noqa: E402
+from wfm_ros.runtime.qos import QOS, REPLAY_QOS  # noqa: E402
 
 FUZZ = settings(max_examples=1500, derandomize=True, deadline=None, database=None,
                 suppress_health_check=list(HealthCheck))

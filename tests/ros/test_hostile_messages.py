@@ -29,9 +29,9 @@ from sensor_msgs.msg import JointState, PointCloud2  # noqa: E402
 from std_msgs.msg import Header  # noqa: E402
 
 from wfm_core.bags.records import INPUT_COLUMNS, RESET, TIME_OFFSET, decode_samples  # noqa: E402
-from wfm_ros.messages import BATCH_COLUMNS, fill_state_record, new_state_record  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
-from wfm_ros.qos import QOS, REPLAY_QOS  # noqa: E402
+from wfm_ros.runtime.messages import BATCH_COLUMNS, fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.runtime.qos import QOS, REPLAY_QOS  # noqa: E402
 
 
 def _start(module: str, *params: str, namespace: str) -> subprocess.Popen:

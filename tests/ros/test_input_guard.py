@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from wfm_core.bags.records import STATE_COLUMNS, RecordError, pack_rows, unpack_rows
-from wfm_ros.inputs import InputGuard
+from wfm_ros.muscle.inputs import InputGuard
 
 
 def _guard(n=3, timeout=0.5):

@@ -18,7 +18,7 @@ from rclpy.parameter import Parameter  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 
 from wfm_ros.managed_muscle_node import ManagedMuscleNode  # noqa: E402
-from wfm_ros.qos import QOS  # noqa: E402
+from wfm_ros.runtime.qos import QOS  # noqa: E402
 
 pytestmark = pytest.mark.ros
 SUCCESS = TransitionCallbackReturn.SUCCESS

@@ -10,7 +10,7 @@ rclpy = pytest.importorskip("rclpy")
 from rclpy.serialization import deserialize_message  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 
-from wfm_ros.messages import JointStateCdr, JointStateLayout  # noqa: E402
+from wfm_ros.runtime.messages import JointStateCdr, JointStateLayout  # noqa: E402
 
 
 def _by_rosbags(stamp_ns: int, names, position, effort) -> bytes:

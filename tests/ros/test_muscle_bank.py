@@ -1,4 +1,4 @@
-"""The muscles a node steps, without ROS (wfm_ros.muscles): the replay's fast path gives
+"""The muscles a node steps, without ROS (wfm_ros.muscle.bank): the replay's fast path gives
 what stepping sample by sample gives, clock jumps re-base instead of integrating, and
 a non-finite result is never handed out, and a muscle settles at the first length it
 hears."""
@@ -11,7 +11,7 @@ import pytest
 from tests.helpers import CONFIG
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
-from wfm_ros.muscles import MAX_CATCH_UP_S, MuscleBank
+from wfm_ros.muscle.bank import MAX_CATCH_UP_S, MuscleBank
 
 DT = 1e-3
 

@@ -38,7 +38,7 @@ from wfm_core.driver import simulate  # noqa: E402
 from wfm_core.models import make_model  # noqa: E402
 from wfm_core.parameters import load_parameter_set  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
-from wfm_ros.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET  # noqa: E402
+from wfm_ros.runtime.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 FITTED = CONFIG / DEFAULT_PARAMETER_SET
@@ -295,7 +295,7 @@ def test_the_shipped_node_configuration_loads():
                                                  str(CONFIG / "nodes" / "muscle_node.yaml")])
         try:
             assert node.settings.muscle_names == ["soleus"] and node.muscles.model.kind == DEFAULT_MODEL
-            # In real time the inputs belong to the node's intake node (wfm_ros.intake); the
+            # In real time the inputs belong to the node's intake node (wfm_ros.stepping.intake); the
             # graph fills in shortly after the readers are made.
             wanted = {"/soleus/activation", "/soleus/length", "/inputs", "/inputs_stamped"}
             wait_until(lambda: wanted <= {name for owner in (node.get_name(), f"{node.get_name()}_intake")

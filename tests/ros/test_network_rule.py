@@ -1,4 +1,4 @@
-"""The network rule (wfm_ros.network): with nothing set a node confines DDS itself and
+"""The network rule (wfm_ros.runtime.network): with nothing set a node confines DDS itself and
 says so; a profile of the user's own is taken only when it confines DDS as the shipped
 one does; a profile that would not (any existing file that is no such profile, a
 transport on every interface, a peer on the LAN) is refused in one line."""
@@ -14,7 +14,7 @@ import pytest
 
 from tests.helpers import ROOT
 from tests.helpers.ros import require_local_discovery
-from wfm_ros.network import OPEN_NETWORK, SHIPPED_PROFILE, confine, network_problems, profile_problems
+from wfm_ros.runtime.network import OPEN_NETWORK, SHIPPED_PROFILE, confine, network_problems, profile_problems
 
 GOOD = {"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST", "ROS_DOMAIN_ID": "61",
         "FASTRTPS_DEFAULT_PROFILES_FILE": str(SHIPPED_PROFILE)}
@@ -154,7 +154,7 @@ def test_a_profile_fast_dds_rejects_never_leaves_a_node_receiving_off_loopback(t
     messages in 10 s."""
     import threading
 
-    from wfm_ros.network import receiving_off_loopback
+    from wfm_ros.runtime.network import receiving_off_loopback
 
     require_local_discovery()
     profile = tmp_path / "profile.xml"

@@ -26,8 +26,8 @@ from sensor_msgs.msg import PointCloud2  # noqa: E402
 from std_msgs.msg import Float64, String  # noqa: E402
 
 from wfm_core.bags.records import INPUT_COLUMNS  # noqa: E402
-from wfm_ros.messages import fill_state_record, new_state_record  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
+from wfm_ros.runtime.messages import fill_state_record, new_state_record  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -79,7 +79,7 @@ def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
     """10,000 bad activations in one second (NaN, inf, 7, -1) from another process: every
     one the node takes is rejected or clamped and counted, the node keeps stepping, the
     next good value takes effect, and the ones DDS dropped before the node took them
-    (each tick takes the newest: wfm_ros.intake) are estimated, so that taken and dropped
+    (each tick takes the newest: wfm_ros.stepping.intake) are estimated, so that taken and dropped
     account for the whole burst."""
     with ros_context() as ctx:
         node = MuscleNode(context=ctx, parameter_overrides=[Parameter("diagnostics_period_s", value=0.25)])

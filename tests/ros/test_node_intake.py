@@ -1,4 +1,4 @@
-"""How inputs reach muscle_node in real time (wfm_ros.intake): the newest value wins,
+"""How inputs reach muscle_node in real time (wfm_ros.stepping.intake): the newest value wins,
 every message taken is counted, and the ones lost before the node took them are
 estimated from sequence numbers, never inflated by a second publisher."""
 
@@ -15,9 +15,9 @@ from rclpy.parameter import Parameter  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 
-from wfm_ros.intake import SequenceGaps  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
-from wfm_ros.qos import REPLAY_QOS  # noqa: E402
+from wfm_ros.runtime.qos import REPLAY_QOS  # noqa: E402
+from wfm_ros.stepping.intake import SequenceGaps  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 BURST = 3000  # messages published back to back, far faster than the 1 kHz tick
@@ -134,7 +134,7 @@ def test_a_qos_override_lets_a_sensor_data_publisher_step_a_sim_time_node(overri
 
     from tests.helpers.ros import decode_state
     from wfm_core.bags.records import INPUT_COLUMNS
-    from wfm_ros.messages import fill_state_record, new_state_record
+    from wfm_ros.runtime.messages import fill_state_record, new_state_record
 
     params = [Parameter("use_sim_time", value=True)]
     if override:

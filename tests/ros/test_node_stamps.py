@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from tests.helpers.ros import decode_state, ros_context, spinning, stamp_s, wait_for_subscribers, wait_until
-from wfm_ros.stamps import ACCEPT, NS_PER_S, RESTART, StampGate, stamp_ns
+from wfm_ros.stepping.stamps import ACCEPT, NS_PER_S, RESTART, StampGate, stamp_ns
 
 rclpy = pytest.importorskip("rclpy")
 from rclpy.node import Node  # noqa: E402
@@ -22,8 +22,8 @@ from sensor_msgs.msg import PointCloud2, PointField  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from wfm_core.bags.records import INPUT_COLUMNS  # noqa: E402
-from wfm_ros.messages import fill_state_record, new_state_record  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
+from wfm_ros.runtime.messages import fill_state_record, new_state_record  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 INT32_MAX = 2**31 - 1

@@ -20,9 +20,9 @@ from tests.helpers import ROOT  # noqa: E402
 CHILD = textwrap.dedent("""
     import signal, sys, time
     signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a graceful stop that never ends
-    import wfm_ros.lifecycle as lifecycle
-    lifecycle.ORPHAN_GRACE_S = 1.0
-    lifecycle.die_with_parent()
+    import wfm_ros.runtime.node_process as node_process
+    node_process.ORPHAN_GRACE_S = 1.0
+    node_process.die_with_parent()
     print("ready", flush=True)
     while True:
         time.sleep(0.1)

@@ -23,7 +23,7 @@ from rclpy.node import Node  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 
-from wfm_ros.qos import QOS  # noqa: E402
+from wfm_ros.runtime.qos import QOS  # noqa: E402
 
 CLIENT = textwrap.dedent("""
     import sys, rclpy

@@ -1,5 +1,5 @@
-"""Refusals are said once a second at no cost in between (wfm_ros.throttle), and a
-timer-stepped node that falls short of its rate says so (wfm_ros.step_stats): a NaN
+"""Refusals are said once a second at no cost in between (wfm_ros.runtime.throttle), and a
+timer-stepped node that falls short of its rate says so (wfm_ros.stepping.step_stats): a NaN
 flood used to cost the tick thread 3 ms per refused value in rclpy's own throttling,
 and /diagnostics stayed OK at 713 Hz with 5,438 overruns."""
 
@@ -12,8 +12,8 @@ import pytest
 
 pytest.importorskip("rclpy")
 
-from wfm_ros.step_stats import MIN_RATE_SHARE, STATS_WINDOW, StepStats  # noqa: E402
-from wfm_ros.throttle import Throttle  # noqa: E402
+from wfm_ros.runtime.throttle import Throttle  # noqa: E402
+from wfm_ros.stepping.step_stats import MIN_RATE_SHARE, STATS_WINDOW, StepStats  # noqa: E402
 
 
 def test_a_throttle_speaks_once_a_period_and_counts_the_rest():
@@ -33,7 +33,7 @@ def test_a_throttle_speaks_once_a_period_and_counts_the_rest():
 def test_a_flood_of_refused_values_calls_the_logger_once(cat_params):
     """A MuscleBank offered 2,000 NaN activations logs one line (the rest counted)."""
     from wfm_core.models import make_model
-    from wfm_ros.muscles import MuscleBank
+    from wfm_ros.muscle.bank import MuscleBank
 
     said: list[str] = []
     model = make_model("wfm-exp", cat_params)

@@ -1,4 +1,4 @@
-"""The tick thread's schedule (wfm_ros.ticker), on a fake clock: absolute deadlines, a
+"""The tick thread's schedule (wfm_ros.stepping.ticker), on a fake clock: absolute deadlines, a
 late tick caught up at once, a stall given up and counted, a failure reported."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import threading
 
 import pytest
 
-from wfm_ros.ticker import MAX_LATE_TICKS, Ticker
+from wfm_ros.stepping.ticker import MAX_LATE_TICKS, Ticker
 
 
 class FakeTime:

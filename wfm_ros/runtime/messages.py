@@ -33,7 +33,7 @@ from wfm_core.bags.records import (
 BATCH_COLUMNS = (*STATE_COLUMNS, TIME_OFFSET)
 MAX_SAMPLES_PER_MESSAGE = 10_000  # samples one inputs_stamped message may carry (sim time)
 # Model time one message's samples may span [s]: with the step from the last model time to
-# its first sample (at most wfm_ros.muscles.MAX_CATCH_UP_S), what bounds the work one
+# its first sample (at most wfm_ros.muscle.bank.MAX_CATCH_UP_S), what bounds the work one
 # message can ask for (20 s of model time, 20,000 steps at 1 kHz): samples 10 s apart
 # would otherwise each pass the catch-up limit and 10,000 of them take minutes.
 MAX_MESSAGE_SPAN_S = 10.0

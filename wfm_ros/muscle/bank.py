@@ -1,7 +1,7 @@
 """The muscles a node steps (no ROS here: unit-testable).
 
 A MuscleBank is N muscles of one model stepped together at a fixed dt [s]: their state,
-the forces last computed, the input gate (wfm_ros.inputs) and, in sim time, the model's
+the forces last computed, the input gate (wfm_ros.muscle.inputs) and, in sim time, the model's
 own clock. The node decides when to step and publishes what the bank holds.
 
 A muscle starts at its equilibrium under the reference length; the first length it hears
@@ -26,7 +26,7 @@ import numpy as np
 from wfm_core.bags.records import FORCE_OUTPUTS, STATE_COLUMNS
 from wfm_core.models.base import MuscleModel
 from wfm_core.physics.solver import SolverError
-from wfm_ros.inputs import InputGuard
+from wfm_ros.muscle.inputs import InputGuard
 
 MAX_CATCH_UP_S = 10.0  # sim time: the most model time one target time may step through [s]
 # A length this many optimal fiber lengths from the reference length puts the fibers off

@@ -194,7 +194,7 @@ class Intake:
 
         options = QoSOverridingOptions.with_default_policies() if overridable else None
         # rclpy writes the overrides into the profile it is given: a copy, so that the
-        # shared profiles (wfm_ros.qos) stay what they say for every later endpoint.
+        # shared profiles (wfm_ros.runtime.qos) stay what they say for every later endpoint.
         profile = copy_of(qos) if overridable else qos
         # rclpy calls a callback of two parameters with (msg, message_info); its type
         # hints know only the one-parameter form.

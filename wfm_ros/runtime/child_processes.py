@@ -14,7 +14,7 @@ import tempfile
 import threading
 from collections import deque
 
-from wfm_ros.lifecycle import PARENT_PID
+from wfm_ros.runtime.node_process import PARENT_PID
 
 
 def params_file_for(params: dict[str, dict]) -> str:
@@ -60,7 +60,7 @@ class NodeOutput:
 
 
 def start_node(module: str, name: str, params_file: str, log, on_line=None) -> NodeOutput:
-    # WFM_PARENT_PID: the node dies with this process (wfm_ros.lifecycle.die_with_parent).
+    # WFM_PARENT_PID: the node dies with this process (wfm_ros.runtime.node_process.die_with_parent).
     env = {**os.environ, PARENT_PID: str(os.getpid())}
     proc = subprocess.Popen([sys.executable, "-m", module, "--ros-args", "--params-file", params_file],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)

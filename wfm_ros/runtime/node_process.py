@@ -27,10 +27,10 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
-from wfm_ros.network import NetworkRuleError, check_receiving, confine, refusal
-from wfm_ros.rclpy_private import RCLError, UnknownROSArgsError, version_note
-from wfm_ros.services import guard_services
-from wfm_ros.settings import warn_misnamed_node_keys
+from wfm_ros.runtime.network import NetworkRuleError, check_receiving, confine, refusal
+from wfm_ros.runtime.rclpy_private import RCLError, UnknownROSArgsError, version_note
+from wfm_ros.runtime.services import guard_services
+from wfm_ros.runtime.settings import warn_misnamed_node_keys
 
 CONFIG_ERRORS: tuple[type[BaseException], ...] = (
     ValueError, rclpy.exceptions.ParameterException, rclpy.exceptions.InvalidParameterValueException,
@@ -187,7 +187,7 @@ def _without_blas_probe() -> Iterator[None]:
 def _check_network_effect() -> None:
     """Bring DDS up (rmw makes the context's participant with its first node: a hidden
     one, '_'-prefixed, destroyed at once) and check which sockets it receives on
-    (wfm_ros.network.check_receiving), before the node is built or says anything."""
+    (wfm_ros.runtime.network.check_receiving), before the node is built or says anything."""
     probe = rclpy.create_node("_wfm_network_check")
     try:
         check_receiving()
@@ -202,7 +202,7 @@ def run_node(name: str, make_node: Callable[[], NodeT], args: list[str] | None =
     With `on_stop`, SIGINT and SIGTERM are the process's own (not rclpy's, which would
     shut the context down at once): they end the spin, and `on_stop` can still take
     what DDS holds for the node's subscriptions.
-    Applies the network rule before DDS starts (wfm_ros.network.confine: the shipped
+    Applies the network rule before DDS starts (wfm_ros.runtime.network.confine: the shipped
     loopback-only profile when none is set) and exits 2 without starting DDS when a
     profile given would not confine it. `-h`/`--help` prints `usage` and starts nothing."""
     argv = sys.argv[1:] if args is None else list(args)
@@ -255,7 +255,7 @@ def run_node(name: str, make_node: Callable[[], NodeT], args: list[str] | None =
             node.get_logger().info(confined)
         if (untested := version_note()) is not None:
             node.get_logger().warning(untested)
-        guard_services(node)  # every service answers any request (wfm_ros.services)
+        guard_services(node)  # every service answers any request (wfm_ros.runtime.services)
         warn_misnamed_node_keys(node, argv)
         executor.add_node(node)
         # Everything built so far (rclpy, numpy, numba, the model) lives as long as the

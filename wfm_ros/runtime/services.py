@@ -22,7 +22,7 @@ from rclpy.exceptions import ParameterNotDeclaredException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from wfm_ros.throttle import Throttle
+from wfm_ros.runtime.throttle import Throttle
 
 GUARDED = "_wfm_guarded"
 

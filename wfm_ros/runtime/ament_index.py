@@ -2,7 +2,7 @@
 that `ros2 run wfm_ros <executable>` finds it there: `get_package_prefix("wfm_ros")`
 and then `<prefix>/lib/wfm_ros/<executable>`.
 
-    python -m wfm_ros.ament_index PREFIX      (scripts/setup.sh runs it for .venv)
+    python -m wfm_ros.runtime.ament_index PREFIX      (scripts/setup.sh runs it for .venv)
 
 In PREFIX it writes share/ament_index/resource_index/packages/wfm_ros (the marker) and
 links share/wfm_ros/{package.xml,config,data} to the checkout and lib/wfm_ros/<name>
@@ -59,12 +59,12 @@ def register(prefix: Path, root: Path = PACKAGE_ROOT) -> list[Path]:
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     if len(args) != 1:
-        print("usage: python -m wfm_ros.ament_index PREFIX", file=sys.stderr)
+        print("usage: python -m wfm_ros.runtime.ament_index PREFIX", file=sys.stderr)
         return 2
     try:
         done = register(Path(args[0]))
     except OSError as exc:
-        print(f"wfm_ros.ament_index: {exc}", file=sys.stderr)
+        print(f"wfm_ros.runtime.ament_index: {exc}", file=sys.stderr)
         return 2
     print(f"registered {PACKAGE} in {Path(args[0])} ({len(done)} entries)")
     return 0

@@ -3,7 +3,7 @@ door: `rclpy._rclpy_pybind11` is not rclpy's public API and may move in any rele
 
 RCLError (an rcl call failed: a context already shut down, a --ros-args rcl cannot
 parse) and UnknownROSArgsError (an argument rcl does not know) are what the nodes catch
-to stop cleanly and to say a bad argument in one line (wfm_ros.lifecycle,
+to stop cleanly and to say a bad argument in one line (wfm_ros.runtime.node_process,
 wfm_ros.managed_muscle_node). Tested against TESTED_RCLPY (requirements.lock); another
 rclpy version that still has them works as well (`version_note` says it is untested),
 and one that lacks them gets stand-ins no rclpy call raises, so a bad argument or a

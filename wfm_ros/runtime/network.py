@@ -25,7 +25,8 @@ from collections.abc import Mapping, MutableMapping
 from pathlib import Path
 
 OPEN_NETWORK = "WFM_OPEN_NETWORK"
-SHIPPED_PROFILE = Path(__file__).resolve().parent.parent / "config" / "dds" / "loopback_only.xml"
+# In a checkout: config/ two levels above wfm_ros/runtime/.
+SHIPPED_PROFILE = Path(__file__).resolve().parents[2] / "config" / "dds" / "loopback_only.xml"
 PROFILE_VARIABLES = ("FASTRTPS_DEFAULT_PROFILES_FILE", "FASTDDS_DEFAULT_PROFILES_FILE")
 FAST_DDS_RMW = "rmw_fastrtps_cpp"
 MAX_DOMAIN_ID = 232  # the largest ROS_DOMAIN_ID rmw accepts on Linux (its port arithmetic)
@@ -39,7 +40,7 @@ def _shipped_profile() -> Path:
     """The shipped profile: beside the package in a checkout, or installed with it."""
     if SHIPPED_PROFILE.is_file():
         return SHIPPED_PROFILE
-    from wfm_ros.paths import resolve_config
+    from wfm_ros.runtime.paths import resolve_config
 
     return Path(resolve_config("dds/loopback_only.xml"))
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 
-from wfm_ros.stamps import stamp_ns
+from wfm_ros.stepping.stamps import stamp_ns
 
 
 def guard_time_source(node: Node) -> None:

@@ -1,7 +1,7 @@
 """What the muscle node publishes after each step: per muscle the three forces [N] as
 std_msgs/Float64 (`force` first: what a controller waits for) and a one-row `state`
 record; for all muscles one `states` record, or in sim time one batch record for the
-samples of one stamped input message (wfm_ros.messages); and, for plotting tools, three
+samples of one stamped input message (wfm_ros.runtime.messages); and, for plotting tools, three
 sensor_msgs/JointState messages per sample (JointStateOutputs; a replay's recorder makes
 them from the records instead, wfm_ros.recorder_node).
 
@@ -22,9 +22,9 @@ from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Float64
 
 from wfm_core.bags.records import FORCE_OUTPUTS, TIME_OFFSET
-from wfm_ros.messages import BATCH_COLUMNS, JointStateLayout, fill_state_record, new_state_record
-from wfm_ros.qos import NO_EVENT_HANDLERS, QOS, REPLAY_QOS
-from wfm_ros.settings import MuscleNodeSettings
+from wfm_ros.runtime.messages import BATCH_COLUMNS, JointStateLayout, fill_state_record, new_state_record
+from wfm_ros.runtime.qos import QOS, REPLAY_QOS, publisher
+from wfm_ros.runtime.settings import MuscleNodeSettings
 
 NS_PER_S = 1_000_000_000
 
@@ -86,7 +86,7 @@ class StatePublishers:
 
 
 class JointStateOutputs:
-    """The JointState topics (wfm_ros.messages.JointStateLayout), one message each per
+    """The JointState topics (wfm_ros.runtime.messages.JointStateLayout), one message each per
     sample, published as their serialised bytes (JointStateCdr): the names, the costly
     part of a message, are in its template once."""
 
@@ -109,7 +109,3 @@ class JointStateOutputs:
                                                        self.publishers):
             for data in serialiser.many(times_ns, position, effort):
                 pub.publish(data)
-
-
-def publisher(node: Node, msg_type, topic: str, qos=QOS):
-    return node.create_publisher(msg_type, topic, qos, event_callbacks=NO_EVENT_HANDLERS)

@@ -71,3 +71,8 @@ class SubscriberQosCheck:
                 node.get_logger().warning(
                     f"{pub.topic_name}: subscriber {info.node_namespace.rstrip('/')}/{info.node_name} requests "
                     f"incompatible QoS and gets nothing: {reason}", throttle_duration_sec=10.0)
+
+
+def publisher(node: Node, msg_type, topic: str, qos=QOS):
+    """A publisher of `node` with the nodes' event handlers (NO_EVENT_HANDLERS)."""
+    return node.create_publisher(msg_type, topic, qos, event_callbacks=NO_EVENT_HANDLERS)
