@@ -86,25 +86,28 @@ def test_a_protocol_naming_what_the_body_lacks_is_refused(tmp_path, capsys):
 
 
 def test_ctrl_c_keeps_every_step_run_until_then(tmp_path):
+    """Ctrl-C while the body steps. The bar's first line with steps comes 5 s in (its
+    interval off a terminal), so the run must last well beyond that: 1500 s of the body
+    at 2 ms steps take 15-20 s here (600 s once ended before the signal came, in a CI)."""
     out = tmp_path / "long.csv"
     proc = subprocess.Popen([sys.executable, "-m", "wfm_core.cli", "body", "--model", "wfm-exp", "--params",
-                             str(WFM_SET), "--activation", str(ECCENTRIC), "--duration", "600", "--out", str(out)],
+                             str(WFM_SET), "--activation", str(ECCENTRIC), "--duration", "1500", "--out", str(out)],
                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert proc.stdout is not None and proc.stderr is not None
     first = proc.stdout.readline()  # printed when the body is built
     assert "steps of 2 ms" in first
-    assert "0/300001" in proc.stderr.readline()  # the progress bar's first line
+    assert "0/750001" in proc.stderr.readline()  # the progress bar's first line
     while True:  # its next with steps counted, some seconds later: steps are running
         line = proc.stderr.readline()
-        assert "/300001" in line, line
-        if re.search(r"\b[1-9]\d*/300001", line):
+        assert "/750001" in line, line
+        if re.search(r"\b[1-9]\d*/750001", line):
             break
     proc.send_signal(signal.SIGINT)
     rest, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
     notes, header, data = _read(out)
     assert any("interrupted_at_s" in n for n in notes)
-    assert 0 < data.shape[0] < 300_001 and np.isfinite(data).all()
+    assert 0 < data.shape[0] < 750_001 and np.isfinite(data).all()
     stopped = float([n for n in notes if "interrupted_at_s" in n][0].split(":")[1].split()[0])
     assert data[-1, 0] == pytest.approx(stopped, abs=1e-6)
     assert "interrupted at" in err
