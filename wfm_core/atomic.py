@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import os
+import signal
 import stat
 import tempfile
+import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -88,3 +90,21 @@ def outputs_together(*paths: str | Path | None) -> Iterator[list[Path | None]]:
         for tmp in temps:
             if tmp is not None and tmp.exists():
                 tmp.unlink()
+
+
+@contextmanager
+def finish_before_interrupt() -> Iterator[list[int]]:
+    """Hold a Ctrl-C (SIGINT) that comes inside the block until the block has ended:
+    outputs of work already done are written whole instead of dropped. Yields the list
+    of the signals held, for the caller to act on once the block is done (Python's own
+    handler is back by then). Off the main thread, where Python delivers no signal, it
+    holds nothing."""
+    held: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield held
+        return
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: held.append(signum))
+    try:
+        yield held
+    finally:
+        signal.signal(signal.SIGINT, previous)

@@ -9,7 +9,7 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from wfm_core.atomic import check_output, outputs_together
+from wfm_core.atomic import check_output, finish_before_interrupt, outputs_together
 from wfm_core.cli.options import load_set_for, model_options, positive_float
 
 
@@ -74,10 +74,16 @@ def cmd_body(args: argparse.Namespace) -> int:
     def on_end(variant: Variant, run: BodyRun) -> None:
         print(f"{variant.label}: {summary(run)}")
 
-    with outputs_together(args.out, beside_out, args.plot) as (csv_tmp, beside_tmp, plot_tmp):
-        runs, bodies = run_variants(mjcf, args.model, variants, protocol, topology=args.topology,
-                                    muscle_names=args.muscles or protocol.driven_muscles, passive=args.passive,
-                                    on_start=on_start, on_end=on_end)
+    for path in (args.out, beside_out, args.plot):
+        if path is not None:
+            check_output(path)  # before the run, as outputs_together would
+    runs, bodies = run_variants(mjcf, args.model, variants, protocol, topology=args.topology,
+                                muscle_names=args.muscles or protocol.driven_muscles, passive=args.passive,
+                                on_start=on_start, on_end=on_end)
+    # The run is done (or was stopped, which run_body keeps): a Ctrl-C while it is written
+    # waits until the files are in place, so that no finished run is lost to it.
+    with finish_before_interrupt() as held, outputs_together(args.out, beside_out, args.plot) as (csv_tmp, beside_tmp,
+                                                                                                   plot_tmp):
         body = bodies[-1]
         header = {"mjcf": str(body.path), "model": args.model, "parameter_set": str(args.params),
                   "protocol": str(args.activation), "dt_s": f"{body.dt:g}",
@@ -97,6 +103,10 @@ def cmd_body(args: argparse.Namespace) -> int:
             plot_body_runs(runs, labels, plot_tmp, f"{protocol.name} | {Path(str(body.path)).name} | "
                                                   f"{args.model} | {params.name}")
     print(f"wrote {', '.join(str(p) for p in (args.out, beside_out, args.plot) if p)}")
+    if held:
+        print("wfm body: interrupted while the run's files were written; they were written whole, no frames",
+              file=sys.stderr)
+        return 130
     if args.frames and runs[0].time.size:
         # Rendered after the run's files are in place: a machine without an offscreen
         # OpenGL context loses the pictures, not the run.

@@ -111,3 +111,28 @@ def test_ctrl_c_keeps_every_step_run_until_then(tmp_path):
     stopped = float([n for n in notes if "interrupted_at_s" in n][0].split(":")[1].split()[0])
     assert data[-1, 0] == pytest.approx(stopped, abs=1e-6)
     assert "interrupted at" in err
+
+
+def test_a_ctrl_c_while_a_finished_run_is_written_waits_until_it_is_written(tmp_path, capsys, monkeypatch):
+    """The signal comes as the CSV is written (sent from inside the writer): the file is
+    still written whole, with every step, and `wfm body` then exits 130 saying so."""
+    import os
+
+    from wfm_core.bodies import run as body_run
+
+    written = body_run.write_body_csv
+
+    def interrupted_writer(*args, **kwargs):
+        os.kill(os.getpid(), signal.SIGINT)  # Python runs the handler before the next bytecode
+        written(*args, **kwargs)
+
+    monkeypatch.setattr(body_run, "write_body_csv", interrupted_writer)
+    out = tmp_path / "short.csv"
+    before = signal.getsignal(signal.SIGINT)
+    assert main(["body", "--model", "wfm-exp", "--params", str(WFM_SET), "--activation", str(ECCENTRIC),
+                 "--duration", "0.1", "--out", str(out)]) == 130
+    assert "interrupted while the run's files were written; they were written whole" in capsys.readouterr().err
+    notes, header, data = _read(out)
+    assert data.shape[0] == 51 and data[-1, 0] == pytest.approx(0.1)  # 2 ms steps, both ends
+    assert not any("interrupted_at_s" in n for n in notes)  # the run itself was not interrupted
+    assert signal.getsignal(signal.SIGINT) is before  # the handler is back
