@@ -81,7 +81,7 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-linear:parallel:ce_memory+shared_capacity+tendon wfm-linear:parallel:ce_memory+titin_slow_pool+titin_winding+tendon \
     wfm-linear:parallel:ce_memory+titin_slow_pool+shared_capacity+titin_winding+tendon \
     wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:per_session \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first series-titin::pevk_binding:measured_first}; do
   # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
   # strength and activation dynamics once per file, the mechanism shared), and a scored
   # session calibrated on all three (`evaluate --calibrate-session`). `measured_first`:

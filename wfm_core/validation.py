@@ -89,6 +89,8 @@ CANDIDATES = {
     # The same, measured first: what the isometric and passive trials decide fitted to
     # them alone and held while the stretches decide the mechanism (`fit --measured-first`).
     MEASURED_FIRST: "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session",
+    # The series-titin model with PEVK binding through the same pipeline.
+    "series-titin_pevk_binding_measured_first": "series-titin_pevk_binding",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
 
@@ -281,7 +283,8 @@ def candidates_table(results: Path, fitted_dir: Path, emit: Callable[..., None])
             at_bounds = _at_bounds(pset)
             option = pset.options.get("wfm_hold_mechanism", "none")
             specs = [spec for m in hold_mechanisms(option, str(path)) for spec in HOLD_MECHANISMS[m][1]]
-            fitted_values.append(f"{name}: " + ", ".join(_fitted(pset[spec.name], at_bounds) for spec in specs))
+            if specs:  # a candidate that is not a hold mechanism (a pipeline, a variant) has none
+                fitted_values.append(f"{name}: " + ", ".join(_fitted(pset[spec.name], at_bounds) for spec in specs))
     emit()
     for line in fitted_values:
         emit(f"- {line}")

@@ -338,6 +338,24 @@ parameters:
     - 30.0
     fit: true
     source: starting point, assumed; fitted (nonuniformity)
+  titin_slow_pool_share:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.95
+    fit: true
+    source: 'starting point, assumed: half the bound titin in the slow pool; fitted
+      (titin_slow_pool). Upper bound: a fast pool remains'
+  titin_slow_pool_release_time_constant:
+    value: 30.0
+    unit: s
+    bounds:
+    - 1.0
+    - 300.0
+    fit: true
+    source: 'starting point, assumed: six times titin_release_time_constant''s start;
+      fitted (titin_slow_pool)'
   titin_slack_length:
     value: 8.57
     unit: mm
