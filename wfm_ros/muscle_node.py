@@ -538,9 +538,10 @@ class MuscleNode(MuscleNodeCore, Node):
             # the next one takes.
             self.destroy_node()
             raise
-        # Said once stepping has started: a process's first rclpy log call costs ~40 ms
-        # (rclpy finds its caller through inspect, which first maps every loaded module),
-        # time the first force need not wait for.
+        # Said once stepping has started: a process's first rclpy log call costs tens of
+        # milliseconds (rclpy finds its caller through inspect, which first maps every
+        # loaded module; docs/performance.md, "Start-up"), time the first force need not
+        # wait for.
         self._say_configured()
 
 

@@ -13,7 +13,7 @@ from importlib import import_module
 
 # Each name is loaded from its module on first use (PEP 562): a node that only needs
 # the record layout (wfm_core.bags.records) does not pay for importing the mcap reader
-# and writer at start-up (about 35 ms of its first force).
+# and writer at start-up, which its first force would wait for.
 _FROM = {
     "layout": ("MARKER_TOPIC", "METADATA_FILE", "METADATA_VERSION", "BagError", "bag_file", "mcap_path"),
     "reader": ("BagScan", "BagSummary", "Damage", "bag_summary", "before_gap", "custom_data", "read_bag",

@@ -1,10 +1,10 @@
 """An MCAP file written record by record: the encoder BagWriter uses.
 
-The `mcap` library's writer takes about 9 us a message here (a dataclass, a record
-builder and several stream writes per message); a replay's recorder writes three
-JointState messages a sample, half a million for the main job, and fell behind the
-muscle node. This encoder appends each message record to the open chunk with one
-struct call (1.5 us a message, measured when it was written) and otherwise writes what
+The `mcap` library's writer makes a dataclass, a record builder and several stream
+writes of every message; a replay's recorder writes three JointState messages a
+sample, half a million for the main job, and fell behind the muscle node. This encoder
+appends each message record to the open chunk with one struct call (the two, per
+message: docs/performance.md, "Replay through ROS") and otherwise writes what
 the library's writer writes, in the same order: the magic and a header; schemas and
 channels into the open chunk; a metadata record outside chunks; chunks (zstd or plain,
 CRC of the uncompressed records), each followed by its message indexes; then a data-end record with the data

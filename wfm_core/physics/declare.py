@@ -64,7 +64,7 @@ def record_dtype(fields: tuple[str, ...]) -> np.dtype:
     """The float64 record with `fields`, one dtype object per field tuple. Numba finds
     the compiled function for an argument's type from a cache that knows a dtype by its
     identity: a second, equal dtype object sends every call down its slow path of
-    typing the arguments afresh (1.5-2.5 us per call here, measured with one muscle)."""
+    typing the arguments afresh at every call, which costs more than a one-muscle step."""
     return np.dtype([(name, np.float64) for name in fields])
 
 

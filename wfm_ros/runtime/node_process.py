@@ -158,9 +158,9 @@ def wants_help(argv: list[str]) -> bool:
 class _NoBlasProbe(importlib.abc.MetaPathFinder):
     """Refuses scipy.linalg to numba's BLAS probe alone. On the first load of compiled
     code numba imports numba.np.arraymath, which asks scipy.linalg.cython_blas whether
-    np.dot and the like may call BLAS: importing scipy.linalg takes 0.3-0.7 s here, the
-    largest single part of a node's start-up, for BLAS the physics never calls (it has
-    no linear algebra). Any other import of scipy.linalg goes through."""
+    np.dot and the like may call BLAS: importing scipy.linalg is a large part of a
+    node's start-up, for BLAS the physics never calls (it has no linear algebra). Any
+    other import of scipy.linalg goes through."""
 
     def find_spec(self, name, path=None, target=None):
         if name == "scipy.linalg" or name.startswith("scipy.linalg."):
@@ -259,8 +259,8 @@ def run_node(name: str, make_node: Callable[[], NodeT], args: list[str] | None =
         warn_misnamed_node_keys(node, argv)
         executor.add_node(node)
         # Everything built so far (rclpy, numpy, numba, the model) lives as long as the
-        # process: move it out of the collector's sight. A full collection over it costs
-        # ~17 ms here, a missed deadline whenever one falls during stepping; after
+        # process: move it out of the collector's sight. A full collection over it takes
+        # longer than a tick, a missed deadline whenever one falls during stepping; after
         # freezing, collections only walk what the loop itself allocates.
         gc.collect()
         gc.freeze()

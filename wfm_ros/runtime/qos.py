@@ -20,9 +20,9 @@ QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 REPLAY_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE)
 
 # The muscle node's publishers carry no QoS event handlers: each handler is one more
-# entity the executor walks at every wake-up (about 10 us each here, measured), and the
-# latency of an input-stepped node is mostly such wake-ups. Incompatible subscribers are
-# found by polling instead (SubscriberQosCheck).
+# entity the executor walks at every wake-up, and the latency of an input-stepped node
+# is mostly such wake-ups. Incompatible subscribers are found by polling instead
+# (SubscriberQosCheck).
 NO_EVENT_HANDLERS = PublisherEventCallbacks(use_default_callbacks=False)
 QOS_CHECKS_PER_PERIOD = 16  # published topics whose subscribers one check looks at
 

@@ -1,7 +1,7 @@
 """Log lines at most once a period, at no cost in between.
 
 rclpy's own throttling (`throttle_duration_sec`) decides after it has found the caller's
-frame and module (inspect, realpath: about 3 ms a call on this machine): a flood of bad
+frame and module (inspect, realpath: milliseconds a call, docs/reliability.md): a flood of bad
 inputs, each refused with a throttled warning, cost the tick thread its deadlines. A
 `Throttle` decides on a monotonic clock first, and calls the logger only when it speaks.
 """
