@@ -277,11 +277,12 @@ def test_parameter_file_configures_the_node(tmp_path):
             assert node.muscles.model.p["max_isometric_force"] == 25.0
             assert node.settings.muscle_names == ["soleus", "gastrocnemius"]
             assert node.muscles.dt == pytest.approx(2e-3)
-            # The graph is DDS's view of the node's own writers: it fills in shortly after
-            # they are made (the assert that read it at once failed once in a fresh clone).
+            # The node's own publishers, not the ROS graph: the graph finds a node by its
+            # name, and an earlier test's `muscle_node` (its context gone, its participant
+            # not yet dropped from DDS's view) could answer for this one (a fresh clone's
+            # CI timed out waiting 10 s for these three topics in the graph).
             wanted = {"/soleus/force", "/gastrocnemius/titin_force", "/states"}
-            wait_until(lambda: wanted <= {name for name, _ in node.get_publisher_names_and_types_by_node(
-                node.get_name(), "/")}, timeout=10.0, what="the node's publishers in the graph")
+            assert wanted <= {pub.topic_name for pub in node.publishers}
             descriptor = node.describe_parameter("max_isometric_force")
             assert "[N]" in descriptor.description
             assert descriptor.floating_point_range[0].from_value == pytest.approx(5.0)
