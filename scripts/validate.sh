@@ -99,7 +99,9 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
   if [[ -n $control ]]; then
     start=$out/start_$label.yaml
     mechanisms=$control; variant=()
-    if [[ $control == *+tendon ]]; then  # the WFM's series element as a tendon, slack in compression
+    if [[ $control == *+stiffening_tendon ]]; then  # a tendon that stiffens with its force (Kirsch's K)
+      mechanisms=${control%+stiffening_tendon}; variant=(--series-element stiffening_tendon)
+    elif [[ $control == *+tendon ]]; then  # the WFM's series element as a tendon, slack in compression
       mechanisms=${control%+tendon}; variant=(--series-element tendon)
     fi
     case $mechanisms in

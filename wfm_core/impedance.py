@@ -248,6 +248,18 @@ def kirsch_targets(directory: str | Path, forces_N: Sequence[float]) -> Impedanc
                             source=f"Kirsch et al. 1994 Fig. 12 ({directory})")
 
 
+def kirsch_stiffness_line(directory: str | Path) -> tuple[float, float]:
+    """The least-squares line K = K_0 + beta F through Kirsch et al. 1994 Fig. 12's
+    digitised soleus stiffness points: (K_0 [N/mm], beta [1/mm]). The whole muscle's
+    stiffness grows about in proportion to its force; the stiffening series element
+    (options.wfm_series_element = stiffening_tendon) takes K_0 and beta from it."""
+    points = read_kirsch_curves(Path(directory) / KIRSCH_STIFFNESS)["Curve1"]
+    if points.shape[0] < 2 or np.ptp(points[:, 0]) <= 0.0:
+        raise ValueError(f"{directory}: Kirsch 1994 Fig. 12 needs points at two forces or more for a line")
+    slope, intercept = np.polyfit(points[:, 0], points[:, 1], 1)
+    return float(intercept), float(slope)
+
+
 def mean_near_force(points: np.ndarray, force_N: float, window_N: float = KIRSCH_WINDOW_N) -> float | None:
     """The mean value [column 1] of the digitised (force [N], value) points within
     window_N of force_N, or None when there are none (Kirsch 1994 Fig. 12 gives K and B

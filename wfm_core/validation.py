@@ -89,6 +89,10 @@ CANDIDATES = {
     # The same, measured first: what the isometric and passive trials decide fitted to
     # them alone and held while the stretches decide the mechanism (`fit --measured-first`).
     MEASURED_FIRST: "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session",
+    # The same with a series element that stiffens with its force as Kirsch's muscle
+    # does (its toe from Kirsch 1994 Fig. 12, its linear region the tendon's own).
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_stiffening_tendon_per_session":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session",
     # The series-titin model with PEVK binding through the same pipeline.
     "series-titin_pevk_binding_measured_first": "series-titin_pevk_binding",
 }
@@ -103,6 +107,9 @@ def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool
     if series_element:
         pset = pset.with_options(wfm_series_element=series_element)
         changes.append(f"options.wfm_series_element = {series_element}")
+    if series_element == "stiffening_tendon":
+        pset = _tendon_stiffness_held(pset)
+        changes.append("series_stiffness held at the tendon's own")
     if ce_law:
         pset = pset.with_options(wfm_ce_law=ce_law)
         changes.append(f"options.wfm_ce_law = {ce_law}")
@@ -127,6 +134,22 @@ def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool
     return replace(pset, name=f"{pset.name}_variant",
                    description=f"{pset.description.strip()} Variant for the validation controls: "
                                f"{'; '.join(changes)} (wfm control-start).")
+
+
+def _tendon_stiffness_held(pset: ParameterSet) -> ParameterSet:
+    """`pset` with series_stiffness, the most a stiffening series element reaches, held
+    at the tendon's own stiffness, f_o / (tendon strain at f_o x tendon slack length),
+    from the set's tendon data (its source)."""
+    stiffness = pset.si("max_isometric_force") / (pset.si("tendon_strain_at_one_norm_force")
+                                                  * pset.si("tendon_slack_length"))
+    params = dict(pset.parameters)
+    old = params["series_stiffness"]
+    params["series_stiffness"] = replace(
+        old, value=stiffness, lower=min(old.lower, stiffness), upper=max(old.upper, stiffness), fit=False,
+        source="derived: the tendon's stiffness, max_isometric_force / (tendon_strain_at_one_norm_force x "
+               f"tendon_slack_length), from {pset['tendon_strain_at_one_norm_force'].source}; the stiffening "
+               "series element's linear region (stiffening_tendon)")
+    return replace(pset, parameters=MappingProxyType(params))
 
 
 # The 9 mm stretch at 3 mm/s, the isometric trial at its end, the passive stretch beside it.

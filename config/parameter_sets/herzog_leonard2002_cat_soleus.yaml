@@ -79,6 +79,15 @@ parameters:
      source: "derived: max_isometric_force / (tendon strain at one norm. force x tendon slack length); fitted"}
   series_slack_length:
     {value: 30.45, unit: mm, bounds: [20.0, 45.0], fit: false, source: "tendon slack length, Millard et al. 2023"}
+  # The stiffening series element (options.wfm_series_element = stiffening_tendon):
+  # stiffness K_0 + beta F, from the line through Kirsch's whole-muscle K against force
+  # (wfm_core.impedance.kirsch_stiffness_line), up to series_stiffness.
+  series_slack_stiffness:
+    {value: 0.2754, unit: N/mm, bounds: [0.01, 5.0], fit: false,
+     source: "Kirsch et al. 1994 Fig. 12, soleus: intercept K_0 of the least-squares line K = K_0 + beta F (stiffening_tendon)"}
+  series_stiffness_per_force:
+    {value: 0.4399, unit: 1/mm, bounds: [0.05, 5.0], fit: false,
+     source: "Kirsch et al. 1994 Fig. 12, soleus: slope beta of the least-squares line K = K_0 + beta F (stiffening_tendon)"}
   ce_damping:
     {value: 0.05, unit: N/(mm/s), bounds: [0.0005, 5.0], fit: true,
      source: "starting point: LeMoyne 2014 C_pd scaled by peak force (cat / mouse, about 80x); fitted"}

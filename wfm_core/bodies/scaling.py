@@ -14,7 +14,8 @@ tendon is the exception, since a body's tendon is not drawn to the fibre's scale
 slack length is the muscle's own (tendon_slack_length, series_slack_length), and the
 series spring's stiffness scales with sF / sT (sT the slack length's factor), so that
 the tendon's strain at peak force is kept, as the Hill model's normalised tendon curve
-keeps it. The reference length becomes the muscle's slack length plus the set's fibre
+keeps it (a stiffening series element's slack stiffness too, and its stiffness's growth
+with force by 1 / sT). The reference length becomes the muscle's slack length plus the set's fibre
 part (reference_length - tendon slack length) scaled by sL; pennation is the muscle's.
 Where sT = sL (a muscle that is the set drawn larger), every force of the scaled
 muscle is sF times the set's at sL times its lengths, at the same times
@@ -48,6 +49,7 @@ QUANTITY_EXPONENTS: Mapping[str, tuple[int, int]] = {
     "optimal_lengths_per_second": (0, 0),
 }
 TENDON_SLACK = ("tendon_slack_length", "series_slack_length")
+SERIES_STIFFNESSES = ("series_stiffness", "series_slack_stiffness")
 
 
 def scale_factors(pset: ParameterSet, muscle: MuscleArchitecture) -> tuple[float, float, float]:
@@ -73,8 +75,13 @@ def scaled_values(pset: ParameterSet, muscle: MuscleArchitecture) -> dict[str, f
     for name in TENDON_SLACK:
         if name in values:
             values[name] = muscle.tendon_slack_length
-    if "series_stiffness" in values:
-        values["series_stiffness"] = pset.si("series_stiffness") * s_force / s_tendon
+    # The series element spans the tendon: its stiffnesses scale with force over tendon
+    # length, its stiffness's growth with force (1/m) with one over tendon length.
+    for name in SERIES_STIFFNESSES:
+        if name in values:
+            values[name] = pset.si(name) * s_force / s_tendon
+    if "series_stiffness_per_force" in values:
+        values["series_stiffness_per_force"] = pset.si("series_stiffness_per_force") / s_tendon
     if "reference_length" in values:
         fibre_part = pset.si("reference_length") - _set_slack(pset)
         values["reference_length"] = muscle.tendon_slack_length + fibre_part * s_length

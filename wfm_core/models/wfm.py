@@ -31,8 +31,10 @@ HOLD_MECHANISMS = {
 }
 TOPOLOGIES, CE_LAWS = tuple(TOPOLOGY_FLAGS), tuple(CE_LAW_FLAGS)
 # The series element (options.wfm_series_element): the papers' linear spring, which keeps
-# its stiffness in compression and so pushes, or a tendon, slack in compression.
-SERIES_ELEMENTS = {"spring": 0, "tendon": physics.SLACK_TENDON}
+# its stiffness in compression and so pushes, a linear tendon, slack in compression, or a
+# tendon that is slack in compression and stiffens with its force (STIFFENING_SERIES).
+SERIES_ELEMENTS = {"spring": 0, "tendon": physics.SLACK_TENDON,
+                   "stiffening_tendon": physics.SLACK_TENDON | physics.STIFFENING}
 DEFAULT_SERIES_ELEMENT = "spring"  # a set without options.wfm_series_element (the fits before it)
 
 
@@ -83,9 +85,9 @@ class WindingFilamentModel(MuscleModel):
         if not isinstance(self.series_element, str) or self.series_element not in SERIES_ELEMENTS:
             raise ValueError(f"{params.source_path}: options.wfm_series_element: {self.series_element!r} is not one "
                              f"of {tuple(SERIES_ELEMENTS)}")
-        if self.series_element == "tendon" and self.topology != "parallel":
-            raise ValueError(f"{params.source_path}: options.wfm_series_element: 'tendon' needs the parallel "
-                             f"topology, not {self.topology!r}")
+        if self.series_element != "spring" and self.topology != "parallel":
+            raise ValueError(f"{params.source_path}: options.wfm_series_element: {self.series_element!r} needs the "
+                             f"parallel topology, not {self.topology!r}")
         flags |= SERIES_ELEMENTS[self.series_element]
         self.can_push = self.topology == "parallel" and self.series_element == "spring"
         super().__init__(params, overrides, (self.spring_law, TOPOLOGY_FLAGS[self.topology],
@@ -93,6 +95,8 @@ class WindingFilamentModel(MuscleModel):
 
     def _required_parameters(self) -> tuple[str, ...]:
         groups: tuple[tuple, ...] = (physics.muscle.MUSCLE, physics.STRUCTURE, self.spring_parameters)
+        if self.series_element == "stiffening_tendon":
+            groups += (physics.STIFFENING_SERIES,)
         if self.ce_law == "force_velocity":
             groups += (physics.FORCE_VELOCITY_CE,)
         groups += tuple(HOLD_MECHANISMS[name][1] for name in self.hold_mechanisms)

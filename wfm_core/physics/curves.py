@@ -122,6 +122,22 @@ def exponential_titin(x, force_scale, rate):
 
 
 @jit
+def stiffening_tendon(extension, slack_stiffness, per_force, toe_extension, linear_stiffness):
+    """A series element whose stiffness grows with its force, k = k_s + beta F, from k_s
+    at slack until it reaches the linear stiffness K_lin, beyond which it stays K_lin:
+    F = (k_s / beta) (exp(beta x) - 1) over the toe 0 <= x < x_toe = ln(K_lin / k_s) /
+    beta, then linear, C1 at x_toe (x_toe = 0: linear from slack). Slack in compression
+    (x < 0: 0). x in m, F in N; returns F and dF/dx."""
+    if extension <= 0.0:
+        return 0.0, 0.0
+    if extension < toe_extension:
+        k = slack_stiffness * math.exp(per_force * extension)
+        return (k - slack_stiffness) / per_force, k
+    toe_force = (linear_stiffness - slack_stiffness) / per_force if toe_extension > 0.0 else 0.0
+    return toe_force + linear_stiffness * (extension - toe_extension), linear_stiffness
+
+
+@jit
 def linear_titin(x, stiffness):
     """The earlier WFM's spring (Petak et al. 2013): F = K_ts x for x >= 0, in N."""
     if x > 0.0:

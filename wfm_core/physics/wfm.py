@@ -86,6 +86,7 @@ from wfm_core.physics.curves import (
     linear_titin,
     rising_part_implicit,
     saturating_force_velocity,
+    stiffening_tendon,
 )
 from wfm_core.physics.declare import Derived, ParameterSpec, layout, next_record
 from wfm_core.physics.jit import jit
@@ -102,6 +103,17 @@ STRUCTURE = (
     _S("passive_relaxation_fraction", "dimensionless", "fraction of the passive force that relaxes at constant "
        "length (WFM; 0: elastic)", 0.0, 1.0, True),
     _S("passive_relaxation_time_constant", "time", "time constant of passive stress relaxation (WFM)"),
+)
+# The series element as a stiffening tendon (options.wfm_series_element =
+# stiffening_tendon): its stiffness grows with its force from the slack stiffness until it
+# reaches series_stiffness, as the whole muscle's stiffness grows with force (Kirsch et
+# al. 1994: about in proportion), from the tendon's toe and from the cross-bridges in
+# series, whose number, and so stiffness, grows with the force they bear.
+STIFFENING_SERIES = (
+    _S("series_slack_stiffness", "stiffness", "stiffness of the stiffening series element at slack "
+       "(stiffening_tendon)"),
+    _S("series_stiffness_per_force", "inverse_length", "growth of the stiffening series element's stiffness "
+       "with its force, dK/dF, until it reaches series_stiffness (stiffening_tendon)"),
 )
 EXPONENTIAL_SPRING = (
     _S("titin_exp_force_scale", "force", "c of the exponential titin spring c(exp(kx)-1)"),
@@ -143,11 +155,13 @@ DERIVED = (
     Derived("titin_binding_time_constant", "time constant of titin binding [s] (TITIN_BINDING_TIME_CONSTANT)"),
     Derived("titin_slip_stretch", "titin stretch [m] at which the spring's force is titin_slip_force (NaN "
             "without titin_slip)"),
+    Derived("series_toe_extension", "extension [m] at which the stiffening series element's stiffness reaches "
+            "series_stiffness (NaN but with stiffening_tendon)"),
 )
 # Every group any variant reads (a variant's parameter set gives those it uses), and
 # the record's fields.
-PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, EXPONENTIAL_SPRING, LINEAR_SPRING, FORCE_VELOCITY_CE, TITIN_SLIP,
-                    TITIN_ACTIVATION, CE_MEMORY, NONUNIFORMITY, TITIN_SLOW_POOL)
+PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, STIFFENING_SERIES, EXPONENTIAL_SPRING, LINEAR_SPRING,
+                    FORCE_VELOCITY_CE, TITIN_SLIP, TITIN_ACTIVATION, CE_MEMORY, NONUNIFORMITY, TITIN_SLOW_POOL)
 LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
 DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "titin_release_time_constant",
           "passive_relaxation_time_constant", "titin_slow_pool_release_time_constant")
@@ -176,6 +190,9 @@ NO_HOLD_MECHANISM, SLIP, ACTIVATION_STIFFENING, MEMORY, NONUNIFORM, SLOW_POOL = 
 # A structural bit beside them (options.wfm_series_element = tendon): the series element
 # is a tendon, slack in compression, not a spring that pushes as it is compressed.
 SLACK_TENDON = 32
+# With it (options.wfm_series_element = stiffening_tendon): the tendon's stiffness grows
+# with its force (STIFFENING_SERIES, curves.stiffening_tendon).
+STIFFENING = 256
 # A change to the stretch memory (MEMORY): bound titin's force takes its share of the
 # memory's capacity (occupied_capacity).
 SHARED_CAPACITY = 64
@@ -204,7 +221,15 @@ def derived(p: Mapping[str, float | np.ndarray], variant: tuple[int, int, int, i
     literal = variant[1] == LITERAL
     return {**muscle.derived(p), "f_ce_max": p["max_isometric_force"] * (rho / (1.0 + rho) if literal else 1.0),
             "titin_binding_time_constant": TITIN_BINDING_TIME_CONSTANT,
-            "titin_slip_stretch": _slip_stretch(p, variant[0]) if variant[3] & SLIP else math.nan}
+            "titin_slip_stretch": _slip_stretch(p, variant[0]) if variant[3] & SLIP else math.nan,
+            "series_toe_extension": _toe_extension(p) if variant[3] & STIFFENING else math.nan}
+
+
+def _toe_extension(p: Mapping[str, float | np.ndarray]) -> float | np.ndarray:
+    """The extension [m] at which the stiffening series element reaches series_stiffness
+    (0 when its slack stiffness is already that)."""
+    ratio = np.asarray(p["series_stiffness"]) / np.asarray(p["series_slack_stiffness"])
+    return np.log(np.maximum(ratio, 1.0)) / p["series_stiffness_per_force"]
 
 
 def _slip_stretch(p: Mapping[str, float | np.ndarray], spring_law: int) -> float | np.ndarray:
@@ -377,8 +402,12 @@ def series_spring(span, q, variant):
     length included), and d/d(span): K_ss times its extension, which the linear spring
     of the WFM papers keeps in compression too (a negative force: the muscle pushes,
     after its end moved in faster than the CE could follow). As a tendon
-    (SLACK_TENDON) it is slack there: 0."""
+    (SLACK_TENDON) it is slack there: 0; a stiffening tendon (STIFFENING) stiffens with
+    its force up to K_ss (curves.stiffening_tendon)."""
     extension = span - q["series_slack_length"]
+    if variant[3] & STIFFENING:
+        return stiffening_tendon(extension, q["series_slack_stiffness"], q["series_stiffness_per_force"],
+                                 q["series_toe_extension"], q["series_stiffness"])
     if extension < 0.0 and variant[3] & SLACK_TENDON:
         return 0.0, 0.0
     return q["series_stiffness"] * extension, q["series_stiffness"]

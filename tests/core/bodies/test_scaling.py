@@ -77,3 +77,32 @@ def test_a_body_tendon_keeps_its_strain_at_peak_force():
     assert values["activation_time_constant"] == pset.si("activation_time_constant")
     assert values["titin_exp_rate"] == pytest.approx(pset.si("titin_exp_rate") / s_length)
     assert values["ce_damping"] == pytest.approx(pset.si("ce_damping") * s_force / s_length)
+
+
+def test_a_stiffening_body_tendon_keeps_its_strain_at_every_force(cat_params):
+    """The stiffening series element (stiffness K_0 + beta F up to K_ss) on a tendon of
+    another length and a muscle of another strength: at each fraction of peak force its
+    strain (extension over slack length) is the set's."""
+    import math
+
+    from wfm_core.physics.curves import stiffening_tendon
+
+    pset = cat_params.with_options(wfm_series_element="stiffening_tendon")
+    muscle = MuscleArchitecture("long tendon", 600.0, 0.12, 0.27, 0.0, source="biceps-like")
+    values = scaled_values(pset, muscle)
+
+    def strain_at(v, share):
+        toe = math.log(v["series_stiffness"] / v["series_slack_stiffness"]) / v["series_stiffness_per_force"]
+        lo, hi = 0.0, v["series_slack_length"]
+        for _ in range(200):  # bisection on the increasing force law
+            mid = 0.5 * (lo + hi)
+            force = stiffening_tendon(mid, v["series_slack_stiffness"], v["series_stiffness_per_force"], toe,
+                                      v["series_stiffness"])[0]
+            lo, hi = (mid, hi) if force < share * v["max_isometric_force"] else (lo, mid)
+        return lo / v["series_slack_length"]
+
+    own = {name: pset.si(name) for name in ("series_stiffness", "series_slack_stiffness",
+                                            "series_stiffness_per_force", "series_slack_length",
+                                            "max_isometric_force")}
+    for share in (0.05, 0.5, 1.0, 1.8):
+        assert strain_at(values, share) == pytest.approx(strain_at(own, share), rel=1e-9)

@@ -1,0 +1,606 @@
+name: herzog_leonard2002_cat_soleus_variant_fitted_wfm-linear
+description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog (VEXAT,
+  2023) and the OpenSim Millard2012EquilibriumMuscle defaults, with WFM and series-titin
+  constants derived from them where the literature gives none. Variant for the validation
+  controls: options.wfm_series_element = stiffening_tendon; series_stiffness held
+  at the tendon''s own; options.wfm_hold_mechanism = ce_memory+titin_slow_pool (wfm
+  control-start).'
+options:
+  wfm_topology: parallel
+  wfm_ce_law: force_velocity
+  wfm_series_element: stiffening_tendon
+  wfm_hold_mechanism: ce_memory+titin_slow_pool
+references:
+- Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
+- Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
+- Millard M, Uchida T, Seth A, Delp SL (2013) J Biomech Eng 135:021005
+- Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
+- Thelen DG (2003) J Biomech Eng 125:70-77
+- LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
+fitted:
+  model: wfm-linear
+  topology: parallel
+  data:
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/63
+  - 7C/65
+  - 7C/66
+  command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_ce_memory_and_titin_slow_pool_and_stiffening_tendon.yaml
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv --max-evals
+    500 --starts 16 --seed 0 --per-session
+  rms_residual_N: 0.89684
+  convergence:
+    converged: true
+    status: 2
+    message: '`ftol` termination condition is satisfied.'
+    first_order_optimality: 1.13512
+    at_bounds:
+      fv_eccentric_slope: upper
+    evaluations: 28
+    jacobians: 19
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 4
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 9
+    start_costs_N2:
+    - 3088.59816
+    - 3563.70261
+    - 3088.60557
+    - 3088.59466
+    - 3088.59398
+    - 3687.11528
+    - 3563.70902
+    - 3150.89481
+    - 3563.70831
+    - 3088.62034
+    - 3088.61328
+    - 3088.62887
+    - 3563.70621
+    - 3088.64914
+    - 3088.59426
+    - 3563.70712
+    starts_within_1_percent_of_best: 9
+    spread_within_1_percent_of_best:
+      max_isometric_force@dataHerzogLeonard2002Figure7C.csv:
+        low: 21.2289
+        high: 21.2294
+        share_of_range: 0.0
+      reference_length:
+        low: 0.0781583
+        high: 0.0781588
+        share_of_range: 0.0
+      activation_time_constant@dataHerzogLeonard2002Figure7C.csv:
+        low: 0.146258
+        high: 0.146308
+        share_of_range: 0.0001
+      deactivation_time_constant@dataHerzogLeonard2002Figure7C.csv:
+        low: 0.273987
+        high: 0.274028
+        share_of_range: 0.0
+      passive_strain_at_one_norm_force:
+        low: 0.396133
+        high: 0.396164
+        share_of_range: 0.0
+      passive_shape:
+        low: 6.3123
+        high: 6.31286
+        share_of_range: 0.0
+      ce_damping:
+        low: 3.7037
+        high: 3.75616
+        share_of_range: 0.0015
+      titin_release_time_constant:
+        low: 0.760034
+        high: 0.800458
+        share_of_range: 0.0056
+      passive_relaxation_fraction:
+        low: 0.182222
+        high: 0.182484
+        share_of_range: 0.0003
+      passive_relaxation_time_constant:
+        low: 18.5436
+        high: 18.6326
+        share_of_range: 0.0007
+      titin_linear_stiffness:
+        low: 1047.79
+        high: 1049.88
+        share_of_range: 0.0002
+      fv_eccentric_slope:
+        low: 30.0
+        high: 30.0
+        share_of_range: 0.0
+      fv_eccentric_max:
+        low: 1.34699
+        high: 1.34713
+        share_of_range: 0.0002
+      ce_memory_gain:
+        low: 4.5044
+        high: 4.51078
+        share_of_range: 0.0002
+      ce_memory_max:
+        low: 0.203317
+        high: 0.203455
+        share_of_range: 0.0001
+      ce_memory_time_constant:
+        low: 6.46048
+        high: 6.46661
+        share_of_range: 0.0002
+      titin_slow_pool_share:
+        low: 0.407294
+        high: 0.428046
+        share_of_range: 0.0218
+      titin_slow_pool_release_time_constant:
+        low: 52.2445
+        high: 186.672
+        share_of_range: 0.2233
+    unidentified:
+    - titin_slow_pool_release_time_constant
+  mean_r2:
+    r2_stretch: 0.777538
+    r2_hold: 0.629344
+    r2_stimulated: 0.96198
+    r2_hold_offset_removed: 0.957375
+    hold_rmse_N: 0.661696
+    fe_error_N: 0.744366
+    pfe_error_N: 0.369505
+    pfe_end_error_N: 0.370217
+  sessions:
+    dataHerzogLeonard2002Figure7C.csv:
+      max_isometric_force:
+        value: 21.2291913452
+        unit: N
+      activation_time_constant:
+        value: 0.146285926535
+        unit: s
+      deactivation_time_constant:
+        value: 0.274015266321
+        unit: s
+parameters:
+  max_isometric_force:
+    value: 21.2291913452
+    unit: N
+    bounds:
+    - 5.0
+    - 60.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv; once
+      per session, this value the sessions' mean (fitted.sessions)
+  optimal_fiber_length:
+    value: 42.86
+    unit: mm
+    bounds:
+    - 30.0
+    - 60.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  reference_length:
+    value: 78.1585466762
+    unit: mm
+    bounds:
+    - 55.0
+    - 95.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  activation_time_constant:
+    value: 0.146285926535
+    unit: s
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv; once
+      per session, this value the sessions' mean (fitted.sessions)
+  deactivation_time_constant:
+    value: 0.274015266321
+    unit: s
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv; once
+      per session, this value the sessions' mean (fitted.sessions)
+  active_fl_zero_short:
+    value: 0.524
+    unit: '1'
+    bounds:
+    - 0.3
+    - 0.7
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_shallow_start:
+    value: 0.701
+    unit: '1'
+    bounds:
+    - 0.5
+    - 0.9
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_plateau_start:
+    value: 0.965
+    unit: '1'
+    bounds:
+    - 0.85
+    - 0.99
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_plateau_end:
+    value: 1.035
+    unit: '1'
+    bounds:
+    - 1.01
+    - 1.15
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_zero_long:
+    value: 1.625
+    unit: '1'
+    bounds:
+    - 1.3
+    - 2.0
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_shallow_slope:
+    value: 0.8616
+    unit: '1'
+    bounds:
+    - 0.0
+    - 2.0
+    fit: false
+    source: OpenSim Millard2012 default shallow ascending slope
+  passive_strain_at_one_norm_force:
+    value: 0.396141405844
+    unit: '1'
+    bounds:
+    - 0.2
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  passive_shape:
+    value: 6.31277127719
+    unit: '1'
+    bounds:
+    - 0.5
+    - 12.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.182431065946
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 18.5436455097
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  max_contraction_velocity:
+    value: 4.65
+    unit: l_opt/s
+    bounds:
+    - 1.0
+    - 15.0
+    fit: false
+    source: Scott, Brown & Loeb 1996, cat soleus
+  fv_curvature:
+    value: 0.25
+    unit: '1'
+    bounds:
+    - 0.05
+    - 1.0
+    fit: false
+    source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
+  fv_eccentric_slope:
+    value: 29.999999869
+    unit: '1'
+    bounds:
+    - 0.1
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.34709040176
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  tendon_slack_length:
+    value: 30.45
+    unit: mm
+    bounds:
+    - 20.0
+    - 45.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  tendon_strain_at_one_norm_force:
+    value: 0.0458
+    unit: '1'
+    bounds:
+    - 0.01
+    - 0.15
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  pennation_angle_at_optimal:
+    value: 7.0
+    unit: deg
+    bounds:
+    - 0.0
+    - 30.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  fiber_damping:
+    value: 0.1
+    unit: '1'
+    bounds:
+    - 0.001
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  series_stiffness:
+    value: 15.0579731968
+    unit: N/mm
+    bounds:
+    - 0.5
+    - 200.0
+    fit: false
+    source: 'derived: the tendon''s stiffness, max_isometric_force / (tendon_strain_at_one_norm_force
+      x tendon_slack_length), from Millard et al. 2023 (VEXAT), cat soleus; the stiffening
+      series element''s linear region (stiffening_tendon)'
+  series_slack_length:
+    value: 30.45
+    unit: mm
+    bounds:
+    - 20.0
+    - 45.0
+    fit: false
+    source: tendon slack length, Millard et al. 2023
+  series_slack_stiffness:
+    value: 0.2754
+    unit: N/mm
+    bounds:
+    - 0.01
+    - 5.0
+    fit: false
+    source: 'Kirsch et al. 1994 Fig. 12, soleus: intercept K_0 of the least-squares
+      line K = K_0 + beta F (stiffening_tendon)'
+  series_stiffness_per_force:
+    value: 0.4399
+    unit: 1/mm
+    bounds:
+    - 0.05
+    - 5.0
+    fit: false
+    source: 'Kirsch et al. 1994 Fig. 12, soleus: slope beta of the least-squares line
+      K = K_0 + beta F (stiffening_tendon)'
+  ce_damping:
+    value: 0.00372812198293
+    unit: N/(mm/s)
+    bounds:
+    - 0.0005
+    - 5.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_exp_force_scale:
+    value: 1.0
+    unit: N
+    bounds:
+    - 0.001
+    - 100.0
+    fit: false
+    source: 'LeMoyne et al. 2014: c = 1 N'
+  titin_exp_rate:
+    value: 0.183
+    unit: 1/mm
+    bounds:
+    - 0.005
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_linear_stiffness:
+    value: 1.04833729315
+    unit: N/mm
+    bounds:
+    - 0.001
+    - 50.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_radius_ratio:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.05
+    - 20.0
+    fit: false
+    source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
+  titin_release_time_constant:
+    value: 0.799390718616
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_slip_force:
+    value: 10.0
+    unit: N
+    bounds:
+    - 0.5
+    - 60.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_activation_stiffening:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.0
+    - 10.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  ce_memory_gain:
+    value: 4.50439865182
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  ce_memory_max:
+    value: 0.203400465355
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  ce_memory_time_constant:
+    value: 6.46643845074
+    unit: s
+    bounds:
+    - 0.1
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_gain:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_max:
+    value: 0.1
+    unit: '1'
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_recovery_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_slow_pool_share:
+    value: 0.407757535637
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.95
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_slow_pool_release_time_constant:
+    value: 176.091286455
+    unit: s
+    bounds:
+    - 1.0
+    - 300.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_slack_length:
+    value: 8.57
+    unit: mm
+    bounds:
+    - 1.0
+    - 40.0
+    fit: false
+    source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
+      free segments)'
+  titin_strain_at_one_norm_force:
+    value: 2.0
+    unit: '1'
+    bounds:
+    - 0.1
+    - 10.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_shape:
+    value: 3.0
+    unit: '1'
+    bounds:
+    - 0.1
+    - 10.0
+    fit: false
+    source: assumed exponential shape
+  titin_damping:
+    value: 0.1
+    unit: s
+    bounds:
+    - 0.001
+    - 5.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  titin_damping_onset_strain:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.0
+    - 5.0
+    fit: false
+    source: 'assumed: f^D centre'
+  titin_damping_step_width:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.05
+    - 5.0
+    fit: false
+    source: 'assumed: f^D width'
+  pevk_stiffness:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  pevk_release_time_constant:
+    value: 5.0
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7C.csv
+  myosin_mass:
+    value: 0.0001
+    unit: kg
+    bounds:
+    - 1.0e-07
+    - 0.1
+    fit: false
+    source: 'assumed small mass (series-titin paper: ''small masses'')'
+  titin_actin_mass:
+    value: 0.0001
+    unit: kg
+    bounds:
+    - 1.0e-07
+    - 0.1
+    fit: false
+    source: 'assumed small mass (series-titin paper: ''small masses'')'
+  zline_contact_stiffness:
+    value: 1000.0
+    unit: '1'
+    bounds:
+    - 1.0
+    - 100000.0
+    fit: false
+    source: assumed stiff contact
