@@ -69,8 +69,9 @@ done
 # the paper's CE law; `no-titin`, the WFM with titin switched off; `pevk_binding`, the
 # series-titin model's variant (options.series_titin_variant); any other, that hold
 # mechanism, or several joined by '+' (options.wfm_hold_mechanism, docs/models.md),
-# with its parameters fitted; a last '+tendon' makes the series element a tendon
-# (options.wfm_series_element). A '+' is spelt '_and_' in file names.
+# with its parameters fitted; a last '+tendon' makes the series element a tendon, a
+# last '+stiffening_tendon' one that stiffens with its force (options.wfm_series_element).
+# A '+' is spelt '_and_' in file names.
 for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
     wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: \
     wfm-exp:parallel:titin_slip wfm-exp:parallel:titin_activation wfm-exp:parallel:ce_memory \
@@ -81,7 +82,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-linear:parallel:ce_memory+shared_capacity+tendon wfm-linear:parallel:ce_memory+titin_slow_pool+titin_winding+tendon \
     wfm-linear:parallel:ce_memory+titin_slow_pool+shared_capacity+titin_winding+tendon \
     wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:per_session \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first series-titin::pevk_binding:measured_first}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first series-titin::pevk_binding:measured_first \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+stiffening_tendon:per_session}; do
   # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
   # strength and activation dynamics once per file, the mechanism shared), and a scored
   # session calibrated on all three (`evaluate --calibrate-session`). `measured_first`:
