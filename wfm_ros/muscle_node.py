@@ -220,9 +220,14 @@ class MuscleNodeCore(_NodeBase):
     # ---- interfaces --------------------------------------------------------------------
     def _make_interfaces(self) -> None:
         s = self.settings
-        # Timer stepping takes the newest input at each tick; sim time and input stepping
-        # need every message (wfm_ros.stepping.intake).
-        self.intake = Intake(self, polled=not s.sim_time and not s.step_on_input)
+        # Timer stepping takes the newest input at each tick, and so does /clock in sim
+        # time: a controller's inputs acknowledged before its clock message are in the
+        # readers when the clock comes, though their callbacks might come after it (a
+        # lockstep step then saw the last step's length). Input stepping, and in sim
+        # time the stamped inputs that step the model, need every message
+        # (wfm_ros.stepping.intake).
+        self.intake = Intake(self, polled=not s.step_on_input)
+        latest_wins = not s.sim_time
         self.outputs = StatePublishers(self, s)
         # QoS overrides (qos_overrides.<topic>.subscription.*) for every callback input but
         # thousands of per-muscle topics, which would each add three parameters.
@@ -236,11 +241,11 @@ class MuscleNodeCore(_NodeBase):
             self.intake.subscribe(Float64MultiArray, "inputs", self._on_inputs, QOS, overridable=True)
             # By muscle name, as a body (wfm_ros.body_node) and a controller speak.
             self.intake.subscribe(JointState, "muscle_lengths", self._joint_state_input("length"), QOS,
-                                  overridable=True)
+                                  polled=latest_wins, overridable=True)
             self.intake.subscribe(JointState, "muscle_activation_commands", self._joint_state_input("activation"),
-                                  QOS, overridable=True)
+                                  QOS, polled=latest_wins, overridable=True)
             self.intake.subscribe(PointCloud2, "inputs_stamped", self._on_stamped_inputs,
-                                  REPLAY_QOS if s.sim_time else QOS, overridable=True)
+                                  REPLAY_QOS if s.sim_time else QOS, polled=latest_wins, overridable=True)
         self._diag_pub = publisher(self, DiagnosticArray, "/diagnostics", 10)
         self.create_service(Trigger, "~/reset", self._on_reset)
         self.create_service(SetBool, "~/pause", self._on_pause)
@@ -411,6 +416,7 @@ class MuscleNodeCore(_NodeBase):
             return
         with self._lock:
             t0 = time.perf_counter()
+            self.intake.drain()
             steps = self.muscles.advance_to(ns * 1e-9)
             if steps is not None:
                 self._publish(msg.clock)

@@ -121,6 +121,32 @@ def _inputs(n_steps: int, dt: float, reference_length: float):
     return activation, length
 
 
+def test_a_clock_step_uses_the_inputs_acknowledged_before_the_clock():
+    """Sim-time lockstep: the step a /clock message makes uses the inputs the node's
+    readers acknowledged before it, whether or not their callbacks have run. Nothing
+    spins the node here, so no input callback runs: the clock's handler is called
+    directly (a callback handed the inputs after the clock's made that step with the
+    last length, one step in 500 under load)."""
+    ref = load_parameter_set(FITTED).si("reference_length")
+    with ros_context() as ctx:
+        node = _node(ctx, use_sim_time=True)
+        ctl = Controller(ctx, clock=True)
+        try:
+            ctl.wait_connected()
+            for k, length in enumerate((ref, ref + 0.002, ref + 0.004)):
+                ctl.send(0.5, length)
+                for pub in (ctl.activation, ctl.length):
+                    assert pub.wait_for_all_acked(rclpy.duration.Duration(seconds=5.0))
+                clock = Clock()
+                clock.clock.nanosec = k * 1_000_000
+                node._on_clock(clock)
+                columns = node.muscles.columns()
+                assert columns["length"][0] == length and columns["activation"][0] == 0.5
+        finally:
+            ctl.node.destroy_node()
+            node.destroy_node()
+
+
 def test_sim_time_replay_matches_the_driver():
     ref = load_parameter_set(FITTED).si("reference_length")
     dt = 1e-3

@@ -13,7 +13,7 @@ have counted only the twin, so a controller waits for two (docs/ros.md). A repla
 stamped inputs (sim time) are reliable and complete: one reliable, keep-all
 subscription.
 
-Latest value wins (real time, timer stepping): the input subscriptions belong to a node
+Latest value wins (timer stepping, and /clock in sim time): the input subscriptions belong to a node
 of their own that no executor spins, with a history of one message; each tick takes
 what is there. However fast inputs arrive, DDS keeps only the newest, and the node
 pays a small fixed cost per input topic per tick, not one callback per message: a
