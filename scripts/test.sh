@@ -11,9 +11,13 @@ if [ $# -gt 0 ]; then
   exit
 fi
 # The whole suite: the library's and the repository's tests on two workers
-# (pytest-xdist), then the ROS tests one at a time: they share one DDS domain, and
-# their timing checks want the cores to themselves. Fails if either part fails.
+# (pytest-xdist), then the ROS tests, apart from them: their timing checks want the
+# cores to themselves. Fails if either part fails.
 status=0
 wfm_isolated .venv/bin/python -m pytest -m "not ros" -n 2 || status=$?
-wfm_isolated .venv/bin/python -m pytest -m ros || status=$?
+# The ROS tests wait on discovery and on nodes far more than they compute: two workers,
+# each in a DDS domain of its own (tests/conftest.py), each file on one of them (a
+# module's fixtures, such as test_fuzz's recorder, and test_network_hygiene's LAN
+# domain are shared by its tests).
+wfm_isolated .venv/bin/python -m pytest -m ros -n 2 --dist loadfile || status=$?
 exit $status

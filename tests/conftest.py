@@ -3,6 +3,7 @@ they are built from is tests.helpers)."""
 
 from __future__ import annotations
 
+import os
 import signal
 from pathlib import Path
 
@@ -13,6 +14,15 @@ from tests.helpers import CAT, CONFIG, HL_FILES, MOUSE, VARIANT_IDS, VARIANTS, p
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import load_protocol
+
+# Under pytest-xdist each worker is a DDS world of its own: the run's domain plus ten
+# times (its number + 1), in this process and every process it starts (scripts/env.sh
+# takes it from WFM_ROS_DOMAIN_ID), so that a test that finds a node by name in the ROS
+# graph never finds another worker's.
+_WORKER = os.environ.get("PYTEST_XDIST_WORKER", "")
+if _WORKER.startswith("gw") and _WORKER[2:].isdigit() and os.environ.get("ROS_DOMAIN_ID", "").isdigit():
+    _domain = str(int(os.environ["ROS_DOMAIN_ID"]) + 10 * (int(_WORKER[2:]) + 1))
+    os.environ["ROS_DOMAIN_ID"] = os.environ["WFM_ROS_DOMAIN_ID"] = _domain
 
 # A suite started in the background by a script (`cmd &`) inherits SIGINT ignored, and
 # so would every process a test starts: the tests that press Ctrl-C on a command would
