@@ -82,6 +82,87 @@ def check_loop(path: Path, model, joint: str, flexors: list[str], extensors: lis
     body_muscles(model, path, [*flexors, *extensors])  # each an actuator, a muscle, named once
 
 
+class _JointWatch:
+    """What the loop hears: the joint's position from `joint_states` (from the first
+    change on, the forces having moved the body; stamped with body time in lockstep,
+    wall time otherwise) and the extremes of the muscle forces on `muscle_states`."""
+
+    def __init__(self, joint: str, lockstep: bool):
+        self.joint, self.lockstep = joint, lockstep
+        self.samples: list[tuple[float, float]] = []
+        self.moving = threading.Event()
+        self._held: float | None = None
+        self.lowest, self.highest = math.inf, -math.inf
+
+    def on_joints(self, msg) -> None:
+        try:
+            position = float(msg.position[list(msg.name).index(self.joint)])
+        except (ValueError, IndexError):
+            return
+        if not self.moving.is_set():
+            if self._held is None or position == self._held:
+                self._held = position  # held still until the first forces (wait_for_forces)
+                return
+            self.moving.set()
+        stamp = msg.header.stamp
+        self.samples.append((stamp.sec + 1e-9 * stamp.nanosec if self.lockstep else time.monotonic(), position))
+
+    def on_forces(self, msg) -> None:
+        if msg.effort:
+            self.lowest = min(self.lowest, min(msg.effort))
+            self.highest = max(self.highest, max(msg.effort))
+
+
+def _loop_parameters(model: str, params: str, body: str, joint: str, flexors: list[str], extensors: list[str],
+                     start: float, target: float, gains: tuple[float, float, float], rate_hz: float, lockstep: bool,
+                     lockstep_commands: bool, exchange_every: int, keyframe: str | None,
+                     passive: str) -> dict[str, dict[str, object]]:
+    """The three nodes' parameters (ROS 2 parameter file layout, by node name)."""
+    kp, kd, baseline = gains
+    muscles = [*flexors, *extensors]
+    return {
+        "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start],
+                      "lockstep": lockstep, "lockstep_commands": lockstep and lockstep_commands,
+                      "exchange_every": exchange_every, "keyframe": keyframe or ""},
+        "muscle_node": {"model": model, "parameter_set": params, "body": body, "muscles": muscles,
+                        "rate_hz": rate_hz, "per_muscle_topics": False, "use_sim_time": lockstep,
+                        "body_passive": passive},
+        "joint_controller": {"joint": joint, "target": target, "flexors": flexors, "extensors": extensors,
+                             "kp": kp, "kd": kd, "baseline": baseline},
+    }
+
+
+def _raise_if_a_node_died(nodes: dict[str, NodeOutput]) -> None:
+    for name, out in nodes.items():
+        if out.proc.poll() is not None:
+            raise RuntimeError(f"{name} exited with {out.proc.returncode}: {out.last_error()}")
+
+
+def _run_nodes(nodes: dict[str, NodeOutput], watch: _JointWatch, seconds: float,
+               timeout_s: float) -> tuple[float, float]:
+    """Wait for the first forces to move the body, then run for `seconds` (wall time;
+    body time in lockstep): (when it moved, wall seconds it ran) by time.monotonic()."""
+    deadline = time.monotonic() + timeout_s
+    while not watch.moving.wait(0.05):
+        _raise_if_a_node_died(nodes)
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"the body did not move within {timeout_s:g} s (no muscle forces)")
+    moved_at = time.monotonic()
+    first = watch.samples[0][0] if watch.lockstep and watch.samples else moved_at
+
+    def done() -> bool:
+        if not watch.lockstep:
+            return time.monotonic() >= moved_at + seconds
+        if time.monotonic() > moved_at + timeout_s:
+            raise RuntimeError(f"the body's time did not reach {seconds:g} s within {timeout_s:g} s")
+        return bool(watch.samples) and watch.samples[-1][0] >= first + seconds
+
+    while not done():
+        _raise_if_a_node_died(nodes)
+        time.sleep(0.01 if watch.lockstep else 0.05)
+    return moved_at, time.monotonic() - moved_at
+
+
 def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "r_elbow_flex",
               flexors: list[str] | None = None, extensors: list[str] | None = None, start: float = 1.0472,
               target: float = 1.5708, seconds: float = 6.0, kp: float = 2.0, kd: float = 0.2,
@@ -105,52 +186,20 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
     from wfm_core.bodies.mujoco_body import load_body_model
 
     flexors, extensors = flexors or FLEXORS, extensors or EXTENSORS
-    muscles = [*flexors, *extensors]
     body_path, reference = load_body_model(body, "--body")
     check_loop(body_path, reference, joint, flexors, extensors, keyframe)
-    rate_hz = 1.0 / float(reference.opt.timestep)
-    params_file = params_file_for({
-        "body_node": {"body": body, "muscles": muscles, "initial_joints": [joint], "initial_positions": [start],
-                      "lockstep": lockstep, "lockstep_commands": lockstep and lockstep_commands,
-                      "exchange_every": exchange_every, "keyframe": keyframe or ""},
-        "muscle_node": {"model": model, "parameter_set": params, "body": body, "muscles": muscles,
-                        "rate_hz": rate_hz, "per_muscle_topics": False, "use_sim_time": lockstep,
-                        "body_passive": passive},
-        "joint_controller": {"joint": joint, "target": target, "flexors": flexors, "extensors": extensors,
-                             "kp": kp, "kd": kd, "baseline": baseline},
-    })
+    params_file = params_file_for(_loop_parameters(
+        model, params, body, joint, flexors, extensors, start, target, (kp, kd, baseline),
+        1.0 / float(reference.opt.timestep), lockstep, lockstep_commands, exchange_every, keyframe, passive))
     log = open(log_path, "w") if log_path else None  # noqa: SIM115
     nodes: dict[str, NodeOutput] = {}
-    samples: list[tuple[float, float]] = []
-    moving = threading.Event()
+    watch = _JointWatch(joint, lockstep)
     context = Context()  # its own: a caller's default context is left alone
     rclpy.init(context=context)
     listener = rclpy.create_node("body_loop_listener", context=context)
     began = time.monotonic()
-    last: dict[str, float | None] = {"position": None}
-
-    def on_joints(msg: JointState) -> None:
-        try:
-            position = float(msg.position[list(msg.name).index(joint)])
-        except (ValueError, IndexError):
-            return
-        if not moving.is_set():
-            if last["position"] is None or position == last["position"]:
-                last["position"] = position  # held still until the first forces (wait_for_forces)
-                return
-            moving.set()
-        now = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec if lockstep else time.monotonic()
-        samples.append((now, position))
-
-    extremes = {"lowest": math.inf, "highest": -math.inf}
-
-    def on_forces(msg: JointState) -> None:
-        if msg.effort:
-            extremes["lowest"] = min(extremes["lowest"], min(msg.effort))
-            extremes["highest"] = max(extremes["highest"], max(msg.effort))
-
-    listener.create_subscription(JointState, "joint_states", on_joints, 100)
-    listener.create_subscription(JointState, "muscle_states", on_forces, 100)
+    listener.create_subscription(JointState, "joint_states", watch.on_joints, 100)
+    listener.create_subscription(JointState, "muscle_states", watch.on_forces, 100)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(listener)
     spinner = threading.Thread(target=executor.spin, daemon=True)
@@ -159,31 +208,7 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
         for name, module in (("body_node", "wfm_ros.body_node"), ("muscle_node", "wfm_ros.muscle_node"),
                              ("joint_controller", "wfm_ros.joint_controller")):
             nodes[name] = start_node(module, name, params_file, log)
-        deadline = time.monotonic() + timeout_s
-        while not moving.wait(0.05):
-            failed = [n for n, out in nodes.items() if out.proc.poll() is not None]
-            if failed:
-                raise RuntimeError(f"{failed[0]} exited with {nodes[failed[0]].proc.returncode}: "
-                                   f"{nodes[failed[0]].last_error()}")
-            if time.monotonic() > deadline:
-                raise RuntimeError(f"the body did not move within {timeout_s:g} s (no muscle forces)")
-        moved_at = time.monotonic()
-        first = samples[0][0] if lockstep and samples else moved_at
-
-        def done() -> bool:
-            if not lockstep:
-                return time.monotonic() >= moved_at + seconds
-            if time.monotonic() > moved_at + timeout_s:
-                raise RuntimeError(f"the body's time did not reach {seconds:g} s within {timeout_s:g} s")
-            return bool(samples) and samples[-1][0] >= first + seconds
-
-        while not done():
-            failed = [n for n, out in nodes.items() if out.proc.poll() is not None]
-            if failed:
-                raise RuntimeError(f"{failed[0]} exited with {nodes[failed[0]].proc.returncode}: "
-                                   f"{nodes[failed[0]].last_error()}")
-            time.sleep(0.01 if lockstep else 0.05)
-        wall = time.monotonic() - moved_at
+        moved_at, wall = _run_nodes(nodes, watch, seconds, timeout_s)
     finally:
         for name in reversed(list(nodes)):
             stop_process(nodes[name].proc)
@@ -194,8 +219,9 @@ def body_loop(model: str, params: str, *, body: str = "myoelbow", joint: str = "
         if log is not None:
             log.close()
         os.unlink(params_file)
-    data = np.array(samples) if samples else np.empty((0, 2))
-    lowest, highest = (extremes[k] if math.isfinite(extremes[k]) else math.nan for k in ("lowest", "highest"))
+    data = np.array(watch.samples) if watch.samples else np.empty((0, 2))
+    first = data[0, 0] if lockstep and data.size else moved_at
+    lowest, highest = (v if math.isfinite(v) else math.nan for v in (watch.lowest, watch.highest))
     return LoopResult(data[:, 0] - first, data[:, 1], moved_at - began, wall, lockstep, lowest, highest)
 
 

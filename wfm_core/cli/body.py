@@ -41,8 +41,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 
 def cmd_body(args: argparse.Namespace) -> int:
     from wfm_core.bodies.protocol import load_body_protocol
-    from wfm_core.bodies.run import BodyRun, Variant, empty_run, run_variants, summary, write_body_csv
-    from wfm_core.validation import control_start
+    from wfm_core.bodies.run import BodyRun, Variant, run_variants, summary
 
     params = load_set_for(args)
     protocol = load_body_protocol(args.activation)
@@ -52,16 +51,13 @@ def cmd_body(args: argparse.Namespace) -> int:
     if mjcf is None:
         raise ValueError("no body: give --mjcf (an MJCF file or a MyoSuite model name), or name one in the "
                          "protocol's model:")
-    variants = [Variant(args.model, params)]
-    if args.beside == "titin-off":
-        variants.append(Variant("titin off", control_start(params, titin_off=True)))
-    elif args.beside == "native":
-        variants.append(Variant("MuJoCo muscle", params, native=True))
+    variants = _variants(args, params)
     out = Path(args.out)
     # The run beside is kept too, in its own CSV beside --out (…_titin-off.csv, …_native.csv).
     beside_out = out.with_name(f"{out.stem}_{args.beside}{out.suffix or '.csv'}") if args.beside else None
-    if args.frames:
-        check_output(args.frames)  # before the run, as the other outputs are
+    for path in (args.frames, args.out, beside_out, args.plot):
+        if path is not None:
+            check_output(path)  # before the run, as outputs_together would
 
     def on_start(variant: Variant, body, steps: int) -> None:
         if variant is variants[0]:
@@ -74,17 +70,51 @@ def cmd_body(args: argparse.Namespace) -> int:
     def on_end(variant: Variant, run: BodyRun) -> None:
         print(f"{variant.label}: {summary(run)}")
 
-    for path in (args.out, beside_out, args.plot):
-        if path is not None:
-            check_output(path)  # before the run, as outputs_together would
     runs, bodies = run_variants(mjcf, args.model, variants, protocol, topology=args.topology,
                                 muscle_names=args.muscles or protocol.driven_muscles, passive=args.passive,
                                 on_start=on_start, on_end=on_end)
-    # The run is done (or was stopped, which run_body keeps): a Ctrl-C while it is written
-    # waits until the files are in place, so that no finished run is lost to it.
+    held = _write_run_files(args, protocol, params.name, variants, runs, bodies[-1], beside_out)
+    print(f"wrote {', '.join(str(p) for p in (args.out, beside_out, args.plot) if p)}")
+    if held:
+        print("wfm body: interrupted while the run's files were written; they were written whole, no frames",
+              file=sys.stderr)
+        return 130
+    if args.frames and runs[0].time.size and not _render_frames(args.frames, bodies[0], runs[0]):
+        return 2
+    if runs[-1].interrupted_at is not None:
+        print(f"wfm body: interrupted at {runs[-1].interrupted_at:.3f} s; what ran until then was written",
+              file=sys.stderr)
+        return 130
+    if runs[-1].unstable is not None:
+        print(f"wfm body: error: {bodies[-1].path}: {runs[-1].unstable}; every step before it was written",
+              file=sys.stderr)
+        return 3
+    return 0
+
+
+def _variants(args: argparse.Namespace, params) -> list:
+    """The run, and with --beside the one beside it (titin off, or MuJoCo's own muscles)."""
+    from wfm_core.bodies.run import Variant
+    from wfm_core.validation import control_start
+
+    variants = [Variant(args.model, params)]
+    if args.beside == "titin-off":
+        variants.append(Variant("titin off", control_start(params, titin_off=True)))
+    elif args.beside == "native":
+        variants.append(Variant("MuJoCo muscle", params, native=True))
+    return variants
+
+
+def _write_run_files(args: argparse.Namespace, protocol, set_name: str, variants: list, runs: list, body,
+                     beside_out: Path | None) -> bool:
+    """The CSV of the run (and of the one beside it) and the plot, replaced together.
+    The run is done (or was stopped, which run_body keeps): a Ctrl-C while they are
+    written waits until they are in place, so that no finished run is lost to it.
+    True when such a Ctrl-C came."""
+    from wfm_core.bodies.run import empty_run, write_body_csv
+
     with finish_before_interrupt() as held, outputs_together(args.out, beside_out, args.plot) as (csv_tmp, beside_tmp,
                                                                                                    plot_tmp):
-        body = bodies[-1]
         header = {"mjcf": str(body.path), "model": args.model, "parameter_set": str(args.params),
                   "protocol": str(args.activation), "dt_s": f"{body.dt:g}",
                   "driven_muscles": " ".join(runs[0].muscle_names),
@@ -101,30 +131,22 @@ def cmd_body(args: argparse.Namespace) -> int:
 
             labels = [v.label for v in variants][:len(runs)]
             plot_body_runs(runs, labels, plot_tmp, f"{protocol.name} | {Path(str(body.path)).name} | "
-                                                  f"{args.model} | {params.name}")
-    print(f"wrote {', '.join(str(p) for p in (args.out, beside_out, args.plot) if p)}")
-    if held:
-        print("wfm body: interrupted while the run's files were written; they were written whole, no frames",
-              file=sys.stderr)
-        return 130
-    if args.frames and runs[0].time.size:
-        # Rendered after the run's files are in place: a machine without an offscreen
-        # OpenGL context loses the pictures, not the run.
-        from wfm_core.bodies.render import RenderError, render_strip
+                                                  f"{args.model} | {set_name}")
+    return bool(held)
 
-        try:
-            with outputs_together(args.frames) as (frames_tmp,):
-                assert frames_tmp is not None
-                render_strip(bodies[0], runs[0], frames_tmp)
-        except RenderError as exc:
-            print(f"wfm body: error: {exc}; the run's CSV was written, no frames", file=sys.stderr)
-            return 2
-        print(f"wrote {args.frames}")
-    if runs[-1].interrupted_at is not None:
-        print(f"wfm body: interrupted at {runs[-1].interrupted_at:.3f} s; what ran until then was written",
-              file=sys.stderr)
-        return 130
-    if runs[-1].unstable is not None:
-        print(f"wfm body: error: {body.path}: {runs[-1].unstable}; every step before it was written", file=sys.stderr)
-        return 3
-    return 0
+
+def _render_frames(path: str, body, run) -> bool:
+    """The frame strip, rendered after the run's files are in place: a machine without
+    an offscreen OpenGL context loses the pictures, not the run. False (and why, on
+    stderr) when it could not be rendered."""
+    from wfm_core.bodies.render import RenderError, render_strip
+
+    try:
+        with outputs_together(path) as (frames_tmp,):
+            assert frames_tmp is not None
+            render_strip(body, run, frames_tmp)
+    except RenderError as exc:
+        print(f"wfm body: error: {exc}; the run's CSV was written, no frames", file=sys.stderr)
+        return False
+    print(f"wrote {path}")
+    return True
