@@ -122,8 +122,13 @@ class BodyNode(Node):
             raise
 
     def _start(self) -> None:
-        from wfm_core.bodies.mujoco_body import MUJOCO_MAX_VALUE, MuJoCoBody
+        self._declare_parameters()
+        self._load_body()
+        self._read_pacing()
+        self._make_interfaces()
+        self._start_stepping()
 
+    def _declare_parameters(self) -> None:
         ro = {"read_only": True}
         declare_once(self, "body", "myoelbow", descriptor(
             "an MJCF file or MyoSuite model name (myoelbow, osl, ...)", **ro))
@@ -154,7 +159,18 @@ class BodyNode(Node):
         declare_once(self, "response_timeout_s", 1.0, descriptor(
             "lockstep: a muscle answer not heard within this [s] is asked for again (wall time)",
             lower=1e-3, upper=3600.0, **ro))
-        value = lambda name: self.get_parameter(name).value  # noqa: E731
+
+    def _value(self, name: str):
+        return self.get_parameter(name).value
+
+    def _load_body(self) -> None:
+        """The body, reset to its start, and the actuators: the muscles' (forces from
+        muscle_states) and the others' (controls from actuator_controls)."""
+        import mujoco
+
+        from wfm_core.bodies.mujoco_body import MUJOCO_MAX_VALUE, MuJoCoBody
+
+        value = self._value
         names = string_list_parameter(self, "muscles") or None
         body_name = value("body")
         # The muscles' models live in muscle_node: the body only turns their actuators into
@@ -172,14 +188,16 @@ class BodyNode(Node):
         self._qpos = np.array([self.body.joint_address(j)[0] for j in self.joint_names], dtype=int)
         self._dof = np.array([self.body.joint_address(j)[1] for j in self.joint_names], dtype=int)
         m = self.body.mj_model
-        import mujoco
-
         self._others = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, i) for i in range(m.nu)
                         if i not in set(self.body.actuators.tolist())]
         self.forces = ForceInput(self.muscle_names, "muscle_states", limit=MUJOCO_MAX_VALUE)
         self.controls = ForceInput(self._others, "actuator_controls") if self._others else None
         self._other_index = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in self._others],
                                      dtype=int)
+
+    def _read_pacing(self) -> None:
+        """Real time or lockstep, and lockstep's settings."""
+        value = self._value
         self._lock = threading.Lock()
         self.lockstep = bool(value("lockstep"))
         self.lockstep_commands = self.lockstep and bool(value("lockstep_commands"))
@@ -192,6 +210,8 @@ class BodyNode(Node):
         self._answered = threading.Condition()
         self.asked_again = 0  # lockstep: answers not heard in time, the lengths re-sent
         self.stepping_failure: BaseException | None = None  # lockstep: why stepping stopped
+
+    def _make_interfaces(self) -> None:
         # In real time the tick takes the newest forces; in lockstep every answer counts.
         self.intake = Intake(self, polled=not self.lockstep)
         self.intake.subscribe(JointState, "muscle_states", self._on_forces, QOS)
@@ -210,8 +230,8 @@ class BodyNode(Node):
         self.instabilities = 0  # steps in which MuJoCo found the body unstable (InstabilityWatch)
         self.last_instability: str | None = None
         self._say_unstable = Throttle(self.get_logger().error)
-        self._wait_for_forces = bool(value("wait_for_forces"))
-        self.create_timer(value("diagnostics_period_s"), self._publish_diagnostics,
+        self._wait_for_forces = bool(self._value("wait_for_forces"))
+        self.create_timer(self._value("diagnostics_period_s"), self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
         guard_services(self)
         warn_unknown_parameters(self)
@@ -219,6 +239,8 @@ class BodyNode(Node):
         pace = "in lockstep with muscle_node, driving /clock" if self.lockstep else "in real time"
         self.get_logger().info(f"{self.body.path.name}: {len(self.muscle_names)} muscles from muscle_states, "
                                f"{len(self.joint_names)} joints, {self.body.dt * 1e3:g} ms steps {pace}{left}")
+
+    def _start_stepping(self) -> None:
         self._ticker: Ticker | None = None
         self._stepper: threading.Thread | None = None
         self._stopping = threading.Event()

@@ -162,22 +162,8 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     if problems:
         raise RuntimeError(refusal("replay", problems))
     recorded = topics or RECORDED_TOPICS
-    ramp = {"protocol": protocol, "parameter_set": params, "drive_clock": True, "lockstep_topic": "states",
-            "expected_subscribers": 2, "samples_per_message": samples_per_message,
-            "messages_in_flight": messages_in_flight}
-    if trials:
-        ramp["trials"] = trials
-    params_file = params_file_for({
-        "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False,
-                        "joint_state_topics": False},
-        # The protocol and muscle nodes stop first: what the recorder holds then is a
-        # finite backlog, written whole within the 20 s a process is given to stop.
-        "bag_recorder": {"output": str(bag), "topics": recorded, "use_sim_time": True, "stop_drain_s": 15.0,
-                         "joint_states_from": RECORDS_FOR_PLOTTING if RECORDS_FOR_PLOTTING in recorded else "",
-                         "custom_data": [f"wfm.model={model}", f"wfm.parameter_set={params}",
-                                         f"wfm.protocol={protocol}"]},
-        "ramp_protocol_node": ramp,
-    })
+    params_file = params_file_for(_replay_parameters(model, params, protocol, bag, trials, recorded,
+                                                     samples_per_message, messages_in_flight))
     total = len(trials) if trials else len(load_protocol(resolve_config(protocol)).trials)
     _check_bag_target(bag)
     created = not Path(bag).exists()
@@ -195,30 +181,7 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
         nodes["bag_recorder"] = start_node("wfm_ros.recorder_node", "bag_recorder", params_file, log)
         nodes["ramp_protocol_node"] = start_node("wfm_ros.ramp_protocol_node", "ramp_protocol_node", params_file, log,
                                              _trial_progress(bar, seen, done))
-        deadline = time.monotonic() + timeout_s
-        restarts = 0
-        while nodes["ramp_protocol_node"].proc.poll() is None:
-            muscle = nodes["muscle_node"]
-            if muscle.proc.poll() is not None:
-                if muscle.proc.returncode == 2:  # it refused its settings: a restart would refuse them again
-                    raise RuntimeError(f"muscle_node refused to start: {muscle.last_error()}")
-                # The protocol node marks the gap and resends what was not answered.
-                if restarts == MAX_RESTARTS:
-                    raise RuntimeError(f"muscle_node exited {restarts + 1} times during the replay; the last time: "
-                                       f"{muscle.last_error()}")
-                restarts += 1
-                bar.write(f"replay: muscle_node exited with {muscle.proc.returncode} ({muscle.last_error()}); "
-                          f"restarting it ({restarts} of {MAX_RESTARTS}); the trial under way is marked with a gap")
-                nodes["muscle_node"] = start_node("wfm_ros.muscle_node", "muscle_node", params_file, log)
-            recorder = nodes["bag_recorder"]
-            if recorder.proc.poll() is not None:
-                if recorder.proc.returncode == 2:
-                    raise RuntimeError(f"bag_recorder refused to start: {recorder.last_error()}")
-                raise RecordingFailed(recorder.proc.returncode)
-            if time.monotonic() > deadline:
-                raise RuntimeError(f"replay did not finish within {timeout_s:g} s")
-            time.sleep(0.05)
-        ramp_code = nodes["ramp_protocol_node"].proc.returncode
+        ramp_code, restarts = _watch_nodes(nodes, params_file, log, bar, timeout_s)
         finished = ramp_code == 0
     except RecordingFailed as exc:
         codes = _stop_all(nodes)
@@ -245,6 +208,58 @@ def replay(model: str, params: str, protocol: str, bag: str, trials: list[str] |
     replay_s = (done[0] if done else time.perf_counter()) - (seen[0][0] if seen else start)
     return ReplayResult(Path(bag), [tid for _, tid, *_ in seen], sum(d for _, _, d, _ in seen), replay_s,
                         time.perf_counter() - start)
+
+
+def _replay_parameters(model: str, params: str, protocol: str, bag: str, trials: list[str] | None,
+                       recorded: list[str], samples_per_message: int,
+                       messages_in_flight: int) -> dict[str, dict[str, object]]:
+    """The three nodes' parameters (ROS 2 parameter file layout, by node name)."""
+    ramp = {"protocol": protocol, "parameter_set": params, "drive_clock": True, "lockstep_topic": "states",
+            "expected_subscribers": 2, "samples_per_message": samples_per_message,
+            "messages_in_flight": messages_in_flight}
+    if trials:
+        ramp["trials"] = trials
+    return {
+        "muscle_node": {"model": model, "parameter_set": params, "use_sim_time": True, "per_muscle_topics": False,
+                        "joint_state_topics": False},
+        # The protocol and muscle nodes stop first: what the recorder holds then is a
+        # finite backlog, written whole within the 20 s a process is given to stop.
+        "bag_recorder": {"output": str(bag), "topics": recorded, "use_sim_time": True, "stop_drain_s": 15.0,
+                         "joint_states_from": RECORDS_FOR_PLOTTING if RECORDS_FOR_PLOTTING in recorded else "",
+                         "custom_data": [f"wfm.model={model}", f"wfm.parameter_set={params}",
+                                         f"wfm.protocol={protocol}"]},
+        "ramp_protocol_node": ramp,
+    }
+
+
+def _watch_nodes(nodes: dict[str, NodeOutput], params_file: str, log, bar, timeout_s: float) -> tuple[int, int]:
+    """Until the protocol node ends: a muscle node that dies is restarted (the protocol
+    node marks the gap and resends what was not answered), up to MAX_RESTARTS times; a
+    node that refused its settings, a recorder that died, or the timeout raise.
+    Returns the protocol node's exit code and the restarts."""
+    deadline = time.monotonic() + timeout_s
+    restarts = 0
+    while nodes["ramp_protocol_node"].proc.poll() is None:
+        muscle = nodes["muscle_node"]
+        if muscle.proc.poll() is not None:
+            if muscle.proc.returncode == 2:  # it refused its settings: a restart would refuse them again
+                raise RuntimeError(f"muscle_node refused to start: {muscle.last_error()}")
+            if restarts == MAX_RESTARTS:
+                raise RuntimeError(f"muscle_node exited {restarts + 1} times during the replay; the last time: "
+                                   f"{muscle.last_error()}")
+            restarts += 1
+            bar.write(f"replay: muscle_node exited with {muscle.proc.returncode} ({muscle.last_error()}); "
+                      f"restarting it ({restarts} of {MAX_RESTARTS}); the trial under way is marked with a gap")
+            nodes["muscle_node"] = start_node("wfm_ros.muscle_node", "muscle_node", params_file, log)
+        recorder = nodes["bag_recorder"]
+        if recorder.proc.poll() is not None:
+            if recorder.proc.returncode == 2:
+                raise RuntimeError(f"bag_recorder refused to start: {recorder.last_error()}")
+            raise RecordingFailed(recorder.proc.returncode)
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"replay did not finish within {timeout_s:g} s")
+        time.sleep(0.05)
+    return nodes["ramp_protocol_node"].proc.returncode, restarts
 
 
 def _check_recorded_whole(bag: str, samples_sent: int, log_path: str | None) -> None:
