@@ -195,6 +195,53 @@ def _check_network_effect() -> None:
         probe.destroy_node()
 
 
+def _refusal_before_dds(name: str, argv: list[str]) -> tuple[str | None, str | None]:
+    """(Why the node must not start, in one line, or None; what confine() said it set.)
+    The network rule first (wfm_ros.runtime.network.confine), then a parameter file that
+    cannot be read, then an argument that is not rcl's."""
+    problems, confined = confine()
+    if problems:
+        return refusal(name, problems), confined
+    missing = params_file_problems(argv)
+    if missing:
+        return f"{name}: {'; '.join(missing)}", confined
+    unknown = unknown_arguments(argv)
+    if unknown:
+        return (f"{name}: unknown argument {unknown[0][:40]!r}: parameters go after --ros-args (`--ros-args -p "
+                "NAME:=VALUE`; see --help)"), confined
+    return None, confined
+
+
+def _init_rclpy(name: str, args: list[str] | None, stop: threading.Event | None) -> str | None:
+    """rclpy.init with rclpy's signal handlers, or, given `stop`, with ours, which set
+    it; a --ros-args rcl cannot parse gives one line (returned), not a traceback."""
+    try:
+        if stop is None:
+            rclpy.init(args=args)
+        else:
+            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                signal.signal(signum, lambda signum, frame: stop.set())
+    except RCLError as exc:
+        return f"{name}: {str(exc).splitlines()[0]}"
+    except UnknownROSArgsError as exc:
+        return f"{name}: unknown ROS arguments {exc} (see --help)"
+    return None
+
+
+def _say_started(node, imported: float, initialised: float, confined: str | None) -> None:
+    """The start-up's line (how long imports, DDS and the node took), then what the
+    network rule set and a note on an untested ROS version, each after the node is up,
+    as every line of start-up (MuscleNode)."""
+    made = process_age_s()
+    node.get_logger().info(f"started {made:.2f} s after exec: imports {imported:.2f} s, DDS "
+                           f"{initialised - imported:.2f} s, the node {made - initialised:.2f} s")
+    if confined:
+        node.get_logger().info(confined)
+    if (untested := version_note()) is not None:
+        node.get_logger().warning(untested)
+
+
 def run_node(name: str, make_node: Callable[[], NodeT], args: list[str] | None = None,
              on_stop: Callable[[NodeT], object] | None = None, usage: str | None = None) -> int:
     """Run the node `make_node()` builds until shutdown; `on_stop` runs after the
@@ -213,32 +260,14 @@ def run_node(name: str, make_node: Callable[[], NodeT], args: list[str] | None =
         print((usage or "").strip())
         print("\nParameters, with their units and ranges: docs/ros.md (or `ros2 param describe` on a running node).")
         return 0
-    problems, confined = confine()
-    if problems:
-        print(refusal(name, problems), file=sys.stderr)
-        return 2
-    missing = params_file_problems(argv)
-    if missing:
-        print(f"{name}: {'; '.join(missing)}", file=sys.stderr)
-        return 2
-    unknown = unknown_arguments(argv)
-    if unknown:
-        print(f"{name}: unknown argument {unknown[0][:40]!r}: parameters go after --ros-args (`--ros-args -p "
-              "NAME:=VALUE`; see --help)", file=sys.stderr)
+    refused, confined = _refusal_before_dds(name, argv)
+    if refused is not None:
+        print(refused, file=sys.stderr)
         return 2
     stop = threading.Event()  # set by our own signal handlers (with on_stop)
-    try:
-        if on_stop is None:
-            rclpy.init(args=args)
-        else:
-            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-            for signum in (signal.SIGINT, signal.SIGTERM):
-                signal.signal(signum, lambda signum, frame: stop.set())
-    except RCLError as exc:  # a --ros-args rcl cannot parse: one line, not a traceback
-        print(f"{name}: {str(exc).splitlines()[0]}", file=sys.stderr)
-        return 2
-    except UnknownROSArgsError as exc:
-        print(f"{name}: unknown ROS arguments {exc} (see --help)", file=sys.stderr)
+    refused = _init_rclpy(name, args, stop if on_stop is not None else None)
+    if refused is not None:
+        print(refused, file=sys.stderr)
         return 2
     initialised = process_age_s()
     executor = SingleThreadedExecutor()
@@ -248,13 +277,7 @@ def run_node(name: str, make_node: Callable[[], NodeT], args: list[str] | None =
         _check_network_effect()
         with _without_blas_probe():
             node = make_node()
-        made = process_age_s()
-        node.get_logger().info(f"started {made:.2f} s after exec: imports {imported:.2f} s, DDS "
-                               f"{initialised - imported:.2f} s, the node {made - initialised:.2f} s")
-        if confined:  # said after the node is up, as every line of start-up (MuscleNode)
-            node.get_logger().info(confined)
-        if (untested := version_note()) is not None:
-            node.get_logger().warning(untested)
+        _say_started(node, imported, initialised, confined)
         guard_services(node)  # every service answers any request (wfm_ros.runtime.services)
         warn_misnamed_node_keys(node, argv)
         executor.add_node(node)
