@@ -28,6 +28,11 @@ from wfm_core.parameters import load_parameter_set
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    for add in (_add_fit, _add_uncertainty, _add_sweep, _add_anova):
+        add(sub)
+
+
+def _add_fit(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     ft = sub.add_parser("fit", help="fit a model's free parameters to measured trials")
     model_options(ft, params_default=DEFAULT_START,
                    params_help="starting parameter set YAML; its `fit: true` entries are fitted")
@@ -67,6 +72,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     step_option(ft)
     ft.set_defaults(func=cmd_fit)
 
+
+def _add_uncertainty(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     un = sub.add_parser("uncertainty", help="bootstrap intervals or profile likelihoods of the fitted "
                         "parameters, each replicate refitted as `fit` does, on Dask (a LocalCluster by default)")
     model_options(un, params_default=None, params_help="parameter set YAML; its `fit: true` entries are fitted "
@@ -94,6 +101,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     step_option(un)
     un.set_defaults(func=cmd_uncertainty)
 
+
+def _add_sweep(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     sw = sub.add_parser("sweep", help="mean R^2 over trials as one parameter varies (sensitivity study)")
     model_options(sw, params_default=DEFAULT_START,
                    params_help="parameter set YAML; every parameter but --param is held at its value")
@@ -109,6 +118,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     step_option(sw)
     sw.set_defaults(func=cmd_sweep)
 
+
+def _add_anova(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     an = sub.add_parser("anova", help="one-way ANOVA of sweep profiles written by 'wfm sweep --json'")
     an.add_argument("sweeps", nargs="+", help="profiles (JSON) written by 'wfm sweep --json'")
     an.add_argument("--plot", metavar="PNG", help="both profiles in one figure (like LeMoyne 2014 Fig. 3)")
