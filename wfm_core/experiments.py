@@ -110,7 +110,30 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
         raise ExperimentFileError(f"{where}: not CSV ({exc})") from None
     if not rows or not rows[0]:
         raise ExperimentFileError(f"{where}: expected a header row and at least two data rows")
-    header = [h.strip() for h in rows[0]]
+    header = _checked_header(rows[0], where)
+    numbered = [(line, r) for line, r in enumerate(rows[1:], start=2 + skipped) if any(c.strip() for c in r)]
+    data = _numbers(numbered, len(header), where)
+    time = data[:, 0]
+    _check_time(time, [line for line, _ in numbered], where)
+    force_cols = {m.group(1): i for i, h in enumerate(header) if (m := _FORCE.match(h))}
+    length_cols = {m.group(1): i for i, h in enumerate(header) if (m := _LENGTH.match(h))}
+    if not force_cols:
+        raise ExperimentFileError(f"{where}: no 'F<n> (N)' columns")
+    trials = []
+    for n, fi in force_cols.items():
+        if n not in length_cols:
+            raise ExperimentFileError(f"{where}: column 'L{n} (mm)': missing (F{n} has no length)")
+        trials.append(_trial(where, n, time, data[:, fi], data[:, length_cols[n]],
+                             declared.get("force") == "passive_subtracted"))
+    for n in length_cols:
+        if n not in force_cols:
+            raise ExperimentFileError(f"{where}: column 'F{n} (N)': missing (L{n} has no force)")
+    return trials
+
+
+def _checked_header(row: list[str], where: str) -> list[str]:
+    """The header: 'Time (s)' first, then 'F<n> (N)' and 'L<n> (mm)' columns, each once."""
+    header = [h.strip() for h in row]
     if header[0] != "Time (s)":
         raise ExperimentFileError(f"{where}: column 1: expected 'Time (s)' (not a Herzog & Leonard format file)")
     for i, name in enumerate(header):
@@ -118,15 +141,25 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
             quoted = f" {name!r}" if _HEADER_LIKE.match(name) else ""
             raise ExperimentFileError(f"{where}: column {i + 1}{quoted}: the same header as column "
                                       f"{header.index(name) + 1}")
-    numbered = [(line, r) for line, r in enumerate(rows[1:], start=2 + skipped) if any(c.strip() for c in r)]
+    unknown = [i for i, h in enumerate(header[1:], 2) if not (_FORCE.match(h) or _LENGTH.match(h))]
+    if unknown:
+        name = header[unknown[0] - 1]
+        quoted = f" {name!r}" if _HEADER_LIKE.match(name) else ""  # ours with a typo, not foreign content
+        raise ExperimentFileError(f"{where}: column {unknown[0]}{quoted}: expected a header 'F<n> (N)' or "
+                                  "'L<n> (mm)'")
+    return header
+
+
+def _numbers(numbered: list[tuple[int, list[str]]], width: int, where: str) -> np.ndarray:
+    """The data rows (each with its line in the file) as numbers. An empty cell is a
+    sample a shorter trial does not have (NaN, left out of that trial); a value that is
+    written out must be a finite number."""
     if len(numbered) < 2:
         raise ExperimentFileError(f"{where}: expected a header row and at least two data rows")
     for line, r in numbered:
-        if len(r) != len(header):
-            raise ExperimentFileError(f"{where}: row {line}: rows do not all have {len(header)} columns")
-    # An empty cell is a sample a shorter trial does not have (NaN, left out of that
-    # trial); a value that is written out must be a finite number.
-    data = np.full((len(numbered), len(header)), np.nan)
+        if len(r) != width:
+            raise ExperimentFileError(f"{where}: row {line}: rows do not all have {width} columns")
+    data = np.full((len(numbered), width), np.nan)
     for k, (line, r) in enumerate(numbered):
         for j, cell in enumerate(r):
             text = cell.strip()
@@ -140,43 +173,33 @@ def load_herzog_leonard(path: str | Path) -> list[MeasuredTrial]:
                 raise ExperimentFileError(f"{where}: row {line}, column {j + 1}: a value that is not finite or "
                                           f"beyond {MAX_ABS_VALUE:g}")
             data[k, j] = value
-    time = data[:, 0]
+    return data
+
+
+def _check_time(time: np.ndarray, lines: list[int], where: str) -> None:
+    """The time column: finite, increasing, uniformly sampled (`lines`: each row's line)."""
     if not (np.isfinite(time).all() and (np.diff(time) > 0).all()):
         raise ExperimentFileError(f"{where}: column 'Time (s)': must be finite and increasing")
     steps = np.diff(time)
     if np.abs(steps - np.median(steps)).max() > TIME_STEP_TOLERANCE * np.median(steps):
         bad = int(np.argmax(np.abs(steps - np.median(steps)))) + 1
-        raise ExperimentFileError(f"{where}: row {numbered[bad][0]}: column 'Time (s)': the time step changes "
+        raise ExperimentFileError(f"{where}: row {lines[bad]}: column 'Time (s)': the time step changes "
                                   f"(uniform sampling expected, {np.median(steps):g} s)")
-    force_cols = {m.group(1): i for i, h in enumerate(header) if (m := _FORCE.match(h))}
-    length_cols = {m.group(1): i for i, h in enumerate(header) if (m := _LENGTH.match(h))}
-    unknown = [i for i, h in enumerate(header[1:], 2) if not (_FORCE.match(h) or _LENGTH.match(h))]
-    if unknown:
-        name = header[unknown[0] - 1]
-        quoted = f" {name!r}" if _HEADER_LIKE.match(name) else ""  # ours with a typo, not foreign content
-        raise ExperimentFileError(f"{where}: column {unknown[0]}{quoted}: expected a header 'F<n> (N)' or "
-                                  "'L<n> (mm)'")
-    if not force_cols:
-        raise ExperimentFileError(f"{where}: no 'F<n> (N)' columns")
-    trials = []
-    for n, fi in force_cols.items():
-        if n not in length_cols:
-            raise ExperimentFileError(f"{where}: column 'L{n} (mm)': missing (F{n} has no length)")
-        f, ln = data[:, fi], data[:, length_cols[n]]
-        ok = np.isfinite(f) & np.isfinite(ln)
-        span = float(time[ok][-1] - time[ok][0]) if ok.any() else 0.0
-        if ok.sum() < MIN_SAMPLES or span < MIN_TRIAL_SECONDS:
-            raise ExperimentFileError(f"{where}: columns F{n}/L{n}: {int(ok.sum())} samples over {span:.3g} s; "
-                                      f"a trial needs at least {MIN_SAMPLES} over {MIN_TRIAL_SECONDS:g} s")
-        if np.abs(ln[ok]).max() > MAX_LENGTH_CHANGE_MM:
-            raise ExperimentFileError(f"{where}: column 'L{n} (mm)': a length change beyond "
-                                      f"{MAX_LENGTH_CHANGE_MM:g} mm (not a muscle's, or not in mm)")
-        trials.append(MeasuredTrial(where, n, time[ok], f[ok], ln[ok] * 1e-3,
-                                    declared.get("force") == "passive_subtracted"))
-    for n in length_cols:
-        if n not in force_cols:
-            raise ExperimentFileError(f"{where}: column 'F{n} (N)': missing (L{n} has no force)")
-    return trials
+
+
+def _trial(where: str, n: str, time: np.ndarray, force: np.ndarray, length_mm: np.ndarray,
+           passive_subtracted: bool) -> MeasuredTrial:
+    """Trial n from its columns: the samples where both are given, long enough, with
+    length changes a muscle's (in mm)."""
+    ok = np.isfinite(force) & np.isfinite(length_mm)
+    span = float(time[ok][-1] - time[ok][0]) if ok.any() else 0.0
+    if ok.sum() < MIN_SAMPLES or span < MIN_TRIAL_SECONDS:
+        raise ExperimentFileError(f"{where}: columns F{n}/L{n}: {int(ok.sum())} samples over {span:.3g} s; "
+                                  f"a trial needs at least {MIN_SAMPLES} over {MIN_TRIAL_SECONDS:g} s")
+    if np.abs(length_mm[ok]).max() > MAX_LENGTH_CHANGE_MM:
+        raise ExperimentFileError(f"{where}: column 'L{n} (mm)': a length change beyond "
+                                  f"{MAX_LENGTH_CHANGE_MM:g} mm (not a muscle's, or not in mm)")
+    return MeasuredTrial(where, n, time[ok], force[ok], length_mm[ok] * 1e-3, passive_subtracted)
 
 
 def _declarations(text: str, where: str) -> tuple[dict[str, str], str, int]:
