@@ -81,7 +81,18 @@ class RampProtocolNode(Node):
     def __init__(self, **kwargs):
         super().__init__("ramp_protocol_node", **kwargs)
         guard_services(self)  # the parameter services answer any request (wfm_ros.runtime.services)
+        self._declare_parameters()
+        warn_unknown_parameters(self)
+        # Everything is validated before a publisher exists.
+        self._read_protocol()
+        self._make_interfaces()
+        self.exit_code = 0
+        self._worker = threading.Thread(target=self._run, daemon=True)
+        self._worker.start()
+
+    def _declare_parameters(self) -> None:
         ro = {"read_only": True}
+
         def declare(name: str, value, d) -> None:
             declare_once(self, name, value, d)
 
@@ -118,8 +129,9 @@ class RampProtocolNode(Node):
             **ro))
         declare("messages_in_flight", 4, descriptor(
             "lockstep: batches sent before the oldest is answered", lower=1, upper=1000, integer=True, **ro))
-        warn_unknown_parameters(self)
-        # Everything is validated before a publisher exists.
+
+    def _read_protocol(self) -> None:
+        """The protocol, its trials to replay, the reference length and the batching."""
         self.protocol = load_protocol(resolve_config(self.get_parameter("protocol").value))
         wanted = string_list_parameter(self, "trials")
         self.trials: list[Trial] = [self.protocol.trial(t) for t in wanted] if wanted else list(self.protocol.trials)
@@ -127,10 +139,16 @@ class RampProtocolNode(Node):
             resolve_config(self.get_parameter("parameter_set").value)).si("reference_length")
         self.dt_ns = int(round(1e9 / self.protocol.sample_rate))
         self.drive_clock = bool(self.get_parameter("drive_clock").value)
+        self.aggregate = bool(self.get_parameter("aggregate_inputs").value)
+        self.batch = int(self.get_parameter("samples_per_message").value)
+        self.window = int(self.get_parameter("messages_in_flight").value)
+        if self.batch < 1 or self.window < 1:
+            raise ValueError("samples_per_message and messages_in_flight must be at least 1")
+
+    def _make_interfaces(self) -> None:
         names = string_list_parameter(self, "muscles")
         self.n_muscles = max(1, len(names))
         prefixes = [f"{n}/" for n in names] if names else [""]
-        self.aggregate = bool(self.get_parameter("aggregate_inputs").value)
         if self.drive_clock:
             # One stamped message per sample: the muscle node steps to its stamp, so the
             # inputs and the time they hold from travel together and cannot race.
@@ -141,10 +159,6 @@ class RampProtocolNode(Node):
         else:
             self.input_pubs = [self.create_publisher(Float64, p + q, QOS) for p in prefixes
                                for q in ("activation", "length")]
-        self.batch = int(self.get_parameter("samples_per_message").value)
-        self.window = int(self.get_parameter("messages_in_flight").value)
-        if self.batch < 1 or self.window < 1:
-            raise ValueError("samples_per_message and messages_in_flight must be at least 1")
         self._in_flight: deque[tuple[int, tuple]] = deque()  # (last stamp [ns], batch) not yet answered
         self._resent = 0  # batches in flight that were resent after a gap
         self.marker_pub = self.create_publisher(String, MARKER_TOPIC, REPLAY_QOS)
@@ -156,9 +170,6 @@ class RampProtocolNode(Node):
         self._stamp_cv = threading.Condition()
         self.lockstep_sub = (self.create_subscription(PointCloud2, lockstep, self._on_record, REPLAY_QOS)
                              if lockstep else None)
-        self.exit_code = 0
-        self._worker = threading.Thread(target=self._run, daemon=True)
-        self._worker.start()
 
     # ---- the replay (worker thread; the executor keeps spinning the node) ------------------
     def _run(self) -> None:

@@ -134,8 +134,13 @@ class MuscleNodeSettings:
 def declare_settings(node: Node) -> MuscleNodeSettings:
     """Declare the node's settings and read them; ParameterException (or
     ParameterFileError for the model kind) says which one is wrong and why."""
+    _declare(node)
+    return _read_settings(node)
+
+
+def _declare(node: Node) -> None:
+    """Every setting with its default, description and range (read-only but the timeout)."""
     from wfm_core.models import MODEL_KINDS, TOPOLOGIES
-    from wfm_core.parameters import ParameterFileError
 
     ro = {"read_only": True}
 
@@ -178,6 +183,12 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
         "with `body`: 'set' (the set's passive curve, scaled) or 'body' (each muscle's passive curve fitted "
         "to its MuJoCo actuator's)", **ro))
 
+
+def _read_settings(node: Node) -> MuscleNodeSettings:
+    """The declared settings, each checked and against the others."""
+    from wfm_core.models import MODEL_KINDS
+    from wfm_core.parameters import ParameterFileError
+
     value = lambda name: node.get_parameter(name).value  # noqa: E731
     kind = value("model")
     if kind not in MODEL_KINDS:
@@ -185,14 +196,7 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
     step_on = value("step_on")
     if step_on not in STEP_MODES:
         raise ParameterException(f"step_on: {step_on!r} is not one of {', '.join(STEP_MODES)}", step_on)
-    names = string_list_parameter(node, "muscles")
-    if len(set(names)) != len(names) or any(not n for n in names):
-        raise ParameterException("muscles: names must be distinct and non-empty", names)
-    bad = [n for n in names if not MUSCLE_NAME.match(n) or "__" in n]
-    if bad:
-        shown = repr(bad[0][:40]) if MUSCLE_NAME.match(bad[0][:40]) else f"number {names.index(bad[0]) + 1}"
-        raise ParameterException(f"muscles: name {shown} is not a ROS name token (a letter, then letters, digits "
-                                 "and single underscores, at most 64): each muscle's topics go under its name", names)
+    names = _muscle_names(node)
     sim_time = bool(value("use_sim_time"))
     step_on_input = step_on == "input"
     if step_on_input and sim_time:
@@ -212,6 +216,19 @@ def declare_settings(node: Node) -> MuscleNodeSettings:
         input_timeout_s=value("input_timeout_s"), max_stamp_lead_s=value("max_stamp_lead_s"),
         diagnostics_period_s=value("diagnostics_period_s"), body=value("body"),
         body_passive=value("body_passive"))
+
+
+def _muscle_names(node: Node) -> list[str]:
+    """The `muscles` setting: distinct ROS name tokens (each muscle's topics go under its name)."""
+    names = string_list_parameter(node, "muscles")
+    if len(set(names)) != len(names) or any(not n for n in names):
+        raise ParameterException("muscles: names must be distinct and non-empty", names)
+    bad = [n for n in names if not MUSCLE_NAME.match(n) or "__" in n]
+    if bad:
+        shown = repr(bad[0][:40]) if MUSCLE_NAME.match(bad[0][:40]) else f"number {names.index(bad[0]) + 1}"
+        raise ParameterException(f"muscles: name {shown} is not a ROS name token (a letter, then letters, digits "
+                                 "and single underscores, at most 64): each muscle's topics go under its name", names)
+    return names
 
 
 def declare_physical_parameters(node: Node, pset: ParameterSet, names) -> list[str]:
