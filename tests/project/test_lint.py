@@ -32,3 +32,21 @@ def test_the_pre_commit_hooks_run_the_pinned_tools():
         python, flag, module = hook["entry"].split()[:3]
         assert (python, flag, hook["language"]) == (".venv/bin/python", "-m", "system")
         assert any(line.startswith(f"{module}==") for line in lock), module
+
+
+# A function longer than this is split by concern (the packages have none today).
+MAX_FUNCTION_LINES = 80
+
+
+def test_no_function_in_the_packages_is_longer_than_80_lines():
+    import ast
+
+    long = []
+    for package in ("wfm_core", "wfm_ros"):
+        for path in sorted((ROOT / package).rglob("*.py")):
+            for node in ast.walk(ast.parse(path.read_text(), str(path))):
+                if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    lines = node.end_lineno - node.lineno + 1
+                    if lines > MAX_FUNCTION_LINES:
+                        long.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name} ({lines} lines)")
+    assert not long, long
