@@ -10,7 +10,8 @@
 #  4. the recordings-alone ceilings beside them: the other session's traces (across
 #     speeds, as they are and strength calibrated) and the same session's 3 and 9 mm
 #     stretches interpolated to 6 mm (`wfm baseline`)
-#  5. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/
+#  5. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/,
+#     and every table from them -> docs/validation/tables.md
 #  6. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips)
 #  7. studies of the fitted sets (WFM_VALIDATE_STUDIES=0 skips): the 30 s hold prediction,
 #     the sensitivity sweeps, impedance against amplitude, and the bootstrap of the chosen
@@ -193,4 +194,6 @@ if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
     --n "${WFM_VALIDATE_BOOTSTRAP:-100}" --workers "$workers" --out "$out/uncertainty/bootstrap_$bootstrapped.json" \
     > "$out/uncertainty/bootstrap_$bootstrapped.md"
 fi
+# Every table from what was written (docs/validation.md reads from it).
+.venv/bin/wfm validation-tables --out "$out/tables.md"
 echo "[validate] done in $(( ($(date +%s) - began) / 60 )) min: config/parameter_sets/fitted/, $out/"

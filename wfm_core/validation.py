@@ -608,6 +608,16 @@ def session_table(results: Path, emit: Callable[..., None]) -> None:
     emit()
 
 
+# The head of docs/validation/tables.md (`wfm validation-tables --out`).
+TABLES_PREAMBLE = """# Validation tables
+
+Every table of the validation study, from the committed results, as `.venv/bin/wfm
+validation-tables --out docs/validation/tables.md` writes them (a test checks that this
+file is what it writes); docs/validation.md says what they show.
+
+"""
+
+
 def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextIO | None = None) -> None:
     """Every table, in the order of docs/validation.md; FileNotFoundError when
     `results_dir` holds no results."""
@@ -615,6 +625,8 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
     results = {name: _runs(Path(results_dir), name) for name in MODELS}
     if not any(results.values()):
         raise FileNotFoundError(f"no results in {results_dir}: run scripts/validate.sh")
+    emit("### Mean R^2 of every fit, in-sample and held out by speed")
+    emit()
     emit("| model | fit / score | mean R^2 stretch | mean R^2 hold | mean R^2 stimulated |")
     emit("|---|---|---|---|---|")
     for name, runs in results.items():
@@ -628,13 +640,17 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
     stretches = [k for k, t in first.items() if t["fe_measured_N"] is not None]
     for key, label in (("fe", "FE"), ("pfe", "PFE")):
         emit()
+        emit(f"### {label} after each stretch, in-sample")
+        emit()
         emit(f"| trial | speed [mm/s] | {label} measured [N] | " + " | ".join(f"{n} [N]" for n in names) + " |")
         emit("|---|---|---|" + "---|" * len(names))
         for k in stretches:
             t = first[k]
             sims = " | ".join(_f(rows[n][k][f"{key}_simulated_N"], ".2f") for n in names)
             emit(f"| {k} | {t['speed_mm_s']:.1f} | {_f(t[f'{key}_measured_N'], '.2f')} | {sims} |")
-    # Force enhancement on the held-out speed: the target is within 2 N of measured.
+    # Force enhancement on the held-out speed.
+    emit()
+    emit("### FE errors held out by speed")
     emit()
     emit("| model | fit / score | max abs FE error [N] | mean abs FE error [N] |")
     emit("|---|---|---|---|")

@@ -13,6 +13,7 @@ from wfm_core.cli import main as wfm
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 from wfm_core.physics.wfm import titin_force
+from wfm_core.validation import TABLES_PREAMBLE
 
 
 def _variant(tmp_path, *args):
@@ -90,15 +91,33 @@ def test_a_control_without_a_change_is_refused(tmp_path, capsys):
     assert not (tmp_path / "same.yaml").exists()
 
 
-def test_every_table_printed_is_the_one_in_the_docs(capsys):
-    """docs/validation.md shows the tables from the committed results: each row the
-    command prints appears there as printed (a re-run of scripts/validate.sh that moves a
-    number makes this fail until the docs are updated)."""
+def test_the_tables_file_is_what_the_command_writes_and_the_docs_quote_it(tmp_path, capsys):
+    """docs/validation/tables.md is what `wfm validation-tables --out` writes from the
+    committed results, byte for byte (a re-run of scripts/validate.sh that moves a
+    number makes this fail until the file is written again), and each row of a table
+    docs/validation.md shows from it stands in it as printed."""
+    written = tmp_path / "tables.md"
+    assert wfm(["validation-tables", "--out", str(written)]) == 0
+    committed = (ROOT / "docs" / "validation" / "tables.md").read_text()
+    assert written.read_text() == committed
+    assert capsys.readouterr().out.strip() == f"wrote {written}"
     assert wfm(["validation-tables"]) == 0
-    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("|")]
-    doc = (ROOT / "docs" / "validation.md").read_text()
+    printed = capsys.readouterr().out
+    assert committed == TABLES_PREAMBLE + printed
+    rows = {line for line in printed.splitlines() if line.startswith("|")}
     assert len(rows) > 50
-    assert [row for row in rows if row not in doc] == []
+    # A table of docs/validation.md whose header the command prints is quoted whole.
+    tables: list[list[str]] = []
+    previous = ""
+    for line in (ROOT / "docs" / "validation.md").read_text().splitlines():
+        if line.startswith("|"):
+            if not previous.startswith("|"):
+                tables.append([])
+            tables[-1].append(line)
+        previous = line
+    from_command = [t for t in tables if t[0] in rows]
+    assert len(from_command) >= 5
+    assert [row for t in from_command for row in t if row not in rows] == []
 
 
 def _committed_fitted_sets():

@@ -40,6 +40,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                     help="folder of the in-sample fitted sets (default config/parameter_sets/fitted)")
     vt.add_argument("--data-dir", default=str(HERZOG_LEONARD_DIR),
                     help="the Herzog & Leonard recordings, for the reproducibility tables")
+    vt.add_argument("--out", metavar="MD",
+                    help="write them as a Markdown file (docs/validation/tables.md) instead of printing them")
     vt.set_defaults(func=cmd_validation_tables)
 
     hp = sub.add_parser("hold-prediction", help="FE over a long stimulated hold after a stretch, per model")
@@ -71,9 +73,18 @@ def cmd_control_start(args: argparse.Namespace) -> int:
 
 
 def cmd_validation_tables(args: argparse.Namespace) -> int:
-    from wfm_core.validation import print_tables
+    from wfm_core.atomic import outputs_together
+    from wfm_core.validation import TABLES_PREAMBLE, print_tables
 
-    print_tables(Path(args.results), Path(args.data_dir), Path(args.fitted))
+    if args.out is None:
+        print_tables(Path(args.results), Path(args.data_dir), Path(args.fitted))
+        return 0
+    with outputs_together(args.out) as (tmp,):
+        assert tmp is not None
+        with open(tmp, "w") as fh:
+            fh.write(TABLES_PREAMBLE)
+            print_tables(Path(args.results), Path(args.data_dir), Path(args.fitted), fh)
+    print(f"wrote {args.out}")
     return 0
 
 
