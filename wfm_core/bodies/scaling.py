@@ -15,8 +15,9 @@ slack length is the muscle's own (tendon_slack_length, series_slack_length), and
 series spring's stiffness scales with sF / sT (sT the slack length's factor), so that
 the tendon's strain at peak force is kept, as the Hill model's normalised tendon curve
 keeps it (a stiffening series element's slack stiffness too, and its stiffness's growth
-with force by 1 / sT). The reference length becomes the muscle's slack length plus the set's fibre
-part (reference_length - tendon slack length) scaled by sL; pennation is the muscle's.
+with force by 1 / sT). The reference length becomes the muscle's slack length plus the
+set's fibre part (reference_length - tendon slack length) scaled by sL; pennation is the
+muscle's.
 Where sT = sL (a muscle that is the set drawn larger), every force of the scaled
 muscle is sF times the set's at sL times its lengths, at the same times
 (tests/core/bodies/test_scaling.py).

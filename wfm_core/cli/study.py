@@ -81,7 +81,7 @@ def cmd_validation_tables(args: argparse.Namespace) -> int:
         return 0
     with outputs_together(args.out) as (tmp,):
         assert tmp is not None
-        with open(tmp, "w") as fh:
+        with open(tmp, "w", encoding="utf-8") as fh:
             fh.write(TABLES_PREAMBLE)
             print_tables(Path(args.results), Path(args.data_dir), Path(args.fitted), fh)
     print(f"wrote {args.out}")
