@@ -618,13 +618,9 @@ file is what it writes); docs/validation.md says what they show.
 """
 
 
-def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextIO | None = None) -> None:
-    """Every table, in the order of docs/validation.md; FileNotFoundError when
-    `results_dir` holds no results."""
-    emit = functools.partial(print, file=out or sys.stdout)  # stdout as it is at the call
-    results = {name: _runs(Path(results_dir), name) for name in MODELS}
-    if not any(results.values()):
-        raise FileNotFoundError(f"no results in {results_dir}: run scripts/validate.sh")
+def _score_tables(results: dict[str, dict[str, dict]], emit: Callable[..., None]) -> None:
+    """The tables of every fit's scores: mean R^2 per window, FE and PFE per stretch
+    in-sample, the FE errors held out by speed."""
     emit("### Mean R^2 of every fit, in-sample and held out by speed")
     emit()
     emit("| model | fit / score | mean R^2 stretch | mean R^2 hold | mean R^2 stimulated |")
@@ -663,6 +659,16 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
             if errors:
                 emit(f"| {name} | {label} | {max(errors):.2f} | {sum(errors) / len(errors):.2f} |")
     emit()
+
+
+def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextIO | None = None) -> None:
+    """Every table, in the order of docs/validation.md; FileNotFoundError when
+    `results_dir` holds no results."""
+    emit = functools.partial(print, file=out or sys.stdout)  # stdout as it is at the call
+    results = {name: _runs(Path(results_dir), name) for name in MODELS}
+    if not any(results.values()):
+        raise FileNotFoundError(f"no results in {results_dir}: run scripts/validate.sh")
+    _score_tables(results, emit)
     results_dir, fitted_dir, data_dir = Path(results_dir), Path(fitted_dir), Path(data_dir)
     for title, table in (
             ("Held out by speed: as fitted, strength calibrated, on the fit's own session",
