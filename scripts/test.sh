@@ -18,6 +18,8 @@ wfm_isolated .venv/bin/python -m pytest -m "not ros" -n 2 || status=$?
 # The ROS tests wait on discovery and on nodes far more than they compute: two workers,
 # each in a DDS domain of its own (tests/conftest.py), each file on one of them (a
 # module's fixtures, such as test_fuzz's recorder, and test_network_hygiene's LAN
-# domain are shared by its tests).
-wfm_isolated .venv/bin/python -m pytest -m ros -n 2 --dist loadfile || status=$?
+# domain are shared by its tests). A wall-clock control loop (`realtime`) runs last,
+# alone: beside the others it missed deadlines and its elbow wobbled 0.62 deg.
+wfm_isolated .venv/bin/python -m pytest -m "ros and not realtime" -n 2 --dist loadfile || status=$?
+wfm_isolated .venv/bin/python -m pytest -m "ros and realtime" || status=$?
 exit $status

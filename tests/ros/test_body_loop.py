@@ -19,6 +19,7 @@ from wfm_core.resources import DEFAULT_MODEL, DEFAULT_PARAMETER_SET  # noqa: E40
 from wfm_ros.body_loop import body_loop  # noqa: E402
 
 
+@pytest.mark.realtime
 def test_the_elbow_reaches_and_holds_its_target_angle(tmp_path):
     """From 60 deg to 90 deg against gravity: over the last second of 6 s the elbow is
     within 1.5 deg of the target and moves less than 0.5 deg (measured here: +0.13 deg
