@@ -57,7 +57,7 @@ from wfm_ros.runtime.messages import MAX_SAMPLES_PER_MESSAGE, fill_state_record,
 from wfm_ros.runtime.node_process import run_node
 from wfm_ros.runtime.paths import resolve_config
 from wfm_ros.runtime.qos import QOS, REPLAY_QOS
-from wfm_ros.runtime.services import guard_services
+from wfm_ros.runtime.services import call, guard_services
 from wfm_ros.runtime.settings import (
     DEFAULT_PARAMETER_SET,
     declare_once,
@@ -246,7 +246,7 @@ class RampProtocolNode(Node):
         self._publish_sample(activation[0], length[0])
         time.sleep(rest_s)
         if self.reset_client is not None:
-            response = self.reset_client.call(Trigger.Request(), timeout_sec=RESPONSE_TIMEOUT_S)
+            response = call(self.reset_client, Trigger.Request(), RESPONSE_TIMEOUT_S)
             if response is None or not response.success:
                 raise ReplayFailed(f"trial {trial.id}: reset service did not answer")
         self._marker("start", trial, t0_ns)

@@ -33,6 +33,7 @@ from std_msgs.msg import Float64, Float64MultiArray  # noqa: E402
 
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
 from wfm_ros.runtime.qos import QOS, REPLAY_QOS  # noqa: E402
+from wfm_ros.runtime.services import call  # noqa: E402
 
 FUZZ = settings(max_examples=1500, derandomize=True, deadline=None, database=None,
                 suppress_health_check=list(HealthCheck))
@@ -237,7 +238,7 @@ def test_malformed_messages_over_dds_leave_node_processes_up_with_finite_outputs
                 for k in range(20):
                     request = SetParameters.Request(parameters=[ParameterMsg(
                         name="input_timeout_s", value=ParameterValue(type=k * 13 % 256, double_value=1e300))])
-                    assert client.call(request, timeout_sec=10) is not None
+                    assert call(client, request, 10.0) is not None
                 forces.clear()
                 pubs["activation"].publish(Float64(data=0.5))
                 try:

@@ -32,6 +32,7 @@ from wfm_core.bags.records import INPUT_COLUMNS, RESET, TIME_OFFSET, decode_samp
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
 from wfm_ros.runtime.messages import BATCH_COLUMNS, fill_state_record, new_state_record  # noqa: E402
 from wfm_ros.runtime.qos import QOS, REPLAY_QOS  # noqa: E402
+from wfm_ros.runtime.services import call  # noqa: E402
 
 
 def _start(module: str, *params: str, namespace: str) -> subprocess.Popen:
@@ -55,7 +56,7 @@ def _stop(proc: subprocess.Popen, timeout: float = 15.0) -> tuple[int, str]:
 def _call(node: Node, srv_type, name: str, request, timeout: float = 20.0):
     client = node.create_client(srv_type, name)
     assert client.wait_for_service(timeout_sec=timeout), f"{name} never appeared"
-    response = client.call(request, timeout_sec=timeout)
+    response = call(client, request, timeout)
     node.destroy_client(client)
     assert response is not None, f"{name}: no answer within {timeout} s"
     return response

@@ -38,6 +38,7 @@ from wfm_core.driver import simulate  # noqa: E402
 from wfm_core.models import make_model  # noqa: E402
 from wfm_core.parameters import load_parameter_set  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
+from wfm_ros.runtime.services import call  # noqa: E402
 from wfm_ros.runtime.settings import DEFAULT_MODEL, DEFAULT_PARAMETER_SET  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
@@ -402,7 +403,7 @@ def test_parameter_service_rejects_with_the_reason():
         with spinning(ctx, node, client_node):
             assert client.wait_for_service(timeout_sec=10.0)
             request = SetParameters.Request(parameters=[Parameter("reference_length", value=5.0).to_parameter_msg()])
-            response = client.call(request, timeout_sec=10.0)
+            response = call(client, request, 10.0)
             assert response is not None
             assert not response.results[0].successful
             assert "reference_length" in response.results[0].reason or "range" in response.results[0].reason
@@ -467,20 +468,20 @@ def test_reset_and_pause_services():
             assert reset.wait_for_service(timeout_sec=10.0) and pause.wait_for_service(timeout_sec=10.0)
             ctl.send(1.0)
             wait_until(lambda: ctl.forces and ctl.forces[-1] > 10.0, what="active force")
-            response = pause.call(SetBool.Request(data=True), timeout_sec=10.0)
+            response = call(pause, SetBool.Request(data=True), 10.0)
             assert response.success and response.message == "paused"
             steps = node.stats.total_steps
             n = len(ctl.forces)
             wait_until(lambda: len(ctl.forces) == n and node.stats.total_steps == steps, 1.0, "quiet")
             threading.Event().wait(0.2)
             assert node.stats.total_steps == steps  # paused: no steps, nothing published
-            assert pause.call(SetBool.Request(data=False), timeout_sec=10.0).success
+            assert call(pause, SetBool.Request(data=False), 10.0).success
             wait_until(lambda: node.stats.total_steps > steps + 20, what="stepping again")
             ctl.send(length=load_parameter_set(FITTED).si("reference_length") + 0.004)
             wait_until(lambda: node.snapshot()["length"][0] > load_parameter_set(FITTED).si("reference_length"),
                        what="new length")
-            assert pause.call(SetBool.Request(data=True), timeout_sec=10.0).success
-            response = reset.call(Trigger.Request(), timeout_sec=10.0)
+            assert call(pause, SetBool.Request(data=True), 10.0).success
+            response = call(reset, Trigger.Request(), 10.0)
             assert response.success
             # Reset: the equilibrium under the inputs held (activation 1, stretched by 4 mm).
             snap = node.snapshot()

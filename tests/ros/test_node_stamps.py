@@ -24,6 +24,7 @@ from std_srvs.srv import Trigger  # noqa: E402
 from wfm_core.bags.records import INPUT_COLUMNS  # noqa: E402
 from wfm_ros.muscle_node import MuscleNode  # noqa: E402
 from wfm_ros.runtime.messages import fill_state_record, new_state_record  # noqa: E402
+from wfm_ros.runtime.services import call  # noqa: E402
 
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 INT32_MAX = 2**31 - 1
@@ -120,7 +121,7 @@ def test_real_time_node_survives_hostile_stamps_and_reset_clears_the_history():
             wait_until(lambda: node.snapshot()["activation"][0] == 0.5, what="next input")
             drive.send(sec, ns, 0.6, ref)  # older: refused
             wait_until(lambda: counts.out_of_order_inputs == 1, what="the late input refused")
-            assert drive.reset.call(Trigger.Request(), timeout_sec=10.0).success
+            assert call(drive.reset, Trigger.Request(), 10.0).success
             drive.send(sec, ns, 0.6, ref)  # after ~/reset the history is gone
             wait_until(lambda: node.snapshot()["activation"][0] == 0.6, what="input after reset")
             assert counts.out_of_order_inputs == 1
@@ -221,7 +222,7 @@ def test_fuzz_random_records_and_stamps_through_a_live_node(sim_time):
                     drive.send_clock(100)
                     drive.send(100, 1_000_000, 0.25, ref)
                 else:
-                    assert drive.reset.call(Trigger.Request(), timeout_sec=10.0).success
+                    assert call(drive.reset, Trigger.Request(), 10.0).success
                     drive.send(*now_sec_ns(node), 0.25, ref)
                 try:
                     wait_until(lambda: node.snapshot()["activation"][0] == 0.25, 0.5, "the honest input")

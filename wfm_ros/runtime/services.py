@@ -9,10 +9,20 @@ do not convert, with the reason, as any other bad value is refused; and every se
 callback is guarded: a request no check foresaw is answered with a refusal (its
 `success` false and a message where the response has them), logged (throttled), and
 the node goes on.
+
+The client side, `call`: a service's answer can be lost on the way back. wait_for_service
+says the client has matched the service; the service may not yet have matched the
+client's response reader, and then rmw_fastrtps drops the answer after waiting 100 ms
+for it ("client will not receive response"; ros2/rmw_fastrtps#390, #467). A fresh-clone
+CI run at load 3 lost a first answer so and waited out its 20 s. `call` sends a request
+again when no answer came within an attempt's time; only for requests whose effect is
+the same however often they arrive (a refusal, setting a value, a reset to the
+equilibrium under the same inputs).
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -106,3 +116,17 @@ def guard_services(node: Node) -> None:
             srv.callback = _set_parameters_atomically(node)
         srv.callback = _guarded(node, srv, srv.callback)
         setattr(srv, GUARDED, True)
+
+
+def call(client, request, timeout_s: float, attempt_s: float = 2.0):
+    """The answer to `request` on `client` (a node spun by another thread), or None
+    when none came within `timeout_s` [s]; resent every `attempt_s` [s] without an
+    answer (module docstring: only for requests that may arrive twice)."""
+    if not timeout_s > 0 or not attempt_s > 0:
+        raise ValueError(f"timeout_s and attempt_s must be > 0 [s], got {timeout_s!r}, {attempt_s!r}")
+    deadline = time.monotonic() + timeout_s
+    while (left := deadline - time.monotonic()) > 0:
+        response = client.call(request, timeout_sec=min(attempt_s, left))
+        if response is not None:
+            return response
+    return None
