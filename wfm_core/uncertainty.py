@@ -35,7 +35,8 @@ import hashlib
 import json
 import math
 import sys
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from contextlib import AbstractContextManager
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, TextIO
@@ -408,10 +409,13 @@ def default_profile_parameters(free: list[str]) -> list[str]:
 
 
 def study(problem: Problem, method: str, n: int, seed: int, parameters: list[str], points: int,
-          description: dict[str, Any], out: Path, client, stream: TextIO | None = sys.stderr) -> dict[str, Any]:
+          description: dict[str, Any], out: Path, cluster: Callable[[], AbstractContextManager[Any]],
+          stream: TextIO | None = sys.stderr) -> dict[str, Any]:
     """The whole job: the point fit, the tasks (resumed from `out` when it holds this
     job's results), each result checkpointed into `out`, and the summary written there
-    too. Returns the summary."""
+    too. Returns the summary. `cluster()` gives the Dask client the tasks run on (None:
+    inline); it is opened only when tasks remain, so a finished job's rerun starts no
+    workers."""
     if stream is not None:
         print(f"uncertainty: point fit of {', '.join(problem.free())} ({problem.max_evaluations} residual "
               "evaluations)", file=stream)
@@ -420,7 +424,9 @@ def study(problem: Problem, method: str, n: int, seed: int, parameters: list[str
     load_checkpoint(out, job)
     if job.results and stream is not None:
         print(f"uncertainty: resuming {out}: {len(job.results)} of {len(job.tasks)} fits done", file=stream)
-    run_job(job, client, out, stream)
+    if any(t.id not in job.results for t in job.tasks):
+        with cluster() as client:
+            run_job(job, client, out, stream)
     summary = summarise(problem, point, job, method)
     write_checkpoint(out, job, summary)
     return summary

@@ -178,6 +178,28 @@ def test_a_rerun_resumes_from_the_checkpoint_and_another_job_is_refused(recorded
         u.load_checkpoint(out, other)
 
 
+def test_a_finished_job_rerun_opens_no_cluster_and_an_unfinished_one_does(recorded, tmp_path):
+    """The cluster (workers started, the model compiled on each) is opened only when fits
+    remain: a finished job's rerun gives its summary at once."""
+    import contextlib
+
+    experiments, _ = recorded
+    problem = noisy_problem(experiments, seed=11, max_evaluations=4)
+    out = tmp_path / "u.json"
+    opened = []
+
+    @contextlib.contextmanager
+    def cluster():
+        opened.append(1)
+        yield None  # the fits inline
+
+    description = {"test": "lazy cluster", "n": 2}
+    first = u.study(problem, "bootstrap", 2, 0, [], 0, description, out, cluster, stream=None)
+    assert opened == [1]
+    again = u.study(problem, "bootstrap", 2, 0, [], 0, description, out, cluster, stream=None)
+    assert opened == [1] and again == first
+
+
 def test_the_command_writes_intervals_and_refuses_bad_input_in_one_line(recorded, tmp_path, capsys):
     _, path = recorded
     params = tmp_path / "start.yaml"

@@ -245,8 +245,8 @@ def cmd_uncertainty(args: argparse.Namespace) -> int:
         **({"n": args.n} if args.method == "bootstrap" else {"parameters": parameters, "points": args.points}),
     }
     warm = partial(warm_model, args.model, params, args.topology)
-    with client_for(args.scheduler, args.workers, warm=warm) as client:
-        summary = u.study(problem, args.method, args.n, args.seed, parameters, args.points, description, out, client)
+    summary = u.study(problem, args.method, args.n, args.seed, parameters, args.points, description, out,
+                      partial(client_for, args.scheduler, args.workers, warm=warm))
     print(u.format_summary(summary))
     if args.plot:
         from wfm_core.plotting import plot_profiles
