@@ -4,15 +4,13 @@ must end with exit 0 and print what the README says it prints."""
 
 from __future__ import annotations
 
-import os
 import re
 import shutil
-import signal
-import subprocess
 
 import pytest
 
 from tests.helpers import ROOT
+from tests.helpers.docs import make_clone, paste
 
 pytestmark = pytest.mark.skipif(shutil.which("git") is None or not (ROOT / ".git").exists(),
                                 reason="needs git and a git checkout")
@@ -32,36 +30,7 @@ def quick_start(section: str) -> str:
 
 @pytest.fixture(scope="module")
 def clone(tmp_path_factory):
-    """A clone of HEAD, set up: its .venv is this checkout's (the set-up is what
-    scripts/setup.sh makes; the clone's own code comes first on the path)."""
-    target = tmp_path_factory.mktemp("readme") / "wfm"
-    subprocess.run(["git", "clone", "--quiet", "--no-hardlinks", str(ROOT), str(target)], check=True,
-                   capture_output=True)
-    (target / ".venv").symlink_to(ROOT / ".venv")
-    return target
-
-
-def paste(clone, block: str, timeout: float) -> subprocess.CompletedProcess:
-    """Run `block` in bash from the clone's root, as a user pasting it would (job control
-    off, as in any script); the whole process group is killed if it overruns."""
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "ROS_DOMAIN_ID")}
-    env["PYTHONPATH"] = str(clone)
-    # env.sh puts the scripts' ROS on a domain of their own; the tests' (scripts/test.sh).
-    env["WFM_ROS_DOMAIN_ID"] = os.environ.get("ROS_DOMAIN_ID", "62")
-    proc = subprocess.Popen(["bash", "-e", "-c", block], cwd=clone, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, start_new_session=True)
-    try:
-        out, err = proc.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        out, err = proc.communicate()
-        pytest.fail(f"the block did not end in {timeout} s:\n{out[-2000:]}\n{err[-2000:]}")
-    finally:
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)  # a node the block left behind
-        except ProcessLookupError:
-            pass
-    return subprocess.CompletedProcess(proc.args, proc.returncode, out, err)
+    return make_clone(tmp_path_factory.mktemp("readme") / "wfm")
 
 
 @pytest.mark.ros

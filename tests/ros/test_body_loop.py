@@ -6,10 +6,12 @@ loop runs from their keyframe, every muscle pulling."""
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
 
+from tests.helpers.docs import block, make_clone, paste
 from tests.helpers.ros import require_local_discovery
 
 pytest.importorskip("rclpy")
@@ -21,20 +23,23 @@ from wfm_ros.body_loop import body_loop  # noqa: E402
 
 @pytest.mark.realtime
 def test_the_elbow_reaches_and_holds_its_target_angle(tmp_path):
-    """From 60 deg to 90 deg against gravity: over the last second of 6 s the elbow is
-    within 1.5 deg of the target and moves less than 0.5 deg (measured here: +0.13 deg
-    off, 0.02 deg of spread). Each node's log is kept for a failure's diagnosis."""
+    """docs/bodies.md's loop, its block pasted in a clone: from 60 deg to 90 deg against
+    gravity, over the last second of 6 s the elbow is within 1.5 deg of the target and
+    moves less than 0.5 deg (measured here: +0.13 deg off, 0.02 deg of spread)."""
     require_local_discovery()
-    log = tmp_path / "nodes.log"
-    result = body_loop("wfm-exp", "parameter_sets/fitted/wfm-exp_parallel.yaml", start=math.radians(60.0),
-                       target=math.radians(90.0), seconds=6.0, log_path=str(log))
-    error, spread = result.settled(math.radians(90.0))
-    print(f"error {math.degrees(error):+.2f} deg, spread {math.degrees(spread):.2f} deg, "
-          f"{result.time.size} samples, start-up {result.start_s:.1f} s, muscle forces {result.lowest_force:.3g} "
-          f"to {result.highest_force:.3g} N")
-    assert result.time.size > 1000, log.read_text()[-2000:]  # about 500 joint states a second
-    assert result.position[0] < math.radians(65.0)  # it started low, and rose
-    assert abs(math.degrees(error)) < 1.5 and math.degrees(spread) < 0.5, log.read_text()[-2000:]
+    clone = make_clone(tmp_path / "wfm")
+    (clone / "out").mkdir()
+    result = paste(clone, block("docs/bodies.md", "source scripts/env.sh").code, timeout=300)
+    assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-3000:]
+    said = re.search(r"r_elbow_flex: 60 deg -> target 90 deg; over the last second ([-+\d.]+) deg from it, "
+                     r"([\d.]+) deg spread \((\d+) samples", result.stdout)
+    assert said, result.stdout[-2000:]
+    error, spread, samples = float(said.group(1)), float(said.group(2)), int(said.group(3))
+    assert samples > 1000, result.stdout[-2000:]  # about 500 joint states a second
+    rows = [r for r in (clone / "out" / "loop.csv").read_text().splitlines() if not r.startswith("#")]
+    assert rows[0] == "time_s,r_elbow_flex_rad" and len(rows) == samples + 1
+    assert float(rows[1].split(",")[1]) < math.radians(65.0)  # it started low, and rose
+    assert abs(error) < 1.5 and spread < 0.5, result.stdout[-2000:] + result.stderr[-2000:]
     # No bound on the least force here: wfm-exp_parallel's series element is the papers'
     # spring (can_push), which pushes as the loop's delays let the elbow shorten a muscle
     # faster than its CE follows, by how much depends on the timing (-0.0002 N and -17.8 N
