@@ -19,7 +19,8 @@ wfm_isolated .venv/bin/python -m pytest -m "not ros" -n 2 || status=$?
 # each in a DDS domain of its own (tests/conftest.py), each file on one of them (a
 # module's fixtures, such as test_fuzz's recorder, and test_network_hygiene's LAN
 # domain are shared by its tests). A wall-clock control loop (`realtime`) runs last,
-# alone: beside the others it missed deadlines and its elbow wobbled 0.62 deg.
-wfm_isolated .venv/bin/python -m pytest -m "ros and not realtime" -n 2 --dist loadfile || status=$?
-wfm_isolated .venv/bin/python -m pytest -m "ros and realtime" || status=$?
+# alone: beside the others it missed deadlines and its elbow wobbled 0.62 deg; so does
+# the main job (`alone`), whose set-up points the shared .venv's ament index at its clone.
+wfm_isolated .venv/bin/python -m pytest -m "ros and not realtime and not alone" -n 2 --dist loadfile || status=$?
+wfm_isolated .venv/bin/python -m pytest -m "ros and (realtime or alone)" || status=$?
 exit $status

@@ -191,10 +191,17 @@ def test_the_sweeps_of_docs_validation_make_theirs(clone):
 
 
 @pytest.mark.ros
+@pytest.mark.alone
 def test_the_main_job_replays_records_and_scores(clone):
     """README's first command (its second is the test suite, which CI runs)."""
     (command, _tests) = block("README.md", "bash scripts/run_main.sh").code.strip().splitlines()
-    out = _ran(clone, command, 600)
+    try:
+        out = _ran(clone, command, 600)
+    finally:
+        # The job's set-up registered the clone in the ament index of the .venv it shares
+        # with this checkout: this checkout's again, as scripts/setup.sh leaves it.
+        subprocess.run([sys.executable, "-m", "wfm_ros.runtime.ament_index", str(ROOT / ".venv")], cwd=ROOT,
+                       check=True, capture_output=True)
     assert re.search(r"\[main\] bags: (bags/hl2002_\S+) (bags/lemoyne2014_\S+); tables and plots in runs/main/",
                      out), out[-2000:]
     scores = out[out.index("scored from the bag"):]
