@@ -71,7 +71,8 @@ done
 # series-titin model's variant (options.series_titin_variant); any other, that hold
 # mechanism, or several joined by '+' (options.wfm_hold_mechanism, docs/models.md),
 # with its parameters fitted; a last '+tendon' makes the series element a tendon, a
-# last '+stiffening_tendon' one that stiffens with its force (options.wfm_series_element).
+# last '+stiffening_tendon' one that stiffens with its force, '+viscoelastic_tendon' that
+# one in series with a Kelvin-Voigt element (options.wfm_series_element).
 # A '+' is spelt '_and_' in file names.
 for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
     wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: \
@@ -84,7 +85,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-linear:parallel:ce_memory+titin_slow_pool+shared_capacity+titin_winding+tendon \
     wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:per_session \
     wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first series-titin::pevk_binding:measured_first \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+stiffening_tendon:per_session}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool+stiffening_tendon:per_session \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+viscoelastic_tendon:per_session}; do
   # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
   # strength and activation dynamics once per file, the mechanism shared), and a scored
   # session calibrated on all three (`evaluate --calibrate-session`). `measured_first`:
@@ -102,7 +104,9 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
   if [[ -n $control ]]; then
     start=$out/start_$label.yaml
     mechanisms=$control; variant=()
-    if [[ $control == *+stiffening_tendon ]]; then  # a tendon that stiffens with its force (Kirsch's K)
+    if [[ $control == *+viscoelastic_tendon ]]; then  # that tendon in series with a Kelvin-Voigt element
+      mechanisms=${control%+viscoelastic_tendon}; variant=(--series-element viscoelastic_tendon)
+    elif [[ $control == *+stiffening_tendon ]]; then  # a tendon that stiffens with its force (Kirsch's K)
       mechanisms=${control%+stiffening_tendon}; variant=(--series-element stiffening_tendon)
     elif [[ $control == *+tendon ]]; then  # the WFM's series element as a tendon, slack in compression
       mechanisms=${control%+tendon}; variant=(--series-element tendon)
@@ -168,10 +172,11 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
   done
 fi
 if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
-  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session   # rank 1 of the choice table (tests/ros/test_defaults.py)
-  # The bootstrap refits every free parameter shared by the sessions: it is run on the
-  # chosen form fitted so (the same set without per_session).
-  bootstrapped=${chosen%_per_session}
+  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  # The bootstrap refits every free parameter shared by the sessions: it is run on a form
+  # fitted so (one set without per_session), the one before the viscoelastic tendon
+  # (that form without per_session is not fitted).
+  bootstrapped=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon
   fitted=config/parameter_sets/fitted
   echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $chosen"
   .venv/bin/wfm hold-prediction --params "$fitted"/*.yaml > "$out/hold_prediction.md"

@@ -93,6 +93,10 @@ CANDIDATES = {
     # does (its toe from Kirsch 1994 Fig. 12, its linear region the tendon's own).
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_stiffening_tendon_per_session":
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session",
+    # The same with a Kelvin-Voigt element in series with that tendon: compliant to slow
+    # changes of force, stiff to Kirsch's fast perturbations.
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_stiffening_tendon_per_session",
     # The series-titin model with PEVK binding through the same pipeline.
     "series-titin_pevk_binding_measured_first": "series-titin_pevk_binding",
 }
@@ -107,7 +111,7 @@ def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool
     if series_element:
         pset = pset.with_options(wfm_series_element=series_element)
         changes.append(f"options.wfm_series_element = {series_element}")
-    if series_element == "stiffening_tendon":
+    if series_element in ("stiffening_tendon", "viscoelastic_tendon"):
         pset = _tendon_stiffness_held(pset)
         changes.append("series_stiffness held at the tendon's own")
     if ce_law:
@@ -148,7 +152,7 @@ def _tendon_stiffness_held(pset: ParameterSet) -> ParameterSet:
         old, value=stiffness, lower=min(old.lower, stiffness), upper=max(old.upper, stiffness), fit=False,
         source="derived: the tendon's stiffness, max_isometric_force / (tendon_strain_at_one_norm_force x "
                f"tendon_slack_length), from {pset['tendon_strain_at_one_norm_force'].source}; the stiffening "
-               "series element's linear region (stiffening_tendon)")
+               "series element's linear region (stiffening_tendon, viscoelastic_tendon)")
     return replace(pset, parameters=MappingProxyType(params))
 
 

@@ -88,6 +88,14 @@ parameters:
   series_stiffness_per_force:
     {value: 0.4399, unit: 1/mm, bounds: [0.05, 5.0], fit: false,
      source: "Kirsch et al. 1994 Fig. 12, soleus: slope beta of the least-squares line K = K_0 + beta F (stiffening_tendon)"}
+  # The Kelvin-Voigt element in series with the stiffening tendon
+  # (options.wfm_series_element = viscoelastic_tendon); no measurement here fixes it.
+  series_viscous_stiffness:
+    {value: 3.0, unit: N/mm, bounds: [0.3, 100.0], fit: true,
+     source: "starting point: the series path the ramps' onsets want at 20 N (about 2.3 N/mm, the stiffening candidate's fit) beside Kirsch's line there (9.1 N/mm), in series; fitted. Bounds: from ten times softer than the whole muscle at 5 N to the tendon's own stiffness several times over"}
+  series_viscous_time_constant:
+    {value: 0.03, unit: s, bounds: [0.002, 1.0], fit: true,
+     source: "starting point: between Kirsch's 15-90 Hz band (stiff there) and the ramps' onsets of about 0.1 s (compliant); fitted. Bounds: from the cross-bridges' quick recovery after a step (a few ms) to the slowest active time of these records (about 1 s)"}
   ce_damping:
     {value: 0.05, unit: N/(mm/s), bounds: [0.0005, 5.0], fit: true,
      source: "starting point: LeMoyne 2014 C_pd scaled by peak force (cat / mouse, about 80x); fitted"}

@@ -26,9 +26,10 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                     help="a candidate hold mechanism (options.wfm_hold_mechanism, docs/models.md: "
                          f"{', '.join(m for m in HOLD_MECHANISMS if m != 'none')}), or several joined by '+', their "
                          "parameters fitted as the source marks them")
-    cs.add_argument("--series-element", choices=("tendon", "stiffening_tendon"),
-                    help="the WFM's series element as a tendon, slack in compression, or one that also stiffens with "
-                         "its force, its linear stiffness then held at the tendon's own (options.wfm_series_element)")
+    cs.add_argument("--series-element", choices=("tendon", "stiffening_tendon", "viscoelastic_tendon"),
+                    help="the WFM's series element as a tendon, slack in compression, one that also stiffens with "
+                         "its force, its linear stiffness then held at the tendon's own, or that one in series with a "
+                         "Kelvin-Voigt element (options.wfm_series_element)")
     cs.add_argument("--series-titin-variant", choices=[v for v in SERIES_TITIN_VARIANTS if v != "as_written"],
                     help="the series-titin model's variant (options.series_titin_variant, docs/models.md)")
     cs.set_defaults(func=cmd_control_start)

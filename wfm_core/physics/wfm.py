@@ -115,6 +115,19 @@ STIFFENING_SERIES = (
     _S("series_stiffness_per_force", "inverse_length", "growth of the stiffening series element's stiffness "
        "with its force, dK/dF, until it reaches series_stiffness (stiffening_tendon)"),
 )
+# A Kelvin-Voigt element in series with the stiffening tendon (options.wfm_series_element
+# = viscoelastic_tendon): a spring and a damper side by side, whose compliance the slow
+# changes of force (an isometric onset, the hold after a stretch) see and Kirsch's fast
+# perturbations do not. Kirsch et al. 1994's 15-90 Hz stiffness is the tendon's, from
+# the line through Fig. 12; the ramps' onsets want the series path about four times as
+# compliant at 20 N (docs/validation.md, the stiffening candidate). Nothing measured
+# here fixes the element, so both of its parameters are fitted.
+KELVIN_VOIGT_SERIES = (
+    _S("series_viscous_stiffness", "stiffness", "stiffness of the Kelvin-Voigt element in series with the "
+       "stiffening tendon (viscoelastic_tendon)"),
+    _S("series_viscous_time_constant", "time", "time constant damping / stiffness of the Kelvin-Voigt element in "
+       "series (viscoelastic_tendon)"),
+)
 EXPONENTIAL_SPRING = (
     _S("titin_exp_force_scale", "force", "c of the exponential titin spring c(exp(kx)-1)"),
     _S("titin_exp_rate", "inverse_length", "k of the exponential titin spring c(exp(kx)-1)"),
@@ -160,14 +173,15 @@ DERIVED = (
 )
 # Every group any variant reads (a variant's parameter set gives those it uses), and
 # the record's fields.
-PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, STIFFENING_SERIES, EXPONENTIAL_SPRING, LINEAR_SPRING,
+PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, STIFFENING_SERIES, KELVIN_VOIGT_SERIES, EXPONENTIAL_SPRING,
+                    LINEAR_SPRING,
                     FORCE_VELOCITY_CE, TITIN_SLIP, TITIN_ACTIVATION, CE_MEMORY, NONUNIFORMITY, TITIN_SLOW_POOL)
 LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
 DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "titin_release_time_constant",
           "passive_relaxation_time_constant", "titin_slow_pool_release_time_constant")
 
 STATES = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound", "passive_relaxation",
-          "ce_velocity", "ce_memory", "sarcomere_shift", "titin_bound_slow")
+          "ce_velocity", "ce_memory", "sarcomere_shift", "titin_bound_slow", "series_viscous_extension")
 # The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form
 # dX_ce/dt itself; the step reads it only as its first guess.
 ALGEBRAIC = ("titin_stretch", "ce_velocity")
@@ -177,7 +191,7 @@ ALGEBRAIC = ("titin_stretch", "ce_velocity")
 # The passive relaxation has its own, length-dependent upper bound (relaxation_step).
 STATE_BOUNDS = {"activation": (0.0, 1.0), "titin_bound": (0.0, 1.0), "ce_memory": (0.0, "ce_memory_max"),
                 "sarcomere_shift": (0.0, "nonuniformity_max"), "passive_relaxation": (0.0, math.inf),
-                "titin_bound_slow": (0.0, 1.0)}
+                "titin_bound_slow": (0.0, 1.0), "series_viscous_extension": (0.0, math.inf)}
 OUTPUTS = ("total_force", "titin_force", "titin_force_elastic", "titin_force_damping", "ce_force",
            "ce_force_active", "ce_force_damping", "passive_force", "series_force")
 
@@ -193,6 +207,9 @@ SLACK_TENDON = 32
 # With it (options.wfm_series_element = stiffening_tendon): the tendon's stiffness grows
 # with its force (STIFFENING_SERIES, curves.stiffening_tendon).
 STIFFENING = 256
+# With it (options.wfm_series_element = viscoelastic_tendon): a Kelvin-Voigt element in
+# series with the stiffening tendon (KELVIN_VOIGT_SERIES); its extension is a state.
+KELVIN_VOIGT = 512
 # A change to the stretch memory (MEMORY): bound titin's force takes its share of the
 # memory's capacity (occupied_capacity).
 SHARED_CAPACITY = 64
@@ -414,6 +431,70 @@ def series_spring(span, q, variant):
 
 
 @jit
+def _viscous_residual(y, args):
+    """The Kelvin-Voigt element's backward-Euler force at its extension y [m] minus the
+    tendon's over the rest of the series span `span` [m]: increasing in y."""
+    span, stiffness_dt, history, q, variant = args
+    f, df = series_spring(span - y, q, variant)
+    return stiffness_dt * y - history - f, stiffness_dt + df
+
+
+@jit
+def _solve_viscous(args, guess, step, xtol):
+    """The root of _viscous_residual (solver.newton_iteration)."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _viscous_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def series_path_step(span, viscous_old, dt, q, variant):
+    """Force [N] of the series path over `span` [m] (pin to muscle end) after a step
+    dt, d/d(span), and the Kelvin-Voigt element's extension y [m]: the tendon (series_spring)
+    over span - y and the element, k y + b dy/dt, bear the same force, dy/dt by backward
+    Euler from viscous_old. Without the element (KELVIN_VOIGT unset) the tendon alone, y = 0."""
+    if not variant[3] & KELVIN_VOIGT:
+        f, df = series_spring(span, q, variant)
+        return f, df, 0.0
+    k = q["series_viscous_stiffness"]
+    stiffness_dt = k * (1.0 + q["series_viscous_time_constant"] / dt)
+    history = (stiffness_dt - k) * viscous_old
+    y = max(_solve_viscous((span, stiffness_dt, history, q, variant), viscous_old,
+                           1e-3 * q["optimal_fiber_length"], STEP_XTOL * q["optimal_fiber_length"]), 0.0)
+    f, df = series_spring(span - y, q, variant)
+    # Both carry f: dy/d(span) = df / (df + stiffness_dt), so the path's stiffness is the
+    # two in series, df stiffness_dt / (df + stiffness_dt).
+    return f, df * stiffness_dt / (df + stiffness_dt), y
+
+
+@jit
+def tendon_extension(force, q):
+    """The stiffening tendon's extension [m] at force `force` [N], the inverse of
+    curves.stiffening_tendon, and d(extension)/d(force); below 0 N continued with the
+    slack stiffness (a Newton iterate, never a solution: the step keeps force > 0)."""
+    k_s, beta, k_lin = q["series_slack_stiffness"], q["series_stiffness_per_force"], q["series_stiffness"]
+    toe_force = (k_lin - k_s) / beta if q["series_toe_extension"] > 0.0 else 0.0
+    if force <= 0.0:
+        return force / k_s, 1.0 / k_s
+    if force < toe_force:
+        return math.log1p(beta * force / k_s) / beta, 1.0 / (k_s + beta * force)
+    return q["series_toe_extension"] + (force - toe_force) / k_lin, 1.0 / k_lin
+
+
+@jit
+def viscous_rate(span, viscous, q, variant):
+    """dy/dt of the Kelvin-Voigt element (continuous form): (F_tendon - k y) / b."""
+    if not variant[3] & KELVIN_VOIGT:
+        return 0.0
+    k = q["series_viscous_stiffness"]
+    return (series_spring(span - viscous, q, variant)[0] - k * viscous) / (k * q["series_viscous_time_constant"])
+
+
+@jit
 def passive_force(length, relaxation, q):
     """The parallel element's force [N] at musculotendon length `length` [m] with
     relaxation state `relaxation` [N]: F_pe - g w, never below 0 (a relaxed tissue
@@ -458,13 +539,71 @@ def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, ce_
 
 # ---- the implicit step ---------------------------------------------------------------
 @jit
-def _parallel_residual(x, args):
-    """Force balance on the CE at CE length x (parallel)."""
-    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant = args
+def _kelvin_voigt_coefficients(viscous_old, dt, q):
+    """Backward Euler of k y + k tau dy/dt = F: F = c y - h, with c = k (1 + tau / dt)
+    [N/m] and h = k tau / dt y_old [N]."""
+    k = q["series_viscous_stiffness"]
+    c = k * (1.0 + q["series_viscous_time_constant"] / dt)
+    return c, (c - k) * viscous_old
+
+
+@jit
+def _force_residual(force, args):
+    """The CE's force balance (parallel, with the Kelvin-Voigt element) with the series
+    path's force F as the unknown: the tendon's extension (its closed-form inverse) and
+    the element's (backward Euler) follow from F, and with them the CE length; increasing in F."""
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, dt, q, variant = args
+    c, h = _kelvin_voigt_coefficients(viscous_old, dt, q)
+    e, de = tendon_extension(force, q)
+    x = length - q["series_slack_length"] - e - (force + h) / c
     rho = q["titin_radius_ratio"]
     f, df = bound_titin_force(bound, rho * (x - rest), a, q, variant)
     active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
-    series, d_series = series_spring(length - x, q, variant)
+    # dx/dF = -(de/dF + 1/c): the balance's slope in x times that, with F's own 1.
+    return force - (c_dt * (x - ce_old) + active + f), 1.0 + (c_dt + d_active + rho * df) * (de + 1.0 / c)
+
+
+@jit
+def _solve_force(args, guess, step, xtol):
+    """The root of _force_residual (solver.newton_iteration), continued below 0 N
+    (tendon_extension): a root below 0 N says the tendon is slack."""
+    x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
+    for _ in range(MAX_ITERATIONS):
+        g, dg = _force_residual(x, args)
+        x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
+        if done:
+            return x
+    return unbracketed(x, lo, hi)
+
+
+@jit
+def _viscous_series_step(args, guess_ce, l_opt, q):
+    """CE length and the Kelvin-Voigt element's extension after the step (parallel, with
+    the element). The step solves in the path's force F (one scalar equation, no solve
+    inside it: the tendon's extension is its closed-form inverse, the element's linear in
+    F). A root below 0 N means the tendon is slack: the force is 0 and the CE balances
+    alone (the CE-length residual, whose inner solve of the element is then linear).
+    Both solve the same backward-Euler equations."""
+    length, viscous_old, dt, variant = args[10], args[11], args[12], args[14]
+    c, h = _kelvin_voigt_coefficients(viscous_old, dt, q)
+    guess = series_spring(length - guess_ce - viscous_old, q, variant)[0]
+    # Converged in F to what moves the CE length by about STEP_XTOL l_opt.
+    xtol = STEP_XTOL * l_opt / (tendon_extension(guess, q)[1] + 1.0 / c)
+    force = _solve_force(args, guess, 1e-3 * q["max_isometric_force"], xtol)
+    if force <= 0.0:
+        ce = _solve_parallel(args, guess_ce, 1e-3 * l_opt, STEP_XTOL * l_opt)
+        return ce, series_path_step(length - ce, viscous_old, dt, q, variant)[2]
+    return length - q["series_slack_length"] - tendon_extension(force, q)[0] - (force + h) / c, (force + h) / c
+
+
+@jit
+def _parallel_residual(x, args):
+    """Force balance on the CE at CE length x (parallel)."""
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, dt, q, variant = args
+    rho = q["titin_radius_ratio"]
+    f, df = bound_titin_force(bound, rho * (x - rest), a, q, variant)
+    active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
+    series, d_series, _viscous = series_path_step(length - x, viscous_old, dt, q, variant)
     return c_dt * (x - ce_old) + active + f - series, c_dt + d_active + rho * df + d_series
 
 
@@ -472,7 +611,7 @@ def _parallel_residual(x, args):
 def _literal_residual(u, args):
     """Torque balance on the pulley at titin length u (literal): the pin's force balance
     gives X_p, the kinematics X_ce."""
-    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant = args
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, _viscous, _dt, q, variant = args
     rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
     f, df = titin_force(bound, u - rest, q, variant[0])
     x_p = length - q["series_slack_length"] - (1.0 + rho) * f / k_ss
@@ -526,7 +665,8 @@ def step_one(s, activation, length, dt, q, decay, variant):
     """One muscle's state after dt [s] of `activation` [1] at musculotendon length
     `length` [m], from state s (STATES); decay holds exp(-dt / tau) of DECAYS."""
     length = clip_length(length, q)
-    a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old, memory_old, shift_old, slow_old = s
+    a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old, memory_old, shift_old, slow_old, \
+        viscous_old = s
     l_opt = q["optimal_fiber_length"]
     a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
                          decay["deactivation_time_constant"])
@@ -544,7 +684,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
     inv_v_dt = 1.0 / (dt * q["max_contraction_velocity"] * l_opt)
     if variant[1] == LITERAL:
         rest = rest_old + stretch_old * uptake
-        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant)
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, 0.0, dt, q, variant)
         # First guess: the CE keeps its velocity, and the pin's balance at the new length
         # with titin's force linearised about its last length gives the titin length.
         guess = literal_guess(bound, rest, rest_old + stretch_old, ce_old + velocity_old * dt, length, q, variant[0])
@@ -553,12 +693,19 @@ def step_one(s, activation, length, dt, q, decay, variant):
         f = titin_force(bound, u - rest, q, variant[0])[0]
         ce = ((1.0 + rho) * (length - q["series_slack_length"] - (1.0 + rho) * f / q["series_stiffness"]) - u) / rho
         stretch = u - rest
+        viscous = 0.0
     else:
         rest = rest_old + (ce_old - rest_old) * uptake
-        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, q, variant)
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, dt, q,
+                variant)
         # The CE keeps its last velocity to first order: the guess that saves Newton the
         # walk along f_V's steep lengthening branch (half the residual evaluations).
-        ce = max(_solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt), shortest_ce(q))
+        if variant[3] & KELVIN_VOIGT:
+            ce, viscous = _viscous_series_step(args, ce_old + velocity_old * dt, l_opt, q)
+            ce = max(ce, shortest_ce(q))
+        else:
+            ce, viscous = max(_solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt),
+                              shortest_ce(q)), 0.0
         stretch = q["titin_radius_ratio"] * (ce - rest)
         if variant[3] & SLIP and stretch > q["titin_slip_stretch"]:
             # The attachment slips along actin: the bound titin keeps the slip stretch.
@@ -568,17 +715,18 @@ def step_one(s, activation, length, dt, q, decay, variant):
             # The CE shortened past titin's rest: the rotating thin filament winds the
             # slack up (titin's force is 0 at and below its rest, so the solve is the same).
             stretch, rest = 0.0, ce
-    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift, slow
+    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift, slow, viscous
 
 
 # ---- forces ----------------------------------------------------------------------------
 @jit
-def _series_and_titin(ce, stretch, bound, a, length, q, variant):
-    """Series (pin) force and titin force [N]."""
+def _series_and_titin(ce, stretch, bound, a, viscous, length, q, variant):
+    """Series (pin) force and titin force [N]; `viscous` the Kelvin-Voigt element's
+    extension [m] (0 without it)."""
     titin = bound_titin_force(bound, stretch, a, q, variant)[0]
     if variant[1] == LITERAL:
         return (1.0 + q["titin_radius_ratio"]) * titin, titin
-    return series_spring(length - ce, q, variant)[0], titin
+    return series_spring(length - ce - viscous, q, variant)[0], titin
 
 
 @jit
@@ -588,7 +736,7 @@ def outputs_one(s, length, q, variant):
     a, ce, stretch, bound, memory, shift = s[0], s[1], s[3], s[4], s[7], s[8]
     active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"] - shift, q)[0] * (1.0 + memory)
     passive = passive_force(length, s[5], q)
-    series, titin = _series_and_titin(ce, stretch, bound, a, length, q, variant)
+    series, titin = _series_and_titin(ce, stretch, bound, a, s[10], length, q, variant)
     ce_force = q["titin_radius_ratio"] * titin if variant[1] == LITERAL else series - titin
     return series + passive, titin, titin, 0.0, ce_force, active, ce_force - active, passive, series
 
@@ -597,7 +745,7 @@ def outputs_one(s, length, q, variant):
 def total_force_one(s, length, q, variant):
     """outputs_one's total force alone."""
     length = clip_length(length, q)
-    series = _series_and_titin(s[1], s[3], s[4], s[0], length, q, variant)[0]
+    series = _series_and_titin(s[1], s[3], s[4], s[0], s[10], length, q, variant)[0]
     return series + passive_force(length, s[5], q)
 
 
@@ -609,7 +757,7 @@ def rest_one(a, length, q, variant):
     length = clip_length(length, q)
     ce = max(length - q["series_slack_length"], shortest_ce(q))
     slow = binding_target(a) if variant[3] & SLOW_POOL else 0.0
-    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0, slow
+    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0, slow, 0.0
 
 
 @jit
@@ -690,16 +838,17 @@ def consistent_one(s, activation, length, q, variant):
         path_force = q["titin_radius_ratio"] * titin_force(bound, stretch, q, variant[0])[0]
     else:
         stretch = q["titin_radius_ratio"] * (ce - rest)
-        path_force = series_spring(length - ce, q, variant)[0] - bound_titin_force(bound, stretch, a, q, variant)[0]
+        path_force = series_spring(length - ce - s[10], q, variant)[0] - \
+            bound_titin_force(bound, stretch, a, q, variant)[0]
     return a, ce, rest, stretch, bound, s[5], _ce_velocity(path_force, ce, a, memory, shift, q, variant[2]), \
-        memory, shift, s[9]
+        memory, shift, s[9], s[10]
 
 
 @jit
 def rates_one(s, activation, length, q, variant):
     """d(state)/dt of the continuous model (0 for the ALGEBRAIC rows)."""
-    a, ce, rest, stretch, bound, relaxation, velocity, memory, shift, slow = consistent_one(s, activation, length,
-                                                                                            q, variant)
+    a, ce, rest, stretch, bound, relaxation, velocity, memory, shift, slow, viscous = consistent_one(
+        s, activation, length, q, variant)
     length = clip_length(length, q)
     d_bound, d_slow = titin_binding_rates(bound, slow, binding_target(a), q, variant)
     rate = max(d_bound, 0.0) / bound if bound > UNBOUND_FRACTION else 1.0 / UNBOUND_FOLLOW_TIME_CONSTANT
@@ -712,7 +861,7 @@ def rates_one(s, activation, length, q, variant):
     titin = bound_titin_force(bound, stretch, a, q, variant)[0] if variant[3] & SHARED_CAPACITY else 0.0
     d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, titin, q, variant)
     return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0, d_memory, d_shift, \
-        d_slow
+        d_slow, viscous_rate(length - ce, viscous, q, variant)
 
 
 # ---- over muscles: records repeat every m muscles (declare.next_record) -------------
@@ -720,7 +869,7 @@ def rates_one(s, activation, length, q, variant):
 def _column(state, i):
     """Muscle i's state as a tuple (faster to pass than a column view)."""
     return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i], state[5, i], state[6, i], state[7, i], \
-        state[8, i], state[9, i]
+        state[8, i], state[9, i], state[10, i]
 
 
 @jit
