@@ -1,0 +1,656 @@
+name: herzog_leonard2002_cat_soleus_variant_fitted_wfm-linear
+description: 'Cat soleus architecture and curves from Millard, Franklin & Herzog (VEXAT,
+  2023) and the OpenSim Millard2012EquilibriumMuscle defaults, with WFM and series-titin
+  constants derived from them where the literature gives none. Variant for the validation
+  controls: options.wfm_series_element = viscoelastic_tendon; series_stiffness held
+  at the tendon''s own; options.wfm_hold_mechanism = ce_memory+titin_slow_pool (wfm
+  control-start).'
+options:
+  wfm_topology: parallel
+  wfm_ce_law: force_velocity
+  wfm_series_element: viscoelastic_tendon
+  wfm_hold_mechanism: ce_memory+titin_slow_pool
+references:
+- Herzog W, Leonard TR (2002) J Exp Biol 205:1275-1283
+- Millard M, Franklin DW, Herzog W (2023/2024) eLife 12:RP88344 (VEXAT model)
+- Millard M, Uchida T, Seth A, Delp SL (2013) J Biomech Eng 135:021005
+- Scott SH, Brown IE, Loeb GE (1996) J Muscle Res Cell Motil 17:207-219
+- Thelen DG (2003) J Biomech Eng 125:70-77
+- LeMoyne R, Petak J, Tester J, Nishikawa K (2014), WFM with exponential titin
+- Katz B (1939) J Physiol 96:45-64 (force-velocity relation of lengthening muscle)
+fitted:
+  model: wfm-linear
+  topology: parallel
+  data:
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv
+  - data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+  trials:
+  - 7A/43
+  - 7A/44
+  - 7A/45
+  - 7A/49
+  - 7A/50
+  - 7C/59
+  - 7C/60
+  - 7C/61
+  - 7C/65
+  - 7C/66
+  command: wfm fit --model wfm-linear --topology parallel --params docs/validation/start_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon.yaml
+    --data data/herzog_leonard_2002/dataHerzogLeonard2002Figure7A.csv data/herzog_leonard_2002/dataHerzogLeonard2002Figure7C.csv
+    --leave-out-stretch 6 --max-evals 500 --starts 16 --seed 0 --per-session
+  rms_residual_N: 0.619393
+  convergence:
+    converged: true
+    status: 3
+    message: '`xtol` termination condition is satisfied.'
+    first_order_optimality: 37.6602
+    at_bounds:
+      titin_release_time_constant: lower
+    evaluations: 39
+    jacobians: 29
+    starts: 16
+    design: own values, then Latin hypercube
+    seed: 0
+    best_start: 7
+    starts_converged: 16
+    starts_failed: 0
+    starts_at_best: 2
+    start_costs_N2:
+    - 2669.0116
+    - 2877.32688
+    - 2877.32687
+    - 2666.53867
+    - 3291.85898
+    - 2877.32687
+    - 2877.32682
+    - 2666.35102
+    - 2877.32688
+    - 2877.32688
+    - 3520.2043
+    - 2877.32688
+    - 2877.32456
+    - 2877.32687
+    - 2877.32687
+    - 2877.32687
+    starts_within_1_percent_of_best: 3
+    spread_within_1_percent_of_best:
+      max_isometric_force@dataHerzogLeonard2002Figure7A.csv:
+        low: 22.0756
+        high: 22.0787
+        share_of_range: 0.0001
+      max_isometric_force@dataHerzogLeonard2002Figure7C.csv:
+        low: 21.3572
+        high: 21.3591
+        share_of_range: 0.0
+      reference_length:
+        low: 0.08006
+        high: 0.080072
+        share_of_range: 0.0003
+      activation_time_constant@dataHerzogLeonard2002Figure7A.csv:
+        low: 0.108628
+        high: 0.108759
+        share_of_range: 0.0003
+      activation_time_constant@dataHerzogLeonard2002Figure7C.csv:
+        low: 0.118468
+        high: 0.11859
+        share_of_range: 0.0002
+      deactivation_time_constant@dataHerzogLeonard2002Figure7A.csv:
+        low: 0.179791
+        high: 0.179876
+        share_of_range: 0.0001
+      deactivation_time_constant@dataHerzogLeonard2002Figure7C.csv:
+        low: 0.197768
+        high: 0.197904
+        share_of_range: 0.0001
+      passive_strain_at_one_norm_force:
+        low: 0.43948
+        high: 0.439718
+        share_of_range: 0.0001
+      passive_shape:
+        low: 6.4876
+        high: 6.49299
+        share_of_range: 0.0003
+      ce_damping:
+        low: 1.71481
+        high: 1.85273
+        share_of_range: 0.0084
+      titin_release_time_constant:
+        low: 0.0100018
+        high: 0.0131449
+        share_of_range: 0.0297
+      passive_relaxation_fraction:
+        low: 0.212305
+        high: 0.213952
+        share_of_range: 0.0018
+      passive_relaxation_time_constant:
+        low: 3.57909
+        high: 3.62886
+        share_of_range: 0.0022
+      titin_linear_stiffness:
+        low: 8239.24
+        high: 8315.06
+        share_of_range: 0.0008
+      series_viscous_stiffness:
+        low: 10407.9
+        high: 10472.6
+        share_of_range: 0.0011
+      series_viscous_time_constant:
+        low: 0.437964
+        high: 0.442157
+        share_of_range: 0.0015
+      fv_eccentric_slope:
+        low: 19.8048
+        high: 19.9855
+        share_of_range: 0.0016
+      fv_eccentric_max:
+        low: 1.40168
+        high: 1.40278
+        share_of_range: 0.0012
+      ce_memory_gain:
+        low: 1.59432
+        high: 1.60732
+        share_of_range: 0.0011
+      ce_memory_max:
+        low: 0.334993
+        high: 0.341726
+        share_of_range: 0.0043
+      ce_memory_time_constant:
+        low: 19.929
+        high: 21.5739
+        share_of_range: 0.0139
+      titin_slow_pool_share:
+        low: 0.153026
+        high: 0.154135
+        share_of_range: 0.0012
+      titin_slow_pool_release_time_constant:
+        low: 4.25288
+        high: 4.26112
+        share_of_range: 0.0003
+    unidentified: []
+  mean_r2:
+    r2_stretch: 0.88843
+    r2_hold: 0.924659
+    r2_stimulated: 0.984218
+    r2_hold_offset_removed: 0.952185
+    hold_rmse_N: 0.29729
+    fe_error_N: 0.337267
+    pfe_error_N: 0.593256
+    pfe_end_error_N: 0.528956
+  sessions:
+    dataHerzogLeonard2002Figure7A.csv:
+      max_isometric_force:
+        value: 22.0755831828
+        unit: N
+      activation_time_constant:
+        value: 0.108627732501
+        unit: s
+      deactivation_time_constant:
+        value: 0.179790738736
+        unit: s
+    dataHerzogLeonard2002Figure7C.csv:
+      max_isometric_force:
+        value: 21.3572337125
+        unit: N
+      activation_time_constant:
+        value: 0.118478510027
+        unit: s
+      deactivation_time_constant:
+        value: 0.1977681401
+        unit: s
+parameters:
+  max_isometric_force:
+    value: 21.7164084476
+    unit: N
+    bounds:
+    - 5.0
+    - 60.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv;
+      once per session, this value the sessions' mean (fitted.sessions)
+  optimal_fiber_length:
+    value: 42.86
+    unit: mm
+    bounds:
+    - 30.0
+    - 60.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  reference_length:
+    value: 80.0613578418
+    unit: mm
+    bounds:
+    - 55.0
+    - 95.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  activation_time_constant:
+    value: 0.113553121264
+    unit: s
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv;
+      once per session, this value the sessions' mean (fitted.sessions)
+  deactivation_time_constant:
+    value: 0.188779439418
+    unit: s
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv;
+      once per session, this value the sessions' mean (fitted.sessions)
+  active_fl_zero_short:
+    value: 0.524
+    unit: '1'
+    bounds:
+    - 0.3
+    - 0.7
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_shallow_start:
+    value: 0.701
+    unit: '1'
+    bounds:
+    - 0.5
+    - 0.9
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_plateau_start:
+    value: 0.965
+    unit: '1'
+    bounds:
+    - 0.85
+    - 0.99
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_plateau_end:
+    value: 1.035
+    unit: '1'
+    bounds:
+    - 1.01
+    - 1.15
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_zero_long:
+    value: 1.625
+    unit: '1'
+    bounds:
+    - 1.3
+    - 2.0
+    fit: false
+    source: Millard et al. 2023, active force-length corners
+  active_fl_shallow_slope:
+    value: 0.8616
+    unit: '1'
+    bounds:
+    - 0.0
+    - 2.0
+    fit: false
+    source: OpenSim Millard2012 default shallow ascending slope
+  passive_strain_at_one_norm_force:
+    value: 0.439479979104
+    unit: '1'
+    bounds:
+    - 0.2
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_shape:
+    value: 6.48788533835
+    unit: '1'
+    bounds:
+    - 0.5
+    - 12.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_fraction:
+    value: 0.213656238219
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.9
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  passive_relaxation_time_constant:
+    value: 3.57908912689
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  max_contraction_velocity:
+    value: 4.65
+    unit: l_opt/s
+    bounds:
+    - 1.0
+    - 15.0
+    fit: false
+    source: Scott, Brown & Loeb 1996, cat soleus
+  fv_curvature:
+    value: 0.25
+    unit: '1'
+    bounds:
+    - 0.05
+    - 1.0
+    fit: false
+    source: 'derived: gives the OpenSim Millard2012 isometric slope 5 = 1 + 1/curvature'
+  fv_eccentric_slope:
+    value: 19.9855204852
+    unit: '1'
+    bounds:
+    - 0.1
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  fv_eccentric_max:
+    value: 1.40201838377
+    unit: '1'
+    bounds:
+    - 1.1
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  tendon_slack_length:
+    value: 30.45
+    unit: mm
+    bounds:
+    - 20.0
+    - 45.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  tendon_strain_at_one_norm_force:
+    value: 0.0458
+    unit: '1'
+    bounds:
+    - 0.01
+    - 0.15
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  pennation_angle_at_optimal:
+    value: 7.0
+    unit: deg
+    bounds:
+    - 0.0
+    - 30.0
+    fit: false
+    source: Millard et al. 2023 (VEXAT), cat soleus
+  fiber_damping:
+    value: 0.1
+    unit: '1'
+    bounds:
+    - 0.001
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  series_stiffness:
+    value: 15.0579731968
+    unit: N/mm
+    bounds:
+    - 0.5
+    - 200.0
+    fit: false
+    source: 'derived: the tendon''s stiffness, max_isometric_force / (tendon_strain_at_one_norm_force
+      x tendon_slack_length), from Millard et al. 2023 (VEXAT), cat soleus; the stiffening
+      series element''s linear region (stiffening_tendon, viscoelastic_tendon)'
+  series_slack_length:
+    value: 30.45
+    unit: mm
+    bounds:
+    - 20.0
+    - 45.0
+    fit: false
+    source: tendon slack length, Millard et al. 2023
+  series_slack_stiffness:
+    value: 0.2754
+    unit: N/mm
+    bounds:
+    - 0.01
+    - 5.0
+    fit: false
+    source: 'Kirsch et al. 1994 Fig. 12, soleus: intercept K_0 of the least-squares
+      line K = K_0 + beta F (stiffening_tendon)'
+  series_stiffness_per_force:
+    value: 0.4399
+    unit: 1/mm
+    bounds:
+    - 0.05
+    - 5.0
+    fit: false
+    source: 'Kirsch et al. 1994 Fig. 12, soleus: slope beta of the least-squares line
+      K = K_0 + beta F (stiffening_tendon)'
+  series_viscous_stiffness:
+    value: 10.46661563
+    unit: N/mm
+    bounds:
+    - 0.3
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  series_viscous_time_constant:
+    value: 0.438225560093
+    unit: s
+    bounds:
+    - 0.002
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  ce_damping:
+    value: 0.00184547729594
+    unit: N/(mm/s)
+    bounds:
+    - 0.0005
+    - 5.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_exp_force_scale:
+    value: 1.0
+    unit: N
+    bounds:
+    - 0.001
+    - 100.0
+    fit: false
+    source: 'LeMoyne et al. 2014: c = 1 N'
+  titin_exp_rate:
+    value: 0.183
+    unit: 1/mm
+    bounds:
+    - 0.005
+    - 2.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_linear_stiffness:
+    value: 8.31506295961
+    unit: N/mm
+    bounds:
+    - 0.001
+    - 50.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_radius_ratio:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.05
+    - 20.0
+    fit: false
+    source: 'assumed: r_ts = r_ce (LeMoyne 2014 gives no radii)'
+  titin_release_time_constant:
+    value: 0.0100082066392
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slip_force:
+    value: 10.0
+    unit: N
+    bounds:
+    - 0.5
+    - 60.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_activation_stiffening:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.0
+    - 10.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  ce_memory_gain:
+    value: 1.59431523219
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  ce_memory_max:
+    value: 0.336910932041
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  ce_memory_time_constant:
+    value: 21.5739409145
+    unit: s
+    bounds:
+    - 0.1
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_gain:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 1.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_max:
+    value: 0.1
+    unit: '1'
+    bounds:
+    - 0.005
+    - 0.5
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  nonuniformity_recovery_time_constant:
+    value: 1.0
+    unit: s
+    bounds:
+    - 0.05
+    - 30.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slow_pool_share:
+    value: 0.153025798377
+    unit: '1'
+    bounds:
+    - 0.0
+    - 0.95
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slow_pool_release_time_constant:
+    value: 4.25567172173
+    unit: s
+    bounds:
+    - 1.0
+    - 300.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_slack_length:
+    value: 8.57
+    unit: mm
+    bounds:
+    - 1.0
+    - 40.0
+    fit: false
+    source: 'assumed: 0.2 x optimal fibre length (half-sarcomere share of titin''s
+      free segments)'
+  titin_strain_at_one_norm_force:
+    value: 2.0
+    unit: '1'
+    bounds:
+    - 0.1
+    - 10.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_shape:
+    value: 3.0
+    unit: '1'
+    bounds:
+    - 0.1
+    - 10.0
+    fit: false
+    source: assumed exponential shape
+  titin_damping:
+    value: 0.1
+    unit: s
+    bounds:
+    - 0.001
+    - 5.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  titin_damping_onset_strain:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.0
+    - 5.0
+    fit: false
+    source: 'assumed: f^D centre'
+  titin_damping_step_width:
+    value: 1.0
+    unit: '1'
+    bounds:
+    - 0.05
+    - 5.0
+    fit: false
+    source: 'assumed: f^D width'
+  pevk_stiffness:
+    value: 0.5
+    unit: '1'
+    bounds:
+    - 0.01
+    - 20.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  pevk_release_time_constant:
+    value: 5.0
+    unit: s
+    bounds:
+    - 0.01
+    - 100.0
+    fit: true
+    source: fitted by wfm fit (wfm-linear) to dataHerzogLeonard2002Figure7A.csv, dataHerzogLeonard2002Figure7C.csv
+  myosin_mass:
+    value: 0.0001
+    unit: kg
+    bounds:
+    - 1.0e-07
+    - 0.1
+    fit: false
+    source: 'assumed small mass (series-titin paper: ''small masses'')'
+  titin_actin_mass:
+    value: 0.0001
+    unit: kg
+    bounds:
+    - 1.0e-07
+    - 0.1
+    fit: false
+    source: 'assumed small mass (series-titin paper: ''small masses'')'
+  zline_contact_stiffness:
+    value: 1000.0
+    unit: '1'
+    bounds:
+    - 1.0
+    - 100000.0
+    fit: false
+    source: assumed stiff contact
