@@ -6,8 +6,7 @@ steps as fast as the controller and the muscles answer (body_node `lockstep` and
 `lockstep_commands`, muscle_node with use_sim_time): `--seconds` is then body time,
 and the run says how many times real time it went.
 
-  python -m wfm_ros.body_loop --model wfm-linear \\
-      --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session.yaml \\
+  python -m wfm_ros.body_loop --model wfm-exp --params parameter_sets/fitted/wfm-exp_parallel.yaml \\
       --start-deg 60 --target-deg 100 --seconds 6 --out runs/elbow_loop.csv
 
 The defaults are MyoSuite's one-dof elbow with its three flexors and three extensors;

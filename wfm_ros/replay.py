@@ -13,8 +13,7 @@ node fails, its last error line is what the replay reports. A bag folder that ex
 refused before any node starts, and a replay that fails before recording anything
 leaves no bag behind.
 
-  python -m wfm_ros.replay --model wfm-linear \\
-      --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_per_session.yaml \\
+  python -m wfm_ros.replay --model wfm-linear --params parameter_sets/fitted/SET.yaml \\
       --protocol protocols/herzog_leonard_2002_fig7.yaml --bag bags/NAME
 """
 
