@@ -431,6 +431,15 @@ def series_spring(span, q, variant):
 
 
 @jit
+def _kelvin_voigt_coefficients(viscous_old, dt, q):
+    """Backward Euler of k y + k tau dy/dt = F: F = c y - h, with c = k (1 + tau / dt)
+    [N/m] and h = k tau / dt y_old [N]."""
+    k = q["series_viscous_stiffness"]
+    c = k * (1.0 + q["series_viscous_time_constant"] / dt)
+    return c, (c - k) * viscous_old
+
+
+@jit
 def _viscous_residual(y, args):
     """The Kelvin-Voigt element's backward-Euler force at its extension y [m] minus the
     tendon's over the rest of the series span `span` [m]: increasing in y."""
@@ -460,9 +469,7 @@ def series_path_step(span, viscous_old, dt, q, variant):
     if not variant[3] & KELVIN_VOIGT:
         f, df = series_spring(span, q, variant)
         return f, df, 0.0
-    k = q["series_viscous_stiffness"]
-    stiffness_dt = k * (1.0 + q["series_viscous_time_constant"] / dt)
-    history = (stiffness_dt - k) * viscous_old
+    stiffness_dt, history = _kelvin_voigt_coefficients(viscous_old, dt, q)
     y = max(_solve_viscous((span, stiffness_dt, history, q, variant), viscous_old,
                            1e-3 * q["optimal_fiber_length"], STEP_XTOL * q["optimal_fiber_length"]), 0.0)
     f, df = series_spring(span - y, q, variant)
@@ -475,7 +482,8 @@ def series_path_step(span, viscous_old, dt, q, variant):
 def tendon_extension(force, q):
     """The stiffening tendon's extension [m] at force `force` [N], the inverse of
     curves.stiffening_tendon, and d(extension)/d(force); below 0 N continued with the
-    slack stiffness (a Newton iterate, never a solution: the step keeps force > 0)."""
+    slack stiffness, so that the step's solve in the force is smooth there (a root below
+    0 N tells it the tendon is slack)."""
     k_s, beta, k_lin = q["series_slack_stiffness"], q["series_stiffness_per_force"], q["series_stiffness"]
     toe_force = (k_lin - k_s) / beta if q["series_toe_extension"] > 0.0 else 0.0
     if force <= 0.0:
@@ -538,15 +546,6 @@ def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, ce_
 
 
 # ---- the implicit step ---------------------------------------------------------------
-@jit
-def _kelvin_voigt_coefficients(viscous_old, dt, q):
-    """Backward Euler of k y + k tau dy/dt = F: F = c y - h, with c = k (1 + tau / dt)
-    [N/m] and h = k tau / dt y_old [N]."""
-    k = q["series_viscous_stiffness"]
-    c = k * (1.0 + q["series_viscous_time_constant"] / dt)
-    return c, (c - k) * viscous_old
-
-
 @jit
 def _force_residual(force, args):
     """The CE's force balance (parallel, with the Kelvin-Voigt element) with the series
