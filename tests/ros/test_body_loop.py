@@ -69,8 +69,11 @@ def test_in_lockstep_the_loop_runs_on_the_bodys_time_and_holds_the_target(tmp_pa
     spread, 1.4x real time). Samples are stamped with body time, one per 2 ms step."""
     require_local_discovery()
     log = tmp_path / "nodes.log"
+    # 6 s of body time take 17-53 s of wall time here (quiet to four busy loops beside it),
+    # and one fresh-clone run at load 6.5, beside the other ROS worker, outlasted body_loop's
+    # default 120 s: the wall-time guard is a hang guard, and in lockstep not a bound.
     result = body_loop("wfm-exp", "parameter_sets/fitted/wfm-exp_parallel.yaml", start=math.radians(60.0),
-                       target=math.radians(90.0), seconds=6.0, log_path=str(log), lockstep=True)
+                       target=math.radians(90.0), seconds=6.0, log_path=str(log), lockstep=True, timeout_s=300.0)
     error, spread = result.settled(math.radians(90.0))
     print(f"error {math.degrees(error):+.2f} deg, spread {math.degrees(spread):.2f} deg, "
           f"{result.time.size} samples, {result.real_time_factor:.2f}x real time")
