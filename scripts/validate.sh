@@ -190,8 +190,8 @@ if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
     model=${name%%_*}  # the file names begin with the model
     .venv/bin/wfm impedance-amplitude --model "$model" --params "$fitted/$name.yaml" > "$out/impedance_amplitude_$name.txt"
   done
-  for name in series-titin series-titin_pevk_binding series-titin_impedance series-titin_pevk_binding_impedance_w4; do
-    .venv/bin/wfm frequency-response --model series-titin --params "$fitted/$name.yaml" \
+  for name in "$chosen" series-titin series-titin_pevk_binding series-titin_impedance series-titin_pevk_binding_impedance_w4; do
+    .venv/bin/wfm frequency-response --model "${name%%_*}" --params "$fitted/$name.yaml" \
       > "$out/frequency_response_$name.txt"
   done
   mkdir -p "$out/uncertainty"
