@@ -36,13 +36,17 @@ import numpy as np
 from wfm_core.models import make_model
 from wfm_core.parameters import load_parameter_set
 from wfm_core.physics.declare import decay_factors
+from wfm_core.resources import DEFAULT_MODEL, DEFAULT_PARAMETER_SET
 
 ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "config" / "parameter_sets" / "herzog_leonard2002_cat_soleus.yaml"
-# (kind, WFM topology, WFM CE law): None takes the set's own (the cat set's CE law is
-# force_velocity); the damper row shows what the force-velocity CE costs.
-MODELS = [("wfm-exp", "parallel", None), ("wfm-exp", "parallel", "damper"), ("wfm-exp", "literal", None),
-          ("wfm-linear", "parallel", None), ("series-titin", None, None), ("hill", None, None)]
+DEFAULT = "default"  # the product's default set (wfm_core.resources), in place of the cat set
+# (kind, WFM topology, WFM CE law, set): None takes the set's own (the cat set's CE law is
+# force_velocity); the damper row shows what the force-velocity CE costs; the last row is
+# what muscle_node steps by default (its hold mechanisms and series element).
+MODELS = [("wfm-exp", "parallel", None, None), ("wfm-exp", "parallel", "damper", None),
+          ("wfm-exp", "literal", None, None), ("wfm-linear", "parallel", None, None),
+          ("series-titin", None, None, None), ("hill", None, None, None), (DEFAULT_MODEL, None, None, DEFAULT)]
 BASELINE = "wfm-exp (parallel)"
 DT = 1e-3  # s
 AMPLITUDE, FREQUENCY = 3e-3, 2.0  # m, Hz
@@ -83,12 +87,18 @@ class Entry:
         return float(np.median(samples))
 
 
-def model_label(kind: str, topology: str | None, ce_law: str | None) -> str:
+def model_label(kind: str, topology: str | None, ce_law: str | None, pset: str | None = None) -> str:
+    if pset == DEFAULT:
+        return f"the default ({kind}, its fitted set)"
     return f"{kind} ({topology}{f', {ce_law} CE' if ce_law else ''})" if topology else kind
 
 
-def our_model(kind: str, topology: str | None, ce_law: str | None, n: int) -> Entry:
-    pset = load_parameter_set(PARAMS)
+def set_path(root: Path, pset: str | None) -> Path:
+    return root / "config" / DEFAULT_PARAMETER_SET if pset == DEFAULT else root / PARAMS.relative_to(ROOT)
+
+
+def our_model(kind: str, topology: str | None, ce_law: str | None, pset_name: str | None, n: int) -> Entry:
+    pset = load_parameter_set(set_path(ROOT, pset_name))
     if ce_law is not None:
         pset = pset.with_options(wfm_ce_law=ce_law)
     model = make_model(kind, pset, topology=topology)
@@ -102,15 +112,15 @@ def our_model(kind: str, topology: str | None, ce_law: str | None, n: int) -> En
     def step(k):
         holder["state"] = model.step(holder["state"], activation, holder["length"], DT)
 
-    return Entry(model_label(kind, topology, ce_law), n, step, prepare)
+    return Entry(model_label(kind, topology, ce_law, pset_name), n, step, prepare)
 
 
 # The --against worker: this file's our_model and Entry.measure, run in the other tree
 # with that tree's wfm_core (only its public API: load_parameter_set, make_model,
-# initial_state, step). It reads "kind topology ce_law n seconds" lines and answers each
-# with the median step time [s].
+# initial_state, step). It reads "kind topology ce_law set n seconds" lines (set: a
+# parameter file in that tree) and answers each with the median step time [s].
 WORKER = """
-import sys, time
+import os, sys, time
 import numpy as np
 sys.path.insert(0, ".")
 from wfm_core.models import make_model
@@ -118,10 +128,13 @@ from wfm_core.parameters import load_parameter_set
 DT, AMPLITUDE, FREQUENCY = {dt!r}, {amplitude!r}, {frequency!r}
 models = {{}}
 for line in sys.stdin:
-    kind, topology, ce_law, n, seconds = line.split()
-    key = (kind, topology, ce_law, int(n))
+    kind, topology, ce_law, params, n, seconds = line.split()
+    key = (kind, topology, ce_law, params, int(n))
+    if key not in models and not os.path.exists(params):  # a set that tree does not have
+        print("nan", flush=True)
+        continue
     if key not in models:
-        pset = load_parameter_set({params!r})
+        pset = load_parameter_set(params)
         if ce_law != "-":
             pset = pset.with_options(wfm_ce_law=ce_law)
         model = make_model(kind, pset, topology=None if topology == "-" else topology)
@@ -153,14 +166,13 @@ class OtherTree:
         self.folder = Path(tempfile.mkdtemp(prefix="bench_step_")) / self.rev
         subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(self.folder), self.rev],
                        check=True, capture_output=True)
-        script = WORKER.format(dt=DT, amplitude=AMPLITUDE, frequency=FREQUENCY,
-                               params=str(self.folder / PARAMS.relative_to(ROOT)))
+        script = WORKER.format(dt=DT, amplitude=AMPLITUDE, frequency=FREQUENCY)
         self.worker = subprocess.Popen([sys.executable, "-c", script], cwd=self.folder, stdin=subprocess.PIPE,
                                        stdout=subprocess.PIPE, text=True)
 
-    def entry(self, kind: str, topology: str | None, ce_law: str | None, n: int) -> Entry:
-        entry = Entry(f"{model_label(kind, topology, ce_law)} @{self.rev}", n, lambda k: None)
-        request = f"{kind} {topology or '-'} {ce_law or '-'} {n}"
+    def entry(self, kind: str, topology: str | None, ce_law: str | None, pset: str | None, n: int) -> Entry:
+        entry = Entry(f"{model_label(kind, topology, ce_law, pset)} @{self.rev}", n, lambda k: None)
+        request = f"{kind} {topology or '-'} {ce_law or '-'} {set_path(self.folder, pset)} {n}"
 
         def measure(seconds: float, min_steps: int) -> float:
             self.worker.stdin.write(f"{request} {seconds}\n")
@@ -384,10 +396,10 @@ def main() -> None:
     other = OtherTree(args.against) if args.against else None
     entries: list[Entry] = []
     for n in args.sizes:
-        for kind, topology, ce_law in MODELS:
-            entries.append(our_model(kind, topology, ce_law, n))
+        for kind, topology, ce_law, pset in MODELS:
+            entries.append(our_model(kind, topology, ce_law, pset, n))
             if other is not None:
-                entries.append(other.entry(kind, topology, ce_law, n))
+                entries.append(other.entry(kind, topology, ce_law, pset, n))
         if c_reference is not None:
             entries.append(c_reference.entry(n))
         if "mujoco" in args.engines:
@@ -440,8 +452,8 @@ def main() -> None:
               "median round / best round")
         print("| model | " + " | ".join(f"N={n}" for n in args.sizes) + " |")
         print("|---|" + "---|" * len(args.sizes))
-        for kind, topology, ce_law in MODELS:
-            name = model_label(kind, topology, ce_law)
+        for kind, topology, ce_law, pset in MODELS:
+            name = model_label(kind, topology, ce_law, pset)
             pairs = [((name, n), (f"{name} @{other.rev}", n)) for n in args.sizes]
             ratios = [figures[ours] / figures[theirs] for ours, theirs in pairs]
             best = [min(rounds[ours]) / min(rounds[theirs]) for ours, theirs in pairs]

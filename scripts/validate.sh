@@ -178,7 +178,7 @@ if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
   # (that form without per_session is not fitted).
   bootstrapped=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon
   fitted=config/parameter_sets/fitted
-  echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $chosen"
+  echo "[validate] studies: 30 s holds, sweeps, impedance, the bootstrap of $bootstrapped"
   .venv/bin/wfm hold-prediction --params "$fitted"/*.yaml > "$out/hold_prediction.md"
   .venv/bin/wfm sweep --model wfm-exp --params "$fitted/wfm-exp_parallel.yaml" \
     --param titin_exp_rate --from 0.01 --to 2.0 --n 50 --json "$out/sweep_wfm-exp_titin_exp_rate.json"
@@ -194,6 +194,8 @@ if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
     .venv/bin/wfm frequency-response --model "${name%%_*}" --params "$fitted/$name.yaml" \
       > "$out/frequency_response_$name.txt"
   done
+  mkdir -p "$out/impedance"  # every fitted set against Kirsch: the table "Impedance of every fitted set"
+  .venv/bin/wfm impedance-summary --params "$fitted"/*.yaml --out "$out/impedance" > /dev/null
   mkdir -p "$out/uncertainty"
   .venv/bin/wfm uncertainty --model "${bootstrapped%%_*}" --params "$fitted/$bootstrapped.yaml" \
     --n "${WFM_VALIDATE_BOOTSTRAP:-100}" --workers "$workers" --out "$out/uncertainty/bootstrap_$bootstrapped.json" \

@@ -266,3 +266,86 @@ def mean_near_force(points: np.ndarray, force_N: float, window_N: float = KIRSCH
     as scattered points, not at the forces a model is asked about)."""
     near = points[np.abs(points[:, 0] - force_N) <= window_N, 1]
     return float(near.mean()) if near.size else None
+
+
+# ---- the comparisons with Kirsch et al. 1994, written once for the commands and the study
+# Fig. 3's two series (data/README.md): (series, bandwidth [Hz], frequencies compared [Hz]).
+FIG3_SERIES = (("Curve2", 15.0, (2.0, 5.0, 10.0, 15.0)), ("Curve1", 90.0, (2.0, 10.0, 30.0, 60.0, 90.0)))
+FIG3_AMPLITUDE_M, FIG3_FORCE_N = 1.6e-3, 5.0
+KIRSCH_GAIN = "fig_KirschBoskovRymer1994_Fig3_gain.csv"
+FIG12_FORCES_N = (1.0, 2.0, 3.0, 5.0, 7.0, 9.0, 11.0)  # across Fig. 12's soleus points
+# Kirsch et al. 1994 describe K falling with amplitude over 0.4-1.6 mm, widening with bandwidth.
+AMPLITUDES_M = (0.4e-3, 0.8e-3, 1.2e-3, 1.6e-3)
+BANDWIDTHS_HZ = (15.0, 35.0, 90.0)
+AMPLITUDE_FORCE_N = 5.0
+
+
+def fig12_rows(model: MuscleModel, directory: str | Path, forces_N: Sequence[float] = FIG12_FORCES_N,
+               amplitude_m: float = KIRSCH_AMPLITUDE_M, bandwidth_hz: float = KIRSCH_BANDWIDTH_HZ,
+               seed: int = 0) -> list[dict]:
+    """Per mean force [N]: the model's K [N/mm], B [N s/mm] and VAF beside Kirsch Fig. 12's
+    (None where no digitised point lies within KIRSCH_WINDOW_N); a force the model cannot
+    hold at optimal length has `unreached` saying why instead of K, B and VAF."""
+    k_data = read_kirsch_curves(Path(directory) / KIRSCH_STIFFNESS)["Curve1"]
+    b_data = read_kirsch_curves(Path(directory) / KIRSCH_DAMPING)["Curve1"]
+    rows = []
+    for force in forces_N:
+        row: dict = {"force_N": float(force), "kirsch_K_N_per_mm": mean_near_force(k_data, force),
+                     "kirsch_B_Ns_per_mm": mean_near_force(b_data, force)}
+        try:
+            r = impedance(model, force, amplitude_m, bandwidth_hz, seed=seed)
+        except ValueError as exc:  # below the passive force at optimal length, or above the peak
+            rows.append({**row, "unreached": str(exc).removeprefix("--force: ")})
+            continue
+        rows.append({**row, "mean_force_N": r.mean_force_N, "K_N_per_mm": r.stiffness_N_per_mm,
+                     "B_Ns_per_mm": r.damping_Ns_per_mm, "vaf": r.vaf})
+    return rows
+
+
+def amplitude_rows(model: MuscleModel, force_N: float = AMPLITUDE_FORCE_N,
+                   amplitudes_m: Sequence[float] = AMPLITUDES_M, bandwidths_hz: Sequence[float] = BANDWIDTHS_HZ,
+                   seed: int = 0) -> list[dict]:
+    """K [N/mm], B [N s/mm] and VAF at `force_N` [N], optimal length, per bandwidth [Hz]
+    and amplitude [m], with K over K at the first amplitude of the same band."""
+    length = optimal_length(model)
+    rows = []
+    for band in bandwidths_hz:
+        first = None
+        for amplitude in amplitudes_m:
+            r = impedance(model, force_N, amplitude, band, seed=seed, length_m=length)
+            first = first or r.stiffness_N_per_mm
+            rows.append({"bandwidth_hz": float(band), "amplitude_m": float(amplitude),
+                         "K_N_per_mm": r.stiffness_N_per_mm, "K_over_first": r.stiffness_N_per_mm / first,
+                         "B_Ns_per_mm": r.damping_Ns_per_mm, "vaf": r.vaf})
+    return rows
+
+
+def fig3_rows(model: MuscleModel, directory: str | Path, force_N: float = FIG3_FORCE_N,
+              amplitude_m: float = FIG3_AMPLITUDE_M, seed: int = 0) -> list[dict]:
+    """Per Fig. 3 band: the model's gain [N/mm] at Fig. 3's frequencies beside Kirsch's
+    (digitised, interpolated), and the spring-damper K [N/mm] and B [N s/mm] of the run."""
+    gain = read_kirsch_curves(Path(directory) / KIRSCH_GAIN)
+    rows = []
+    for curve, band, freqs in FIG3_SERIES:
+        response = perturbed_response(model, force_N, amplitude_m, band, seed=seed)
+        f_model, g_model = frequency_response(response, band)
+        kirsch = gain[curve][np.argsort(gain[curve][:, 0])]
+        r = spring_damper(response)
+        rows.append({"bandwidth_hz": band, "frequencies_hz": list(freqs),
+                     "gain_N_per_mm": [float(np.interp(f, f_model, g_model)) for f in freqs],
+                     "kirsch_gain_N_per_mm": [float(np.interp(f, kirsch[:, 0], kirsch[:, 1])) for f in freqs],
+                     "K_N_per_mm": r.stiffness_N_per_mm, "B_Ns_per_mm": r.damping_Ns_per_mm})
+    return rows
+
+
+def impedance_summary(model: MuscleModel, directory: str | Path, seed: int = 0) -> dict:
+    """Everything the study compares with Kirsch et al. 1994 for one model: Fig. 12's
+    forces (fig12_rows), the amplitude and bandwidth trend at 5 N (amplitude_rows; None
+    when the model cannot hold 5 N, with why) and Fig. 3's gains (fig3_rows)."""
+    summary: dict = {"fig12": fig12_rows(model, directory, seed=seed)}
+    try:
+        summary["amplitude"] = amplitude_rows(model, seed=seed)
+        summary["fig3"] = fig3_rows(model, directory, seed=seed)
+    except ValueError as exc:
+        summary.update(amplitude=None, fig3=None, unreached=str(exc).removeprefix("--force: "))
+    return summary

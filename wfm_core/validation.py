@@ -595,6 +595,43 @@ def joint_fit_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) 
     emit()
 
 
+def _ratio_range(values: list[float]) -> str:
+    return "-" if not values else f"{min(values):.2f}-{max(values):.2f}"
+
+
+def impedance_table(results: Path, order: list[str], emit: Callable[..., None]) -> None:
+    """Per fitted set (`wfm impedance-summary`'s results/impedance/SET.json, in `order`
+    first): K and B against Kirsch Fig. 12 over its forces, K's fall with amplitude per
+    band, and the gain against Fig. 3 per band."""
+    files = {f.stem: f for f in sorted((results / "impedance").glob("*.json"))}
+    if not files:
+        return
+    emit("| parameter set | K within 25 % of Fig. 12 | K / Kirsch | B / Kirsch | K(1.6 mm) / K(0.4 mm) at 15, 35, "
+         "90 Hz | Fig. 3 gain / Kirsch, 15 Hz band | 90 Hz band |")
+    emit("|---|---|---|---|---|---|---|")
+    for name in [n for n in order if n in files] + [n for n in files if n not in order]:
+        summary = json.loads(files[name].read_text())
+        compared = [r for r in summary["fig12"] if r["kirsch_K_N_per_mm"] is not None]
+        held = [r for r in compared if "unreached" not in r]
+        k = [r["K_N_per_mm"] / r["kirsch_K_N_per_mm"] for r in held]
+        b = [r["B_Ns_per_mm"] / r["kirsch_B_Ns_per_mm"] for r in held if r["kirsch_B_Ns_per_mm"]]
+        within = sum(abs(x - 1.0) <= IMPEDANCE_TOLERANCE for x in k)
+        missing = len(compared) - len(held)
+        cells = [f"{within} of {len(compared)}" + (f" ({missing} not reached)" if missing else ""),
+                 _ratio_range(k), _ratio_range(b)]
+        if summary.get("amplitude") is None:
+            cells += ["- (5 N not reached)", "-", "-"]
+        else:
+            last = {}
+            for row in summary["amplitude"]:
+                last[row["bandwidth_hz"]] = row["K_over_first"]
+            cells.append(" / ".join(f"{last[band]:.2f}" for band in sorted(last)))
+            cells += [_ratio_range([g / kg for g, kg in zip(row["gain_N_per_mm"], row["kirsch_gain_N_per_mm"])])
+                      for row in summary["fig3"]]
+        emit(f"| {name} | " + " | ".join(cells) + " |")
+    emit()
+
+
 def session_table(results: Path, emit: Callable[..., None]) -> None:
     """Per held-out direction: the held-out score as fitted, with the strength calibrated
     to the scored session, and the same fit on its own session (what one parameter set
@@ -700,6 +737,9 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
     emit("### The series-titin model fitted to impedance and ramps together")
     emit()
     joint_fit_table(results_dir, fitted_dir, emit)
+    emit("### Impedance of every fitted set")
+    emit()
+    impedance_table(results_dir, ranked, emit)
     for bootstrap in sorted((results_dir / "uncertainty").glob("bootstrap_*.json")):
         name = bootstrap.stem.removeprefix("bootstrap_")
         if name in MODELS and (results_dir / "loso" / f"{name}_fit-3mm_s.yaml").exists():

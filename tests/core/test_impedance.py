@@ -122,3 +122,47 @@ def test_stiffness_falls_with_amplitude_where_force_velocity_saturates(capsys):
     rows = [line.split() for line in capsys.readouterr().out.splitlines()[2:]]
     assert [row[:2] for row in rows] == [["90", "0.4"], ["90", "1.6"]]
     assert float(rows[1][3]) == pytest.approx(ratio[90.0], abs=1e-3)
+
+
+def test_the_impedance_summary_is_what_the_single_commands_measure(tmp_path):
+    """`wfm impedance-summary` writes one JSON per set, and each figure in it is what
+    `impedance` gives for the same perturbation: Fig. 12's K and B at 5 N, the amplitude
+    trend's K at 0.4 and 1.6 mm, Fig. 3's K; a force above the set's peak is reported
+    unreached with the reason, not dropped."""
+    import json
+
+    from tests.helpers import CONFIG
+    from wfm_core.cli import main
+    from wfm_core.impedance import FIG12_FORCES_N, fig12_rows, optimal_length
+    from wfm_core.parameters import load_parameter_set
+
+    path = CONFIG / "parameter_sets" / "fitted" / "hill.yaml"
+    assert main(["impedance-summary", "--params", str(path), "--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "hill.json").read_text())
+    assert summary["parameter_set"] == "hill" and summary["model"] == "hill"
+    model = make_model("hill", load_parameter_set(path))
+    at_5 = impedance(model, 5.0, 0.8e-3, 35.0)
+    row = next(r for r in summary["fig12"] if r["force_N"] == 5.0)
+    assert [r["force_N"] for r in summary["fig12"]] == list(FIG12_FORCES_N)
+    assert (row["K_N_per_mm"], row["B_Ns_per_mm"]) == (at_5.stiffness_N_per_mm, at_5.damping_Ns_per_mm)
+    assert row["kirsch_K_N_per_mm"] == pytest.approx(2.709, abs=1e-3)  # the mean of Fig. 12's points near 5 N
+    length = optimal_length(model)
+    trend = {(r["bandwidth_hz"], r["amplitude_m"]): r for r in summary["amplitude"]}
+    for band in (15.0, 90.0):
+        small, large = (impedance(model, 5.0, a, band, length_m=length).stiffness_N_per_mm for a in (0.4e-3, 1.6e-3))
+        assert trend[(band, 0.4e-3)]["K_N_per_mm"] == small and trend[(band, 1.6e-3)]["K_N_per_mm"] == large
+        assert trend[(band, 1.6e-3)]["K_over_first"] == pytest.approx(large / small, rel=1e-12)
+    fig3 = {r["bandwidth_hz"]: r for r in summary["fig3"]}
+    assert fig3[90.0]["K_N_per_mm"] == impedance(model, 5.0, 1.6e-3, 90.0).stiffness_N_per_mm
+    assert len(fig3[15.0]["gain_N_per_mm"]) == len(fig3[15.0]["kirsch_gain_N_per_mm"]) == 4
+    too_strong = fig12_rows(model, KIRSCH_DIR, forces_N=(1e4,))
+    assert "K_N_per_mm" not in too_strong[0] and too_strong[0]["unreached"]
+
+
+def test_the_impedance_summary_refuses_what_it_cannot_write_or_read(tmp_path):
+    from tests.helpers import CAT
+    from wfm_core.cli import main
+
+    assert main(["impedance-summary", "--params", str(CAT), "--out", str(tmp_path / "none")]) != 0
+    assert main(["impedance-summary", "--params", str(CAT), "--out", str(tmp_path)]) != 0  # names no model
+    assert list(tmp_path.iterdir()) == []

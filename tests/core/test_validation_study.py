@@ -204,3 +204,36 @@ def test_the_hold_prediction_command_reads_the_model_from_a_fitted_set(capsys):
     rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| hill")]
     assert len(rows) == 1 and rows[0].count("|") == 6
     assert wfm(["hold-prediction", "--params", str(CAT)]) == 2  # a starting set names no model
+
+
+def test_the_impedance_table_counts_kirsch_within_25_percent_and_says_what_was_not_reached(tmp_path):
+    """One row per summary, the ranked sets first: K within 25 % of Kirsch over the forces
+    Fig. 12 has points at (a force not reached counts as not within, and is said), the
+    ranges of K / Kirsch and B / Kirsch, K's fall per band and the Fig. 3 gain ratios."""
+    from wfm_core.validation import impedance_table
+
+    def fig12(force, k, kirsch_k, b=0.01, kirsch_b=0.02):
+        return {"force_N": force, "kirsch_K_N_per_mm": kirsch_k, "kirsch_B_Ns_per_mm": kirsch_b, "K_N_per_mm": k,
+                "B_Ns_per_mm": b}
+
+    (tmp_path / "impedance").mkdir()
+    good = {"fig12": [fig12(1.0, 0.5, 0.5), fig12(5.0, 3.0, 2.5), fig12(11.0, 6.0, 4.6),
+                      {"force_N": 13.0, "kirsch_K_N_per_mm": None, "kirsch_B_Ns_per_mm": None, "unreached": "x"}],
+            "amplitude": [{"bandwidth_hz": band, "amplitude_m": a, "K_over_first": ratio}
+                          for band in (15.0, 35.0, 90.0) for a, ratio in ((0.4e-3, 1.0), (1.6e-3, band / 100))],
+            "fig3": [{"gain_N_per_mm": [1.0, 2.0], "kirsch_gain_N_per_mm": [2.0, 2.0]},
+                     {"gain_N_per_mm": [3.0], "kirsch_gain_N_per_mm": [2.0]}]}
+    weak = {"fig12": [fig12(1.0, 0.5, 0.5), {"force_N": 5.0, "kirsch_K_N_per_mm": 2.5, "kirsch_B_Ns_per_mm": 0.02,
+                                             "unreached": "above the peak"}],
+            "amplitude": None, "fig3": None, "unreached": "above the peak"}
+    (tmp_path / "impedance" / "good.json").write_text(json.dumps(good))
+    (tmp_path / "impedance" / "weak.json").write_text(json.dumps(weak))
+    lines: list[str] = []
+    impedance_table(tmp_path, ["weak"], lambda line="": lines.append(line))
+    assert lines[2] == "| weak | 1 of 2 (1 not reached) | 1.00-1.00 | 0.50-0.50 | - (5 N not reached) | - | - |"
+    # 5 N: 3.0 / 2.5 = 1.2 within; 11 N: 6.0 / 4.6 = 1.30 not: 2 of the 3 forces Fig. 12 has.
+    assert lines[3] == "| good | 2 of 3 | 1.00-1.30 | 0.50-0.50 | 0.15 / 0.35 / 0.90 | 0.50-1.00 | 1.50-1.50 |"
+    assert lines[-1] == ""
+    empty: list[str] = []
+    impedance_table(tmp_path / "nothing", [], empty.append)
+    assert empty == []

@@ -23,14 +23,15 @@ def test_step_bench_prints_a_figure_per_model_and_size_beside_another_commit():
         cwd=ROOT, capture_output=True, text=True, timeout=600, check=True).stdout
     figures = [json.loads(line) for line in out.splitlines() if line.startswith('{"bench": "step"')]
     engines = {f["engine"] for f in figures}
-    assert len(engines) == 12  # six model variants (one the damper-CE WFM), here and at HEAD
+    # seven model variants (one the damper-CE WFM, one the product's default set), here and at HEAD
+    assert len(engines) == 14 and any(e.startswith("the default (wfm-linear, its fitted set) @") for e in engines)
     assert {(f["engine"], f["n_muscles"]) for f in figures} == {(e, n) for e in engines for n in (1, 3)}
     for f in figures:
         assert f["per_muscle_step_ns"] > 0 and len(f["rounds_s"]) == 1
         if f["engine"] == "wfm-exp (parallel)":
             assert f["ratio_to_wfm_exp"] == 1.0
     against = [json.loads(line) for line in out.splitlines() if line.startswith('{"bench": "step_against"')]
-    assert len(against) == 12 and all(f["ratio_to_against"] > 0 for f in against)
+    assert len(against) == 14 and all(f["ratio_to_against"] > 0 for f in against)
     assert "| wfm-exp (parallel) |" in out and "| series-titin @" in out
     worktrees = subprocess.run(["git", "-C", str(ROOT), "worktree", "list"], capture_output=True, text=True).stdout
     assert "bench_step_" not in worktrees  # the other tree is removed again

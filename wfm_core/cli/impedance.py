@@ -1,20 +1,17 @@
 """`wfm impedance`, `impedance-table`, `impedance-amplitude` and `frequency-response`: a
 model's stiffness and damping under Kirsch et al. 1994's random perturbations, against
-mean force (their Fig. 12), amplitude and bandwidth, and frequency (their Fig. 3)."""
+mean force (their Fig. 12), amplitude and bandwidth, and frequency (their Fig. 3);
+`impedance-summary`: all three for every set given, as JSON for the study's tables."""
 
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
 
-import numpy as np
-
-from wfm_core.cli.options import DEFAULT_KIRSCH, load_set_for, model_options, positive_float
-from wfm_core.models import make_model
+from wfm_core.cli.options import DEFAULT_KIRSCH, fitted_model, load_set_for, model_options, positive_float
+from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
 
 FIG12_AMPLITUDE_MM, FIG3_AMPLITUDE_MM = 0.8, 1.6  # Kirsch's Fig. 12 and Fig. 3 [mm]
-# Kirsch 1994 Fig. 3's two series (data/README.md), and the frequencies [Hz] compared.
-FIG3_SERIES = (("Curve2", 15.0, (2.0, 5.0, 10.0, 15.0)), ("Curve1", 90.0, (2.0, 10.0, 30.0, 60.0, 90.0)))
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -50,6 +47,16 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     ia.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
     ia.set_defaults(func=cmd_impedance_amplitude)
 
+    su = sub.add_parser("impedance-summary", help="Fig. 12, the amplitude trend and Fig. 3 for each set, as JSON "
+                        "(scripts/validate.sh; `wfm validation-tables` reads them)")
+    su.add_argument("--params", nargs="+", required=True, help="parameter sets (fitted ones name their model)")
+    su.add_argument("--model", choices=MODEL_KINDS, help="model kind (default: the one each fitted set names)")
+    su.add_argument("--topology", choices=TOPOLOGIES, help="WFM topology (default: the set's)")
+    su.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
+    su.add_argument("--out", required=True, metavar="DIR", help="folder to write SET.json in, one per set")
+    su.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+    su.set_defaults(func=cmd_impedance_summary)
+
 
 def _perturbation_options(p: argparse.ArgumentParser, amplitude_mm: float, *, bandwidth: bool) -> None:
     p.add_argument("--amplitude", type=positive_float, default=amplitude_mm,
@@ -71,67 +78,72 @@ def cmd_impedance(args: argparse.Namespace) -> int:
 
 
 def cmd_impedance_table(args: argparse.Namespace) -> int:
-    from wfm_core.impedance import KIRSCH_WINDOW_N, impedance, mean_near_force, read_kirsch_curves
+    from wfm_core.impedance import KIRSCH_WINDOW_N, fig12_rows
 
     model = make_model(args.model, load_set_for(args), topology=args.topology)
-    k_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_K.csv")["Curve1"]
-    b_data = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig12_D.csv")["Curve1"]
 
-    def near(data, force):
-        value = mean_near_force(data, force)
+    def cell(value: float | None) -> str:
         return f"{'-':>8}" if value is None else f"{value:8.3f}"
 
     print(f"{args.model}, {args.amplitude:g} mm, {args.bandwidth:g} Hz; Kirsch 1994 Fig. 12 soleus "
           f"(mean of digitised points within {KIRSCH_WINDOW_N:g} N)")
     print(f"{'force [N]':>9} {'K [N/mm]':>9} {'Kirsch K':>9} {'B [N s/mm]':>11} {'Kirsch B':>9} {'VAF':>6}")
-    for force in args.forces:
-        try:
-            r = impedance(model, force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
-        except ValueError as exc:  # below the passive force at optimal length, or above the peak
-            print(f"{force:9.2f} {'-':>9} {near(k_data, force):>9} {'-':>11} {near(b_data, force):>9} {'-':>6}  "
-                  f"({str(exc).removeprefix('--force: ')})")
+    for row in fig12_rows(model, args.kirsch, args.forces, args.amplitude * 1e-3, args.bandwidth, args.seed):
+        kirsch_k, kirsch_b = cell(row["kirsch_K_N_per_mm"]), cell(row["kirsch_B_Ns_per_mm"])
+        if "unreached" in row:
+            print(f"{row['force_N']:9.2f} {'-':>9} {kirsch_k:>9} {'-':>11} {kirsch_b:>9} {'-':>6}  "
+                  f"({row['unreached']})")
             continue
-        print(f"{r.mean_force_N:9.2f} {r.stiffness_N_per_mm:9.3f} {near(k_data, force):>9} "
-              f"{r.damping_Ns_per_mm:11.4f} {near(b_data, force):>9} {r.vaf:6.3f}")
+        print(f"{row['mean_force_N']:9.2f} {row['K_N_per_mm']:9.3f} {kirsch_k:>9} "
+              f"{row['B_Ns_per_mm']:11.4f} {kirsch_b:>9} {row['vaf']:6.3f}")
     return 0
 
 
 def cmd_impedance_amplitude(args: argparse.Namespace) -> int:
-    from wfm_core.impedance import impedance, optimal_length
+    from wfm_core.impedance import amplitude_rows
 
     model = make_model(args.model, load_set_for(args), topology=args.topology)
-    length = optimal_length(model)
     print(f"{args.model} ({Path(args.params).stem}) at {args.force:g} N, optimal length: K and B of the best-fit "
           "spring-damper against the perturbation's amplitude and bandwidth (Kirsch et al. 1994: K falls as the "
           "amplitude grows, 0.4-1.6 mm)")
     print(f"{'band [Hz]':>9} {'amplitude [mm]':>14} {'K [N/mm]':>9} {'K / K first':>11} {'B [N s/mm]':>11} "
           f"{'VAF':>6}")
-    for band in args.bandwidths:
-        first = None
-        for amplitude in args.amplitudes:
-            r = impedance(model, args.force, amplitude * 1e-3, band, seed=args.seed, length_m=length)
-            first = first or r.stiffness_N_per_mm
-            print(f"{band:9g} {amplitude:14g} {r.stiffness_N_per_mm:9.3f} {r.stiffness_N_per_mm / first:11.3f} "
-                  f"{r.damping_Ns_per_mm:11.4f} {r.vaf:6.3f}")
+    for row in amplitude_rows(model, args.force, [a * 1e-3 for a in args.amplitudes], args.bandwidths, args.seed):
+        print(f"{row['bandwidth_hz']:9g} {row['amplitude_m'] * 1e3:14g} {row['K_N_per_mm']:9.3f} "
+              f"{row['K_over_first']:11.3f} {row['B_Ns_per_mm']:11.4f} {row['vaf']:6.3f}")
     return 0
 
 
 def cmd_frequency_response(args: argparse.Namespace) -> int:
-    from wfm_core.impedance import frequency_response, perturbed_response, read_kirsch_curves, spring_damper
+    from wfm_core.impedance import fig3_rows
 
     model = make_model(args.model, load_set_for(args), topology=args.topology)
-    gain = read_kirsch_curves(Path(args.kirsch) / "fig_KirschBoskovRymer1994_Fig3_gain.csv")
     print(f"{args.model} ({Path(args.params).stem}), {args.amplitude:g} mm at {args.force:g} N; Kirsch 1994 Fig. 3 "
           f"soleus gain (digitised, interpolated)")
     print(f"{'band [Hz]':>9} {'f [Hz]':>7} {'gain [N/mm]':>12} {'Kirsch':>8} {'ratio':>6}")
-    for curve, band, freqs in FIG3_SERIES:
-        response = perturbed_response(model, args.force, args.amplitude * 1e-3, band, seed=args.seed)
-        f_model, g_model = frequency_response(response, band)
-        kirsch = gain[curve][np.argsort(gain[curve][:, 0])]
-        for f in freqs:
-            g, k = float(np.interp(f, f_model, g_model)), float(np.interp(f, kirsch[:, 0], kirsch[:, 1]))
+    for row in fig3_rows(model, args.kirsch, args.force, args.amplitude * 1e-3, args.seed):
+        band = row["bandwidth_hz"]
+        for f, g, k in zip(row["frequencies_hz"], row["gain_N_per_mm"], row["kirsch_gain_N_per_mm"]):
             print(f"{band:9g} {f:7g} {g:12.3f} {k:8.3f} {g / k:6.2f}")
-        r = spring_damper(response)
-        print(f"{band:9g} {'K':>7} {r.stiffness_N_per_mm:12.3f} {'':>8} {'':>6}  (spring-damper fit, "
-              f"B {r.damping_Ns_per_mm:.4f} N s/mm)")
+        print(f"{band:9g} {'K':>7} {row['K_N_per_mm']:12.3f} {'':>8} {'':>6}  (spring-damper fit, "
+              f"B {row['B_Ns_per_mm']:.4f} N s/mm)")
+    return 0
+
+
+def cmd_impedance_summary(args: argparse.Namespace) -> int:
+    import json
+
+    from wfm_core.atomic import atomic_write
+    from wfm_core.impedance import impedance_summary
+
+    out = Path(args.out)
+    if not out.is_dir():
+        raise FileNotFoundError(f"--out {out}: no such folder; nothing was written")
+    models = [(Path(path).stem, *fitted_model(path, args.model, args.topology)) for path in args.params]
+    for name, kind, model in models:  # every set read before the first is simulated
+        summary = {"parameter_set": name, "model": kind, **impedance_summary(model, args.kirsch, args.seed)}
+        with atomic_write(out / f"{name}.json") as fh:
+            json.dump(summary, fh, indent=1)
+            fh.write("\n")
+        print(f"wrote {out / f'{name}.json'}")
     return 0

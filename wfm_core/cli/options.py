@@ -64,6 +64,19 @@ def load_set_for(args: argparse.Namespace):
     return params
 
 
+def fitted_model(path: str | Path, kind: str | None = None, topology: str | None = None):
+    """The model of a parameter set at `path`: `kind` and `topology` when given, else the
+    ones its `fitted` block names; a set that names none needs `kind` (--model)."""
+    from wfm_core.models import make_model
+
+    pset = load_parameter_set(path)
+    fitted = pset.extra.get("fitted") or {}
+    kind = kind or fitted.get("model")
+    if kind not in MODEL_KINDS:
+        raise ValueError(f"{path}: not a fitted set naming its model; give --model")
+    return kind, make_model(kind, pset, topology=topology or fitted.get("topology"))
+
+
 def report_evaluation(args: argparse.Namespace, result: dict, experiments, runs, title: str) -> int:
     """Print an evaluation (table or JSON) and draw its plots: `evaluate` and `bag-eval`."""
     from wfm_core.evaluation import format_table

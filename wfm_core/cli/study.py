@@ -6,8 +6,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from wfm_core.cli.options import hold_mechanism_type, positive_float, step_option
-from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
+from wfm_core.cli.options import fitted_model, hold_mechanism_type, positive_float, step_option
+from wfm_core.models import MODEL_KINDS, TOPOLOGIES
 from wfm_core.models.series_titin import VARIANTS as SERIES_TITIN_VARIANTS
 from wfm_core.models.wfm import CE_LAWS, HOLD_MECHANISMS
 from wfm_core.parameters import load_parameter_set
@@ -99,12 +99,7 @@ def cmd_hold_prediction(args: argparse.Namespace) -> int:
     print("| model | parameter set | " + " | ".join(f"FE at {x:g} s" for x in times) + " | PFE |")
     print("|---|---|" + "---|" * (len(times) + 1))
     for path in args.params:
-        pset = load_parameter_set(path)
-        fitted = pset.extra.get("fitted") or {}
-        kind = args.model or fitted.get("model")
-        if kind not in MODEL_KINDS:
-            raise ValueError(f"{path}: not a fitted set naming its model; give --model")
-        model = make_model(kind, pset, topology=args.topology or fitted.get("topology"))
+        kind, model = fitted_model(path, args.model, args.topology)
         p = hold_predictions(model, protocol, args.hold, times, dt=args.dt)
         print(f"| {kind} | {Path(path).stem} | " + " | ".join(f"{x:.2f}" for x in p["fe_N"]) +
               f" | {p['pfe_N'][0]:.2f} |")
