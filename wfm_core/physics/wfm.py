@@ -479,18 +479,15 @@ def series_path_step(span, viscous_old, dt, q, variant):
 
 
 @jit
-def tendon_extension(force, q):
-    """The stiffening tendon's extension [m] at force `force` [N], the inverse of
-    curves.stiffening_tendon, and d(extension)/d(force); below 0 N continued with the
-    slack stiffness, so that the step's solve in the force is smooth there (a root below
-    0 N tells it the tendon is slack)."""
-    k_s, beta, k_lin = q["series_slack_stiffness"], q["series_stiffness_per_force"], q["series_stiffness"]
-    toe_force = (k_lin - k_s) / beta if q["series_toe_extension"] > 0.0 else 0.0
-    if force <= 0.0:
-        return force / k_s, 1.0 / k_s
-    if force < toe_force:
-        return math.log1p(beta * force / k_s) / beta, 1.0 / (k_s + beta * force)
-    return q["series_toe_extension"] + (force - toe_force) / k_lin, 1.0 / k_lin
+def tendon_continued(extension, q):
+    """The stiffening tendon's force [N] at `extension` [m] and d(force)/d(extension);
+    below slack continued with the slack stiffness (a negative force), so that the
+    step's solve in the extension is smooth there (a root below slack tells it the
+    tendon is slack)."""
+    if extension <= 0.0:
+        return q["series_slack_stiffness"] * extension, q["series_slack_stiffness"]
+    return stiffening_tendon(extension, q["series_slack_stiffness"], q["series_stiffness_per_force"],
+                             q["series_toe_extension"], q["series_stiffness"])
 
 
 @jit
@@ -547,28 +544,29 @@ def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, ce_
 
 # ---- the implicit step ---------------------------------------------------------------
 @jit
-def _force_residual(force, args):
-    """The CE's force balance (parallel, with the Kelvin-Voigt element) with the series
-    path's force F as the unknown: the tendon's extension (its closed-form inverse) and
-    the element's (backward Euler) follow from F, and with them the CE length; increasing in F."""
+def _extension_residual(extension, args):
+    """The CE's force balance (parallel, with the Kelvin-Voigt element) with the tendon's
+    extension e as the unknown: the tendon's force F follows (tendon_continued, an
+    exponential where the inverse would be a logarithm), the element's extension from F
+    (backward Euler, linear in F), and with them the CE length; increasing in e."""
     bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, dt, q, variant = args
     c, h = _kelvin_voigt_coefficients(viscous_old, dt, q)
-    e, de = tendon_extension(force, q)
-    x = length - q["series_slack_length"] - e - (force + h) / c
+    force, k_t = tendon_continued(extension, q)
+    x = length - q["series_slack_length"] - extension - (force + h) / c
     rho = q["titin_radius_ratio"]
     f, df = bound_titin_force(bound, rho * (x - rest), a, q, variant)
     active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
-    # dx/dF = -(de/dF + 1/c): the balance's slope in x times that, with F's own 1.
-    return force - (c_dt * (x - ce_old) + active + f), 1.0 + (c_dt + d_active + rho * df) * (de + 1.0 / c)
+    # dx/de = -(1 + k_t / c): the balance's slope in x times that, with the tendon's own k_t.
+    return force - (c_dt * (x - ce_old) + active + f), k_t + (c_dt + d_active + rho * df) * (1.0 + k_t / c)
 
 
 @jit
-def _solve_force(args, guess, step, xtol):
-    """The root of _force_residual (solver.newton_iteration), continued below 0 N
-    (tendon_extension): a root below 0 N says the tendon is slack."""
+def _solve_extension(args, guess, step, xtol):
+    """The root of _extension_residual (solver.newton_iteration), continued below slack
+    (tendon_continued): a root below 0 says the tendon is slack."""
     x, lo, hi, width = guess, -math.inf, math.inf, abs(step)
     for _ in range(MAX_ITERATIONS):
-        g, dg = _force_residual(x, args)
+        g, dg = _extension_residual(x, args)
         x, lo, hi, width, done = newton_iteration(x, g, dg, lo, hi, width, xtol)
         if done:
             return x
@@ -578,21 +576,29 @@ def _solve_force(args, guess, step, xtol):
 @jit
 def _viscous_series_step(args, guess_ce, l_opt, q):
     """CE length and the Kelvin-Voigt element's extension after the step (parallel, with
-    the element). The step solves in the path's force F (one scalar equation, no solve
-    inside it: the tendon's extension is its closed-form inverse, the element's linear in
-    F). A root below 0 N means the tendon is slack: the force is 0 and the CE balances
-    alone (the CE-length residual, whose inner solve of the element is then linear).
-    Both solve the same backward-Euler equations."""
+    the element). The step solves in the tendon's extension (one scalar equation, no
+    solve inside it: the tendon's force is explicit in its extension, the element's
+    extension linear in that force). A root below slack means the tendon is slack: the
+    force is 0 and the CE balances alone (the CE-length residual, whose inner solve of
+    the element is then linear). Both solve the same backward-Euler equations."""
     length, viscous_old, dt, variant = args[10], args[11], args[12], args[14]
     c, h = _kelvin_voigt_coefficients(viscous_old, dt, q)
-    guess = series_spring(length - guess_ce - viscous_old, q, variant)[0]
-    # Converged in F to what moves the CE length by about STEP_XTOL l_opt.
-    xtol = STEP_XTOL * l_opt / (tendon_extension(guess, q)[1] + 1.0 / c)
-    force = _solve_force(args, guess, 1e-3 * q["max_isometric_force"], xtol)
-    if force <= 0.0:
+    # The extension that puts the CE at guess_ce: e + (F(e) + h) / c = span, one Newton
+    # step from the element's old extension (it moves within the step: its damper bears
+    # the difference between the tendon's force and its spring's, several N in a stretch).
+    span = length - q["series_slack_length"] - guess_ce
+    held = span - viscous_old
+    force, k_t = tendon_continued(held, q)
+    guess = held - (force + h - c * viscous_old) / (c + k_t)
+    # Converged in e to what moves the CE length by at most STEP_XTOL l_opt: |dx/de| is at
+    # most 1 + K_lin / c, the tendon's stiffness at most its linear one.
+    xtol = STEP_XTOL * l_opt / (1.0 + q["series_stiffness"] / c)
+    extension = _solve_extension(args, guess, 1e-3 * l_opt, xtol)
+    if extension <= 0.0:
         ce = _solve_parallel(args, guess_ce, 1e-3 * l_opt, STEP_XTOL * l_opt)
         return ce, series_path_step(length - ce, viscous_old, dt, q, variant)[2]
-    return length - q["series_slack_length"] - tendon_extension(force, q)[0] - (force + h) / c, (force + h) / c
+    viscous = (tendon_continued(extension, q)[0] + h) / c
+    return length - q["series_slack_length"] - extension - viscous, viscous
 
 
 @jit
