@@ -75,6 +75,10 @@ rclpy.shutdown()
 """
 
 
+# The share of the burst's ticks that find a message depends on the cores left to the
+# node's receive thread: beside the other ROS tests' worker it fell to 0.37 (one run at
+# load 1.9, with the burster and that worker on two cores), alone it is 0.75-1.0.
+@pytest.mark.realtime
 def test_a_10_khz_burst_of_bad_inputs_does_not_stop_the_node():
     """10,000 bad activations in one second (NaN, inf, 7, -1) from another process: every
     one the node takes is rejected or clamped and counted, the node keeps stepping, the
