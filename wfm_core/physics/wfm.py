@@ -585,7 +585,7 @@ def _viscous_series_step(args, guess_ce, l_opt, q):
     c, h = _kelvin_voigt_coefficients(viscous_old, dt, q)
     # The extension that puts the CE at guess_ce: e + (F(e) + h) / c = span, one Newton
     # step from the element's old extension (it moves within the step: its damper bears
-    # the difference between the tendon's force and its spring's, several N in a stretch).
+    # the tendon's force less its spring's, 8 N in bench_step's 2 Hz oscillation).
     span = length - q["series_slack_length"] - guess_ce
     held = span - viscous_old
     force, k_t = tendon_continued(held, q)
