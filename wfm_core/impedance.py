@@ -205,6 +205,16 @@ def read_kirsch_curves(path: str | Path) -> dict[str, np.ndarray]:
     return {k: np.array(v) for k, v in series.items()}
 
 
+def kirsch_series(path: str | Path, name: str) -> np.ndarray:
+    """One series (n, 2) of a Kirsch 1994 digitised file; a file without it is an error
+    naming the file and the series."""
+    series = read_kirsch_curves(path)
+    if name not in series:
+        raise ValueError(f"{path}: no series {name} (it has {', '.join(series) or 'none'})")
+    return series[name]
+
+
+SOLEUS = "Curve1"  # the soleus series of Fig. 12 (data/README.md)
 KIRSCH_WINDOW_N = 0.75  # digitised points within this of a force are averaged [N]
 KIRSCH_STIFFNESS = "fig_KirschBoskovRymer1994_Fig12_K.csv"
 KIRSCH_DAMPING = "fig_KirschBoskovRymer1994_Fig12_D.csv"
@@ -232,8 +242,8 @@ def kirsch_targets(directory: str | Path, forces_N: Sequence[float]) -> Impedanc
     B points within KIRSCH_WINDOW_N of each force; a force with no point near it is an
     error naming it."""
     directory = Path(directory)
-    k_data = read_kirsch_curves(directory / KIRSCH_STIFFNESS)["Curve1"]
-    b_data = read_kirsch_curves(directory / KIRSCH_DAMPING)["Curve1"]
+    k_data = kirsch_series(directory / KIRSCH_STIFFNESS, SOLEUS)
+    b_data = kirsch_series(directory / KIRSCH_DAMPING, SOLEUS)
     if not forces_N:
         raise ValueError("impedance targets: give at least one force")
     stiffness, damping = [], []
@@ -253,7 +263,7 @@ def kirsch_stiffness_line(directory: str | Path) -> tuple[float, float]:
     digitised soleus stiffness points: (K_0 [N/mm], beta [1/mm]). The whole muscle's
     stiffness grows about in proportion to its force; the stiffening series element
     (options.wfm_series_element = stiffening_tendon) takes K_0 and beta from it."""
-    points = read_kirsch_curves(Path(directory) / KIRSCH_STIFFNESS)["Curve1"]
+    points = kirsch_series(Path(directory) / KIRSCH_STIFFNESS, SOLEUS)
     if points.shape[0] < 2 or np.ptp(points[:, 0]) <= 0.0:
         raise ValueError(f"{directory}: Kirsch 1994 Fig. 12 needs points at two forces or more for a line")
     slope, intercept = np.polyfit(points[:, 0], points[:, 1], 1)
@@ -286,8 +296,8 @@ def fig12_rows(model: MuscleModel, directory: str | Path, forces_N: Sequence[flo
     """Per mean force [N]: the model's K [N/mm], B [N s/mm] and VAF beside Kirsch Fig. 12's
     (None where no digitised point lies within KIRSCH_WINDOW_N); a force the model cannot
     hold at optimal length has `unreached` saying why instead of K, B and VAF."""
-    k_data = read_kirsch_curves(Path(directory) / KIRSCH_STIFFNESS)["Curve1"]
-    b_data = read_kirsch_curves(Path(directory) / KIRSCH_DAMPING)["Curve1"]
+    k_data = kirsch_series(Path(directory) / KIRSCH_STIFFNESS, SOLEUS)
+    b_data = kirsch_series(Path(directory) / KIRSCH_DAMPING, SOLEUS)
     rows = []
     for force in forces_N:
         row: dict = {"force_N": float(force), "kirsch_K_N_per_mm": mean_near_force(k_data, force),
@@ -324,12 +334,12 @@ def fig3_rows(model: MuscleModel, directory: str | Path, force_N: float = FIG3_F
               amplitude_m: float = FIG3_AMPLITUDE_M, seed: int = 0) -> list[dict]:
     """Per Fig. 3 band: the model's gain [N/mm] at Fig. 3's frequencies beside Kirsch's
     (digitised, interpolated), and the spring-damper K [N/mm] and B [N s/mm] of the run."""
-    gain = read_kirsch_curves(Path(directory) / KIRSCH_GAIN)
     rows = []
     for curve, band, freqs in FIG3_SERIES:
         response = perturbed_response(model, force_N, amplitude_m, band, seed=seed)
         f_model, g_model = frequency_response(response, band)
-        kirsch = gain[curve][np.argsort(gain[curve][:, 0])]
+        points = kirsch_series(Path(directory) / KIRSCH_GAIN, curve)
+        kirsch = points[np.argsort(points[:, 0])]
         r = spring_damper(response)
         rows.append({"bandwidth_hz": band, "frequencies_hz": list(freqs),
                      "gain_N_per_mm": [float(np.interp(f, f_model, g_model)) for f in freqs],

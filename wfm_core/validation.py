@@ -49,6 +49,7 @@ from wfm_core.models.base import MuscleModel
 from wfm_core.models.wfm import HOLD_MECHANISMS, hold_mechanisms
 from wfm_core.parameters import Parameter, ParameterSet, load_parameter_set
 from wfm_core.protocols import Protocol
+from wfm_core.safe_io import InputFileError, read_text
 from wfm_core.units import from_si
 
 TITIN_SPRING = ("titin_exp_force_scale", "titin_exp_rate", "titin_linear_stiffness")
@@ -190,8 +191,17 @@ MODELS = ["wfm-exp_parallel", "wfm-exp_parallel_damper", "wfm-linear_parallel", 
           "wfm-exp_literal", "series-titin", "series-titin_pevk_binding", "hill", *CANDIDATES]
 
 
+def _read_json(path: Path):
+    """A results file scripts/validate.sh wrote, refused in one line naming it when it is
+    not a regular file (a FIFO would block), too large, or not JSON."""
+    try:
+        return json.loads(read_text(path, MAX_RESULTS_BYTES))
+    except json.JSONDecodeError as exc:
+        raise InputFileError(f"{path}: not JSON ({exc.msg}, line {exc.lineno})") from None
+
+
 def _load(path: Path) -> dict | None:
-    return json.loads(path.read_text()) if path.exists() else None
+    return _read_json(path) if path.exists() else None
 
 
 def _f(x, spec=".3f") -> str:
@@ -595,6 +605,9 @@ def joint_fit_table(results: Path, fitted_dir: Path, emit: Callable[..., None]) 
     emit()
 
 
+MAX_RESULTS_BYTES = 64 * 2**20  # the largest results file, a bootstrap's, is 0.15 MB
+
+
 def _ratio_range(values: list[float]) -> str:
     return "-" if not values else f"{min(values):.2f}-{max(values):.2f}"
 
@@ -610,26 +623,38 @@ def impedance_table(results: Path, order: list[str], emit: Callable[..., None]) 
          "90 Hz | Fig. 3 gain / Kirsch, 15 Hz band | 90 Hz band |")
     emit("|---|---|---|---|---|---|---|")
     for name in [n for n in order if n in files] + [n for n in files if n not in order]:
-        summary = json.loads(files[name].read_text())
-        compared = [r for r in summary["fig12"] if r["kirsch_K_N_per_mm"] is not None]
-        held = [r for r in compared if "unreached" not in r]
-        k = [r["K_N_per_mm"] / r["kirsch_K_N_per_mm"] for r in held]
-        b = [r["B_Ns_per_mm"] / r["kirsch_B_Ns_per_mm"] for r in held if r["kirsch_B_Ns_per_mm"]]
-        within = sum(abs(x - 1.0) <= IMPEDANCE_TOLERANCE for x in k)
-        missing = len(compared) - len(held)
-        cells = [f"{within} of {len(compared)}" + (f" ({missing} not reached)" if missing else ""),
-                 _ratio_range(k), _ratio_range(b)]
-        if summary.get("amplitude") is None:
-            cells += ["- (5 N not reached)", "-", "-"]
-        else:
-            last = {}
-            for row in summary["amplitude"]:
-                last[row["bandwidth_hz"]] = row["K_over_first"]
-            cells.append(" / ".join(f"{last[band]:.2f}" for band in sorted(last)))
-            cells += [_ratio_range([g / kg for g, kg in zip(row["gain_N_per_mm"], row["kirsch_gain_N_per_mm"])])
-                      for row in summary["fig3"]]
+        summary = _read_json(files[name])
+        try:
+            cells = _impedance_cells(summary)
+        except (KeyError, TypeError, ValueError, ZeroDivisionError) as exc:
+            raise InputFileError(f"{files[name]}: not a `wfm impedance-summary` result ({exc!r})") from None
         emit(f"| {name} | " + " | ".join(cells) + " |")
     emit()
+
+
+def _impedance_cells(summary: dict) -> list[str]:
+    """The impedance table's cells after the set's name; KeyError, TypeError or
+    ValueError for a summary that is not one, or a figure that is not a finite number."""
+    rows = summary["fig12"] + (summary["amplitude"] or []) + (summary["fig3"] or [])
+    for row in rows:
+        for key, value in row.items():
+            values = value if isinstance(value, list) else [value]
+            if key != "unreached" and not all(v is None or math.isfinite(v) for v in values):
+                raise ValueError(f"{key} {value!r}")
+    compared = [r for r in summary["fig12"] if r["kirsch_K_N_per_mm"] is not None]
+    held = [r for r in compared if "unreached" not in r]
+    k = [r["K_N_per_mm"] / r["kirsch_K_N_per_mm"] for r in held]
+    b = [r["B_Ns_per_mm"] / r["kirsch_B_Ns_per_mm"] for r in held if r["kirsch_B_Ns_per_mm"]]
+    within = sum(abs(x - 1.0) <= IMPEDANCE_TOLERANCE for x in k)
+    missing = len(compared) - len(held)
+    cells = [f"{within} of {len(compared)}" + (f" ({missing} not reached)" if missing else ""),
+             _ratio_range(k), _ratio_range(b)]
+    if summary["amplitude"] is None:
+        return cells + ["- (5 N not reached)", "-", "-"]
+    last = {row["bandwidth_hz"]: row["K_over_first"] for row in summary["amplitude"]}  # each band's largest
+    cells.append(" / ".join(f"{last[band]:.2f}" for band in sorted(last)))
+    return cells + [_ratio_range([g / kg for g, kg in zip(row["gain_N_per_mm"], row["kirsch_gain_N_per_mm"])])
+                    for row in summary["fig3"]]
 
 
 def session_table(results: Path, emit: Callable[..., None]) -> None:
@@ -756,7 +781,7 @@ def bootstrap_session_table(bootstrap: Path, loso_dir: Path, name: str, emit: Ca
     the same model takes fitted to one session alone (the leave-one-speed-out fits): the
     bootstrap resamples residuals within the sessions, so a single-session value outside
     the interval is a difference between sessions larger than the recordings' noise."""
-    summary = json.loads(bootstrap.read_text())["summary"]
+    summary = _read_json(bootstrap)["summary"]
     sessions = {label: load_parameter_set(loso_dir / f"{name}_fit-{mm}mm_s.yaml") for label, mm in
                 (("3 mm/s session alone", 3), ("27 mm/s session alone", 27))}
     emit(f"| parameter | unit | both sessions | 95 % interval ({summary['replicates']} replicates) | "

@@ -166,3 +166,18 @@ def test_the_impedance_summary_refuses_what_it_cannot_write_or_read(tmp_path):
     assert main(["impedance-summary", "--params", str(CAT), "--out", str(tmp_path / "none")]) != 0
     assert main(["impedance-summary", "--params", str(CAT), "--out", str(tmp_path)]) != 0  # names no model
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_kirsch_file_without_the_series_is_named(tmp_path):
+    import shutil
+
+    from tests.helpers import CONFIG
+    from wfm_core.impedance import fig3_rows
+    from wfm_core.parameters import load_parameter_set
+
+    shutil.copytree(KIRSCH_DIR, tmp_path / "kirsch")
+    gain = tmp_path / "kirsch" / "fig_KirschBoskovRymer1994_Fig3_gain.csv"
+    gain.write_text(gain.read_text().replace("x,Curve1", "x,Curve3"))
+    with pytest.raises(ValueError, match="Fig3_gain.csv: no series Curve1"):
+        fig3_rows(make_model("hill", load_parameter_set(CONFIG / "parameter_sets" / "fitted" / "hill.yaml")),
+                  tmp_path / "kirsch")

@@ -237,3 +237,26 @@ def test_the_impedance_table_counts_kirsch_within_25_percent_and_says_what_was_n
     empty: list[str] = []
     impedance_table(tmp_path / "nothing", [], empty.append)
     assert empty == []
+
+
+@pytest.mark.parametrize("content", ["fifo", '{"fig12": [', "[1, 2]", "nan"])
+def test_a_bad_impedance_summary_is_refused_in_one_line_naming_it(tmp_path, content):
+    """A FIFO (which would block its reader), a cut JSON, another shape, a NaN figure."""
+    import os
+
+    from wfm_core.safe_io import InputFileError
+    from wfm_core.validation import impedance_table
+
+    (tmp_path / "impedance").mkdir()
+    bad = tmp_path / "impedance" / "bad.json"
+    if content == "fifo":
+        os.mkfifo(bad)
+    elif content == "nan":
+        bad.write_text(json.dumps({"fig12": [{"force_N": 5.0, "kirsch_K_N_per_mm": 2.5, "kirsch_B_Ns_per_mm": 0.02,
+                                              "K_N_per_mm": float("nan"), "B_Ns_per_mm": 0.01}],
+                                   "amplitude": None, "fig3": None}))
+    else:
+        bad.write_text(content)
+    with pytest.raises(InputFileError, match=str(bad)) as caught:
+        impedance_table(tmp_path, [], lambda line="": None)
+    assert "\n" not in str(caught.value)
