@@ -68,17 +68,22 @@ class NaiveTrial:
     def length(self, t):
         return self.ref + measured_length_change(self.exp, np.atleast_1d(np.asarray(t, dtype=float)))
 
+    def length_rate(self, t, h: float = 1e-5):
+        """dL/dt [m/s] of the interpolated record, by central difference over h [s]."""
+        return (self.length(np.asarray(t) + h) - self.length(np.asarray(t) - h)) / (2.0 * h)
+
     def rhs(self, t, y):
         full = self.state0.copy()
         full[self.diff] = y
-        return self.model.derivatives(full[:, None], self.activation(t), self.length(t))[self.diff, 0]
+        return self.model.derivatives(full[:, None], self.activation(t), self.length(t),
+                                      self.length_rate(t))[self.diff, 0]
 
     def forces(self, y: np.ndarray) -> np.ndarray:
         """Total force [N] at the samples from the integrated rows y (n_diff, n_samples)."""
         states = np.zeros((self.model.n_states, self.t_samples.size))
         states[self.diff] = y
         ts = self.t_samples
-        states = self.model.consistent(states, self.activation(ts), self.length(ts))
+        states = self.model.consistent(states, self.activation(ts), self.length(ts), self.length_rate(ts))
         return self.model.outputs(states, self.length(ts))["total_force"]
 
     def naive(self, rtol: float = 1e-3, atol: float = 1e-6) -> np.ndarray:

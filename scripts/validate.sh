@@ -72,7 +72,8 @@ done
 # mechanism, or several joined by '+' (options.wfm_hold_mechanism, docs/models.md),
 # with its parameters fitted; a last '+tendon' makes the series element a tendon, a
 # last '+stiffening_tendon' one that stiffens with its force, '+viscoelastic_tendon' that
-# one in series with a Kelvin-Voigt element (options.wfm_series_element).
+# one in series with a Kelvin-Voigt element, '+damped_viscoelastic_tendon' the same with
+# a damper across the stiffening tendon (options.wfm_series_element).
 # A '+' is spelt '_and_' in file names.
 for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:literal wfm-exp:parallel:damper \
     wfm-linear:parallel:no-titin series-titin: series-titin::pevk_binding hill: \
@@ -86,7 +87,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:per_session \
     wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first series-titin::pevk_binding:measured_first \
     wfm-linear:parallel:ce_memory+titin_slow_pool+stiffening_tendon:per_session \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+viscoelastic_tendon:per_session}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool+viscoelastic_tendon:per_session \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session}; do
   # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
   # strength and activation dynamics once per file, the mechanism shared), and a scored
   # session calibrated on all three (`evaluate --calibrate-session`). `measured_first`:
@@ -104,7 +106,9 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
   if [[ -n $control ]]; then
     start=$out/start_$label.yaml
     mechanisms=$control; variant=()
-    if [[ $control == *+viscoelastic_tendon ]]; then  # that tendon in series with a Kelvin-Voigt element
+    if [[ $control == *+damped_viscoelastic_tendon ]]; then  # and a damper across the tendon (Kirsch's B / K)
+      mechanisms=${control%+damped_viscoelastic_tendon}; variant=(--series-element damped_viscoelastic_tendon)
+    elif [[ $control == *+viscoelastic_tendon ]]; then  # that tendon in series with a Kelvin-Voigt element
       mechanisms=${control%+viscoelastic_tendon}; variant=(--series-element viscoelastic_tendon)
     elif [[ $control == *+stiffening_tendon ]]; then  # a tendon that stiffens with its force (Kirsch's K)
       mechanisms=${control%+stiffening_tendon}; variant=(--series-element stiffening_tendon)

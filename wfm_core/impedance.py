@@ -270,6 +270,17 @@ def kirsch_stiffness_line(directory: str | Path) -> tuple[float, float]:
     return float(intercept), float(slope)
 
 
+def kirsch_damping_time_constant(directory: str | Path) -> float:
+    """tau_d [s] of the least-squares B = tau_d (K_0 + beta F) through Kirsch et al. 1994
+    Fig. 12's digitised soleus damping points, K_0 + beta F their stiffness line
+    (kirsch_stiffness_line): B / K is about 8 ms at every force of the figure, and the
+    damper across the stiffening series element (damped_viscoelastic_tendon) takes it."""
+    intercept, slope = kirsch_stiffness_line(directory)
+    points = kirsch_series(Path(directory) / KIRSCH_DAMPING, SOLEUS)
+    stiffness = (intercept + slope * points[:, 0]) * 1e3  # N/m
+    return float(points[:, 1] * 1e3 @ stiffness / (stiffness @ stiffness))
+
+
 def mean_near_force(points: np.ndarray, force_N: float, window_N: float = KIRSCH_WINDOW_N) -> float | None:
     """The mean value [column 1] of the digitised (force [N], value) points within
     window_N of force_N, or None when there are none (Kirsch 1994 Fig. 12 gives K and B

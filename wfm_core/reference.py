@@ -38,23 +38,28 @@ def reference_trial(model: MuscleModel, trial: Trial, t_eval: np.ndarray, *, rto
     states = np.empty((model.n_states, t_eval.size))
     edges = _breakpoints(trial)
     for t0, t1 in zip(edges[:-1], edges[1:]):
-        command = trial.activation(np.array([0.5 * (t0 + t1)]))  # constant between edges
+        # Activation and the length's rate [m/s] are constant between edges. A time on an
+        # edge takes the interval before it (its left limit, as the step ending there
+        # has it): a damper in series makes the force jump where the rate does.
+        command = trial.activation(np.array([0.5 * (t0 + t1)]))
+        rate = trial.velocity(np.array([0.5 * (t0 + t1)]))
 
-        def rhs(t, y, command=command, start=state):
+        def rhs(t, y, command=command, rate=rate, start=state):
             full = start.copy()
             full[diff] = y
-            return model.derivatives(full[:, None], command, length_at(t))[diff, 0]
+            return model.derivatives(full[:, None], command, length_at(t), rate)[diff, 0]
 
         sol = solve_ivp(rhs, (t0, t1), state[diff], method=method, rtol=rtol, atol=rtol * scale,
                         dense_output=True)
         if not sol.success:
             raise RuntimeError(f"reference integration failed on [{t0}, {t1}] s: {sol.message}")
-        inside = (t_eval >= t0) & (t_eval <= t1)
+        after_start = t_eval >= t0 if t0 == edges[0] else t_eval > t0
+        inside = after_start & (t_eval <= t1)
         for k in np.flatnonzero(inside):
             full = state.copy()
             full[diff] = sol.sol(t_eval[k])
-            states[:, k] = model.consistent(full[:, None], command, length_at(t_eval[k]))[:, 0]
+            states[:, k] = model.consistent(full[:, None], command, length_at(t_eval[k]), rate)[:, 0]
         state = state.copy()
         state[diff] = sol.y[:, -1]
-        state = model.consistent(state[:, None], command, length_at(t1))[:, 0]
+        state = model.consistent(state[:, None], command, length_at(t1), rate)[:, 0]
     return model.outputs(states, length_at(t_eval))

@@ -46,7 +46,7 @@ from wfm_core.metrics import (
     trial_windows,
 )
 from wfm_core.models.base import MuscleModel
-from wfm_core.models.wfm import HOLD_MECHANISMS, hold_mechanisms
+from wfm_core.models.wfm import HOLD_MECHANISMS, STIFFENING_ELEMENTS, hold_mechanisms
 from wfm_core.parameters import Parameter, ParameterSet, load_parameter_set
 from wfm_core.protocols import Protocol
 from wfm_core.safe_io import InputFileError, read_text
@@ -98,6 +98,10 @@ CANDIDATES = {
     # changes of force, stiff to Kirsch's fast perturbations.
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session":
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_stiffening_tendon_per_session",
+    # The same with a damper across the stiffening tendon, its time constant Kirsch's
+    # B / K: the muscle's damping and a gain that rises with frequency.
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session",
     # The series-titin model with PEVK binding through the same pipeline.
     "series-titin_pevk_binding_measured_first": "series-titin_pevk_binding",
 }
@@ -112,7 +116,7 @@ def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool
     if series_element:
         pset = pset.with_options(wfm_series_element=series_element)
         changes.append(f"options.wfm_series_element = {series_element}")
-    if series_element in ("stiffening_tendon", "viscoelastic_tendon"):
+    if series_element in STIFFENING_ELEMENTS:
         pset = _tendon_stiffness_held(pset)
         changes.append("series_stiffness held at the tendon's own")
     if ce_law:
@@ -153,7 +157,7 @@ def _tendon_stiffness_held(pset: ParameterSet) -> ParameterSet:
         old, value=stiffness, lower=min(old.lower, stiffness), upper=max(old.upper, stiffness), fit=False,
         source="derived: the tendon's stiffness, max_isometric_force / (tendon_strain_at_one_norm_force x "
                f"tendon_slack_length), from {pset['tendon_strain_at_one_norm_force'].source}; the stiffening "
-               "series element's linear region (stiffening_tendon, viscoelastic_tendon)")
+               f"series element's linear region ({', '.join(STIFFENING_ELEMENTS)})")
     return replace(pset, parameters=MappingProxyType(params))
 
 

@@ -96,6 +96,13 @@ parameters:
   series_viscous_time_constant:
     {value: 0.03, unit: s, bounds: [0.002, 1.0], fit: true,
      source: "starting point: between Kirsch's 15-90 Hz band (stiff there) and the ramps' onsets of about 0.1 s (compliant); fitted. Bounds: from the cross-bridges' quick recovery after a step (a few ms) to the slowest active time of these records (about 1 s)"}
+  # The damper across the stiffening element (options.wfm_series_element =
+  # damped_viscoelastic_tendon): its coefficient tau_d times the element's stiffness,
+  # tau_d the ratio of Kirsch's whole-muscle damping to stiffness
+  # (wfm_core.impedance.kirsch_damping_time_constant).
+  series_damping_time_constant:
+    {value: 7.879, unit: ms, bounds: [1.0, 50.0], fit: false,
+     source: "Kirsch et al. 1994 Fig. 12, soleus: tau_d of the least-squares B = tau_d (K_0 + beta F) over the digitised damping points, K_0 + beta F the stiffness line (damped_viscoelastic_tendon)"}
   ce_damping:
     {value: 0.05, unit: N/(mm/s), bounds: [0.0005, 5.0], fit: true,
      source: "starting point: LeMoyne 2014 C_pd scaled by peak force (cat / mouse, about 80x); fitted"}

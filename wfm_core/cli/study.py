@@ -9,7 +9,7 @@ from pathlib import Path
 from wfm_core.cli.options import fitted_model, hold_mechanism_type, positive_float, step_option
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES
 from wfm_core.models.series_titin import VARIANTS as SERIES_TITIN_VARIANTS
-from wfm_core.models.wfm import CE_LAWS, HOLD_MECHANISMS
+from wfm_core.models.wfm import CE_LAWS, HOLD_MECHANISMS, STIFFENING_ELEMENTS
 from wfm_core.parameters import load_parameter_set
 from wfm_core.protocols import load_protocol
 from wfm_core.resources import HERZOG_LEONARD_DIR, PACKAGE_ROOT
@@ -26,10 +26,11 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                     help="a candidate hold mechanism (options.wfm_hold_mechanism, docs/models.md: "
                          f"{', '.join(m for m in HOLD_MECHANISMS if m != 'none')}), or several joined by '+', their "
                          "parameters fitted as the source marks them")
-    cs.add_argument("--series-element", choices=("tendon", "stiffening_tendon", "viscoelastic_tendon"),
+    cs.add_argument("--series-element", choices=("tendon", *STIFFENING_ELEMENTS),
                     help="the WFM's series element as a tendon, slack in compression, one that also stiffens with "
-                         "its force, its linear stiffness then held at the tendon's own, or that one in series with a "
-                         "Kelvin-Voigt element (options.wfm_series_element)")
+                         "its force, its linear stiffness then held at the tendon's own, that one in series with a "
+                         "Kelvin-Voigt element, or that with a damper across the stiffening tendon "
+                         "(options.wfm_series_element)")
     cs.add_argument("--series-titin-variant", choices=[v for v in SERIES_TITIN_VARIANTS if v != "as_written"],
                     help="the series-titin model's variant (options.series_titin_variant, docs/models.md)")
     cs.set_defaults(func=cmd_control_start)

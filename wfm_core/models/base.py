@@ -300,26 +300,31 @@ class MuscleModel:
         return state
 
     # ---- the continuous model ---------------------------------------------------------
-    def consistent(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
-        """`state` with its algebraic rows recomputed from the others."""
-        return self._each_muscle(lambda i, a, length, q: self.physics.consistent_one(
-            tuple(state[:, i]), a, length, q, self.variant), state.shape[1], activation, length)
+    def consistent(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                   length_rate: np.ndarray) -> np.ndarray:
+        """`state` with its algebraic rows recomputed from the others, at musculotendon
+        length `length` [m] changing at `length_rate` [m/s]."""
+        return self._each_muscle(lambda i, a, length, rate, q: self.physics.consistent_one(
+            tuple(state[:, i]), a, length, rate, q, self.variant), state.shape[1], activation, length, length_rate)
 
-    def derivatives(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray) -> np.ndarray:
-        """The right-hand side d(state)/dt of the continuous model (SI per second), for
-        the offline reference integration with scipy (wfm_core.reference)."""
-        return self._each_muscle(lambda i, a, length, q: self.physics.rates_one(
-            tuple(state[:, i]), a, length, q, self.variant), state.shape[1], activation, length)
+    def derivatives(self, state: np.ndarray, activation: np.ndarray, length: np.ndarray,
+                    length_rate: np.ndarray) -> np.ndarray:
+        """The right-hand side d(state)/dt of the continuous model (SI per second) at
+        `length` [m] changing at `length_rate` [m/s] (a damper in series turns the rate
+        into force), for the offline reference integration with scipy (wfm_core.reference)."""
+        return self._each_muscle(lambda i, a, length, rate, q: self.physics.rates_one(
+            tuple(state[:, i]), a, length, rate, q, self.variant), state.shape[1], activation, length, length_rate)
 
-    def _each_muscle(self, one, n: int, activation, length) -> np.ndarray:
-        """(n_states, n): one(i, activation_i, length_i, record_i) for each muscle, called
-        from Python (a few microseconds each: for what is not in the real-time loop)."""
+    def _each_muscle(self, one, n: int, *inputs) -> np.ndarray:
+        """(n_states, n): one(i, *inputs_i, record_i) for each muscle, each of `inputs` a
+        value or one per muscle; called from Python (a few microseconds each: for what is
+        not in the real-time loop)."""
         self._width(n)
-        activation, length = _per_muscle(activation, n), _per_muscle(length, n)
+        columns = [_per_muscle(x, n) for x in inputs]
         out = np.empty((self.n_states, n))
         shared = self.records.shape[0] == 1
         for i in range(n):
-            out[:, i] = one(i, activation[i], length[i], self.records[0 if shared else i])
+            out[:, i] = one(i, *(x[i] for x in columns), self.records[0 if shared else i])
         return out
 
 

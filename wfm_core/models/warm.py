@@ -53,7 +53,7 @@ def exercise(model, n: int = 2, steps: int = 5, dt: float = 1e-3) -> np.ndarray:
     model.outputs(model.step(state, activation[0], length[0], dt), length[0])
     model.step_outputs(state, activation[0], length[0], dt, np.empty_like(state),
                        np.empty((len(model.output_names), n)))
-    model.derivatives(state, activation[0], length[0])
+    model.derivatives(state, activation[0], length[0], 0.0)
     return model.total_force_series(state, activation, length, dt)
 
 

@@ -33,10 +33,14 @@ TOPOLOGIES, CE_LAWS = tuple(TOPOLOGY_FLAGS), tuple(CE_LAW_FLAGS)
 # The series element (options.wfm_series_element): the papers' linear spring, which keeps
 # its stiffness in compression and so pushes, a linear tendon, slack in compression, a
 # tendon that is slack in compression and stiffens with its force (STIFFENING_SERIES),
-# or that tendon in series with a Kelvin-Voigt element (KELVIN_VOIGT_SERIES).
+# or that tendon in series with a Kelvin-Voigt element (KELVIN_VOIGT_SERIES), and the
+# same with a damper across the stiffening tendon (SERIES_DAMPER).
 SERIES_ELEMENTS = {"spring": 0, "tendon": physics.SLACK_TENDON,
                    "stiffening_tendon": physics.SLACK_TENDON | physics.STIFFENING,
-                   "viscoelastic_tendon": physics.SLACK_TENDON | physics.STIFFENING | physics.KELVIN_VOIGT}
+                   "viscoelastic_tendon": physics.SLACK_TENDON | physics.STIFFENING | physics.KELVIN_VOIGT,
+                   "damped_viscoelastic_tendon": physics.SLACK_TENDON | physics.STIFFENING | physics.KELVIN_VOIGT
+                   | physics.DAMPED}
+STIFFENING_ELEMENTS = ("stiffening_tendon", "viscoelastic_tendon", "damped_viscoelastic_tendon")
 DEFAULT_SERIES_ELEMENT = "spring"  # a set without options.wfm_series_element (the fits before it)
 
 
@@ -97,10 +101,12 @@ class WindingFilamentModel(MuscleModel):
 
     def _required_parameters(self) -> tuple[str, ...]:
         groups: tuple[tuple, ...] = (physics.muscle.MUSCLE, physics.STRUCTURE, self.spring_parameters)
-        if self.series_element in ("stiffening_tendon", "viscoelastic_tendon"):
+        if self.series_element in STIFFENING_ELEMENTS:
             groups += (physics.STIFFENING_SERIES,)
-        if self.series_element == "viscoelastic_tendon":
+        if self.series_element in ("viscoelastic_tendon", "damped_viscoelastic_tendon"):
             groups += (physics.KELVIN_VOIGT_SERIES,)
+        if self.series_element == "damped_viscoelastic_tendon":
+            groups += (physics.SERIES_DAMPER,)
         if self.ce_law == "force_velocity":
             groups += (physics.FORCE_VELOCITY_CE,)
         groups += tuple(HOLD_MECHANISMS[name][1] for name in self.hold_mechanisms)

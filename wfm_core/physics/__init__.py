@@ -9,9 +9,10 @@ and ALGEBRAIC rows, and defines, per muscle:
   step_one        the implicit step (backward Euler, every solve monotone)
   outputs_one     the forces of a state
   rest_one        a state near equilibrium, where `initial_state` starts
-  rates_one       the continuous model's d(state)/dt, with consistent_one for its
-                  algebraic rows: the equations the step discretises, for the scipy
-                  reference (wfm_core.reference), built from the same element forces
+  rates_one       the continuous model's d(state)/dt at a length and its rate, with
+                  consistent_one for its algebraic rows: the equations the step
+                  discretises, for the scipy reference (wfm_core.reference), built from
+                  the same element forces
 
 and, for the real-time and series paths, thin compiled loops over muscles (`step`,
 `outputs`, `total_force`, `run`) that wfm_core.models.base calls; it calls the others

@@ -145,7 +145,7 @@ def _solve_velocity(args, guess, step, xtol):
 
 
 @jit
-def consistent_one(s, activation, length, q, variant):
+def consistent_one(s, activation, length, length_rate, q, variant):
     """State s with its fiber velocity the one that balances the tendon force."""
     length = clip_length(length, q)
     a, fiber = s[0], s[1]
@@ -157,8 +157,8 @@ def consistent_one(s, activation, length, q, variant):
 
 
 @jit
-def rates_one(s, activation, length, q, variant):
-    a, _, v = consistent_one(s, activation, length, q, variant)
+def rates_one(s, activation, length, length_rate, q, variant):
+    a, _, v = consistent_one(s, activation, length, length_rate, q, variant)
     return activation_rate(a, activation, q), v, 0.0
 
 

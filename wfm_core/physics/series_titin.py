@@ -342,13 +342,13 @@ def rest_one(a, length, q, variant):
 
 # ---- the continuous model, for the reference integration (wfm_core.reference) --------
 @jit
-def consistent_one(s, activation, length, q, variant):
+def consistent_one(s, activation, length, length_rate, q, variant):
     """Every row is integrated: the state as it is."""
     return s[0], s[1], s[2], s[3], s[4], s[5], s[6]
 
 
 @jit
-def rates_one(s, activation, length, q, variant):
+def rates_one(s, activation, length, length_rate, q, variant):
     """Eqs. (3) and (4) with the activation dynamics."""
     length = clip_length(length, q)
     a, x_m, v_m, x_n, v_n, bound, rest = s

@@ -128,6 +128,16 @@ KELVIN_VOIGT_SERIES = (
     _S("series_viscous_time_constant", "time", "time constant damping / stiffness of the Kelvin-Voigt element in "
        "series (viscoelastic_tendon)"),
 )
+# A damper across the stiffening element (options.wfm_series_element =
+# damped_viscoelastic_tendon), its coefficient the element's stiffness times a time
+# constant: the whole muscle's 15-90 Hz impedance is not elastic, Kirsch et al. 1994's
+# damping B grows with force as K does, B / K about 8 ms at every force of Fig. 12
+# (the cross-bridges' viscoelasticity), and an elastic element caps the gain of Fig. 3
+# at its own stiffness where Kirsch's rises with frequency.
+SERIES_DAMPER = (
+    _S("series_damping_time_constant", "time", "time constant damping / stiffness of the damper across the "
+       "stiffening series element (damped_viscoelastic_tendon)"),
+)
 EXPONENTIAL_SPRING = (
     _S("titin_exp_force_scale", "force", "c of the exponential titin spring c(exp(kx)-1)"),
     _S("titin_exp_rate", "inverse_length", "k of the exponential titin spring c(exp(kx)-1)"),
@@ -173,7 +183,8 @@ DERIVED = (
 )
 # Every group any variant reads (a variant's parameter set gives those it uses), and
 # the record's fields.
-PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, STIFFENING_SERIES, KELVIN_VOIGT_SERIES, EXPONENTIAL_SPRING,
+PARAMETER_GROUPS = (muscle.MUSCLE, STRUCTURE, STIFFENING_SERIES, KELVIN_VOIGT_SERIES, SERIES_DAMPER,
+                    EXPONENTIAL_SPRING,
                     LINEAR_SPRING,
                     FORCE_VELOCITY_CE, TITIN_SLIP, TITIN_ACTIVATION, CE_MEMORY, NONUNIFORMITY, TITIN_SLOW_POOL)
 LAYOUT = layout(*PARAMETER_GROUPS, DERIVED)
@@ -181,10 +192,14 @@ DECAYS = (*muscle.ACTIVATION_TIME_CONSTANTS, "titin_binding_time_constant", "tit
           "passive_relaxation_time_constant", "titin_slow_pool_release_time_constant")
 
 STATES = ("activation", "ce_length", "titin_rest", "titin_stretch", "titin_bound", "passive_relaxation",
-          "ce_velocity", "ce_memory", "sarcomere_shift", "titin_bound_slow", "series_viscous_extension")
+          "ce_velocity", "ce_memory", "sarcomere_shift", "titin_bound_slow", "series_viscous_extension",
+          "series_tendon_extension", "series_damper_force")
 # The CE velocity is the step's (X_ce - X_ce,old) / dt, and in the continuous form
-# dX_ce/dt itself; the step reads it only as its first guess.
-ALGEBRAIC = ("titin_stretch", "ce_velocity")
+# dX_ce/dt itself; the step reads it only as its first guess. The stiffening element's
+# extension [m] and its damper's force [N] (0 but with damped_viscoelastic_tendon) follow
+# from the others and the length (and its rate); the step reads the extension as the
+# damper's start.
+ALGEBRAIC = ("titin_stretch", "ce_velocity", "series_tendon_extension", "series_damper_force")
 # The physical bounds of the states that have them (a number, or a parameter's name; a
 # parameter the variant lacks means its state stays 0). Each state's step keeps it
 # inside by construction: exact exponential steps towards targets inside the bounds.
@@ -210,6 +225,9 @@ STIFFENING = 256
 # With it (options.wfm_series_element = viscoelastic_tendon): a Kelvin-Voigt element in
 # series with the stiffening tendon (KELVIN_VOIGT_SERIES); its extension is a state.
 KELVIN_VOIGT = 512
+# With it (options.wfm_series_element = damped_viscoelastic_tendon): a damper across the
+# stiffening tendon (SERIES_DAMPER).
+DAMPED = 1024
 # A change to the stretch memory (MEMORY): bound titin's force takes its share of the
 # memory's capacity (occupied_capacity).
 SHARED_CAPACITY = 64
@@ -491,12 +509,33 @@ def tendon_continued(extension, q):
 
 
 @jit
-def viscous_rate(span, viscous, q, variant):
-    """dy/dt of the Kelvin-Voigt element (continuous form): (F_tendon - k y) / b."""
+def viscous_rate(force, viscous, q, variant):
+    """dy/dt of the Kelvin-Voigt element (continuous form) bearing the series path's
+    force `force` [N]: (F - k y) / b."""
     if not variant[3] & KELVIN_VOIGT:
         return 0.0
     k = q["series_viscous_stiffness"]
-    return (series_spring(span - viscous, q, variant)[0] - k * viscous) / (k * q["series_viscous_time_constant"])
+    return (force - k * viscous) / (k * q["series_viscous_time_constant"])
+
+
+@jit
+def damper_per_step(tendon_old, dt, q, variant):
+    """The damper across the stiffening tendon over a step dt, as a stiffness [N/m]:
+    tau_d k_t(e_old) / dt, its coefficient taken at the step's start so that the step's
+    equation stays increasing in the extension for any jump of length (0 without the
+    damper)."""
+    if not variant[3] & DAMPED:
+        return 0.0
+    return q["series_damping_time_constant"] * tendon_continued(tendon_old, q)[1] / dt
+
+
+@jit
+def damped_tendon(extension, tendon_old, damper_dt, q):
+    """The stiffening tendon's force with its damper's [N] at `extension` [m] after a
+    step from `tendon_old` (backward Euler, damper_dt from damper_per_step), and
+    d/d(extension)."""
+    force, k_t = tendon_continued(extension, q)
+    return force + damper_dt * (extension - tendon_old), k_t + damper_dt
 
 
 @jit
@@ -547,16 +586,19 @@ def _active_and_slope(ce, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, ce_
 def _extension_residual(extension, args):
     """The CE's force balance (parallel, with the Kelvin-Voigt element) with the tendon's
     extension e as the unknown: the tendon's force F follows (tendon_continued, an
-    exponential where the inverse would be a logarithm), the element's extension from F
-    (backward Euler, linear in F), and with them the CE length; increasing in e."""
-    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, dt, q, variant = args
+    exponential where the inverse would be a logarithm, with its damper's force when it
+    has one, damped_tendon), the element's extension from F (backward Euler, linear in
+    F), and with them the CE length; increasing in e."""
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, tendon_old, \
+        damper_dt, dt, q, variant = args
     c, h = _kelvin_voigt_coefficients(viscous_old, dt, q)
-    force, k_t = tendon_continued(extension, q)
+    force, k_t = damped_tendon(extension, tendon_old, damper_dt, q)
     x = length - q["series_slack_length"] - extension - (force + h) / c
     rho = q["titin_radius_ratio"]
     f, df = bound_titin_force(bound, rho * (x - rest), a, q, variant)
     active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
-    # dx/de = -(1 + k_t / c): the balance's slope in x times that, with the tendon's own k_t.
+    # dx/de = -(1 + k_t / c): the balance's slope in x times that, with the tendon's own
+    # k_t (and its damper's, when it has one).
     return force - (c_dt * (x - ce_old) + active + f), k_t + (c_dt + d_active + rho * df) * (1.0 + k_t / c)
 
 
@@ -575,36 +617,43 @@ def _solve_extension(args, guess, step, xtol):
 
 @jit
 def _viscous_series_step(args, guess_ce, l_opt, q):
-    """CE length and the Kelvin-Voigt element's extension after the step (parallel, with
-    the element). The step solves in the tendon's extension (one scalar equation, no
-    solve inside it: the tendon's force is explicit in its extension, the element's
-    extension linear in that force). A root below slack means the tendon is slack: the
-    force is 0 and the CE balances alone (the CE-length residual, whose inner solve of
-    the element is then linear). Both solve the same backward-Euler equations."""
-    length, viscous_old, dt, variant = args[10], args[11], args[12], args[14]
+    """CE length, the Kelvin-Voigt element's extension, the tendon's extension and its
+    damper's force after the step (parallel, with the element). The step solves in the
+    tendon's extension (one scalar equation, no solve inside it: the tendon's force is
+    explicit in its extension, the element's extension linear in that force). A root
+    below slack, or one where the damper would make the path push, means the path is
+    slack: its force is 0 (the muscle never pushes; a slack tendon's damper bears
+    nothing) and the CE balances alone (the CE-length residual, whose inner solve of the
+    element is then linear). Both solve the same backward-Euler equations."""
+    length, viscous_old, tendon_old, damper_dt, dt, variant = args[10], args[11], args[12], args[13], args[14], \
+        args[16]
     c, h = _kelvin_voigt_coefficients(viscous_old, dt, q)
     # The extension that puts the CE at guess_ce: e + (F(e) + h) / c = span, one Newton
     # step from the element's old extension (it moves within the step: its damper bears
     # the tendon's force less its spring's, 8 N in bench_step's 2 Hz oscillation).
     span = length - q["series_slack_length"] - guess_ce
     held = span - viscous_old
-    force, k_t = tendon_continued(held, q)
+    force, k_t = damped_tendon(held, tendon_old, damper_dt, q)
     guess = held - (force + h - c * viscous_old) / (c + k_t)
     # Converged in e to what moves the CE length by at most STEP_XTOL l_opt: |dx/de| is at
-    # most 1 + K_lin / c, the tendon's stiffness at most its linear one.
-    xtol = STEP_XTOL * l_opt / (1.0 + q["series_stiffness"] / c)
+    # most 1 + (K_lin + d) / c, the tendon's stiffness at most its linear one.
+    xtol = STEP_XTOL * l_opt / (1.0 + (q["series_stiffness"] + damper_dt) / c)
     extension = _solve_extension(args, guess, 1e-3 * l_opt, xtol)
-    if extension <= 0.0:
+    force = damped_tendon(extension, tendon_old, damper_dt, q)[0]
+    if extension <= 0.0 or force <= 0.0:
         ce = _solve_parallel(args, guess_ce, 1e-3 * l_opt, STEP_XTOL * l_opt)
-        return ce, series_path_step(length - ce, viscous_old, dt, q, variant)[2]
-    viscous = (tendon_continued(extension, q)[0] + h) / c
-    return length - q["series_slack_length"] - extension - viscous, viscous
+        viscous = series_path_step(length - ce, viscous_old, dt, q, variant)[2]
+        return ce, viscous, length - q["series_slack_length"] - ce - viscous, 0.0
+    viscous = (force + h) / c
+    return length - q["series_slack_length"] - extension - viscous, viscous, extension, \
+        damper_dt * (extension - tendon_old)
 
 
 @jit
 def _parallel_residual(x, args):
     """Force balance on the CE at CE length x (parallel)."""
-    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, dt, q, variant = args
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, _tendon_old, \
+        _damper_dt, dt, q, variant = args
     rho = q["titin_radius_ratio"]
     f, df = bound_titin_force(bound, rho * (x - rest), a, q, variant)
     active, d_active = _active_and_slope(x, ce_old, fl_old, dfl_old, a_f, inv_v_dt, memory, q, variant[2])
@@ -616,7 +665,8 @@ def _parallel_residual(x, args):
 def _literal_residual(u, args):
     """Torque balance on the pulley at titin length u (literal): the pin's force balance
     gives X_p, the kinematics X_ce."""
-    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, _viscous, _dt, q, variant = args
+    bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, _viscous, _tendon_old, \
+        _damper_dt, _dt, q, variant = args
     rho, k_ss = q["titin_radius_ratio"], q["series_stiffness"]
     f, df = titin_force(bound, u - rest, q, variant[0])
     x_p = length - q["series_slack_length"] - (1.0 + rho) * f / k_ss
@@ -671,7 +721,7 @@ def step_one(s, activation, length, dt, q, decay, variant):
     `length` [m], from state s (STATES); decay holds exp(-dt / tau) of DECAYS."""
     length = clip_length(length, q)
     a_old, ce_old, rest_old, stretch_old, bound_old, relaxation_old, velocity_old, memory_old, shift_old, slow_old, \
-        viscous_old = s
+        viscous_old, tendon_old, _damper_old = s
     l_opt = q["optimal_fiber_length"]
     a = first_order_step(a_old, clip(activation, 0.0, 1.0), decay["activation_time_constant"],
                          decay["deactivation_time_constant"])
@@ -689,7 +739,8 @@ def step_one(s, activation, length, dt, q, decay, variant):
     inv_v_dt = 1.0 / (dt * q["max_contraction_velocity"] * l_opt)
     if variant[1] == LITERAL:
         rest = rest_old + stretch_old * uptake
-        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, 0.0, dt, q, variant)
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, 0.0, 0.0, 0.0, dt, q,
+                variant)
         # First guess: the CE keeps its velocity, and the pin's balance at the new length
         # with titin's force linearised about its last length gives the titin length.
         guess = literal_guess(bound, rest, rest_old + stretch_old, ce_old + velocity_old * dt, length, q, variant[0])
@@ -698,19 +749,21 @@ def step_one(s, activation, length, dt, q, decay, variant):
         f = titin_force(bound, u - rest, q, variant[0])[0]
         ce = ((1.0 + rho) * (length - q["series_slack_length"] - (1.0 + rho) * f / q["series_stiffness"]) - u) / rho
         stretch = u - rest
-        viscous = 0.0
+        viscous = tendon = damper = 0.0
     else:
         rest = rest_old + (ce_old - rest_old) * uptake
-        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, dt, q,
-                variant)
+        # The damper acts across a taut tendon: one slack before the step starts from slack.
+        tendon_old = max(tendon_old, 0.0)
+        args = (bound, rest, fl_old, dfl_old, ce_old, c_dt, a, a_f, inv_v_dt, memory, length, viscous_old, tendon_old,
+                damper_per_step(tendon_old, dt, q, variant), dt, q, variant)
         # The CE keeps its last velocity to first order: the guess that saves Newton the
         # walk along f_V's steep lengthening branch (half the residual evaluations).
         if variant[3] & KELVIN_VOIGT:
-            ce, viscous = _viscous_series_step(args, ce_old + velocity_old * dt, l_opt, q)
+            ce, viscous, tendon, damper = _viscous_series_step(args, ce_old + velocity_old * dt, l_opt, q)
             ce = max(ce, shortest_ce(q))
         else:
-            ce, viscous = max(_solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt, STEP_XTOL * l_opt),
-                              shortest_ce(q)), 0.0
+            ce, viscous, tendon, damper = max(_solve_parallel(args, ce_old + velocity_old * dt, 1e-3 * l_opt,
+                                                              STEP_XTOL * l_opt), shortest_ce(q)), 0.0, 0.0, 0.0
         stretch = q["titin_radius_ratio"] * (ce - rest)
         if variant[3] & SLIP and stretch > q["titin_slip_stretch"]:
             # The attachment slips along actin: the bound titin keeps the slip stretch.
@@ -720,28 +773,33 @@ def step_one(s, activation, length, dt, q, decay, variant):
             # The CE shortened past titin's rest: the rotating thin filament winds the
             # slack up (titin's force is 0 at and below its rest, so the solve is the same).
             stretch, rest = 0.0, ce
-    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift, slow, viscous
+    return a, ce, rest, stretch, bound, relaxation, (ce - ce_old) / dt, memory, shift, slow, viscous, tendon, damper
 
 
 # ---- forces ----------------------------------------------------------------------------
 @jit
-def _series_and_titin(ce, stretch, bound, a, viscous, length, q, variant):
-    """Series (pin) force and titin force [N]; `viscous` the Kelvin-Voigt element's
-    extension [m] (0 without it)."""
+def _series_and_titin(s, length, q, variant):
+    """Series (pin) force and titin force [N] in state s: the series element over the
+    span the CE and the Kelvin-Voigt element leave (its extension 0 without it), with the
+    tendon's damper's force, never below 0 (the path is slack, it does not push)."""
+    a, ce, stretch, bound, viscous = s[0], s[1], s[3], s[4], s[10]
     titin = bound_titin_force(bound, stretch, a, q, variant)[0]
     if variant[1] == LITERAL:
         return (1.0 + q["titin_radius_ratio"]) * titin, titin
-    return series_spring(length - ce - viscous, q, variant)[0], titin
+    series = series_spring(length - ce - viscous, q, variant)[0]
+    if variant[3] & DAMPED:
+        return max(series + s[12], 0.0), titin
+    return series, titin
 
 
 @jit
 def outputs_one(s, length, q, variant):
     """OUTPUTS [N] of one muscle in state s at musculotendon length `length` [m]."""
     length = clip_length(length, q)
-    a, ce, stretch, bound, memory, shift = s[0], s[1], s[3], s[4], s[7], s[8]
+    a, ce, memory, shift = s[0], s[1], s[7], s[8]
     active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"] - shift, q)[0] * (1.0 + memory)
     passive = passive_force(length, s[5], q)
-    series, titin = _series_and_titin(ce, stretch, bound, a, s[10], length, q, variant)
+    series, titin = _series_and_titin(s, length, q, variant)
     ce_force = q["titin_radius_ratio"] * titin if variant[1] == LITERAL else series - titin
     return series + passive, titin, titin, 0.0, ce_force, active, ce_force - active, passive, series
 
@@ -750,7 +808,7 @@ def outputs_one(s, length, q, variant):
 def total_force_one(s, length, q, variant):
     """outputs_one's total force alone."""
     length = clip_length(length, q)
-    series = _series_and_titin(s[1], s[3], s[4], s[0], s[10], length, q, variant)[0]
+    series = _series_and_titin(s, length, q, variant)[0]
     return series + passive_force(length, s[5], q)
 
 
@@ -762,7 +820,7 @@ def rest_one(a, length, q, variant):
     length = clip_length(length, q)
     ce = max(length - q["series_slack_length"], shortest_ce(q))
     slow = binding_target(a) if variant[3] & SLOW_POOL else 0.0
-    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0, slow, 0.0
+    return a, ce, ce, 0.0, binding_target(a), passive_elastic(length, q), 0.0, 0.0, 0.0, slow, 0.0, 0.0, 0.0
 
 
 @jit
@@ -800,10 +858,11 @@ def _solve_pin(args, guess, step, xtol):
 
 @jit
 def _ce_residual(v, args):
-    """a F f_L f_V(v) + C_pd v - F_path at CE velocity v [m/s]."""
-    active, path_force, v_scale, q, ce_law = args
+    """a F f_L f_V(v) + C v - F_path at CE velocity v [m/s], C the damping the CE's
+    velocity meets (C_pd, and the series damper's share)."""
+    active, path_force, v_scale, damping, q, ce_law = args
     fv, dfv = force_velocity(v / v_scale, q, ce_law)
-    return active * fv + q["ce_damping"] * v - path_force, active * dfv / v_scale + q["ce_damping"]
+    return active * fv + damping * v - path_force, active * dfv / v_scale + damping
 
 
 @jit
@@ -819,41 +878,71 @@ def _solve_ce(args, guess, step, xtol):
 
 
 @jit
-def _ce_velocity(path_force, ce, a, memory, shift, q, ce_law):
-    """CE velocity [m/s] at which a F f_L (f_V(v) + m) + C_pd v equals `path_force`
-    [N], the force the CE path carries; closed form under the damper law."""
+def _ce_velocity(path_force, damping, ce, a, memory, shift, q, ce_law):
+    """CE velocity [m/s] at which a F f_L (f_V(v) + m) + C v equals `path_force` [N], the
+    force the CE path carries at v = 0, C = C_pd plus `damping` [N s/m], the series
+    path's loss of force per CE velocity; closed form under the damper law."""
     active = a * q["f_ce_max"] * active_force_length(ce / q["optimal_fiber_length"] - shift, q)[0]
+    damping += q["ce_damping"]
     if ce_law == DAMPER:
-        return (path_force - active * (1.0 + memory)) / q["ce_damping"]
+        return (path_force - active * (1.0 + memory)) / damping
     v_scale = q["max_contraction_velocity"] * q["optimal_fiber_length"]
-    return _solve_ce((active, path_force - active * memory, v_scale, q, ce_law), 0.0, 1e-3 * v_scale,
+    return _solve_ce((active, path_force - active * memory, v_scale, damping, q, ce_law), 0.0, 1e-3 * v_scale,
                      REFERENCE_XTOL * v_scale)
 
 
 @jit
-def consistent_one(s, activation, length, q, variant):
-    """State s with its ALGEBRAIC rows (titin stretch, CE velocity) recomputed."""
+def _damped_path(tendon, viscous, length_rate, q):
+    """The series path's force [N] at CE velocity 0 and its loss per CE velocity [N s/m]
+    (continuous form, with the damper across the tendon): the tendon and its damper,
+    F = F_t + c_d de/dt, c_d = tau_d k_t, and the Kelvin-Voigt element, F = k y + b dy/dt,
+    bear the same force while de/dt = dL/dt - v - dy/dt, so F = (F_t + c_d (dL/dt + k y / b
+    - v)) / (1 + c_d / b): the damper turns the length's rate into force."""
+    force, k_t = tendon_continued(tendon, q)
+    c_d = q["series_damping_time_constant"] * k_t
+    b = q["series_viscous_stiffness"] * q["series_viscous_time_constant"]
+    share = 1.0 / (1.0 + c_d / b)
+    return share * (force + c_d * (length_rate + q["series_viscous_stiffness"] * viscous / b)), share * c_d
+
+
+@jit
+def consistent_one(s, activation, length, length_rate, q, variant):
+    """State s with its ALGEBRAIC rows (titin stretch, CE velocity, the tendon's
+    extension and its damper's force) recomputed, at musculotendon length `length` [m]
+    lengthening at `length_rate` [m/s] (which only the tendon's damper reads)."""
     length = clip_length(length, q)
-    a, ce, rest, bound, memory, shift = s[0], s[1], s[2], s[4], s[7], s[8]
+    a, ce, rest, bound, memory, shift, viscous = s[0], s[1], s[2], s[4], s[7], s[8], s[10]
+    tendon = damper = 0.0
     if variant[1] == LITERAL:
         guess = (1.0 + q["titin_radius_ratio"]) * (length - q["series_slack_length"]) - q["titin_radius_ratio"] * ce
         l_opt = q["optimal_fiber_length"]
         u = _solve_pin((ce, rest, bound, length, q, variant[0]), guess, 1e-3 * l_opt, REFERENCE_XTOL * l_opt)
         stretch = u - rest
-        path_force = q["titin_radius_ratio"] * titin_force(bound, stretch, q, variant[0])[0]
+        return a, ce, rest, stretch, bound, s[5], _ce_velocity(
+            q["titin_radius_ratio"] * titin_force(bound, stretch, q, variant[0])[0], 0.0, ce, a, memory, shift, q,
+            variant[2]), memory, shift, s[9], viscous, tendon, damper
+    stretch = q["titin_radius_ratio"] * (ce - rest)
+    titin = bound_titin_force(bound, stretch, a, q, variant)[0]
+    if variant[3] & KELVIN_VOIGT:
+        tendon = length - q["series_slack_length"] - ce - viscous
+    if variant[3] & DAMPED and tendon > 0.0:
+        path, loss = _damped_path(tendon, viscous, length_rate, q)
+        velocity = _ce_velocity(path - titin, loss, ce, a, memory, shift, q, variant[2])
+        force = path - loss * velocity
+        if force < 0.0:  # the damper would make the path push: it is slack, as in the step
+            force, velocity = 0.0, _ce_velocity(-titin, 0.0, ce, a, memory, shift, q, variant[2])
+        damper = force - tendon_continued(tendon, q)[0]
     else:
-        stretch = q["titin_radius_ratio"] * (ce - rest)
-        path_force = series_spring(length - ce - s[10], q, variant)[0] - \
-            bound_titin_force(bound, stretch, a, q, variant)[0]
-    return a, ce, rest, stretch, bound, s[5], _ce_velocity(path_force, ce, a, memory, shift, q, variant[2]), \
-        memory, shift, s[9], s[10]
+        velocity = _ce_velocity(series_spring(length - ce - viscous, q, variant)[0] - titin, 0.0, ce, a, memory,
+                                shift, q, variant[2])
+    return a, ce, rest, stretch, bound, s[5], velocity, memory, shift, s[9], viscous, tendon, damper
 
 
 @jit
-def rates_one(s, activation, length, q, variant):
+def rates_one(s, activation, length, length_rate, q, variant):
     """d(state)/dt of the continuous model (0 for the ALGEBRAIC rows)."""
-    a, ce, rest, stretch, bound, relaxation, velocity, memory, shift, slow, viscous = consistent_one(
-        s, activation, length, q, variant)
+    a, ce, rest, stretch, bound, relaxation, velocity, memory, shift, slow, viscous, tendon, damper = \
+        consistent_one(s, activation, length, length_rate, q, variant)
     length = clip_length(length, q)
     d_bound, d_slow = titin_binding_rates(bound, slow, binding_target(a), q, variant)
     rate = max(d_bound, 0.0) / bound if bound > UNBOUND_FRACTION else 1.0 / UNBOUND_FOLLOW_TIME_CONSTANT
@@ -866,7 +955,8 @@ def rates_one(s, activation, length, q, variant):
     titin = bound_titin_force(bound, stretch, a, q, variant)[0] if variant[3] & SHARED_CAPACITY else 0.0
     d_memory, d_shift = hold_states_rates(memory, shift, a, ce, velocity, titin, q, variant)
     return activation_rate(a, activation, q), velocity, d_rest, 0.0, d_bound, d_relaxation, 0.0, d_memory, d_shift, \
-        d_slow, viscous_rate(length - ce, viscous, q, variant)
+        d_slow, viscous_rate(series_spring(length - ce - viscous, q, variant)[0] + damper, viscous, q, variant), \
+        0.0, 0.0
 
 
 # ---- over muscles: records repeat every m muscles (declare.next_record) -------------
@@ -874,7 +964,7 @@ def rates_one(s, activation, length, q, variant):
 def _column(state, i):
     """Muscle i's state as a tuple (faster to pass than a column view)."""
     return state[0, i], state[1, i], state[2, i], state[3, i], state[4, i], state[5, i], state[6, i], state[7, i], \
-        state[8, i], state[9, i], state[10, i]
+        state[8, i], state[9, i], state[10, i], state[11, i], state[12, i]
 
 
 @jit

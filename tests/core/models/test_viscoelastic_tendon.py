@@ -74,20 +74,29 @@ def test_fixed_step_with_the_viscoelastic_element_converges_to_reference(cat_par
     assert np.abs(reference - plain).max() > 0.05
 
 
+def excursion(ref: float, dt: float, shortening_s: float) -> np.ndarray:
+    """Lengths [m] every dt [s] for 5 s from `ref` [m]: out to 0.15 m from 1 to 2 s, back,
+    and at 3 s 10 mm shorter within `shortening_s` [s], held there."""
+    n = int(round(5.0 / dt))
+    length = np.full(n, ref)
+    length[int(1.0 / dt):int(2.0 / dt)] = 0.15
+    start, end = int(3.0 / dt), int(round((3.0 + shortening_s) / dt))
+    length[start:end] = np.linspace(ref, ref - 0.01, end - start)
+    length[end:] = ref - 0.01
+    return length
+
+
 def test_the_element_stays_extended_and_the_muscle_never_pushes(cat_params):
     """Out to 0.15 m and back at half activation, then a quick shortening: the element's
     extension stays >= 0 and the series force >= 0."""
     model = _model(cat_params)
     ref = float(model.p["reference_length"])
     dt = 1e-3
-    n = int(round(5.0 / dt))
-    length = np.full(n, ref)
-    length[int(1.0 / dt):int(2.0 / dt)] = 0.15
-    length[int(3.0 / dt):int(3.05 / dt)] = ref - 0.01
+    length = excursion(ref, dt, 0.05)
     state = model.initial_state(0.5, ref)
     row = model.state_index("series_viscous_extension")
     lowest, least_extension = math.inf, math.inf
-    for k in range(n):
+    for k in range(length.size):
         state = model.step(state, 0.5, length[k], dt)
         lowest = min(lowest, float(np.min(model.outputs(state, length[k])["series_force"])))
         least_extension = min(least_extension, float(state[row, 0]))
