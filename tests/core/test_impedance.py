@@ -8,6 +8,7 @@ import pytest
 
 from wfm_core.impedance import gain_spectrum, identify_spring_damper, impedance, perturbation, read_kirsch_curves
 from wfm_core.models import make_model
+from wfm_core.parameters import load_parameter_set
 from wfm_core.resources import KIRSCH_DIR
 
 
@@ -74,6 +75,35 @@ def test_the_impedance_table_says_which_forces_the_muscle_cannot_make_and_goes_o
     assert rows[0].split()[:2] == ["1.00", "-"] and "1 N is outside what the muscle makes at optimal length" in rows[0]
     assert float(rows[1].split()[1]) > 0.0  # K at 5 N
     assert "500 N is outside" in rows[2]
+
+
+def test_set_gives_the_figures_with_one_value_changed_and_says_so(capsys):
+    """`--set NAME=VALUE` (the set's unit) changes that value alone: the K it prints is the
+    model's with that value, the header names the change, and a name the set lacks, a
+    value outside its bounds or not a number is refused in one line naming it."""
+    from tests.helpers import CAT
+    from wfm_core.cli import main
+
+    command = ["impedance", "--model", "hill", "--params", str(CAT), "--force", "5"]
+    assert main(command) == 0
+    plain = capsys.readouterr().out
+    assert main([*command, "--set", "tendon_strain_at_one_norm_force=0.03"]) == 0
+    changed = capsys.readouterr().out
+    assert "with tendon_strain_at_one_norm_force = 0.03" in changed and "with" not in plain
+    stiffer = impedance(make_model("hill", load_parameter_set(CAT).with_values(tendon_strain_at_one_norm_force=0.03)),
+                        5.0, 0.8e-3, 35.0)
+    assert f"K = {stiffer.stiffness_N_per_mm:.4g} N/mm" in changed
+    assert changed.split("K = ")[1] != plain.split("K = ")[1]
+    for bad, says in (("nope=1", "has no parameter 'nope'"),
+                      ("tendon_strain_at_one_norm_force=0.5", "outside its bounds")):
+        assert main([*command, "--set", bad]) == 2
+        err = capsys.readouterr().err
+        assert says in err and len(err.strip().splitlines()) == 1
+    for bad, says in (("tendon_strain_at_one_norm_force=nan", "finite"),
+                      ("tendon_strain_at_one_norm_force", "NAME=VALUE")):
+        with pytest.raises(SystemExit):  # argparse's own refusal, usage and one error line
+            main([*command, "--set", bad])
+        assert says in capsys.readouterr().err
 
 
 def test_the_gain_spectrum_of_a_spring_damper_is_its_impedance_modulus():

@@ -8,7 +8,15 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from wfm_core.cli.options import DEFAULT_KIRSCH, fitted_model, load_set_for, model_options, positive_float
+from wfm_core.cli.options import (
+    DEFAULT_KIRSCH,
+    assignments_note,
+    fitted_model,
+    load_set_for,
+    model_options,
+    positive_float,
+    set_option,
+)
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES, make_model
 
 FIG12_AMPLITUDE_MM, FIG3_AMPLITUDE_MM = 0.8, 1.6  # Kirsch's Fig. 12 and Fig. 3 [mm]
@@ -17,12 +25,14 @@ FIG12_AMPLITUDE_MM, FIG3_AMPLITUDE_MM = 0.8, 1.6  # Kirsch's Fig. 12 and Fig. 3 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     im = sub.add_parser("impedance", help="stiffness and damping under Kirsch 1994 random perturbations")
     model_options(im)
+    set_option(im)
     im.add_argument("--force", type=positive_float, required=True, help="mean force [N]")
     _perturbation_options(im, FIG12_AMPLITUDE_MM, bandwidth=True)
     im.set_defaults(func=cmd_impedance)
 
     it = sub.add_parser("impedance-table", help="K and B against mean force, next to Kirsch 1994 Fig. 12")
     model_options(it)
+    set_option(it)
     it.add_argument("--forces", type=positive_float, nargs="+", default=[1.0, 2.0, 3.0, 5.0, 7.0, 9.0, 11.0],
                     help="mean forces [N]")
     it.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
@@ -31,6 +41,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 
     fr = sub.add_parser("frequency-response", help="gain against frequency, next to Kirsch 1994 Fig. 3")
     model_options(fr)
+    set_option(fr)
     fr.add_argument("--force", type=positive_float, default=5.0, help="mean force [N] (default 5, as Fig. 3)")
     fr.add_argument("--kirsch", default=str(DEFAULT_KIRSCH), help="folder of the Kirsch 1994 files")
     _perturbation_options(fr, FIG3_AMPLITUDE_MM, bandwidth=False)  # it runs both of Fig. 3's bands, 15 and 90 Hz
@@ -39,6 +50,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     ia = sub.add_parser("impedance-amplitude", help="K and B against perturbation amplitude and bandwidth "
                         "(Kirsch 1994: stiffness falls as the amplitude grows)")
     model_options(ia)
+    set_option(ia)
     ia.add_argument("--force", type=positive_float, default=5.0, help="mean force [N] (default 5)")
     ia.add_argument("--amplitudes", type=positive_float, nargs="+", default=[0.4, 0.8, 1.2, 1.6],
                     help="peak length changes [mm] (default 0.4 0.8 1.2 1.6, Kirsch's range)")
@@ -71,8 +83,8 @@ def cmd_impedance(args: argparse.Namespace) -> int:
 
     model = make_model(args.model, load_set_for(args), topology=args.topology)
     r = impedance(model, args.force, args.amplitude * 1e-3, args.bandwidth, seed=args.seed)
-    print(f"{args.model}: mean force {r.mean_force_N:.3f} N (activation {r.activation:.4f}, length "
-          f"{r.length_m * 1e3:.2f} mm), {args.amplitude:g} mm, {args.bandwidth:g} Hz: "
+    print(f"{args.model}{assignments_note(args)}: mean force {r.mean_force_N:.3f} N (activation {r.activation:.4f}, "
+          f"length {r.length_m * 1e3:.2f} mm), {args.amplitude:g} mm, {args.bandwidth:g} Hz: "
           f"K = {r.stiffness_N_per_mm:.4g} N/mm, B = {r.damping_Ns_per_mm:.4g} N*s/mm, VAF = {r.vaf:.3f}")
     return 0
 
@@ -85,8 +97,8 @@ def cmd_impedance_table(args: argparse.Namespace) -> int:
     def cell(value: float | None) -> str:
         return f"{'-':>8}" if value is None else f"{value:8.3f}"
 
-    print(f"{args.model}, {args.amplitude:g} mm, {args.bandwidth:g} Hz; Kirsch 1994 Fig. 12 soleus "
-          f"(mean of digitised points within {KIRSCH_WINDOW_N:g} N)")
+    print(f"{args.model}{assignments_note(args)}, {args.amplitude:g} mm, {args.bandwidth:g} Hz; Kirsch 1994 Fig. 12 "
+          f"soleus (mean of digitised points within {KIRSCH_WINDOW_N:g} N)")
     print(f"{'force [N]':>9} {'K [N/mm]':>9} {'Kirsch K':>9} {'B [N s/mm]':>11} {'Kirsch B':>9} {'VAF':>6}")
     for row in fig12_rows(model, args.kirsch, args.forces, args.amplitude * 1e-3, args.bandwidth, args.seed):
         kirsch_k, kirsch_b = cell(row["kirsch_K_N_per_mm"]), cell(row["kirsch_B_Ns_per_mm"])
@@ -103,9 +115,9 @@ def cmd_impedance_amplitude(args: argparse.Namespace) -> int:
     from wfm_core.impedance import amplitude_rows
 
     model = make_model(args.model, load_set_for(args), topology=args.topology)
-    print(f"{args.model} ({Path(args.params).stem}) at {args.force:g} N, optimal length: K and B of the best-fit "
-          "spring-damper against the perturbation's amplitude and bandwidth (Kirsch et al. 1994: K falls as the "
-          "amplitude grows, 0.4-1.6 mm)")
+    print(f"{args.model} ({Path(args.params).stem}{assignments_note(args)}) at {args.force:g} N, optimal length: K and "
+          "B of the best-fit spring-damper against the perturbation's amplitude and bandwidth (Kirsch et al. 1994: K "
+          "falls as the amplitude grows, 0.4-1.6 mm)")
     print(f"{'band [Hz]':>9} {'amplitude [mm]':>14} {'K [N/mm]':>9} {'K / K first':>11} {'B [N s/mm]':>11} "
           f"{'VAF':>6}")
     for row in amplitude_rows(model, args.force, [a * 1e-3 for a in args.amplitudes], args.bandwidths, args.seed):
@@ -118,8 +130,8 @@ def cmd_frequency_response(args: argparse.Namespace) -> int:
     from wfm_core.impedance import fig3_rows
 
     model = make_model(args.model, load_set_for(args), topology=args.topology)
-    print(f"{args.model} ({Path(args.params).stem}), {args.amplitude:g} mm at {args.force:g} N; Kirsch 1994 Fig. 3 "
-          f"soleus gain (digitised, interpolated)")
+    print(f"{args.model} ({Path(args.params).stem}{assignments_note(args)}), {args.amplitude:g} mm at "
+          f"{args.force:g} N; Kirsch 1994 Fig. 3 soleus gain (digitised, interpolated)")
     print(f"{'band [Hz]':>9} {'f [Hz]':>7} {'gain [N/mm]':>12} {'Kirsch':>8} {'ratio':>6}")
     for row in fig3_rows(model, args.kirsch, args.force, args.amplitude * 1e-3, args.seed):
         band = row["bandwidth_hz"]

@@ -13,8 +13,9 @@ import numpy as np
 
 from wfm_core.driver import REALTIME_DT
 from wfm_core.models import MODEL_KINDS, TOPOLOGIES
-from wfm_core.parameters import load_parameter_set
+from wfm_core.parameters import ParameterSet, load_parameter_set
 from wfm_core.resources import CAT_SOLEUS_SET, HERZOG_LEONARD_FILES, KIRSCH_DIR
+from wfm_core.units import to_si
 
 DEFAULT_START = CAT_SOLEUS_SET
 # wfm_core.fitting's defaults, spelt here so that `wfm --help` need not import scipy.
@@ -53,15 +54,59 @@ def positive_float(text: str) -> float:
     return value
 
 
+def assignment_type(text: str) -> tuple[str, float]:
+    """NAME=VALUE: a parameter's name and a finite number."""
+    name, sep, value = text.partition("=")
+    if not sep or not name.strip():
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text[:40]!r}")
+    try:
+        number = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{name.strip()[:40]}: expected a number, got {value[:40]!r}") from None
+    if not np.isfinite(number):
+        raise argparse.ArgumentTypeError(f"{name.strip()[:40]}: expected a finite number, got {value[:40]!r}")
+    return name.strip(), number
+
+
+def set_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--set", dest="set_values", action="append", default=[], type=assignment_type,
+                   metavar="NAME=VALUE",
+                   help="the parameter NAME at VALUE instead of the set's, in the set's unit for it and within its "
+                        "bounds (repeatable): what the figures become with that value changed")
+
+
+def with_assignments(params: ParameterSet, assignments) -> ParameterSet:
+    """`params` with each (name, value) of --set in place, the value in the set's own unit
+    for it; an unknown name or a value outside its bounds is an error naming it."""
+    values = {}
+    for name, value in assignments:
+        if name not in params.parameters:
+            raise ValueError(f"--set {name}: {params.source_path} has no parameter {name!r}")
+        parameter = params[name]
+        values[name] = to_si(value, parameter.unit, parameter.quantity)
+    return params.with_values(**values) if values else params
+
+
+def assignments_note(args: argparse.Namespace) -> str:
+    """', with NAME = VALUE UNIT, ...' for the --set values given ('' for none)."""
+    assignments = getattr(args, "set_values", None) or []
+    if not assignments:
+        return ""
+    params = load_parameter_set(args.params)
+    units = {name: "" if params[name].unit == "1" else f" {params[name].unit}" for name, _ in assignments}
+    return ", with " + ", ".join(f"{name} = {value:g}{units[name]}" for name, value in assignments)
+
+
 def load_set_for(args: argparse.Namespace):
     """The parameter set of --params, refused when it is a fitted set of another model
-    than --model (its `fitted.model`): its fitted values mean nothing to that model."""
+    than --model (its `fitted.model`): its fitted values mean nothing to that model; with
+    the command's --set values in place, where it has that option."""
     params = load_parameter_set(args.params)
     fitted_for = (params.extra.get("fitted") or {}).get("model")
     if isinstance(fitted_for, str) and fitted_for != args.model:
         raise ValueError(f"{args.params}: fitted.model: the set was fitted for {fitted_for}, not {args.model}; give "
                          f"--model {fitted_for}, or a starting set (config/parameter_sets/) to use another model")
-    return params
+    return with_assignments(params, getattr(args, "set_values", None) or [])
 
 
 def fitted_model(path: str | Path, kind: str | None = None, topology: str | None = None):
