@@ -88,15 +88,18 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-linear:parallel:ce_memory+titin_slow_pool+tendon:measured_first series-titin::pevk_binding:measured_first \
     wfm-linear:parallel:ce_memory+titin_slow_pool+stiffening_tendon:per_session \
     wfm-linear:parallel:ce_memory+titin_slow_pool+viscoelastic_tendon:per_session \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session:fv_curvature}; do
   # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
   # strength and activation dynamics once per file, the mechanism shared), and a scored
   # session calibrated on all three (`evaluate --calibrate-session`). `measured_first`:
   # the same, with what the isometric and passive trials decide fitted to them alone
-  # first and held while the stretches decide the rest (`fit --measured-first`).
-  IFS=: read -r model topology control pipeline <<< "$spec"
-  label=${control//+/_and_}
-  name=$model${topology:+_$topology}${label:+_$label}${pipeline:+_$pipeline}
+  # first and held while the stretches decide the rest (`fit --measured-first`). A fifth
+  # field: parameters the starting set holds, fitted too, joined by ','
+  # (`control-start --free`, wfm_core.validation.FREEABLE).
+  IFS=: read -r model topology control pipeline free <<< "$spec"
+  label=${control//+/_and_}${free:+_fitted_${free//,/_and_}}
+  name=$model${topology:+_$topology}${control:+_${control//+/_and_}}${pipeline:+_$pipeline}${free:+_fitted_${free//,/_and_}}
   sessions=(); calibrate=--calibrate-strength
   if [[ $pipeline == per_session ]]; then sessions=(--per-session); calibrate=--calibrate-session
   elif [[ $pipeline == measured_first ]]; then sessions=(--per-session --measured-first); calibrate=--calibrate-session
@@ -121,6 +124,7 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
       pevk_binding) variant+=(--series-titin-variant "$mechanisms") ;;
       *) variant+=(--hold-mechanism "$mechanisms") ;;
     esac
+    [[ -n $free ]] && variant+=(--free ${free//,/ })
     .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
   fi
   echo "[validate] $name: in-sample fit on both speeds"

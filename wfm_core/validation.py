@@ -102,17 +102,39 @@ CANDIDATES = {
     # B / K: the muscle's damping and a gain that rises with frequency.
     "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session":
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session",
+    # The same with Hill's curvature fitted (control-start --free fv_curvature): a CE that
+    # resists the start of shortening more keeps Kirsch's K with the damper.
+    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session_fitted_fv_curvature":
+        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session",
     # The series-titin model with PEVK binding through the same pipeline.
     "series-titin_pevk_binding_measured_first": "series-titin_pevk_binding",
 }
 TITIN_UNUSED_WITHOUT_SPRING = ("titin_release_time_constant",)
+# Parameters a candidate may free that the starting set holds, each with why its value is
+# not taken as given and what its bounds stand for (written into its source).
+FREEABLE = {
+    "fv_curvature": "held at 0.25 in the starting set, derived from OpenSim's isometric slope 5, not measured in "
+                    "cat soleus; freed: the force-velocity relation is steeper near isometric than Hill's hyperbola "
+                    "(Edman 1988's second hyperbola above about 0.8 of the isometric force; Alcazar et al. 2019). "
+                    "Bounds: curvature 0.05 (slope 21 at isometric) to 1 (slope 2)",
+}
 
 
 def control_start(pset: ParameterSet, ce_law: str | None = None, titin_off: bool = False,
                   hold_mechanism: str | None = None, series_titin_variant: str | None = None,
-                  series_element: str | None = None) -> ParameterSet:
-    """`pset` with only the asked-for change (ValueError when none is asked for)."""
+                  series_element: str | None = None, free: tuple[str, ...] = ()) -> ParameterSet:
+    """`pset` with only the asked-for change (ValueError when none is asked for); `free`
+    names FREEABLE parameters to fit as well."""
     changes = []
+    unknown = [name for name in free if name not in FREEABLE]
+    if unknown:
+        raise ValueError(f"--free: {', '.join(unknown)}: not one of {', '.join(FREEABLE)}")
+    if free:
+        params = dict(pset.parameters)
+        for name in free:
+            params[name] = replace(params[name], fit=True, source=f"{params[name].source}; {FREEABLE[name]}")
+        pset = replace(pset, parameters=MappingProxyType(params))
+        changes.append(f"{', '.join(free)} fitted")
     if series_element:
         pset = pset.with_options(wfm_series_element=series_element)
         changes.append(f"options.wfm_series_element = {series_element}")

@@ -33,6 +33,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                          "(options.wfm_series_element)")
     cs.add_argument("--series-titin-variant", choices=[v for v in SERIES_TITIN_VARIANTS if v != "as_written"],
                     help="the series-titin model's variant (options.series_titin_variant, docs/models.md)")
+    cs.add_argument("--free", nargs="+", default=[], metavar="NAME",
+                    help="parameters the source holds, fitted here too, each with its reason written into its "
+                         "source (those of wfm_core.validation.FREEABLE)")
     cs.set_defaults(func=cmd_control_start)
 
     vt = sub.add_parser("validation-tables", help="the tables of docs/validation.md from scripts/validate.sh's results")
@@ -64,11 +67,12 @@ def cmd_control_start(args: argparse.Namespace) -> int:
     from wfm_core.validation import control_start
 
     if not (args.ce_law or args.titin_off or args.hold_mechanism or args.series_titin_variant
-            or args.series_element):
-        raise ValueError("nothing to change: give --ce-law, --titin-off, --hold-mechanism, --series-element "
-                         "and/or --series-titin-variant")
+            or args.series_element or args.free):
+        raise ValueError("nothing to change: give --ce-law, --titin-off, --hold-mechanism, --series-element, "
+                         "--series-titin-variant and/or --free")
     save_parameter_set(control_start(load_parameter_set(args.source), args.ce_law, args.titin_off,
-                                     args.hold_mechanism, args.series_titin_variant, args.series_element), args.out)
+                                     args.hold_mechanism, args.series_titin_variant, args.series_element,
+                                     tuple(args.free)), args.out)
     load_parameter_set(args.out)  # what we write must read back
     print(f"wrote {args.out}")
     return 0
