@@ -489,11 +489,30 @@ def never_pushes(pset: ParameterSet) -> bool:
     return not make_model(fitted["model"], pset, topology=fitted.get("topology")).can_push
 
 
+def kirsch_forces_met(results: Path, name: str) -> tuple[int, int] | None:
+    """(forces of Kirsch et al. 1994 Fig. 12 at which the set's K is within
+    IMPEDANCE_TOLERANCE of his, forces compared) from its `wfm impedance-summary` result
+    (results/impedance/NAME.json), a force the set cannot make counting as missed; None
+    without one."""
+    path = results / "impedance" / f"{name}.json"
+    if not path.exists():
+        return None
+    try:
+        compared = [r for r in _read_json(path)["fig12"] if r["kirsch_K_N_per_mm"] is not None]
+        met = sum("unreached" not in r and abs(r["K_N_per_mm"] / r["kirsch_K_N_per_mm"] - 1.0) <= IMPEDANCE_TOLERANCE
+                  for r in compared)
+    except (KeyError, TypeError, ValueError, ZeroDivisionError) as exc:
+        raise InputFileError(f"{path}: not a `wfm impedance-summary` result ({exc!r})") from None
+    return met, len(compared)
+
+
 def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable[..., None]) -> list[str]:
-    """Every model ranked: those that never push first (never_pushes: a product default
-    must keep that invariant), each group by its held-out score (held_out_score, the mean
-    over the CHOICE checks), then by the TARGETS met there (summed), then by the
-    information criterion. Returns the names, best first."""
+    """Every model ranked: those that never push first (never_pushes), then those whose K
+    is within IMPEDANCE_TOLERANCE of Kirsch's at every force of his Fig. 12
+    (kirsch_forces_met): a product default must keep the invariant and meet Kirsch's
+    stiffness; each group by its held-out score (held_out_score, the mean over the CHOICE
+    checks), then by the TARGETS met there (summed), then by the information criterion.
+    Returns the names, best first."""
     aic, n_eff = information_criterion(fitted_dir, data_dir)
     rows = []
     for name in MODELS:
@@ -505,20 +524,23 @@ def choice_table(results: Path, fitted_dir: Path, data_dir: Path, emit: Callable
         met = sum(targets_met(r) for r in scores.values())
         rmse = float(np.mean([r["mean"]["hold_rmse_N"] for r in scores.values()]))
         score = float(np.mean([held_out_score(r) for r in scores.values()]))
-        rows.append((name, met, rmse, *aic[name], scores, score, never_pushes(load_parameter_set(fitted_dir /
-                                                                                                 f"{name}.yaml"))))
+        kirsch = kirsch_forces_met(results, name)
+        rows.append((name, met, rmse, *aic[name], scores, score,
+                     never_pushes(load_parameter_set(fitted_dir / f"{name}.yaml")), kirsch))
     if not rows:
         emit("(no model has all its held-out scores: run scripts/validate.sh)")
         emit()
         return []
     best_aic = min(r[4] for r in rows)
-    rows.sort(key=lambda r: (not r[7], r[6], -r[1], r[4]))
-    emit(f"| rank | model | never pushes | held-out score | targets met held out (of {len(TARGETS) * len(CHOICE)}) | "
+    rows.sort(key=lambda r: (not r[7], not (r[8] and r[8][0] == r[8][1]), r[6], -r[1], r[4]))
+    emit(f"| rank | model | never pushes | K within 25 % of Kirsch's Fig. 12 | held-out score | "
+         f"targets met held out (of {len(TARGETS) * len(CHOICE)}) | "
          "mean hold RMSE held out [N] | " + " | ".join(f"targets met: {label}" for label in CHOICE)
          + f" | free parameters | AIC - best (n_eff {n_eff:.0f}) |")
-    emit("|---|---|---|---|---|---|" + "---|" * len(CHOICE) + "---|---|")
-    for rank, (name, met, rmse, k, value, scores, score, safe) in enumerate(rows, start=1):
-        emit(f"| {rank} | {name} | {'yes' if safe else 'no'} | {score:.2f} | {met} | {rmse:.2f} | "
+    emit("|---|---|---|---|---|---|---|" + "---|" * len(CHOICE) + "---|---|")
+    for rank, (name, met, rmse, k, value, scores, score, safe, kirsch) in enumerate(rows, start=1):
+        forces = "-" if kirsch is None else f"{kirsch[0]} of {kirsch[1]}"
+        emit(f"| {rank} | {name} | {'yes' if safe else 'no'} | {forces} | {score:.2f} | {met} | {rmse:.2f} | "
              + " | ".join(str(targets_met(scores[label])) for label in CHOICE) + f" | {k} | {value - best_aic:.1f} |")
     emit()
     return [r[0] for r in rows]

@@ -66,6 +66,46 @@ def test_series_titin_variant_candidate_sets_the_option_and_frees_the_pevk_param
         base.free_parameters(make_model("series-titin", base).required_parameters))
 
 
+def test_free_fits_a_held_parameter_with_its_reason_and_nothing_else(tmp_path, capsys):
+    """`--free fv_curvature` frees that parameter alone (every other one keeps its `fit`
+    and value), its source keeps what it said and adds why it is freed; a name not in
+    FREEABLE is refused in one line and nothing is written."""
+    from wfm_core.validation import FREEABLE
+
+    base = load_parameter_set(CAT)
+    assert not base["fv_curvature"].fit
+    variant = _variant(tmp_path, "--free", "fv_curvature")
+    assert variant["fv_curvature"].fit and variant.si("fv_curvature") == base.si("fv_curvature")
+    assert variant["fv_curvature"].source == f"{base['fv_curvature'].source}; {FREEABLE['fv_curvature']}"
+    assert {n: (p.fit, p.value) for n, p in variant.parameters.items() if n != "fv_curvature"} == \
+        {n: (p.fit, p.value) for n, p in base.parameters.items() if n != "fv_curvature"}
+    assert wfm(["control-start", str(CAT), str(tmp_path / "bad.yaml"), "--free", "max_isometric_force"]) == 2
+    err = capsys.readouterr().err
+    assert "--free: max_isometric_force: not one of fv_curvature" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "bad.yaml").exists()
+
+
+def test_kirsch_forces_met_counts_what_is_within_25_percent_and_misses_the_unreached(tmp_path):
+    """The choice's second criterion: forces of Fig. 12 with K within 25 % of Kirsch's,
+    over the forces compared (a force without a Kirsch point is not compared, one the set
+    cannot make is missed); None without a summary; a summary of another shape refused
+    naming its file."""
+    from wfm_core.safe_io import InputFileError
+    from wfm_core.validation import kirsch_forces_met
+
+    (tmp_path / "impedance").mkdir()
+    rows = [{"force_N": 1.0, "kirsch_K_N_per_mm": 1.0, "K_N_per_mm": 1.25},  # at the limit: met
+            {"force_N": 2.0, "kirsch_K_N_per_mm": 2.0, "K_N_per_mm": 1.4},  # 0.70: missed
+            {"force_N": 3.0, "kirsch_K_N_per_mm": None, "K_N_per_mm": 9.0},  # no Kirsch point: not compared
+            {"force_N": 9.0, "kirsch_K_N_per_mm": 4.0, "unreached": "9 N is outside what the muscle makes"}]
+    (tmp_path / "impedance" / "some_set.json").write_text(json.dumps({"fig12": rows}))
+    assert kirsch_forces_met(tmp_path, "some_set") == (1, 3)
+    assert kirsch_forces_met(tmp_path, "no_such_set") is None
+    (tmp_path / "impedance" / "other.json").write_text(json.dumps({"fig3": []}))
+    with pytest.raises(InputFileError, match="other.json"):
+        kirsch_forces_met(tmp_path, "other")
+
+
 def test_targets_are_counted_at_their_limits_and_scored_continuously():
     """At every limit: all six met, score 1. Just past each: none met, and the score
     moves by as little as the values did (a count would drop by six)."""
