@@ -21,7 +21,7 @@
 # Every fit is `wfm fit`'s default: 16 starts (the set's own values, then a Latin
 # hypercube over the bounds) each run to scipy's stopping rule, on a LocalCluster of
 # WFM_VALIDATE_WORKERS (default 2) workers; each fitted set records how it converged.
-# Takes about 4 h on 2 cores (docs/validation.md: the parts' times). One-thread
+# Takes about 6 h on 2 cores (docs/validation.md: the parts' times). One-thread
 # BLAS everywhere, so a second run on the same machine reproduces every committed file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
