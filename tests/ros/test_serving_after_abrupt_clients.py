@@ -40,11 +40,14 @@ CLIENT = textwrap.dedent("""
     ("wfm_ros.body_node", "/joint_states", "sensor_msgs.msg", "JointState"),
     ("wfm_ros.muscle_node", "/force", "std_msgs.msg", "Float64"),
 ])
-def test_a_node_serves_a_new_subscriber_after_clients_were_killed(module, topic, msg_module, msg_type):
-    node = subprocess.Popen([sys.executable, "-m", module], cwd=ROOT, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+def test_a_node_serves_a_new_subscriber_after_clients_were_killed(module, topic, msg_module, msg_type, tmp_path):
+    # The node's log is kept: a client that gets nothing (seen twice in about 20 CI runs,
+    # the second or third client after a kill) is reported with what the node said.
+    log = (tmp_path / "node.log").open("w+")
+    node = subprocess.Popen([sys.executable, "-m", module], cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
+    served: list[float] = []  # each client's wait for its first message [s]
     try:
-        for _ in range(3):
+        for k in range(3):
             client = subprocess.Popen([sys.executable, "-c", CLIENT.format(module=msg_module, type=msg_type,
                                                                              topic=topic)],
                                       cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
@@ -54,7 +57,11 @@ def test_a_node_serves_a_new_subscriber_after_clients_were_killed(module, topic,
                 assert client.stdout is not None
                 began = time.monotonic()
                 line = client.stdout.readline()  # until the first message (or the client's end)
-                assert line.startswith("got"), f"a client got nothing in {time.monotonic() - began:.1f} s"
+                if not line.startswith("got"):
+                    log.seek(0)
+                    pytest.fail(f"client {k + 1} got nothing in {time.monotonic() - began:.1f} s (the ones before "
+                                f"waited {served} s); the node's log:\n{log.read()[-3000:]}")
+                served.append(round(time.monotonic() - began, 2))
             finally:
                 watchdog.cancel()
                 client.send_signal(signal.SIGKILL)
@@ -68,3 +75,4 @@ def test_a_node_serves_a_new_subscriber_after_clients_were_killed(module, topic,
     finally:
         node.terminate()
         node.wait(timeout=20)
+        log.close()
