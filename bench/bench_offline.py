@@ -36,6 +36,7 @@ from scipy.integrate import solve_ivp
 
 from wfm_core.driver import REALTIME_DT, simulate
 from wfm_core.evaluation import Experiment, load_experiments, measured_length_change
+from wfm_core.experiments import smoothed_length_change
 from wfm_core.fitting import BatchedSimulator, fit
 from wfm_core.metrics import windowed_r_squared
 from wfm_core.models import make_model
@@ -60,6 +61,7 @@ class NaiveTrial:
         self.ref = float(np.mean(model.p["reference_length"]))
         self.t_samples = exp.measured.time - exp.measured.time[0]
         self.diff = np.array([name not in model.algebraic_states for name in model.state_names])
+        self.rate_samples = np.gradient(smoothed_length_change(exp.measured), exp.measured.time)
         self.state0 = model.initial_state(self.activation(0.0), self.length(0.0))[:, 0]
 
     def activation(self, t):
@@ -68,9 +70,11 @@ class NaiveTrial:
     def length(self, t):
         return self.ref + measured_length_change(self.exp, np.atleast_1d(np.asarray(t, dtype=float)))
 
-    def length_rate(self, t, h: float = 1e-5):
-        """dL/dt [m/s] of the interpolated record, by central difference over h [s]."""
-        return (self.length(np.asarray(t) + h) - self.length(np.asarray(t) - h)) / (2.0 * h)
+    def length_rate(self, t):
+        """dL/dt [m/s] of the driving record (the gradient of its low-passed samples, made
+        once), interpolated: what only a damper in series reads, at one np.interp a call."""
+        return np.interp(np.atleast_1d(np.asarray(t, dtype=float)) + self.exp.measured.time[0],
+                         self.exp.measured.time, self.rate_samples)
 
     def rhs(self, t, y):
         full = self.state0.copy()

@@ -498,7 +498,9 @@ def kirsch_forces_met(results: Path, name: str) -> tuple[int, int] | None:
     if not path.exists():
         return None
     try:
-        compared = [r for r in _read_json(path)["fig12"] if r["kirsch_K_N_per_mm"] is not None]
+        summary = _read_json(path)
+        _check_figures(summary)
+        compared = [r for r in summary["fig12"] if r["kirsch_K_N_per_mm"] is not None]
         met = sum("unreached" not in r and abs(r["K_N_per_mm"] / r["kirsch_K_N_per_mm"] - 1.0) <= IMPEDANCE_TOLERANCE
                   for r in compared)
     except (KeyError, TypeError, ValueError, ZeroDivisionError) as exc:
@@ -680,15 +682,21 @@ def impedance_table(results: Path, order: list[str], emit: Callable[..., None]) 
     emit()
 
 
-def _impedance_cells(summary: dict) -> list[str]:
-    """The impedance table's cells after the set's name; KeyError, TypeError or
-    ValueError for a summary that is not one, or a figure that is not a finite number."""
+def _check_figures(summary: dict) -> None:
+    """KeyError, TypeError or ValueError unless `summary` has an impedance summary's rows,
+    every figure in them a finite number (or None where Kirsch has no point)."""
     rows = summary["fig12"] + (summary["amplitude"] or []) + (summary["fig3"] or [])
     for row in rows:
         for key, value in row.items():
             values = value if isinstance(value, list) else [value]
             if key != "unreached" and not all(v is None or math.isfinite(v) for v in values):
                 raise ValueError(f"{key} {value!r}")
+
+
+def _impedance_cells(summary: dict) -> list[str]:
+    """The impedance table's cells after the set's name; KeyError, TypeError or
+    ValueError for a summary that is not one, or a figure that is not a finite number."""
+    _check_figures(summary)
     compared = [r for r in summary["fig12"] if r["kirsch_K_N_per_mm"] is not None]
     held = [r for r in compared if "unreached" not in r]
     k = [r["K_N_per_mm"] / r["kirsch_K_N_per_mm"] for r in held]

@@ -98,12 +98,16 @@ def test_kirsch_forces_met_counts_what_is_within_25_percent_and_misses_the_unrea
             {"force_N": 2.0, "kirsch_K_N_per_mm": 2.0, "K_N_per_mm": 1.4},  # 0.70: missed
             {"force_N": 3.0, "kirsch_K_N_per_mm": None, "K_N_per_mm": 9.0},  # no Kirsch point: not compared
             {"force_N": 9.0, "kirsch_K_N_per_mm": 4.0, "unreached": "9 N is outside what the muscle makes"}]
-    (tmp_path / "impedance" / "some_set.json").write_text(json.dumps({"fig12": rows}))
+    (tmp_path / "impedance" / "some_set.json").write_text(json.dumps({"fig12": rows, "amplitude": None, "fig3": None}))
     assert kirsch_forces_met(tmp_path, "some_set") == (1, 3)
     assert kirsch_forces_met(tmp_path, "no_such_set") is None
     (tmp_path / "impedance" / "other.json").write_text(json.dumps({"fig3": []}))
     with pytest.raises(InputFileError, match="other.json"):
         kirsch_forces_met(tmp_path, "other")
+    rows[0]["K_N_per_mm"] = float("nan")  # a NaN is refused, not counted as a miss
+    (tmp_path / "impedance" / "nan.json").write_text(json.dumps({"fig12": rows, "amplitude": None, "fig3": None}))
+    with pytest.raises(InputFileError, match="nan.json"):
+        kirsch_forces_met(tmp_path, "nan")
 
 
 def test_targets_are_counted_at_their_limits_and_scored_continuously():

@@ -41,8 +41,8 @@ CLIENT = textwrap.dedent("""
     ("wfm_ros.muscle_node", "/force", "std_msgs.msg", "Float64"),
 ])
 def test_a_node_serves_a_new_subscriber_after_clients_were_killed(module, topic, msg_module, msg_type, tmp_path):
-    # The node's log is kept: a client that gets nothing (seen twice in about 20 CI runs,
-    # the second or third client after a kill) is reported with what the node said.
+    # The node's log is kept: a client that gets nothing is reported with which one it
+    # was, how long those before it waited, and what the node said.
     log = (tmp_path / "node.log").open("w+")
     node = subprocess.Popen([sys.executable, "-m", module], cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
     served: list[float] = []  # each client's wait for its first message [s]
