@@ -2,7 +2,8 @@
 # Set up (if needed) and run the main job: replay the Herzog & Leonard (2002) Fig. 7
 # trials through the ROS nodes (muscle_node with the product's default, the validation
 # study's choice: wfm-linear, CE stretch memory, slow titin pool, a stiffening tendon
-# in series with a Kelvin-Voigt element, its two sessions fitted as sessions;
+# with a damper across it in series with a Kelvin-Voigt element, fitted to the ramps
+# (its two sessions as sessions) and Kirsch 1994 Fig. 12 together;
 # ramp_protocol_node driving /clock, bag_recorder), record
 # them to a bag in bags/, and score the bag against the measurements (wfm bag-eval).
 # Then replay LeMoyne et al. (2014) Table I (six speeds; no measured data exist for
@@ -17,10 +18,10 @@ stamp=$(date +%Y%m%d-%H%M%S)
 out=runs/main/$stamp
 mkdir -p "$out"
 
-hl_bag=bags/hl2002_fig7_wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session_$stamp
+hl_bag=bags/hl2002_fig7_wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session_fitted_fv_curvature_impedance_w2_$stamp
 echo "[main] 1/2: Herzog & Leonard 2002 Fig. 7 through ROS -> $hl_bag (about 10 s)"
 wfm_isolated .venv/bin/python -m wfm_ros.replay --model wfm-linear \
-  --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session.yaml \
+  --params parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session_fitted_fv_curvature_impedance_w2.yaml \
   --protocol protocols/herzog_leonard_2002_fig7.yaml --bag "$hl_bag" --log "$out/replay_hl.log"
 .venv/bin/wfm bag-info "$hl_bag"
 echo "[main] scored from the bag against the measurements:"

@@ -12,7 +12,8 @@
 #     stretches interpolated to 6 mm (`wfm baseline`)
 #  5. scores (JSON) and measured-vs-simulated trace plots of the in-sample fits -> docs/validation/,
 #     and every table from them -> docs/validation/tables.md
-#  6. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips)
+#  6. the series-titin model fitted jointly to the ramps and Kirsch 1994 Fig. 12 (WFM_VALIDATE_JOINT=0 skips);
+#     the WFM's joint fits are candidates of step 1 (a spec's sixth field)
 #  7. studies of the fitted sets (WFM_VALIDATE_STUDIES=0 skips): the 30 s hold prediction,
 #     the sensitivity sweeps, impedance against amplitude, and the bootstrap of the chosen
 #     set's form (the product's default, docs/validation.md "The choice of model")
@@ -65,6 +66,17 @@ done
 .venv/bin/wfm baseline --data "$slow" "$fast" --interpolate-stretch "$left_out" --json \
   > "$out/loao/recordings-alone_on-${left_out}mm.json"
 
+# The starting set of a fit of the loop below (in-sample, a speed in mm/s, or loao): the
+# candidate's start, or for a joint fit its ramp-only fit of the same data.
+start_of() {
+  if [[ -z $ramps_only ]]; then echo "$start"; return; fi
+  case $1 in
+    in-sample) echo "config/parameter_sets/fitted/$ramps_only.yaml" ;;
+    loao) echo "$out/loao/${ramps_only}_without-${left_out}mm.yaml" ;;
+    *) echo "$out/loso/${ramps_only}_fit-${1}mm_s.yaml" ;;
+  esac
+}
+
 # model:topology[:control]. A control or candidate is fitted from a variant of the
 # starting set, kept beside the results (`wfm control-start`): `damper`, the WFM with
 # the paper's CE law; `no-titin`, the WFM with titin switched off; `pevk_binding`, the
@@ -89,17 +101,26 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     wfm-linear:parallel:ce_memory+titin_slow_pool+stiffening_tendon:per_session \
     wfm-linear:parallel:ce_memory+titin_slow_pool+viscoelastic_tendon:per_session \
     wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session \
-    wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session:fv_curvature}; do
+    wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session:fv_curvature \
+    wfm-linear:parallel:ce_memory+titin_slow_pool+damped_viscoelastic_tendon:per_session:fv_curvature:2}; do
   # A fourth field `per_session`: the sessions fitted as sessions (`fit --per-session`:
   # strength and activation dynamics once per file, the mechanism shared), and a scored
   # session calibrated on all three (`evaluate --calibrate-session`). `measured_first`:
   # the same, with what the isometric and passive trials decide fitted to them alone
   # first and held while the stretches decide the rest (`fit --measured-first`). A fifth
   # field: parameters the starting set holds, fitted too, joined by ','
-  # (`control-start --free`, wfm_core.validation.FREEABLE).
-  IFS=: read -r model topology control pipeline free <<< "$spec"
+  # (`control-start --free`, wfm_core.validation.FREEABLE). A sixth: a weight, the
+  # same candidate fitted jointly to the ramps and Kirsch 1994 Fig. 12 (`fit
+  # --impedance-targets`, K and B at 1-11 N), each of its four fits from the ramp-only
+  # fit of the same data (fitted before it: its first start) and 15 Latin-hypercube starts.
+  IFS=: read -r model topology control pipeline free weight <<< "$spec"
   label=${control//+/_and_}${free:+_fitted_${free//,/_and_}}
   name=$model${topology:+_$topology}${control:+_${control//+/_and_}}${pipeline:+_$pipeline}${free:+_fitted_${free//,/_and_}}
+  ramps_only=""; joint=()
+  if [[ -n $weight ]]; then
+    ramps_only=$name; name=${name}_impedance; [[ $weight != 1 ]] && name=${name}_w$weight
+    joint=(--impedance-targets data/kirsch_1994 --impedance-weight "$weight")
+  fi
   sessions=(); calibrate=--calibrate-strength
   if [[ $pipeline == per_session ]]; then sessions=(--per-session); calibrate=--calibrate-session
   elif [[ $pipeline == measured_first ]]; then sessions=(--per-session --measured-first); calibrate=--calibrate-session
@@ -128,8 +149,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     .venv/bin/wfm control-start "$default_start" "$start" "${variant[@]}"
   fi
   echo "[validate] $name: in-sample fit on both speeds"
-  fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" "${sessions[@]}" \
-    --out "config/parameter_sets/fitted/$name.yaml"
+  fit --model "$model" "${topo_args[@]}" --params "$(start_of in-sample)" --data "$slow" "$fast" "${sessions[@]}" \
+    "${joint[@]}" --out "config/parameter_sets/fitted/$name.yaml"
   plot_args=(); [[ $plots == 1 ]] && plot_args=(--plot "$out/traces/$name")
   .venv/bin/wfm evaluate --model "$model" --params "config/parameter_sets/fitted/$name.yaml" \
     --data "$slow" "$fast" --json "${plot_args[@]}" > "$out/in-sample_$name.json"
@@ -138,7 +159,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
     if [[ $fit_speed == 3 ]]; then fit_file=$slow; score_file=$fast; else fit_file=$fast; score_file=$slow; fi
     set_file=$out/loso/${name}_fit-${fit_speed}mm_s.yaml
     echo "[validate] $name: fit on $fit_speed mm/s, score on $score_speed mm/s"
-    fit --model "$model" "${topo_args[@]}" --params "$start" --data "$fit_file" "${sessions[@]}" --out "$set_file"
+    fit --model "$model" "${topo_args[@]}" --params "$(start_of "$fit_speed")" --data "$fit_file" "${sessions[@]}" \
+      "${joint[@]}" --out "$set_file"
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$score_file" --json \
       > "$out/loso/${name}_fit-${fit_speed}mm_s_on-${score_speed}mm_s.json"
     # The same, with the muscle's strength (and with per_session its activation dynamics)
@@ -151,8 +173,8 @@ for spec in ${WFM_VALIDATE_MODELS-wfm-exp:parallel wfm-linear:parallel wfm-exp:l
   done
   echo "[validate] $name: fit without the $left_out mm stretches, score them"
   set_file=$out/loao/${name}_without-${left_out}mm.yaml
-  fit --model "$model" "${topo_args[@]}" --params "$start" --data "$slow" "$fast" --leave-out-stretch "$left_out" \
-    "${sessions[@]}" --out "$set_file"
+  fit --model "$model" "${topo_args[@]}" --params "$(start_of loao)" --data "$slow" "$fast" --leave-out-stretch "$left_out" \
+    "${sessions[@]}" "${joint[@]}" --out "$set_file"
   for calibration in "" "$calibrate"; do
     .venv/bin/wfm evaluate --model "$model" --params "$set_file" --data "$slow" "$fast" --score-stretch "$left_out" \
       --json $calibration > "$out/loao/${name}_without-${left_out}mm_on-${left_out}mm${calibration:+_calibrated}.json"
@@ -180,7 +202,7 @@ if [[ ${WFM_VALIDATE_JOINT:-1} != 0 ]]; then
   done
 fi
 if [[ ${WFM_VALIDATE_STUDIES:-1} != 0 ]]; then
-  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session   # rank 1 of the choice table (tests/ros/test_defaults.py)
+  chosen=wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session_fitted_fv_curvature_impedance_w2   # rank 1 of the choice table (tests/ros/test_defaults.py)
   # The bootstrap refits every free parameter shared by the sessions: it is run on a form
   # fitted so (one set without per_session), the one before the viscoelastic tendon
   # (that form without per_session is not fitted).

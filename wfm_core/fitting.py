@@ -12,7 +12,10 @@ error of e newtons on every sample (25 % as much as 0.25 N, about a quarter of w
 fitted WFM leaves on these recordings). A target force the muscle cannot hold at
 optimal length (below its passive force there, or above its peak) is measured at the
 nearest force it can hold, and the relative shortfall is a third error of that target,
-scaled alike: the fit is pushed towards muscles that reach every target. Parameters are searched
+scaled alike: the fit is pushed towards muscles that reach every target. Every
+parameter vector's perturbations at every target force are one batched simulation. In a
+per-session fit the impedance is the set's own, each per-session parameter at the
+sessions' mean (Kirsch's muscle is none of the sessions). Parameters are searched
 in [0, 1] per parameter (log-scaled where the bounds span more than a factor of 20), so
 one step size suits them all. The finite-difference Jacobian is evaluated in one
 vectorised simulation: every perturbed parameter set is a muscle of its own, next to
@@ -44,7 +47,13 @@ from scipy.optimize import least_squares
 
 from wfm_core.driver import REALTIME_DT, sample_count, simulate_total_force
 from wfm_core.evaluation import Experiment, measured_length_change
-from wfm_core.impedance import ImpedanceTargets, impedance, isometric_force_curve, optimal_length
+from wfm_core.impedance import (
+    ImpedanceTargets,
+    isometric_force_curves,
+    optimal_lengths,
+    perturbed_responses,
+    spring_damper,
+)
 from wfm_core.models import make_model
 from wfm_core.parameters import Parameter, ParameterSet, session_values
 from wfm_core.progress import progress as progress_bar
@@ -338,7 +347,11 @@ class BatchedSimulator:
 
 class ImpedanceObjective:
     """The impedance part of a joint objective: for each parameter vector, the relative
-    errors of K and B against the targets, scaled (module docstring)."""
+    errors of K and B against the targets, scaled (module docstring). Every vector's
+    perturbations at every target force are one batched simulation
+    (`impedance.perturbed_responses`). With per-session parameters the impedance is
+    the set's own, each of them at the sessions' mean (`assemble`): Kirsch's muscle is
+    none of the sessions, and the mean is what a node runs."""
 
     def __init__(self, sim: BatchedSimulator, targets: ImpedanceTargets, weight: float):
         if not weight > 0.0:
@@ -346,33 +359,40 @@ class ImpedanceObjective:
         self.sim, self.targets, self.weight = sim, targets, weight
         self.scale = weight * np.sqrt(sim.measured.size / (2 * len(targets.forces_N)))  # [N]
 
-    def measure(self, values: dict[str, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """K [N/mm], B [N s/mm] and the relative force shortfall at each target force, for
-        one parameter vector (SI)."""
+    def set_values(self, x: np.ndarray) -> dict[str, np.ndarray]:
+        """Per parameter, its value [SI] in the set of each row of x (K,): a shared one
+        as searched, a per-session one as the mean over the sessions."""
+        by_name: dict[str, list[np.ndarray]] = {}
+        for label, v in self.sim.values(np.atleast_2d(x)).items():
+            by_name.setdefault(split_label(label)[0], []).append(v)
+        return {n: np.mean(vs, axis=0) if len(vs) > 1 else vs[0] for n, vs in by_name.items()}
+
+    def measure(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """K [N/mm], B [N s/mm] and the relative force shortfall, each (K, m), at the
+        target forces, for the rows of x (search coordinates)."""
         sim, t = self.sim, self.targets
-        model = make_model(sim.kind, sim.params, topology=sim.topology, overrides=values)
-        length = optimal_length(model)
-        curve = isometric_force_curve(model, length)
-        forces = curve[1]
-        held = np.clip(t.forces_N, forces[0], forces[-1])
-        found = [impedance(model, float(force), t.amplitude_m, t.bandwidth_hz, length_m=length, curve=curve)
-                 for force in held]
-        return (np.array([r.stiffness_N_per_mm for r in found]), np.array([r.damping_Ns_per_mm for r in found]),
-                np.abs(held - t.forces_N) / np.array(t.forces_N))
+        model = make_model(sim.kind, sim.params, topology=sim.topology, overrides=self.set_values(x))
+        lengths = optimal_lengths(model)
+        grid_a, grid_f = isometric_force_curves(model, lengths)
+        wanted = np.array(t.forces_N)
+        held = np.clip(wanted[None, :], grid_f[:, :1], grid_f[:, -1:])
+        runs = perturbed_responses(model, held, t.amplitude_m, t.bandwidth_hz, lengths_m=lengths,
+                                   curves=(grid_a, grid_f))
+        k, m = held.shape
+        found = [[spring_damper(runs.one(i, j)) for j in range(m)] for i in range(k)]
+        stiffness = np.array([[r.stiffness_N_per_mm for r in row] for row in found])
+        damping = np.array([[r.damping_Ns_per_mm for r in row] for row in found])
+        return stiffness, damping, np.abs(held - wanted) / wanted
 
     def residuals(self, x: np.ndarray) -> np.ndarray:
         """Shape (K, 3 m) for the rows of x: K errors, B errors, force shortfalls."""
-        x = np.atleast_2d(x)
-        out = np.empty((x.shape[0], 3 * len(self.targets.forces_N)))
-        for row in range(x.shape[0]):
-            values = {n: float(v[0]) for n, v in self.sim.values(x[row:row + 1]).items()}
-            k, b, shortfall = self.measure(values)
-            out[row] = self.scale * np.concatenate([k / np.array(self.targets.stiffness_N_per_mm) - 1.0,
-                                                    b / np.array(self.targets.damping_Ns_per_mm) - 1.0, shortfall])
-        return out
+        k, b, shortfall = self.measure(np.atleast_2d(x))
+        t = self.targets
+        return self.scale * np.hstack([k / np.array(t.stiffness_N_per_mm) - 1.0,
+                                       b / np.array(t.damping_Ns_per_mm) - 1.0, shortfall])
 
-    def report(self, values: dict[str, float]) -> dict:
-        k, b, shortfall = self.measure(values)
+    def report(self, x: np.ndarray) -> dict:
+        k, b, shortfall = (v[0] for v in self.measure(np.atleast_2d(x)))
         t = self.targets
         return {"weight": self.weight, "source": t.source, "amplitude_mm": t.amplitude_m * 1e3,
                 "bandwidth_hz": t.bandwidth_hz, "forces_N": list(t.forces_N),
@@ -402,8 +422,6 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     free = params.free_parameters(model.required_parameters)
     if not free:
         raise ValueError(f"{params.source_path}: no parameter of model {kind!r} is marked fit: true")
-    if per_session and impedance_targets is not None:
-        raise ValueError("a per-session fit has no impedance targets: Kirsch's muscle is none of the sessions")
     names = search_labels(free, per_session, experiments)
     held = held_sessions or {}
     searched_and_held = [n for n in per_session if any(n in own for own in held.values())]
@@ -455,7 +473,7 @@ def fit(kind: str, params: ParameterSet, experiments: list[Experiment], *, topol
     convergence = Convergence(int(result.status) > 0, int(result.status), str(result.message),
                               float(result.optimality), at_bounds)
     return FitResult(fitted, float(0.5 * r @ r), float(np.sqrt(np.mean(force_part**2))), counts["residuals"],
-                     str(result.message), counts["jacobians"], None if joint is None else joint.report(values),
+                     str(result.message), counts["jacobians"], None if joint is None else joint.report(result.x),
                      convergence, values=values, sessions=sessions)
 
 

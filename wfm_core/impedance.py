@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 from scipy.signal import butter, csd, lfilter, welch
 
-from wfm_core.driver import simulate
+from wfm_core.driver import simulate_total_force
 from wfm_core.models.base import MuscleModel
 
 NOISE_RATE_HZ = 333.0
@@ -66,31 +66,83 @@ def perturbation(amplitude_m: float, bandwidth_hz: float, seed: int = 0) -> tupl
     return np.arange(n) / NOISE_RATE_HZ, shaped
 
 
-def optimal_length(model: MuscleModel) -> float:
-    """Musculotendon length [m] of peak active isometric force (a scan of equilibria)."""
+def muscle_count(model: MuscleModel) -> int:
+    """How many muscles `model`'s per-muscle parameter values describe (1 when every value
+    is a scalar: a model of one parameter set, at any number of muscles)."""
+    sizes = {int(np.size(v)) for v in model.p.values() if np.ndim(v) > 0}
+    if len(sizes) > 1:
+        raise ValueError(f"per-muscle parameter values of {sorted(sizes)} muscles in one model")
+    return sizes.pop() if sizes else 1
+
+
+def repeat_muscles(model: MuscleModel, repeats: int) -> MuscleModel:
+    """`model` with each of its muscles (`muscle_count`) repeated `repeats` times in a
+    row: muscle i becomes muscles i * repeats ... (i + 1) * repeats - 1. A model of one
+    parameter set is returned as it is (it serves any number of muscles)."""
+    k = muscle_count(model)
+    if all(np.ndim(v) == 0 for v in model.p.values()):
+        return model
+    return model.with_values({n: np.repeat(np.broadcast_to(v, (k,)), repeats) if np.ndim(v) > 0 else v
+                              for n, v in model.p.items()})
+
+
+def take_muscles(model: MuscleModel, index: np.ndarray) -> MuscleModel:
+    """`model` with only its muscles at `index` (a model of one parameter set as it is)."""
+    if all(np.ndim(v) == 0 for v in model.p.values()):
+        return model
+    k = muscle_count(model)
+    return model.with_values({n: np.broadcast_to(v, (k,))[index] if np.ndim(v) > 0 else v
+                              for n, v in model.p.items()})
+
+
+LENGTH_SCAN = np.linspace(-0.4, 1.0, 1401)  # optimal fiber lengths about the reference length
+ACTIVATION_SCAN = np.linspace(0.0, 1.0, 201)
+PEAK_TOLERANCE = 1e-9  # of the peak active force: what rounding cannot reach
+
+
+def optimal_lengths(model: MuscleModel) -> np.ndarray:
+    """Musculotendon length [m] of peak active isometric force (a scan of equilibria; the
+    middle of the peak where it is flat), per muscle of `model` (`muscle_count`)."""
+    k, n = muscle_count(model), LENGTH_SCAN.size
+    scan = repeat_muscles(model, n)
     p = model.p
-    lengths = p["reference_length"] + np.linspace(-0.4, 1.0, 1401) * p["optimal_fiber_length"]
-    active = model.outputs(model.initial_state(1.0, lengths), lengths)["total_force"]
-    passive = model.outputs(model.initial_state(0.0, lengths), lengths)["total_force"]
-    return float(lengths[np.argmax(active - passive)])
+    ref = np.repeat(np.broadcast_to(p["reference_length"], (k,)), n)
+    lengths = ref + np.tile(LENGTH_SCAN, k) * np.repeat(np.broadcast_to(p["optimal_fiber_length"], (k,)), n)
+    active = scan.outputs(scan.initial_state(1.0, lengths), lengths)["total_force"]
+    passive = scan.outputs(scan.initial_state(0.0, lengths), lengths)["total_force"]
+    # A CE on the plateau of its force-length curve makes the same force over a range of
+    # lengths, to rounding: the middle of the lengths within PEAK_TOLERANCE of the peak,
+    # not the first, so that the length (and the impedance there) moves continuously with
+    # the parameters instead of jumping across the plateau on a change of 1e-15.
+    net = (active - passive).reshape(k, n)
+    lengths = lengths.reshape(k, n)
+    top = net >= net.max(axis=1, keepdims=True) - PEAK_TOLERANCE * np.abs(net).max(axis=1, keepdims=True)
+    first, last = np.argmax(top, axis=1), n - 1 - np.argmax(top[:, ::-1], axis=1)
+    rows = np.arange(k)
+    return 0.5 * (lengths[rows, first] + lengths[rows, last])
+
+
+def optimal_length(model: MuscleModel) -> float:
+    """Musculotendon length [m] of peak active isometric force of a one-set model."""
+    return float(optimal_lengths(model)[0])
+
+
+def isometric_force_curves(model: MuscleModel, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Activation grid [1] (A,) and isometric force [N] (k, A) of each muscle of `model`
+    at its own length of `lengths` [m] (k,)."""
+    k, n = muscle_count(model), ACTIVATION_SCAN.size
+    scan = repeat_muscles(model, n)
+    at = np.repeat(np.broadcast_to(np.asarray(lengths, dtype=float), (k,)), n)
+    activation = np.tile(ACTIVATION_SCAN, k)
+    force = scan.outputs(scan.initial_state(activation, at), at)["total_force"]
+    return ACTIVATION_SCAN, force.reshape(k, n)
 
 
 def isometric_force_curve(model: MuscleModel, length: float) -> tuple[np.ndarray, np.ndarray]:
-    """Activation [1] and isometric force [N] at `length`, on a grid of activations."""
-    a = np.linspace(0.0, 1.0, 201)
-    lengths = np.full(a.size, length)
-    return a, model.outputs(model.initial_state(a, lengths), lengths)["total_force"]
-
-
-def activation_for_force(model: MuscleModel, length: float, force: float,
-                         curve: tuple[np.ndarray, np.ndarray] | None = None) -> float:
-    """Activation [1] whose isometric force at `length` is `force` [N] (interpolated scan;
-    `curve`, isometric_force_curve at that length, when it is known already)."""
-    a, f = isometric_force_curve(model, length) if curve is None else curve
-    if not f[0] <= force <= f[-1]:
-        raise ValueError(f"--force: {force:g} N is outside what the muscle makes at optimal length "
-                         f"({f[0]:.3g} to {f[-1]:.3g} N)")
-    return float(np.interp(force, f, a))
+    """Activation [1] and isometric force [N] at `length` of a one-set model, on a grid
+    of activations."""
+    a, f = isometric_force_curves(model, np.array([length]))
+    return a, f[0]
 
 
 @dataclass(frozen=True)
@@ -105,29 +157,83 @@ class Response:
     length_m: float
 
 
-def perturbed_response(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0,
-                       length_m: float | None = None,
-                       curve: tuple[np.ndarray, np.ndarray] | None = None) -> Response:
-    """`model` held at optimal length (or `length_m` [m], with `curve` its isometric
-    force curve there, when they are known already) with the activation that makes a
-    mean force of `force` [N] under the perturbation, and its response."""
-    length0 = optimal_length(model) if length_m is None else length_m
-    grid_a, grid_f = isometric_force_curve(model, length0) if curve is None else curve
-    act = activation_for_force(model, length0, force, (grid_a, grid_f))
+@dataclass(frozen=True)
+class Responses:
+    """Perturbed runs of k muscles at m mean forces each, after their first SETTLE_S: time
+    [s] (T,), length change [m] and its rate [m/s] (T,), force [N] (T, k, m), and each
+    run's activation [1] and length [m] (k, m)."""
+
+    time: np.ndarray
+    displacement: np.ndarray
+    velocity: np.ndarray
+    force: np.ndarray
+    activation: np.ndarray
+    length_m: np.ndarray
+
+    def one(self, muscle: int, j: int) -> Response:
+        return Response(self.time, self.displacement, self.velocity, self.force[:, muscle, j],
+                        float(self.activation[muscle, j]), float(self.length_m[muscle, j]))
+
+
+def perturbed_responses(model: MuscleModel, forces_N: np.ndarray, amplitude_m: float, bandwidth_hz: float,
+                        seed: int = 0, lengths_m: np.ndarray | None = None,
+                        curves: tuple[np.ndarray, np.ndarray] | None = None) -> Responses:
+    """Each muscle of `model` (`muscle_count`: k) held at its optimal length (or its
+    `lengths_m` [m], (k,), with `curves` its isometric force curves there,
+    `isometric_force_curves`, when they are known already) at each mean force of
+    `forces_N` [N] ((m,) or (k, m)) under the same perturbation, in one simulation of
+    k m muscles: each run is its muscle's alone, as if simulated by itself. Every force
+    must be one the muscle makes at that length."""
+    k = muscle_count(model)
+    lengths = optimal_lengths(model) if lengths_m is None else np.broadcast_to(np.asarray(lengths_m, float), (k,))
+    grid_a, grid_f = isometric_force_curves(model, lengths) if curves is None else curves
+    forces = np.broadcast_to(np.asarray(forces_N, dtype=float), (k, np.shape(forces_N)[-1])).copy()
+    m = forces.shape[1]
+    outside = (forces < grid_f[:, :1]) | (forces > grid_f[:, -1:])
+    if outside.any():
+        i, j = np.argwhere(outside)[0]
+        raise ValueError(f"--force: {forces[i, j]:g} N is outside what the muscle makes at optimal length "
+                         f"({grid_f[i, 0]:.3g} to {grid_f[i, -1]:.3g} N)")
+    act = np.array([[np.interp(f, grid_f[i], grid_a) for f in forces[i]] for i in range(k)])
     t_noise, x_noise = perturbation(amplitude_m, bandwidth_hz, seed)
     t = np.arange(int(round(t_noise[-1] / DT)) + 1) * DT
     x = np.interp(t, t_noise, x_noise)  # the servo follows the 333 Hz samples linearly
     keep = t >= SETTLE_S
+    runs = repeat_muscles(model, m)  # run (i, j) is muscle i * m + j
+    length = np.repeat(lengths, m)[None, :] + x[:, None]
+    slopes = [np.gradient(grid_f[i], grid_a) for i in range(k)]  # N per unit activation
+    force = np.empty((t.size, k * m))
+    target, act = forces.ravel(), act.ravel()
+    open_runs = np.arange(k * m)
     # The perturbation shifts the mean force (the force-velocity and tendon curves are not
-    # symmetric), so the activation is corrected until the perturbed mean is the target.
+    # symmetric), so each run's activation is corrected until its perturbed mean is its
+    # target; a run that got there is not simulated again.
     for _ in range(MEAN_FORCE_ITERATIONS):
-        f = simulate(model, t, np.full(t.size, act), length0 + x).outputs["total_force"][:, 0]
-        error = force - f[keep].mean()
-        if abs(error) <= MEAN_FORCE_TOLERANCE * force:
+        model_open = take_muscles(runs, open_runs)
+        steady = np.broadcast_to(act[open_runs], (t.size, open_runs.size))  # each run's activation, held
+        force[:, open_runs] = simulate_total_force(model_open, t, steady, length[:, open_runs])
+        error = target[open_runs] - force[keep][:, open_runs].mean(axis=0)
+        done = np.abs(error) <= MEAN_FORCE_TOLERANCE * target[open_runs]
+        for run, e in zip(open_runs[~done], error[~done]):
+            i = run // m
+            slope = np.interp(act[run], grid_a, slopes[i])
+            act[run] = float(np.clip(act[run] + e / max(slope, 1e-9), 0.0, 1.0))
+        open_runs = open_runs[~done]
+        if not open_runs.size:
             break
-        slope = np.interp(act, grid_a, np.gradient(grid_f, grid_a))  # N per unit activation
-        act = float(np.clip(act + error / max(slope, 1e-9), 0.0, 1.0))
-    return Response(t[keep], x[keep], np.gradient(x, t)[keep], f[keep], act, length0)
+    return Responses(t[keep], x[keep], np.gradient(x, t)[keep], force[keep].reshape(-1, k, m),
+                     act.reshape(k, m), np.repeat(lengths, m).reshape(k, m))
+
+
+def perturbed_response(model: MuscleModel, force: float, amplitude_m: float, bandwidth_hz: float, seed: int = 0,
+                       length_m: float | None = None,
+                       curve: tuple[np.ndarray, np.ndarray] | None = None) -> Response:
+    """`model` (one set) held at optimal length (or `length_m` [m], with `curve` its
+    isometric force curve there, when they are known already) with the activation that
+    makes a mean force of `force` [N] under the perturbation, and its response."""
+    lengths = None if length_m is None else np.array([length_m])
+    curves = None if curve is None else (curve[0], np.asarray(curve[1])[None, :])
+    return perturbed_responses(model, np.array([force]), amplitude_m, bandwidth_hz, seed, lengths, curves).one(0, 0)
 
 
 def spring_damper(r: Response) -> Impedance:

@@ -35,5 +35,5 @@ CAT_SOLEUS_SET = CONFIG_DIR / "parameter_sets" / "herzog_leonard2002_cat_soleus.
 # (docs/validation.md, "The choice of model"; tests/ros/test_defaults.py keeps it so),
 # for the nodes (wfm_ros.runtime.settings), the main job and the gymnasium environments.
 DEFAULT_MODEL = "wfm-linear"
-DEFAULT_PARAMETER_SET = ("parameter_sets/fitted/"
-                         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session.yaml")
+DEFAULT_PARAMETER_SET = ("parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_"
+                         "viscoelastic_tendon_per_session_fitted_fv_curvature_impedance_w2.yaml")

@@ -56,6 +56,11 @@ TITIN_SPRING = ("titin_exp_force_scale", "titin_exp_rate", "titin_linear_stiffne
 # The chosen form fitted measured first (`wfm fit --measured-first`): a candidate, and a
 # column of the table of where each parameter comes from.
 MEASURED_FIRST = "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_tendon_measured_first"
+# The damped form with Hill's curvature free, fitted jointly to the ramps and Kirsch 1994
+# Fig. 12 at weight 2 (scripts/validate.sh's sixth spec field), and its ramp-only fit.
+DAMPED_CURVATURE = ("wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session"
+                    "_fitted_fv_curvature")
+JOINT_DAMPED = {f"{DAMPED_CURVATURE}_impedance_w2": DAMPED_CURVATURE}
 # The hold mechanisms scored as candidates (options.wfm_hold_mechanism), alone and
 # combined, each beside the same model without it (scripts/validate.sh fits them all).
 CANDIDATES = {
@@ -104,8 +109,10 @@ CANDIDATES = {
         "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session",
     # The same with Hill's curvature fitted (control-start --free fv_curvature): a CE that
     # resists the start of shortening more keeps Kirsch's K with the damper.
-    "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session_fitted_fv_curvature":
-        "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session",
+    DAMPED_CURVATURE: "wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session",
+    # The same fitted jointly to the ramps and Kirsch 1994 Fig. 12 (K and B at 1-11 N,
+    # weight 2), each of its fits from the ramp-only fit of the same data.
+    **JOINT_DAMPED,
     # The series-titin model with PEVK binding through the same pipeline.
     "series-titin_pevk_binding_measured_first": "series-titin_pevk_binding",
 }
@@ -393,7 +400,7 @@ def convergence_table(results: Path, fitted_dir: Path, emit: Callable[..., None]
     emit("| model | fit | converged | starts converged | starts at the best cost | first-order optimality | "
          "at a bound |")
     emit("|---|---|---|---|---|---|---|")
-    for name in [*MODELS, *JOINT_FITS]:
+    for name in dict.fromkeys([*MODELS, *JOINT_FITS]):  # a joint candidate is in both
         for label, path in fit_files(results, fitted_dir, name).items():
             if not path.exists():
                 continue
@@ -462,7 +469,7 @@ def information_criterion(fitted_dir: Path, data_dir: Path) -> tuple[dict[str, t
     residuals = [e.measured.force - f for e, f in zip(experiments, forces)]
     n_eff = effective_samples(PointFit(pset, forces, residuals, 0.0, 0.0))
     out = {}
-    for name in [*MODELS, *JOINT_FITS]:
+    for name in dict.fromkeys([*MODELS, *JOINT_FITS]):  # a joint candidate is in both
         path = fitted_dir / f"{name}.yaml"
         if not path.exists():
             continue
@@ -618,10 +625,11 @@ def parameter_sources_table(fitted_dir: Path, names: list[str], emit: Callable[.
     emit()
 
 
-# The series-titin sets fitted jointly to the ramps and Kirsch 1994 Fig. 12 (scripts/
-# validate.sh), each beside its ramp-only fit; the target is K and B within 25 %.
+# The sets fitted jointly to the ramps and Kirsch 1994 Fig. 12 (scripts/validate.sh),
+# each beside its ramp-only fit; the target is K and B within 25 %.
 JOINT_FITS = {"series-titin_impedance": "series-titin",
-              "series-titin_pevk_binding_impedance_w4": "series-titin_pevk_binding"}
+              "series-titin_pevk_binding_impedance_w4": "series-titin_pevk_binding",
+              **JOINT_DAMPED}
 IMPEDANCE_TOLERANCE = 0.25
 
 
@@ -815,7 +823,7 @@ def print_tables(results_dir: Path, data_dir: Path, fitted_dir: Path, out: TextI
     emit("### Where each parameter comes from")
     emit()
     parameter_sources_table(fitted_dir, [n for n in ranked[:1] + [MEASURED_FIRST] if n], emit)
-    emit("### The series-titin model fitted to impedance and ramps together")
+    emit("### Sets fitted to impedance and ramps together")
     emit()
     joint_fit_table(results_dir, fitted_dir, emit)
     emit("### Impedance of every fitted set")

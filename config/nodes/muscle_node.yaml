@@ -5,7 +5,7 @@
 muscle_node:
   ros__parameters:
     model: wfm-linear                                            # wfm-exp, wfm-linear, series-titin, hill
-    parameter_set: parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session.yaml   # relative to config/, or a path
+    parameter_set: parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session_fitted_fv_curvature_impedance_w2.yaml   # relative to config/, or a path
     topology: ""                                                 # "" = the set's options.wfm_topology
     muscles: [soleus]                                            # topics under each name: soleus/activation ...
     rate_hz: 1000.0                                              # Hz

@@ -4,7 +4,7 @@
 ramp_protocol_node:
   ros__parameters:
     protocol: protocols/herzog_leonard_2002_fig7.yaml   # relative to config/, or a path
-    parameter_set: parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_viscoelastic_tendon_per_session.yaml   # the muscle node's set: its reference_length anchors the lengths
+    parameter_set: parameter_sets/fitted/wfm-linear_parallel_ce_memory_and_titin_slow_pool_and_damped_viscoelastic_tendon_per_session_fitted_fv_curvature_impedance_w2.yaml   # the muscle node's set: its reference_length anchors the lengths
     muscles: [soleus]
     aggregate_inputs: false
     drive_clock: false

@@ -211,3 +211,21 @@ def test_a_kirsch_file_without_the_series_is_named(tmp_path):
     with pytest.raises(ValueError, match="Fig3_gain.csv: no series Curve1"):
         fig3_rows(make_model("hill", load_parameter_set(CONFIG / "parameter_sets" / "fitted" / "hill.yaml")),
                   tmp_path / "kirsch")
+
+
+def test_the_optimal_length_does_not_jump_across_a_flat_peak(cat_params):
+    """On the plateau of the force-length curve the peak is flat to rounding: the optimal
+    length is the plateau's middle, so a change of 1e-15 in a parameter leaves it (and
+    the impedance there) where it was, and a batch of muscles finds each one's own."""
+    from wfm_core.impedance import optimal_length, optimal_lengths
+
+    model = make_model("wfm-linear", cat_params, topology="parallel")
+    shape = model.p["passive_shape"]
+    nudged = [optimal_length(make_model("wfm-linear", cat_params, topology="parallel",
+                                        overrides={"passive_shape": shape * (1.0 + eps)}))
+              for eps in (0.0, 1e-15, -1e-15, 1e-12)]
+    assert max(nudged) - min(nudged) < 1e-9  # m
+    batch = make_model("wfm-linear", cat_params, topology="parallel",
+                       overrides={"passive_shape": np.array([shape, 2.0 * shape])})
+    alone = make_model("wfm-linear", cat_params, topology="parallel", overrides={"passive_shape": 2.0 * shape})
+    assert list(optimal_lengths(batch)) == [optimal_length(model), optimal_length(alone)]

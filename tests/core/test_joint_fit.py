@@ -86,3 +86,41 @@ def test_a_target_force_the_muscle_cannot_hold_counts_as_its_shortfall(cat_param
     assert forces[0] > 1.0
     r = objective.residuals(x0)[0]
     np.testing.assert_allclose(r[4:], objective.scale * np.array([forces[0] - 1.0, 0.0]), rtol=1e-9)
+
+
+def test_every_vector_of_a_batch_gets_the_impedance_it_has_alone(cat_params, isometric):
+    """The objective measures all parameter vectors in one simulation: each row's K and B
+    are those of a model made of that row's values alone, to the bit."""
+    params = cat_params.with_free(FREE)
+    sim = BatchedSimulator("series-titin", params, [FREE], isometric, None, 1e-3)
+    targets = ImpedanceTargets((8.0, 12.0), (1.0, 2.0), (0.01, 0.02))
+    objective = ImpedanceObjective(sim, targets, weight=1.0)
+    x = np.array([[0.4], [0.5], [0.6]])
+    k, b, _ = objective.measure(x)
+    for row, value in enumerate(sim.values(x)[FREE]):
+        alone = make_model("series-titin", params, overrides={FREE: float(value)})
+        found = [impedance(alone, f, targets.amplitude_m, targets.bandwidth_hz) for f in targets.forces_N]
+        assert list(k[row]) == [r.stiffness_N_per_mm for r in found]
+        assert list(b[row]) == [r.damping_Ns_per_mm for r in found]
+    assert k[0, 0] != k[2, 0]  # the rows differ: the batch does not repeat one muscle
+
+
+def test_a_per_session_joint_fit_measures_the_impedance_at_the_sessions_mean(cat_params, hl_files):
+    """Kirsch's muscle is none of the sessions: the impedance of a per-session set is its
+    own (the sessions' mean strength), as a node runs it."""
+    experiments = [e for e in load_experiments([str(f) for f in hl_files]) if e.trial.id in ("7A/44", "7C/60")]
+    params = cat_params.with_free("max_isometric_force")
+    names = ["max_isometric_force@" + f.name for f in hl_files]
+    sim = BatchedSimulator("series-titin", params, names, experiments, None, 1e-3)
+    targets = ImpedanceTargets((5.0,), (1.0,), (0.01,))
+    objective = ImpedanceObjective(sim, targets, weight=1.0)
+    x = np.array([[0.2, 0.6]])
+    values = sim.values(x)
+    mean = 0.5 * (values[names[0]][0] + values[names[1]][0])
+    assert objective.set_values(x)["max_isometric_force"][0] == pytest.approx(mean, rel=1e-15)
+    k, _, _ = objective.measure(x)
+    at_mean = make_model("series-titin", params, overrides={"max_isometric_force": mean})
+    assert k[0, 0] == impedance(at_mean, 5.0, targets.amplitude_m, targets.bandwidth_hz).stiffness_N_per_mm
+    result = fit("series-titin", params, experiments, impedance_targets=targets, per_session=["max_isometric_force"],
+                 max_evaluations=3, progress=None)
+    assert set(result.sessions) == {f.name for f in hl_files} and result.impedance["stiffness_N_per_mm"]

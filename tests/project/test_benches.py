@@ -84,3 +84,10 @@ def test_offline_bench_prints_the_sweep_the_accuracy_and_the_fit_figures():
 def test_profile_prints_its_figures(what):
     figures = [json.loads(line) for line in _run("bench.profile", what).splitlines() if line.startswith("{")]
     assert figures and all("figure" in f for f in figures)
+
+
+def test_joint_bench_times_both_paths_and_finds_them_equal():
+    out = _run("bench.bench_joint", "--rounds", "1", "--vectors", "2")
+    assert "2 parameter vectors x 5 forces" in out
+    assert "one vector at a time  median" in out and "batched               median" in out
+    assert "the same numbers to the bit" in out

@@ -80,6 +80,15 @@ class MuscleModel:
         self._decay_dt: float | None = None
         self._decay: np.ndarray | None = None
 
+    def with_values(self, values: Mapping[str, np.ndarray | float]) -> MuscleModel:
+        """The same model (class, parameter set, options) with `values` [SI], scalars or
+        one per muscle, in place of its own: how a batch of muscles is cut or repeated."""
+        return type(self)(self.params, values, **self._build_options())
+
+    def _build_options(self) -> dict:
+        """Constructor arguments beyond the set and the values (a subclass's)."""
+        return {}
+
     def _required_parameters(self) -> tuple[str, ...]:
         """The parameters this variant reads, in the order fitting frees them."""
         return tuple(spec.name for group in self.physics.PARAMETER_GROUPS for spec in group)

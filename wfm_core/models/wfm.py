@@ -67,6 +67,9 @@ class WindingFilamentModel(MuscleModel):
     spring_law: int
     spring_parameters: tuple
 
+    def _build_options(self) -> dict:
+        return {"topology": self.topology}
+
     def __init__(self, params, overrides=None, topology: str | None = None):
         self.topology = topology if topology is not None else params.option("wfm_topology")
         if self.topology not in TOPOLOGIES:

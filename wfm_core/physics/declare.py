@@ -94,7 +94,11 @@ def decay_factors(records: np.ndarray, time_constants: Sequence[str], dt: float)
     rather than once per muscle and step."""
     out = np.empty(records.shape[0], dtype=record_dtype(tuple(time_constants)))
     for name in time_constants:
-        out[name] = [math.exp(-dt / tau) for tau in records[name].tolist()]
+        # math.exp, one value at a time, as a one-muscle model computes it (numpy's
+        # vectorised exp may differ in the last bit); once per distinct time constant, as
+        # a batch repeats its muscles (a scan of equilibria: 1401 muscles a set).
+        taus, where = np.unique(records[name], return_inverse=True)
+        out[name] = np.array([math.exp(-dt / tau) for tau in taus.tolist()])[where.ravel()]
     return out
 
 
