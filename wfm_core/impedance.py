@@ -75,24 +75,25 @@ def muscle_count(model: MuscleModel) -> int:
     return sizes.pop() if sizes else 1
 
 
-def repeat_muscles(model: MuscleModel, repeats: int) -> MuscleModel:
-    """`model` with each of its muscles (`muscle_count`) repeated `repeats` times in a
-    row: muscle i becomes muscles i * repeats ... (i + 1) * repeats - 1. A model of one
-    parameter set is returned as it is (it serves any number of muscles)."""
-    k = muscle_count(model)
+def _with_muscle_values(model: MuscleModel, pick) -> MuscleModel:
+    """`model` with pick(values) for each per-muscle value (k,), scalars kept; a model of
+    one parameter set is returned as it is (it serves any number of muscles)."""
     if all(np.ndim(v) == 0 for v in model.p.values()):
         return model
-    return model.with_values({n: np.repeat(np.broadcast_to(v, (k,)), repeats) if np.ndim(v) > 0 else v
+    k = muscle_count(model)
+    return model.with_values({n: pick(np.broadcast_to(v, (k,))) if np.ndim(v) > 0 else v
                               for n, v in model.p.items()})
+
+
+def repeat_muscles(model: MuscleModel, repeats: int) -> MuscleModel:
+    """`model` with each of its muscles (`muscle_count`) repeated `repeats` times in a
+    row: muscle i becomes muscles i * repeats ... (i + 1) * repeats - 1."""
+    return _with_muscle_values(model, lambda v: np.repeat(v, repeats))
 
 
 def take_muscles(model: MuscleModel, index: np.ndarray) -> MuscleModel:
-    """`model` with only its muscles at `index` (a model of one parameter set as it is)."""
-    if all(np.ndim(v) == 0 for v in model.p.values()):
-        return model
-    k = muscle_count(model)
-    return model.with_values({n: np.broadcast_to(v, (k,))[index] if np.ndim(v) > 0 else v
-                              for n, v in model.p.items()})
+    """`model` with only its muscles at `index`."""
+    return _with_muscle_values(model, lambda v: v[index])
 
 
 LENGTH_SCAN = np.linspace(-0.4, 1.0, 1401)  # optimal fiber lengths about the reference length
@@ -199,6 +200,7 @@ def perturbed_responses(model: MuscleModel, forces_N: np.ndarray, amplitude_m: f
     t = np.arange(int(round(t_noise[-1] / DT)) + 1) * DT
     x = np.interp(t, t_noise, x_noise)  # the servo follows the 333 Hz samples linearly
     keep = t >= SETTLE_S
+    first_kept = int(np.argmax(keep))
     runs = repeat_muscles(model, m)  # run (i, j) is muscle i * m + j
     length = np.repeat(lengths, m)[None, :] + x[:, None]
     slopes = [np.gradient(grid_f[i], grid_a) for i in range(k)]  # N per unit activation
@@ -212,7 +214,7 @@ def perturbed_responses(model: MuscleModel, forces_N: np.ndarray, amplitude_m: f
         model_open = take_muscles(runs, open_runs)
         steady = np.broadcast_to(act[open_runs], (t.size, open_runs.size))  # each run's activation, held
         force[:, open_runs] = simulate_total_force(model_open, t, steady, length[:, open_runs])
-        error = target[open_runs] - force[keep][:, open_runs].mean(axis=0)
+        error = target[open_runs] - force[first_kept:, open_runs].mean(axis=0)
         done = np.abs(error) <= MEAN_FORCE_TOLERANCE * target[open_runs]
         for run, e in zip(open_runs[~done], error[~done]):
             i = run // m
@@ -221,7 +223,7 @@ def perturbed_responses(model: MuscleModel, forces_N: np.ndarray, amplitude_m: f
         open_runs = open_runs[~done]
         if not open_runs.size:
             break
-    return Responses(t[keep], x[keep], np.gradient(x, t)[keep], force[keep].reshape(-1, k, m),
+    return Responses(t[keep], x[keep], np.gradient(x, t)[keep], force[first_kept:].reshape(-1, k, m),
                      act.reshape(k, m), np.repeat(lengths, m).reshape(k, m))
 
 
